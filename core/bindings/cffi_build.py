@@ -1,0 +1,52 @@
+"""Builds the C core into the extension module ``omnicopter._core`` (cffi, API mode).
+
+The declarations handed to cffi are read from the core's own headers, so the extension can never
+disagree with the C sources about a struct layout or a signature: preprocessor lines are dropped except
+integer ``#define`` constants, which cffi exposes as module constants.
+"""
+import pathlib
+import re
+
+from cffi import FFI
+
+CORE = pathlib.Path(__file__).resolve().parent.parent
+HEADERS = [
+    "model/oc_state.h",
+    "model/oc_vehicle.h",
+    "model/oc_rotation.h",
+    "model/oc_wrench.h",
+    "model/oc_rigid_body.h",
+    "model/oc_ground.h",
+    "model/oc_actuators.h",
+    "model/oc_disturbance.h",
+    "model/oc_rk4.h",
+    "model/oc_sim.h",
+]
+SOURCES = sorted(str(p.relative_to(CORE.parent)) for p in (CORE / "model").glob("*.c"))
+_INT_DEFINE = re.compile(r"^#define\s+\w+\s+-?\d+\s*$")
+
+
+def _declarations(text: str) -> str:
+    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+    lines = []
+    for line in text.splitlines():
+        stripped = line.strip()
+        if stripped.startswith("#") and not _INT_DEFINE.match(stripped):
+            continue
+        lines.append(line)
+    return "\n".join(lines)
+
+
+ffibuilder = FFI()
+ffibuilder.cdef("\n".join(_declarations((CORE / h).read_text()) for h in HEADERS))
+ffibuilder.set_source(
+    "omnicopter._core",
+    "\n".join(f'#include "{h}"' for h in HEADERS),
+    sources=SOURCES,
+    include_dirs=[str(CORE.relative_to(CORE.parent))],
+    extra_compile_args=["-std=c99", "-O2", "-fno-math-errno"],
+    libraries=["m"],
+)
+
+if __name__ == "__main__":
+    ffibuilder.compile(verbose=True)

@@ -1,0 +1,10 @@
+/* Classical fixed-step fourth-order Runge-Kutta on an n-dimensional state, no allocation. */
+#ifndef OC_RK4_H
+#define OC_RK4_H
+
+typedef void (*oc_deriv_fn)(const void *ctx, double t, const double *x, double *xdot);
+
+/* Advances x from t to t + dt in place. work must hold 5 n doubles. */
+void oc_rk4_step(oc_deriv_fn f, const void *ctx, int n, double t, double dt, double *x, double *work);
+
+#endif

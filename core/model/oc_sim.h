@@ -1,0 +1,34 @@
+/*
+ * One physics step of the plant: rigid body + rotor lags + fan servos, RK4 with the actuator commands
+ * and disturbance model held over the step (the disturbance is evaluated at each stage's time), then
+ * the quaternion renormalised. State layout in oc_state.h (OC_NX_SIM doubles).
+ */
+#ifndef OC_SIM_H
+#define OC_SIM_H
+
+#include "oc_actuators.h"
+#include "oc_disturbance.h"
+#include "oc_state.h"
+#include "oc_vehicle.h"
+
+typedef struct {
+    const oc_vehicle_params *params;
+    const oc_vehicle_cache *cache;
+    const oc_actuator_cmd *cmd;
+    const oc_disturbance *disturbance; /* may be NULL: no disturbance */
+} oc_plant_inputs;
+
+void oc_sim_derivative(const void *plant_inputs, double t, const double *x, double *xdot);
+void oc_sim_step(const oc_plant_inputs *in, double t, double dt, double x[OC_NX_SIM]);
+
+/* Puts the plant at rest: body state x13 copied in, rotors and fans at the given speeds and angles. */
+void oc_sim_state_init(const double body[13], const double rotor_speed_rad_s[5],
+                       const double fan_angle_rad[3], double x[OC_NX_SIM]);
+
+/*
+ * Open-loop run with constant commands, n_steps of dt; used by the hover benchmark and tests.
+ * Writes the final state into x.
+ */
+void oc_sim_run_open_loop(const oc_plant_inputs *in, double t0, double dt, long n_steps, double x[OC_NX_SIM]);
+
+#endif

@@ -1,0 +1,51 @@
+/*
+ * Vehicle parameters and the cache derived from them (double precision, plant side).
+ *
+ * Rotor numbering follows the paper (Long, Lyttle, Cappelleri, DETC2012-70486):
+ *   0, 1: central coaxial rotors (paper's 1 and 2), on the body z axis;
+ *   2, 3, 4: ducted fans (paper's 3, 4, 5) at azimuths fan_azimuth_rad, tilt angles alpha, beta, gamma.
+ * See docs/conventions.md for frames and signs.
+ */
+#ifndef OC_VEHICLE_H
+#define OC_VEHICLE_H
+
+#define OC_N_ROTORS 5
+#define OC_N_FANS 3
+#define OC_N_CENTRAL 2
+
+typedef struct {
+    double mass_kg;
+    double inertia_kg_m2[3];          /* principal moments Ixx, Iyy, Izz about body axes */
+    double gravity_m_s2;
+    double arm_length_m;              /* distance of each fan's thrust line from the body z axis */
+    double fan_azimuth_rad[3];        /* fan position angle from body x towards body y */
+    double thrust_coeff_n_s2[5];      /* thrust = k * Omega^2, N/(rad/s)^2 */
+    double moment_coeff_nm_s2[5];     /* reaction torque = k * Omega^2, N m/(rad/s)^2 */
+    double rotor_inertia_kg_m2[5];    /* spin-axis inertia of each rotor (gyroscopic terms) */
+    double rotor_spin[5];             /* +1: rotor spins about +thrust axis, -1: about -thrust axis */
+    int fan_reaction_torque;          /* 0: fans' reaction torques ignored, as in the paper's eq. (2) */
+    double rotor_speed_min_rad_s[5];
+    double rotor_speed_max_rad_s[5];
+    double motor_time_constant_s[5];  /* first-order lag of rotor speed */
+    double servo_time_constant_s;     /* first-order lag of fan tilt angle */
+    double servo_rate_max_rad_s;      /* tilt-rate saturation */
+    double fan_angle_min_rad;
+    double fan_angle_max_rad;
+    double gear_stiffness_n_m;        /* landing gear: normal spring */
+    double gear_damping_n_s_m;        /* landing gear: normal damper */
+    double gear_friction_coeff;       /* Coulomb friction coefficient, regularised */
+    double gear_tilt_stiffness_nm_rad;/* levelling torque of the legs, per rad of tilt */
+    double gear_tilt_damping_nm_s_rad;/* rotational damping while in contact */
+} oc_vehicle_params;
+
+typedef struct {
+    double inv_inertia[3];
+    double rotor_pos_B_m[5][3];
+    double fan_inward_B[3][3];        /* unit vector from each fan towards the body z axis */
+    double reaction_coeff[5];         /* moment coefficient actually applied (0 where disabled) */
+} oc_vehicle_cache;
+
+/* Returns 0, or -1 when a parameter makes the cache undefined (non-positive mass or inertia). */
+int oc_vehicle_cache_init(const oc_vehicle_params *p, oc_vehicle_cache *c);
+
+#endif

@@ -1,0 +1,81 @@
+#include "oc_wrench.h"
+#include <math.h>
+
+void oc_rotor_axes(const oc_vehicle_cache *c, const double fan_angle_rad[3], double axis_B[5][3])
+{
+    int i;
+    for (i = 0; i < OC_N_CENTRAL; ++i) {
+        axis_B[i][0] = 0.0;
+        axis_B[i][1] = 0.0;
+        axis_B[i][2] = -1.0;
+    }
+    for (i = 0; i < OC_N_FANS; ++i) {
+        const double ct = cos(fan_angle_rad[i]);
+        const double st = sin(fan_angle_rad[i]);
+        double *d = axis_B[OC_N_CENTRAL + i];
+        d[0] = ct * c->fan_inward_B[i][0];
+        d[1] = ct * c->fan_inward_B[i][1];
+        d[2] = -st;
+    }
+}
+
+static void cross(const double a[3], const double b[3], double out[3])
+{
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* Wrench per unit squared speed of one rotor: force k d, torque r x (k d) - s kM d. */
+static void unit_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c, int i,
+                        const double d[3], double f[3], double tau[3])
+{
+    const double kf = p->thrust_coeff_n_s2[i];
+    const double km = p->rotor_spin[i] * c->reaction_coeff[i];
+    int k;
+    for (k = 0; k < 3; ++k) f[k] = kf * d[k];
+    cross(c->rotor_pos_B_m[i], f, tau);
+    for (k = 0; k < 3; ++k) tau[k] -= km * d[k];
+}
+
+void oc_body_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c,
+                    const double rotor_speed_rad_s[5], const double fan_angle_rad[3],
+                    const double omega_B_rad_s[3], double f_B[3], double tau_B[3])
+{
+    double axis[5][3];
+    double h_B[3] = {0.0, 0.0, 0.0}; /* total rotor angular momentum, body frame */
+    double gyro[3];
+    int i, k;
+    oc_rotor_axes(c, fan_angle_rad, axis);
+    for (k = 0; k < 3; ++k) f_B[k] = tau_B[k] = 0.0;
+    for (i = 0; i < OC_N_ROTORS; ++i) {
+        const double w = rotor_speed_rad_s[i] * rotor_speed_rad_s[i];
+        const double h = p->rotor_spin[i] * p->rotor_inertia_kg_m2[i] * rotor_speed_rad_s[i];
+        double f[3], tau[3];
+        unit_wrench(p, c, i, axis[i], f, tau);
+        for (k = 0; k < 3; ++k) {
+            f_B[k] += w * f[k];
+            tau_B[k] += w * tau[k];
+            h_B[k] += h * axis[i][k];
+        }
+    }
+    /* A spinning rotor carried by a rotating body exerts -omega x h on it. */
+    cross(omega_B_rad_s, h_B, gyro);
+    for (k = 0; k < 3; ++k) tau_B[k] -= gyro[k];
+}
+
+void oc_wrench_effectiveness(const oc_vehicle_params *p, const oc_vehicle_cache *c,
+                             const double fan_angle_rad[3], double E[6][5])
+{
+    double axis[5][3];
+    int i, k;
+    oc_rotor_axes(c, fan_angle_rad, axis);
+    for (i = 0; i < OC_N_ROTORS; ++i) {
+        double f[3], tau[3];
+        unit_wrench(p, c, i, axis[i], f, tau);
+        for (k = 0; k < 3; ++k) {
+            E[k][i] = f[k];
+            E[3 + k][i] = tau[k];
+        }
+    }
+}

@@ -1,0 +1,28 @@
+/*
+ * Body wrench of the paper's eqs. (1)-(2), generalised to any fan tilt angles and written per rotor:
+ *   f_B   = sum_i kF_i Omega_i^2 d_i
+ *   tau_B = sum_i [ r_i x (kF_i Omega_i^2 d_i) - s_i kM_i Omega_i^2 d_i ] - omega_B x sum_i s_i J_i Omega_i d_i
+ * where d_i is rotor i's unit thrust axis (body), r_i its position and s_i its spin sign.
+ * A fan at tilt angle a has d = cos(a) * inward + sin(a) * (-z_B): at a = 90 deg it thrusts straight up.
+ */
+#ifndef OC_WRENCH_H
+#define OC_WRENCH_H
+
+#include "oc_vehicle.h"
+
+/* Unit thrust axes of the five rotors in the body frame for the given fan tilt angles. */
+void oc_rotor_axes(const oc_vehicle_cache *c, const double fan_angle_rad[3], double axis_B[5][3]);
+
+/* Force (N) and torque (N m) on the body, body frame. */
+void oc_body_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c,
+                    const double rotor_speed_rad_s[5], const double fan_angle_rad[3],
+                    const double omega_B_rad_s[3], double f_B[3], double tau_B[3]);
+
+/*
+ * Actuator effectiveness: column i is the wrench [f_B; tau_B] per unit squared speed of rotor i,
+ * excluding gyroscopic terms. A pure function of geometry and coefficients. Row-major 6 x 5.
+ */
+void oc_wrench_effectiveness(const oc_vehicle_params *p, const oc_vehicle_cache *c,
+                             const double fan_angle_rad[3], double E[6][5]);
+
+#endif

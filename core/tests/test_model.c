@@ -1,0 +1,138 @@
+/* Host unit tests of core/model against hand-computed values. */
+#include "oc_rigid_body.h"
+#include "oc_rotation.h"
+#include "oc_sim.h"
+#include "oc_state.h"
+#include "oc_test.h"
+#include "oc_vehicle.h"
+#include "oc_wrench.h"
+
+static const double PI = 3.14159265358979323846;
+
+static void make_vehicle(oc_vehicle_params *p, oc_vehicle_cache *c)
+{
+    int i;
+    static const double spin[5] = {1, -1, 1, 1, 1};
+    p->mass_kg = 1.0;
+    p->inertia_kg_m2[0] = 0.08;
+    p->inertia_kg_m2[1] = 0.1;
+    p->inertia_kg_m2[2] = 0.15;
+    p->gravity_m_s2 = 9.81;
+    p->arm_length_m = 0.2;
+    p->fan_azimuth_rad[0] = PI;
+    p->fan_azimuth_rad[1] = PI / 3.0;
+    p->fan_azimuth_rad[2] = -PI / 3.0;
+    for (i = 0; i < 5; ++i) {
+        p->thrust_coeff_n_s2[i] = i < 2 ? 2e-5 : 6e-8;
+        p->moment_coeff_nm_s2[i] = i < 2 ? 5e-7 : 3e-10;
+        p->rotor_inertia_kg_m2[i] = i < 2 ? 1e-4 : 0.0;
+        p->rotor_spin[i] = spin[i];
+        p->rotor_speed_min_rad_s[i] = 0.0;
+        p->rotor_speed_max_rad_s[i] = i < 2 ? 800.0 : 3000.0;
+        p->motor_time_constant_s[i] = 0.05;
+    }
+    p->fan_reaction_torque = 0;
+    p->servo_time_constant_s = 0.05;
+    p->servo_rate_max_rad_s = 10.0;
+    p->fan_angle_min_rad = 0.5;
+    p->fan_angle_max_rad = 2.6;
+    p->gear_stiffness_n_m = 1e4;
+    p->gear_damping_n_s_m = 200.0;
+    p->gear_friction_coeff = 0.5;
+    p->gear_tilt_stiffness_nm_rad = 20.0;
+    p->gear_tilt_damping_nm_s_rad = 2.0;
+    oc_vehicle_cache_init(p, c);
+}
+
+/* Only fan 3 (rear) spinning, vertical: thrust up, nose-down pitch torque -l F3 (eq. 2). */
+static void test_rear_fan(const oc_vehicle_params *p, const oc_vehicle_cache *c)
+{
+    const double speeds[5] = {0, 0, 1000, 0, 0};
+    const double angles[3] = {PI / 2, PI / 2, PI / 2};
+    const double rates[3] = {0, 0, 0};
+    double f[3], t[3];
+    oc_body_wrench(p, c, speeds, angles, rates, f, t);
+    OC_CHECK_NEAR(f[0], 0.0, 1e-15);
+    OC_CHECK_NEAR(f[2], -0.06, 1e-15);
+    OC_CHECK_NEAR(t[1], -0.2 * 0.06, 1e-15);
+    OC_CHECK_NEAR(t[0], 0.0, 1e-15);
+}
+
+/* Fan 4 (front right) tilted to 0 rad: all thrust horizontal, pointing at the centre, no torque. */
+static void test_tilted_fan(const oc_vehicle_params *p, const oc_vehicle_cache *c)
+{
+    const double speeds[5] = {0, 0, 0, 1000, 0};
+    const double angles[3] = {PI / 2, 0.0, PI / 2};
+    const double rates[3] = {0, 0, 0};
+    double f[3], t[3];
+    oc_body_wrench(p, c, speeds, angles, rates, f, t);
+    OC_CHECK_NEAR(f[0], -0.06 * 0.5, 1e-15);
+    OC_CHECK_NEAR(f[1], -0.06 * sqrt(3.0) / 2.0, 1e-15);
+    OC_CHECK_NEAR(f[2], 0.0, 1e-15);
+    OC_CHECK_NEAR(t[0], 0.0, 1e-15);
+    OC_CHECK_NEAR(t[1], 0.0, 1e-15);
+    OC_CHECK_NEAR(t[2], 0.0, 1e-15);
+}
+
+/* Central rotors: yaw torque kM (W1^2 - W2^2) and gyroscopic Jp wy (W1 - W2), Jp wx (W2 - W1). */
+static void test_central(const oc_vehicle_params *p, const oc_vehicle_cache *c)
+{
+    const double speeds[5] = {500, 400, 0, 0, 0};
+    const double angles[3] = {PI / 2, PI / 2, PI / 2};
+    const double rates[3] = {0.3, -0.2, 0.1};
+    double f[3], t[3];
+    oc_body_wrench(p, c, speeds, angles, rates, f, t);
+    OC_CHECK_NEAR(f[2], -2e-5 * (250000.0 + 160000.0), 1e-12);
+    OC_CHECK_NEAR(t[2], 5e-7 * (250000.0 - 160000.0), 1e-12);
+    OC_CHECK_NEAR(t[0], 1e-4 * -0.2 * (500.0 - 400.0), 1e-15);
+    OC_CHECK_NEAR(t[1], 1e-4 * 0.3 * (400.0 - 500.0), 1e-15);
+}
+
+static void test_rotation(void)
+{
+    double q[4], e[3], R[3][3];
+    const double roll = 0.3, pitch = -0.4, yaw = 2.0;
+    oc_quat_from_euler(roll, pitch, yaw, q);
+    oc_euler_from_quat(q, e);
+    OC_CHECK_NEAR(e[0], roll, 1e-14);
+    OC_CHECK_NEAR(e[1], pitch, 1e-14);
+    OC_CHECK_NEAR(e[2], yaw, 1e-14);
+    oc_rotation_from_quat(q, R);
+    /* The paper's R_rot, row 3: (-s theta, c theta s phi, c theta c phi). */
+    OC_CHECK_NEAR(R[2][0], -sin(pitch), 1e-14);
+    OC_CHECK_NEAR(R[2][1], cos(pitch) * sin(roll), 1e-14);
+    OC_CHECK_NEAR(R[2][2], cos(pitch) * cos(roll), 1e-14);
+    OC_CHECK_NEAR(R[0][0], cos(yaw) * cos(pitch), 1e-14);
+}
+
+/* Free fall from rest, rotors off: RK4 integrates the quadratic exactly. */
+static void test_free_fall(const oc_vehicle_params *p, const oc_vehicle_cache *c)
+{
+    double body[13] = {0, 0, -100, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0};
+    const double zero5[5] = {0, 0, 0, 0, 0};
+    const double angles[3] = {PI / 2, PI / 2, PI / 2};
+    double x[OC_NX_SIM];
+    oc_actuator_cmd cmd = {{0, 0, 0, 0, 0}, {PI / 2, PI / 2, PI / 2}};
+    oc_plant_inputs in;
+    in.params = p;
+    in.cache = c;
+    in.cmd = &cmd;
+    in.disturbance = 0;
+    oc_sim_state_init(body, zero5, angles, x);
+    oc_sim_run_open_loop(&in, 0.0, 0.001, 2000, x);
+    OC_CHECK_NEAR(x[OC_X_POS + 2], -100.0 + 0.5 * 9.81 * 4.0, 1e-9);
+    OC_CHECK_NEAR(x[OC_X_VEL + 2], 9.81 * 2.0, 1e-9);
+}
+
+int main(void)
+{
+    oc_vehicle_params p;
+    oc_vehicle_cache c;
+    make_vehicle(&p, &c);
+    test_rear_fan(&p, &c);
+    test_tilted_fan(&p, &c);
+    test_central(&p, &c);
+    test_rotation();
+    test_free_fall(&p, &c);
+    return OC_TEST_RESULT();
+}

@@ -1,0 +1,43 @@
+"""Typed errors for user input: each names the file, the field and what is allowed."""
+from __future__ import annotations
+
+
+class OmnicopterError(Exception):
+    """Base class of the package's errors."""
+
+
+class InputFileError(OmnicopterError, ValueError):
+    """A vehicle or scenario file (or an override of one of its fields) that cannot be accepted.
+
+    Parameters
+    ----------
+    file : str
+        The file's path or built-in name, as the user gave it.
+    field : str
+        Dotted path of the offending field, e.g. ``body.mass_kg``; empty for a file-level problem.
+    problem : str
+        What is wrong.
+    allowed : str, optional
+        The allowed values or range.
+    """
+
+    def __init__(self, file: str, field: str, problem: str, allowed: str | None = None):
+        self.file = file
+        self.field = field
+        self.problem = problem
+        self.allowed = allowed
+        where = f"{file}: {field}" if field else str(file)
+        text = f"{where}: {problem}"
+        if allowed:
+            text += f" (allowed: {allowed})"
+        super().__init__(text)
+
+
+class UnknownNameError(OmnicopterError, ValueError):
+    """A built-in name (vehicle, scenario, controller) that does not exist."""
+
+    def __init__(self, kind: str, name: str, choices):
+        self.kind, self.name, self.choices = kind, name, tuple(choices)
+        super().__init__(
+            f"unknown {kind} {name!r}: not a file, and not one of the built-ins ({', '.join(self.choices)})"
+        )

@@ -1,0 +1,286 @@
+"""Vehicle parameters: validated, frozen, documented, loaded from TOML files.
+
+A vehicle file has the sections below; every number is in the unit its name ends with. Built-in vehicles
+live in ``omnicopter/vehicles/*.toml`` and carry a ``[sources]`` table saying where each number comes
+from. :func:`load_vehicle` accepts a built-in name or a path.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import cached_property
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from ._schema import Field, load_toml, validate
+from .errors import InputFileError, UnknownNameError
+
+F = Field
+_SPIN = dict(choices=(-1, 1))
+
+#: The vehicle file schema: section -> field -> :class:`Field`. Attribute names on :class:`Vehicle`
+#: are the field names, prefixed for the rotor, servo and gear sections (see ``_ATTR_PREFIX``).
+VEHICLE_SCHEMA: dict[str, dict[str, Field]] = {
+    "": {
+        "name": F("str", doc="short identifier"),
+        "description": F("str", doc="one line on what vehicle this is", default=""),
+    },
+    "body": {
+        "mass_kg": F("float", "kg", "total take-off mass", min=0.0, min_open=True, max=1000.0),
+        "inertia_kg_m2": F("float[3]", "kg m^2", "principal moments of inertia Ixx, Iyy, Izz",
+                           min=0.0, min_open=True, max=1000.0),
+        "gravity_m_s2": F("float", "m/s^2", "gravitational acceleration", min=0.0, max=100.0, default=9.81),
+    },
+    "geometry": {
+        "arm_length_m": F("float", "m", "distance from the body z axis to each fan's thrust line",
+                          min=0.0, min_open=True, max=10.0),
+        "fan_azimuth_deg": F("float[3]", "deg", "azimuth of fans 3, 4, 5 from body x towards body y",
+                             min=-360.0, max=360.0),
+    },
+    "central_rotors": {
+        "thrust_coefficient_n_s2": F("float", "N/(rad/s)^2", "kF1: thrust per squared speed",
+                                     min=0.0, min_open=True, max=1.0),
+        "moment_coefficient_nm_s2": F("float", "N m/(rad/s)^2", "kM: reaction torque per squared speed",
+                                      min=0.0, max=1.0),
+        "rotor_inertia_kg_m2": F("float", "kg m^2", "Jp: spin-axis inertia of one rotor", min=0.0, max=1.0),
+        "speed_min_rad_s": F("float", "rad/s", "lowest commanded speed", min=0.0, max=1e5),
+        "speed_max_rad_s": F("float", "rad/s", "highest speed", min=0.0, min_open=True, max=1e5),
+        "time_constant_s": F("float", "s", "first-order lag of rotor speed", min=0.0, min_open=True, max=10.0),
+        "spin": F("int[2]", "", "+1: spins about its thrust axis (up), -1: about the opposite axis", **_SPIN),
+    },
+    "fans": {
+        "thrust_coefficient_n_s2": F("float", "N/(rad/s)^2", "kF2: thrust per squared speed",
+                                     min=0.0, min_open=True, max=1.0),
+        "moment_coefficient_nm_s2": F("float", "N m/(rad/s)^2", "reaction torque per squared speed",
+                                      min=0.0, max=1.0),
+        "reaction_torque": F("bool", "", "apply the fans' reaction torques (the paper's eq. (2) does not)",
+                             default=False),
+        "rotor_inertia_kg_m2": F("float", "kg m^2", "spin-axis inertia of one fan rotor", min=0.0, max=1.0),
+        "speed_min_rad_s": F("float", "rad/s", "lowest commanded speed", min=0.0, max=1e5),
+        "speed_max_rad_s": F("float", "rad/s", "highest speed", min=0.0, min_open=True, max=1e5),
+        "time_constant_s": F("float", "s", "first-order lag of fan speed", min=0.0, min_open=True, max=10.0),
+        "spin": F("int[3]", "", "+1: spins about its thrust axis, -1: about the opposite axis", **_SPIN),
+    },
+    "fan_servos": {
+        "time_constant_s": F("float", "s", "first-order lag of tilt angle", min=0.0, min_open=True, max=10.0),
+        "rate_max_deg_s": F("float", "deg/s", "tilt-rate limit", min=0.0, min_open=True, max=1e5),
+        "angle_min_deg": F("float", "deg", "lowest tilt (0: thrust towards the centre)", min=0.0, max=180.0),
+        "angle_max_deg": F("float", "deg", "highest tilt (90: thrust straight up)", min=0.0, max=180.0),
+    },
+    "landing_gear": {
+        "stiffness_n_m": F("float", "N/m", "normal stiffness", min=0.0, min_open=True, max=1e7),
+        "damping_n_s_m": F("float", "N s/m", "normal damping", min=0.0, max=1e6),
+        "friction_coefficient": F("float", "", "Coulomb friction coefficient", min=0.0, max=10.0),
+        "tilt_stiffness_nm_rad": F("float", "N m/rad", "levelling stiffness of the legs", min=0.0, max=1e5),
+        "tilt_damping_nm_s_rad": F("float", "N m s/rad", "rotational damping in contact", min=0.0, max=1e4),
+    },
+}
+
+_ATTR_PREFIX = {"": "", "body": "", "geometry": "", "central_rotors": "central_", "fans": "fan_",
+                "fan_servos": "servo_", "landing_gear": "gear_"}
+_BUILTIN_DIR = "vehicles"
+
+
+def _attr(section: str, key: str) -> str:
+    prefix = _ATTR_PREFIX[section]
+    if section == "fans" and key.startswith("fan_"):
+        return key
+    return prefix + key
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """A validated Omnicopter parameter set (SI units; angles in the file in degrees, here in radians
+    where the name ends in ``_rad``).
+
+    Build one with :func:`load_vehicle`; derive variants with :meth:`replace`, which validates again.
+    Attribute names follow the file: ``mass_kg``, ``inertia_kg_m2``, ``central_thrust_coefficient_n_s2``,
+    ``fan_speed_max_rad_s``, ``servo_rate_max_deg_s``, ``gear_stiffness_n_m`` and so on.
+    """
+
+    name: str
+    description: str
+    mass_kg: float
+    inertia_kg_m2: tuple[float, float, float]
+    gravity_m_s2: float
+    arm_length_m: float
+    fan_azimuth_deg: tuple[float, float, float]
+    central_thrust_coefficient_n_s2: float
+    central_moment_coefficient_nm_s2: float
+    central_rotor_inertia_kg_m2: float
+    central_speed_min_rad_s: float
+    central_speed_max_rad_s: float
+    central_time_constant_s: float
+    central_spin: tuple[int, int]
+    fan_thrust_coefficient_n_s2: float
+    fan_moment_coefficient_nm_s2: float
+    fan_reaction_torque: bool
+    fan_rotor_inertia_kg_m2: float
+    fan_speed_min_rad_s: float
+    fan_speed_max_rad_s: float
+    fan_time_constant_s: float
+    fan_spin: tuple[int, int, int]
+    servo_time_constant_s: float
+    servo_rate_max_deg_s: float
+    servo_angle_min_deg: float
+    servo_angle_max_deg: float
+    gear_stiffness_n_m: float
+    gear_damping_n_s_m: float
+    gear_friction_coefficient: float
+    gear_tilt_stiffness_nm_rad: float
+    gear_tilt_damping_nm_s_rad: float
+    sources: dict[str, str] = field(default_factory=dict, compare=False, repr=False)
+    source_file: str = field(default="", compare=False, repr=False)
+
+    # ---- derived quantities -------------------------------------------------------------------
+    @property
+    def rotor_speed_min_rad_s(self) -> tuple[float, ...]:
+        """Lower speed limits of rotors 1..5 (paper numbering)."""
+        return (self.central_speed_min_rad_s,) * 2 + (self.fan_speed_min_rad_s,) * 3
+
+    @property
+    def rotor_speed_max_rad_s(self) -> tuple[float, ...]:
+        """Upper speed limits of rotors 1..5 (paper numbering)."""
+        return (self.central_speed_max_rad_s,) * 2 + (self.fan_speed_max_rad_s,) * 3
+
+    @property
+    def weight_n(self) -> float:
+        return self.mass_kg * self.gravity_m_s2
+
+    @cached_property
+    def c_params(self):
+        """The C core's ``oc_vehicle_params`` for this vehicle (built once, read-only by convention)."""
+        from ._core import ffi
+
+        p = ffi.new("oc_vehicle_params *")
+        p.mass_kg = self.mass_kg
+        p.inertia_kg_m2 = list(self.inertia_kg_m2)
+        p.gravity_m_s2 = self.gravity_m_s2
+        p.arm_length_m = self.arm_length_m
+        p.fan_azimuth_rad = [math.radians(a) for a in self.fan_azimuth_deg]
+        p.thrust_coeff_n_s2 = [self.central_thrust_coefficient_n_s2] * 2 + [self.fan_thrust_coefficient_n_s2] * 3
+        p.moment_coeff_nm_s2 = [self.central_moment_coefficient_nm_s2] * 2 + [self.fan_moment_coefficient_nm_s2] * 3
+        p.rotor_inertia_kg_m2 = [self.central_rotor_inertia_kg_m2] * 2 + [self.fan_rotor_inertia_kg_m2] * 3
+        p.rotor_spin = [float(s) for s in self.central_spin + self.fan_spin]
+        p.fan_reaction_torque = int(self.fan_reaction_torque)
+        p.rotor_speed_min_rad_s = list(self.rotor_speed_min_rad_s)
+        p.rotor_speed_max_rad_s = list(self.rotor_speed_max_rad_s)
+        p.motor_time_constant_s = [self.central_time_constant_s] * 2 + [self.fan_time_constant_s] * 3
+        p.servo_time_constant_s = self.servo_time_constant_s
+        p.servo_rate_max_rad_s = math.radians(self.servo_rate_max_deg_s)
+        p.fan_angle_min_rad = math.radians(self.servo_angle_min_deg)
+        p.fan_angle_max_rad = math.radians(self.servo_angle_max_deg)
+        p.gear_stiffness_n_m = self.gear_stiffness_n_m
+        p.gear_damping_n_s_m = self.gear_damping_n_s_m
+        p.gear_friction_coeff = self.gear_friction_coefficient
+        p.gear_tilt_stiffness_nm_rad = self.gear_tilt_stiffness_nm_rad
+        p.gear_tilt_damping_nm_s_rad = self.gear_tilt_damping_nm_s_rad
+        return p
+
+    @cached_property
+    def c_cache(self):
+        """The C core's ``oc_vehicle_cache``, computed by ``oc_vehicle_cache_init``."""
+        from ._core import ffi, lib
+
+        c = ffi.new("oc_vehicle_cache *")
+        if lib.oc_vehicle_cache_init(self.c_params, c) != 0:  # unreachable after validation
+            raise InputFileError(self.source_file or self.name, "body", "mass and inertia must be positive")
+        return c
+
+    def replace(self, **changes: Any) -> "Vehicle":
+        """A copy with some attributes changed, validated like a file (errors name ``<replace>``)."""
+        data = self.to_dict()
+        for attr, value in changes.items():
+            section, key = _ATTR_TO_FIELD.get(attr, (None, None))
+            if section is None:
+                raise InputFileError("<replace>", attr, "unknown vehicle attribute", ", ".join(sorted(_ATTR_TO_FIELD)))
+            target = data if section == "" else data.setdefault(section, {})
+            target[key] = list(value) if isinstance(value, tuple) else value
+        return _from_dict(data, "<replace>", self.sources)
+
+    def to_dict(self) -> dict:
+        """The vehicle as the TOML document that would load it."""
+        out: dict[str, Any] = {}
+        for section, fields in VEHICLE_SCHEMA.items():
+            target = out if section == "" else out.setdefault(section, {})
+            for key in fields:
+                value = getattr(self, _attr(section, key))
+                target[key] = list(value) if isinstance(value, tuple) else value
+        return out
+
+
+_ATTR_TO_FIELD = {_attr(s, k): (s, k) for s, fs in VEHICLE_SCHEMA.items() for k in fs}
+
+
+def _check_physics(v: dict, file: str) -> None:
+    ixx, iyy, izz = v["body"]["inertia_kg_m2"]
+    for a, b, c, name in ((ixx, iyy, izz, "Ixx + Iyy >= Izz"), (iyy, izz, ixx, "Iyy + Izz >= Ixx"),
+                          (izz, ixx, iyy, "Izz + Ixx >= Iyy")):
+        if a + b < c:
+            raise InputFileError(file, "body.inertia_kg_m2",
+                                 f"[{ixx:g}, {iyy:g}, {izz:g}] breaks the triangle inequality {name}",
+                                 "principal moments with each no larger than the sum of the other two")
+    for section in ("central_rotors", "fans"):
+        lo, hi = v[section]["speed_min_rad_s"], v[section]["speed_max_rad_s"]
+        if not lo < hi:
+            raise InputFileError(file, f"{section}.speed_min_rad_s",
+                                 f"{lo:g} is not below speed_max_rad_s = {hi:g}", f"< {hi:g} [rad/s]")
+    lo, hi = v["fan_servos"]["angle_min_deg"], v["fan_servos"]["angle_max_deg"]
+    if not lo < hi:
+        raise InputFileError(file, "fan_servos.angle_min_deg", f"{lo:g} is not below angle_max_deg = {hi:g}",
+                             f"< {hi:g} [deg]")
+
+
+def _from_dict(data: dict, file: str, sources: dict | None = None) -> Vehicle:
+    v = validate(data, VEHICLE_SCHEMA, file, free_sections=("sources",))
+    _check_physics(v, file)
+    src = dict(sources or {})
+    raw_sources = data.get("sources", {})
+    if not isinstance(raw_sources, dict):
+        raise InputFileError(file, "sources", "expected a table of field = \"source\" strings")
+    for key, text in raw_sources.items():
+        section, _, name = key.rpartition(".")
+        if section not in VEHICLE_SCHEMA or name not in VEHICLE_SCHEMA[section] or not isinstance(text, str):
+            raise InputFileError(file, f"sources.{key}", "must name a field of the file and give a string",
+                                 "'section.field' = \"where the number comes from\"")
+        src[key] = text
+    kwargs = {_attr(s, k): val for s, fs in v.items() for k, val in fs.items()}
+    return Vehicle(**kwargs, sources=src, source_file=file)
+
+
+def builtin_vehicles() -> list[str]:
+    """Names of the vehicles shipped with the package."""
+    return sorted(p.name[:-5] for p in resources.files(__package__).joinpath(_BUILTIN_DIR).iterdir()
+                  if p.name.endswith(".toml"))
+
+
+def load_vehicle(name_or_path: "str | Path | Vehicle") -> Vehicle:
+    """Load a vehicle by built-in name (e.g. ``"stevens2012"``) or from a TOML file path.
+
+    Raises
+    ------
+    InputFileError
+        The file is missing, not TOML, or a field is missing, unknown, of the wrong type or out of range.
+    UnknownNameError
+        ``name_or_path`` is neither an existing file nor a built-in name.
+    """
+    if isinstance(name_or_path, Vehicle):
+        return name_or_path
+    text = str(name_or_path)
+    path = Path(text)
+    if not path.exists() and "/" not in text and not text.endswith(".toml"):
+        if text not in builtin_vehicles():
+            raise UnknownNameError("vehicle", text, builtin_vehicles())
+        resource = resources.files(__package__).joinpath(_BUILTIN_DIR, text + ".toml")
+        with resources.as_file(resource) as builtin:
+            return _from_dict(load_toml(builtin, text), text)
+    return _from_dict(load_toml(path, text), text)
+
+
+def vehicle_fields() -> list[tuple[str, Field]]:
+    """Every field of a vehicle file as ``(dotted path, Field)``, for documentation."""
+    return [(f"{s}.{k}" if s else k, f) for s, fs in VEHICLE_SCHEMA.items() for k, f in fs.items()]
+
+
+__all__ = ["Vehicle", "load_vehicle", "builtin_vehicles", "vehicle_fields", "VEHICLE_SCHEMA"]
