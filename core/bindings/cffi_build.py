@@ -21,8 +21,12 @@ HEADERS = [
     "model/oc_disturbance.h",
     "model/oc_rk4.h",
     "model/oc_sim.h",
+    "fc/oc_allocation.h",
+    "fc/oc_fc.h",
+    "sim/oc_rng.h",
+    "sim/oc_closed_loop.h",
 ]
-SOURCES = sorted(str(p.relative_to(CORE.parent)) for p in (CORE / "model").glob("*.c"))
+SOURCES = sorted(str(p.relative_to(CORE.parent)) for d in ("model", "fc", "sim") for p in (CORE / d).glob("*.c"))
 _INT_DEFINE = re.compile(r"^#define\s+\w+\s+-?\d+\s*$")
 
 
@@ -41,9 +45,9 @@ ffibuilder = FFI()
 ffibuilder.cdef("\n".join(_declarations((CORE / h).read_text()) for h in HEADERS))
 ffibuilder.set_source(
     "omnicopter._core",
-    "\n".join(f'#include "{h}"' for h in HEADERS),
+    "\n".join(f'#include "{h.split("/")[1]}"' for h in HEADERS),
     sources=SOURCES,
-    include_dirs=[str(CORE.relative_to(CORE.parent))],
+    include_dirs=[str((CORE / d).relative_to(CORE.parent)) for d in ("model", "fc", "sim")],
     extra_compile_args=["-std=c99", "-O2", "-fno-math-errno"],
     libraries=["m"],
 )

@@ -84,6 +84,12 @@ def _check_scalar(value, f: Field, base: str, file: str, path: str):
 
 def check_value(value, f: Field, file: str, path: str):
     """Validate one value against its field; returns it normalised (floats as float, lists as tuples)."""
+    if f.kind.startswith("float[]["):
+        # A table: a list of rows, each a list of a fixed count of numbers.
+        row = Field(f.kind[len("float[]"):].join(("float", "")), f.unit, f.doc, f.min, f.max, f.min_open, f.max_open)
+        if not isinstance(value, list):
+            raise InputFileError(file, path, f"expected a list of rows, got {value!r}", f.doc or row.allowed())
+        return tuple(check_value(r, row, file, f"{path}[{i}]") for i, r in enumerate(value))
     base, bracket, count = f.kind.partition("[")
     if not bracket:
         return _check_scalar(value, f, base, file, path)

@@ -1,0 +1,105 @@
+#include "oc_fc.h"
+#include <math.h>
+
+#define OC_PI_F 3.14159265358979f
+
+float oc_fc_wrap_pi(float a)
+{
+    while (a >= OC_PI_F) a -= 2.0f * OC_PI_F;
+    while (a < -OC_PI_F) a += 2.0f * OC_PI_F;
+    return a;
+}
+
+static float clampf(float v, float lo, float hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c)
+{
+    return oc_alloc_init(&p->alloc, &c->alloc);
+}
+
+void oc_fc_reset(oc_fc_state *s)
+{
+    int i;
+    for (i = 0; i < 3; ++i) s->a_des_N[i] = s->euler_des_rad[i] = 0.0f;
+    for (i = 0; i < 4; ++i) s->U[i] = s->U_achieved[i] = 0.0f;
+    for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = 0.0f;
+    s->saturation = OC_SAT_NONE;
+}
+
+void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, const oc_fc_measurement *m,
+                           oc_fc_state *s)
+{
+    const float g = p->gravity_m_s2;
+    const float cy = cosf(ref->yaw_rad), sy = sinf(ref->yaw_rad);
+    float a1, a2, thrust;
+    int i;
+    for (i = 0; i < 3; ++i)
+        s->a_des_N[i] = ref->a_N[i] + p->pos_kd[i] * (ref->v_N[i] - m->v_N[i]) +
+                        p->pos_kp[i] * (ref->p_N[i] - m->p_N[i]);
+    a1 = s->a_des_N[0];
+    a2 = s->a_des_N[1];
+    /* Small-angle inverse of eps1'' = -g (cos psi theta + sin psi phi), eps2'' = -g (sin psi theta - cos psi phi). */
+    s->euler_des_rad[0] = clampf((-sy * a1 + cy * a2) / g, -p->tilt_max_rad, p->tilt_max_rad);
+    s->euler_des_rad[1] = clampf(-(cy * a1 + sy * a2) / g, -p->tilt_max_rad, p->tilt_max_rad);
+    s->euler_des_rad[2] = ref->yaw_rad;
+    /* eps3'' = g - U1 cos(phi) cos(theta) / m  (NED: positive a_des,z is downwards). */
+    thrust = p->mass_kg * (g - s->a_des_N[2]);
+    if (p->tilt_compensation) {
+        float tilt = cosf(m->euler_rad[0]) * cosf(m->euler_rad[1]);
+        if (tilt < 0.5f) tilt = 0.5f;
+        thrust /= tilt;
+    }
+    s->U[0] = thrust > 0.0f ? thrust : 0.0f;
+}
+
+void oc_fc_attitude_law(const oc_fc_params *p, const float euler_des[3], const float euler[3],
+                        const float omega_B[3], float U234[3])
+{
+    float err[3];
+    int i;
+    for (i = 0; i < 3; ++i) err[i] = euler[i] - euler_des[i];
+    err[2] = oc_fc_wrap_pi(err[2]);
+    switch (p->law) {
+    case OC_LAW_LYAPUNOV:
+        for (i = 0; i < 3; ++i) U234[i] = (-p->lyap_k_angle[i] * err[i] - p->lyap_k_rate[i] * omega_B[i]) / p->b[i];
+        break;
+    case OC_LAW_LQR: {
+        /* The LQR state uses Euler-angle rates, from the body rates by the exact kinematics of section III. */
+        const float sr = sinf(euler[0]), cr = cosf(euler[0]);
+        const float cp = cosf(euler[1]), tp = tanf(euler[1]);
+        const float a = sr * omega_B[1] + cr * omega_B[2];
+        float x[6];
+        int j;
+        x[0] = err[0];
+        x[1] = omega_B[0] + a * tp;
+        x[2] = err[1];
+        x[3] = cr * omega_B[1] - sr * omega_B[2];
+        x[4] = err[2];
+        x[5] = a / cp;
+        for (i = 0; i < 3; ++i) {
+            float u = 0.0f;
+            for (j = 0; j < 6; ++j) u -= p->lqr_K[i][j] * x[j];
+            U234[i] = u;
+        }
+        break;
+    }
+    default: /* OC_LAW_PD */
+        for (i = 0; i < 3; ++i) U234[i] = -p->pd_kp[i] * err[i] - p->pd_kd[i] * omega_B[i];
+        break;
+    }
+}
+
+void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m,
+                           oc_fc_state *s)
+{
+    oc_alloc_result r;
+    int i;
+    oc_fc_attitude_law(p, s->euler_des_rad, m->euler_rad, m->omega_B, s->U + 1);
+    oc_alloc_solve(&p->alloc, &c->alloc, s->U, &r);
+    for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = r.rotor_speed_rad_s[i];
+    for (i = 0; i < 4; ++i) s->U_achieved[i] = r.U_achieved[i];
+    s->saturation = r.saturation;
+}

@@ -1,0 +1,76 @@
+/*
+ * The closed-loop simulator: the plant of core/model stepped by RK4 at dt, the flight control of core/fc
+ * run every attitude_every (attitude loop and allocation) and position_every (position loop) physics steps
+ * on measurements corrupted by white Gaussian noise from a seeded generator, as in the paper's section V.
+ *
+ * Order within a physics step k (t = k dt): position update if due, attitude update if due (both read the
+ * state at t), then one RK4 step with the rotor commands held. Row r of the log is the state at
+ * t = r log_every dt, written before the step.
+ */
+#ifndef OC_CLOSED_LOOP_H
+#define OC_CLOSED_LOOP_H
+
+#include <stdint.h>
+#include "oc_disturbance.h"
+#include "oc_fc.h"
+#include "oc_state.h"
+#include "oc_vehicle.h"
+
+/* Reference rows: p_N (3), v_N (3), a_N (3), yaw, one per position update. */
+#define OC_REF_NCOL 10
+
+/* Log columns. */
+#define OC_LOG_T 0
+#define OC_LOG_POS 1
+#define OC_LOG_VEL 4
+#define OC_LOG_EULER 7
+#define OC_LOG_RATE 10
+#define OC_LOG_REF_POS 13
+#define OC_LOG_REF_VEL 16
+#define OC_LOG_REF_YAW 19
+#define OC_LOG_EULER_DES 20
+#define OC_LOG_U 23
+#define OC_LOG_U_ACHIEVED 27
+#define OC_LOG_ROTOR 31
+#define OC_LOG_ROTOR_CMD 36
+#define OC_LOG_FAN 41
+#define OC_LOG_SAT 44
+#define OC_LOG_QUAT 45
+#define OC_LOG_NCOL 49
+
+typedef struct {
+    double dt_s;
+    long n_steps;
+    int attitude_every;
+    int position_every;
+    int log_every;                  /* 0: no log */
+    double noise_std_pos_m;         /* per sample, each axis */
+    double noise_std_vel_m_s;
+    double noise_std_att_rad;
+    double noise_std_rate_rad_s;
+    uint64_t seed;
+    double fan_angle_cmd_rad[3];
+    long disarm_step;               /* from this step on the rotors are commanded to 0; < 0: never */
+    int ideal_actuators;            /* 1: rotor speeds and fan angles jump to their (saturated) commands,
+                                       as in the paper's simulations; 0: first-order lags and servo model */
+    const oc_disturbance *disturbance;  /* NULL: none */
+    const double *reference;            /* n_reference rows of OC_REF_NCOL */
+    long n_reference;
+} oc_run_config;
+
+typedef struct {
+    long steps_done;
+    long attitude_updates;
+    long saturated_updates;         /* attitude updates whose allocation saturated */
+    int diverged;                   /* 1 if the state became non-finite (run stopped) */
+} oc_run_summary;
+
+/*
+ * Runs cfg->n_steps physics steps from state x (updated in place). log must hold
+ * (n_steps / log_every + 1) rows of OC_LOG_NCOL doubles when log_every > 0. Returns the number of log rows.
+ */
+long oc_closed_loop_run(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_fc_params *fp,
+                        const oc_fc_cache *fcache, const oc_run_config *cfg, double x[OC_NX_SIM],
+                        double *log, oc_run_summary *summary);
+
+#endif

@@ -1,0 +1,213 @@
+"""Controller design: the paper's linearised models, LQR, Bryson's rule and equivalent gains.
+
+The three control laws of the paper (PD, Lyapunov-based, LQR) reduce, on the linearised attitude
+subsystem (6), to the same per-axis PD structure; :func:`equivalent_gains` gives the maps between them:
+
+.. math::
+    U_{i+1} = -K_{P,i} e_i - K_{D,i} \\omega_i, \\qquad
+    K_{P,i} = k_{7+i} / b_i = K_{c,i,2i}, \\qquad K_{D,i} = k_{10+i} / b_i = K_{c,i,2i+1}
+
+with ``e_i`` the angle error. See docs/controllers.md.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+import scipy.linalg
+
+from .params import Vehicle, load_vehicle
+
+#: The paper's weights, section IV-C.
+PAPER_Q = np.diag([1.0, 0.001, 1.0, 0.001, 1.0, 0.001])
+PAPER_R = 0.01 * np.eye(3)
+#: The paper's K_c table as printed (4 decimals).
+PAPER_KC = np.array([[10, 2.9846, 0, 0, 0, 0], [0, 0, 10, 3.1560, 0, 0], [0, 0, 0, 0, 10, 1.7550]], dtype=float)
+
+
+def control_arms(vehicle: Vehicle) -> tuple[float, float]:
+    """Moment arms (m) turning the paper's U2 and U3 into roll and pitch torque: ``tau_x = l_roll U2``,
+    ``tau_y = l_pitch U3``. From the geometry: the largest lateral and longitudinal fan offsets
+    (``l cos30`` and ``l`` for the paper's layout)."""
+    az = np.radians(vehicle.fan_azimuth_deg)
+    l = vehicle.arm_length_m
+    return float(np.max(np.abs(l * np.sin(az)))), float(np.max(np.abs(l * np.cos(az))))
+
+
+def attitude_gains_b(vehicle: Vehicle | str) -> np.ndarray:
+    """``(b1, b2, b3)`` of eq. (6): ``b1 = l_roll/Ixx``, ``b2 = l_pitch/Iyy``, ``b3 = 1/Izz``."""
+    v = load_vehicle(vehicle)
+    l_roll, l_pitch = control_arms(v)
+    ixx, iyy, izz = v.inertia_kg_m2
+    return np.array([l_roll / ixx, l_pitch / iyy, 1.0 / izz])
+
+
+def attitude_model(vehicle: Vehicle | str) -> tuple[np.ndarray, np.ndarray]:
+    """Linearised attitude subsystem (6) in state space, ``x = [phi, phi', theta, theta', psi, psi']``,
+    ``u = [U2, U3, U4]``: three double integrators ``x'' = b_i u_i``. Returns ``(A, B)``."""
+    b = attitude_gains_b(vehicle)
+    A = np.zeros((6, 6))
+    B = np.zeros((6, 3))
+    for i in range(3):
+        A[2 * i, 2 * i + 1] = 1.0
+        B[2 * i + 1, i] = b[i]
+    return A, B
+
+
+def hover_model(vehicle: Vehicle | str, yaw_rad: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """The full linearised model (9) about hover at yaw ``psi``: states
+    ``[x, x', y, y', z, z', phi, phi', theta, theta', psi, psi']``, inputs ``[dU1, U2, U3, U4]``
+    (``dU1 = U1 - m g``). Returns ``(A, B)``.
+
+    .. math::
+        \\ddot x = -g(\\cos\\psi\\,\\theta + \\sin\\psi\\,\\phi),\\quad
+        \\ddot y = -g(\\sin\\psi\\,\\theta - \\cos\\psi\\,\\phi),\\quad
+        \\ddot z = -\\delta U_1/m,\\quad \\ddot\\phi = b_1 U_2,\\ \\ddot\\theta = b_2 U_3,\\ \\ddot\\psi = b_3 U_4
+    """
+    v = load_vehicle(vehicle)
+    g, m = v.gravity_m_s2, v.mass_kg
+    A = np.zeros((12, 12))
+    B = np.zeros((12, 4))
+    for i in range(6):
+        A[2 * i, 2 * i + 1] = 1.0
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    A[1, 6], A[1, 8] = -g * s, -g * c
+    A[3, 6], A[3, 8] = g * c, -g * s
+    B[5, 0] = -1.0 / m
+    B[6:, 1:] = attitude_model(v)[1]
+    return A, B
+
+
+@dataclass(frozen=True)
+class LQRResult:
+    """Solution of the continuous-time LQR problem ``min int x'Qx + u'Ru dt`` for ``x' = Ax + Bu``.
+
+    Attributes
+    ----------
+    K : ndarray
+        Optimal gain, ``u = -K x``, ``K = R^-1 B' P``.
+    P : ndarray
+        Stabilising solution of ``A'P + PA - P B R^-1 B' P + Q = 0``.
+    poles : ndarray
+        Closed-loop eigenvalues of ``A - B K``.
+    """
+
+    K: np.ndarray
+    P: np.ndarray
+    poles: np.ndarray
+
+
+def lqr(A, B, Q, R) -> LQRResult:
+    """Continuous-time LQR by the algebraic Riccati equation (SciPy's ``solve_continuous_are``).
+
+    Raises
+    ------
+    ValueError
+        If a matrix has the wrong shape, Q is not symmetric positive semi-definite or R not positive definite.
+    """
+    A, B, Q, R = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, Q, R))
+    n, m = B.shape
+    for name, M, shape in (("A", A, (n, n)), ("Q", Q, (n, n)), ("R", R, (m, m))):
+        if M.shape != shape:
+            raise ValueError(f"{name} must have shape {shape}, got {M.shape}")
+    if not np.allclose(Q, Q.T) or np.min(np.linalg.eigvalsh(Q)) < -1e-12:
+        raise ValueError("Q must be symmetric positive semi-definite")
+    if not np.allclose(R, R.T) or np.min(np.linalg.eigvalsh(R)) <= 0:
+        raise ValueError("R must be symmetric positive definite")
+    P = scipy.linalg.solve_continuous_are(A, B, Q, R)
+    K = np.linalg.solve(R, B.T @ P)
+    return LQRResult(K=K, P=P, poles=np.linalg.eigvals(A - B @ K))
+
+
+def bryson(x_max, u_max) -> tuple[np.ndarray, np.ndarray]:
+    """Bryson's rule: ``Q = diag(1/x_max^2)``, ``R = diag(1/u_max^2)`` (errata E6: the paper omits the
+    squares). Entries of ``x_max`` may be ``inf`` to leave a state unweighted.
+
+    Raises
+    ------
+    ValueError
+        If any maximum is not positive.
+    """
+    x = np.asarray(x_max, dtype=float)
+    u = np.asarray(u_max, dtype=float)
+    if np.any(~(x > 0)) or np.any(~(u > 0)):
+        raise ValueError("bryson: every maximum acceptable value must be positive (inf allowed for states)")
+    return np.diag(1.0 / x ** 2), np.diag(1.0 / u ** 2)
+
+
+def paper_lqr(vehicle: Vehicle | str, Q=PAPER_Q, R=PAPER_R) -> LQRResult:
+    """LQR on the attitude subsystem (6) with the paper's Q and R by default (section IV-C)."""
+    A, B = attitude_model(vehicle)
+    return lqr(A, B, Q, R)
+
+
+#: Default position-loop gains (1/s^2, 1/s), NED x, y, z. Horizontal: natural frequency 1.2 rad/s, damping
+#: 0.8, four times slower than the attitude loop the paper's K_c gives (4.8 rad/s in roll), so the
+#: nested-loop separation holds. Vertical: 2 rad/s, critically damped (thrust acts directly).
+DEFAULT_POS_KP = (1.44, 1.44, 4.0)
+DEFAULT_POS_KD = (1.92, 1.92, 4.0)
+
+
+@dataclass(frozen=True)
+class Gains:
+    """Gains of all three laws, in the units of the C flight code (``core/fc/oc_fc.h``).
+
+    ``pos_kp``, ``pos_kd``: position loop (1/s^2, 1/s), per NED axis — the same law for PD (eq. 8, with
+    errata E3) and Lyapunov (eq. 12, with E4): ``k1..k3 = pos_kp``, ``k4..k6 = pos_kd``.
+    ``pd_kp``, ``pd_kd``: eq. (7) (N/rad, N s/rad; yaw N m/rad, N m s/rad).
+    ``lyap_k_angle`` (k7..k9, 1/s^2), ``lyap_k_rate`` (k10..k12, 1/s): eq. (14).
+    ``lqr_K``: 3 x 6, eq. (15).
+    """
+
+    pos_kp: tuple[float, float, float]
+    pos_kd: tuple[float, float, float]
+    pd_kp: tuple[float, float, float]
+    pd_kd: tuple[float, float, float]
+    lyap_k_angle: tuple[float, float, float]
+    lyap_k_rate: tuple[float, float, float]
+    lqr_K: tuple[tuple[float, ...], ...]
+    tilt_max_rad: float = math.radians(30.0)
+    tilt_compensation: bool = True
+
+    def to_dict(self) -> dict:
+        return {"pos_kp": list(self.pos_kp), "pos_kd": list(self.pos_kd), "pd_kp": list(self.pd_kp),
+                "pd_kd": list(self.pd_kd), "lyap_k_angle": list(self.lyap_k_angle),
+                "lyap_k_rate": list(self.lyap_k_rate), "lqr_K": [list(r) for r in self.lqr_K],
+                "tilt_max_rad": self.tilt_max_rad, "tilt_compensation": self.tilt_compensation}
+
+
+def equivalent_gains(vehicle: Vehicle | str, lqr_result: LQRResult | None = None,
+                     pos_kp=DEFAULT_POS_KP, pos_kd=DEFAULT_POS_KD) -> Gains:
+    """Gains for the three laws that are equivalent on the linearised model (6): from the LQR gain
+    (by default :func:`paper_lqr`), ``pd_kp = K[i, 2i]``, ``pd_kd = K[i, 2i+1]``, and the Lyapunov constants
+    ``k_{7+i} = b_i pd_kp_i``, ``k_{10+i} = b_i pd_kd_i``."""
+    v = load_vehicle(vehicle)
+    res = lqr_result or paper_lqr(v)
+    K = np.asarray(res.K)
+    b = attitude_gains_b(v)
+    kp = np.array([K[i, 2 * i] for i in range(3)])
+    kd = np.array([K[i, 2 * i + 1] for i in range(3)])
+    return Gains(pos_kp=tuple(map(float, pos_kp)), pos_kd=tuple(map(float, pos_kd)),
+                 pd_kp=tuple(map(float, kp)), pd_kd=tuple(map(float, kd)),
+                 lyap_k_angle=tuple(map(float, b * kp)), lyap_k_rate=tuple(map(float, b * kd)),
+                 lqr_K=tuple(tuple(map(float, row)) for row in K))
+
+
+def with_overrides(gains: Gains, **overrides) -> Gains:
+    """A copy of ``gains`` with some fields replaced (lists become tuples)."""
+    clean = {k: (tuple(map(tuple, v)) if k == "lqr_K" else tuple(v) if isinstance(v, (list, tuple)) else v)
+             for k, v in overrides.items()}
+    return replace(gains, **clean)
+
+
+def allocation_effectiveness(vehicle: Vehicle | str, fan_angles=None) -> np.ndarray:
+    """The 4 x 5 matrix ``E_U`` with ``[U1, U2, U3, U4] = E_U Omega^2``, from the plant model's wrench
+    effectiveness (evaluated by the C core): ``U1 = -f_z``, ``U2 = tau_x / l_roll``, ``U3 = tau_y / l_pitch``,
+    ``U4 = tau_z``. For vertical fans this is section VI-B's relation row by row."""
+    from . import model
+
+    v = load_vehicle(vehicle)
+    E = model.effectiveness(v, model.FANS_VERTICAL_RAD if fan_angles is None else fan_angles)
+    l_roll, l_pitch = control_arms(v)
+    return np.vstack([-E[2], E[3] / l_roll, E[4] / l_pitch, E[5]])

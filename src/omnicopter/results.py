@@ -1,0 +1,196 @@
+"""Simulation results: named time series, units, run metadata and metrics; CSV, Parquet and JSON output.
+
+Files are written under temporary names and renamed into place, so an interrupted or failed write leaves
+no half-written file.
+"""
+from __future__ import annotations
+
+import json
+import os
+import platform
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from ._core import lib
+
+_L = lib
+
+
+def _cols(prefix_names, start):
+    return {name: start + i for i, name in enumerate(prefix_names)}
+
+
+#: Column name -> (index in the C log row, unit).
+COLUMNS: dict[str, tuple[int, str]] = {}
+for _names, _start, _unit in (
+    (["t"], _L.OC_LOG_T, "s"),
+    (["x", "y", "z"], _L.OC_LOG_POS, "m"),
+    (["vx", "vy", "vz"], _L.OC_LOG_VEL, "m/s"),
+    (["roll", "pitch", "yaw"], _L.OC_LOG_EULER, "rad"),
+    (["p", "q", "r"], _L.OC_LOG_RATE, "rad/s"),
+    (["x_ref", "y_ref", "z_ref"], _L.OC_LOG_REF_POS, "m"),
+    (["vx_ref", "vy_ref", "vz_ref"], _L.OC_LOG_REF_VEL, "m/s"),
+    (["yaw_ref"], _L.OC_LOG_REF_YAW, "rad"),
+    (["roll_des", "pitch_des", "yaw_des"], _L.OC_LOG_EULER_DES, "rad"),
+    (["U1", "U2", "U3"], _L.OC_LOG_U, "N"),
+    (["U4"], _L.OC_LOG_U + 3, "N m"),
+    (["U1_achieved", "U2_achieved", "U3_achieved"], _L.OC_LOG_U_ACHIEVED, "N"),
+    (["U4_achieved"], _L.OC_LOG_U_ACHIEVED + 3, "N m"),
+    ([f"omega{i}" for i in range(1, 6)], _L.OC_LOG_ROTOR, "rad/s"),
+    ([f"omega{i}_cmd" for i in range(1, 6)], _L.OC_LOG_ROTOR_CMD, "rad/s"),
+    (["alpha", "beta", "gamma"], _L.OC_LOG_FAN, "rad"),
+    (["saturation"], _L.OC_LOG_SAT, "flags (1 thrust, 2 attitude, 4 clipped)"),
+    (["qw", "qx", "qy", "qz"], _L.OC_LOG_QUAT, "1"),
+):
+    for _n, _i in _cols(_names, _start).items():
+        COLUMNS[_n] = (_i, _unit)
+assert len(COLUMNS) == _L.OC_LOG_NCOL
+
+
+def atomic_write(path: Path, write: Callable[[Path], None]) -> None:
+    """Call ``write(tmp)`` on a temporary path next to ``path``, then rename it into place."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def versions() -> dict[str, str]:
+    import numpy
+    import scipy
+
+    from . import __version__
+    return {"omnicopter": __version__, "python": platform.python_version(), "numpy": numpy.__version__,
+            "scipy": scipy.__version__}
+
+
+def step_metrics(t, pos, target, start, band_fraction: float = 0.05, band_min_m: float = 0.01) -> dict[str, float]:
+    """Settling time and overshoot of a move from ``start`` to ``target`` (true position, not measured).
+
+    Settling time: the last time the distance to the target exceeds ``max(band_fraction * distance,
+    band_min_m)``. Overshoot: the largest excursion past the target along the move direction, in percent of
+    the distance.
+    """
+    move = np.asarray(target, float) - np.asarray(start, float)
+    dist = float(np.linalg.norm(move))
+    err = np.linalg.norm(pos - target, axis=1)
+    band = max(band_fraction * dist, band_min_m)
+    outside = np.nonzero(err > band)[0]
+    settling = float(t[outside[-1] + 1]) if outside.size and outside[-1] + 1 < t.size else (
+        float("nan") if outside.size else 0.0)
+    overshoot = float(max(0.0, np.max((pos - target) @ (move / dist))) / dist * 100.0) if dist > 0 else 0.0
+    return {"settling_time_s": settling, "overshoot_percent": overshoot, "settling_band_m": band}
+
+
+@dataclass
+class SimResult:
+    """One simulated flight.
+
+    Attributes
+    ----------
+    data : dict of ndarray
+        One array per column of :data:`COLUMNS` (true state, references, controls, actuators, flags).
+    metadata : dict
+        Vehicle, scenario, controller law and gains, seed, rates, noise and disturbance switches, versions.
+    metrics : dict
+        See :meth:`compute_metrics`.
+    """
+
+    data: dict[str, np.ndarray]
+    metadata: dict[str, Any]
+    metrics: dict[str, float] = field(default_factory=dict)
+
+    @classmethod
+    def from_log(cls, log: np.ndarray, *, vehicle, scenario, controller, seed, noise, disturbance, diverged,
+                 saturated_fraction) -> "SimResult":
+        data = {name: np.ascontiguousarray(log[:, idx]) for name, (idx, _) in COLUMNS.items()}
+        meta = {
+            "vehicle": vehicle.name, "vehicle_file": vehicle.source_file, "scenario": scenario.name,
+            "scenario_file": scenario.source_file, "controller": controller.law,
+            "gains": controller.gains.to_dict(), "seed": int(seed), "duration_s": scenario.duration_s,
+            "rates_hz": dict(scenario["rates"]), "noise": noise, "disturbance": disturbance,
+            "diverged": diverged, "versions": versions(),
+        }
+        res = cls(data, meta)
+        res.metrics = res.compute_metrics(saturated_fraction)
+        return res
+
+    @property
+    def t(self) -> np.ndarray:
+        return self.data["t"]
+
+    def position(self) -> np.ndarray:
+        return np.column_stack([self.data[k] for k in ("x", "y", "z")])
+
+    def reference(self) -> np.ndarray:
+        return np.column_stack([self.data[k] for k in ("x_ref", "y_ref", "z_ref")])
+
+    def compute_metrics(self, saturated_fraction: float = float("nan")) -> dict[str, float]:
+        """Final error, RMS tracking error, settling time, overshoot (moves to a fixed final reference), peak
+        attitude, control effort and time spent saturated."""
+        t, pos, ref = self.t, self.position(), self.reference()
+        err = np.linalg.norm(pos - ref, axis=1)
+        dt = float(t[1] - t[0]) if t.size > 1 else 0.0
+        m: dict[str, float] = {
+            "final_error_m": float(err[-1]),
+            "rms_tracking_error_m": float(np.sqrt(np.mean(err ** 2))),
+            "max_tracking_error_m": float(np.max(err)),
+            "peak_roll_deg": float(np.degrees(np.max(np.abs(self.data["roll"])))),
+            "peak_pitch_deg": float(np.degrees(np.max(np.abs(self.data["pitch"])))),
+            "thrust_impulse_n_s": float(np.sum(self.data["U1"]) * dt),
+            "rms_U2_n": float(np.sqrt(np.mean(self.data["U2"] ** 2))),
+            "rms_U3_n": float(np.sqrt(np.mean(self.data["U3"] ** 2))),
+            "rms_U4_nm": float(np.sqrt(np.mean(self.data["U4"] ** 2))),
+            "saturation_time_s": float(saturated_fraction * self.metadata["duration_s"]),
+        }
+        final_ref = ref[-1]
+        if np.allclose(ref[len(ref) // 2:], final_ref):  # a move that ends at a fixed point
+            m.update(step_metrics(t, pos, final_ref, pos[0]))
+        return m
+
+    # ---- output ---------------------------------------------------------------------------------
+    def units(self) -> dict[str, str]:
+        return {name: unit for name, (_, unit) in COLUMNS.items()}
+
+    def _matrix(self) -> np.ndarray:
+        return np.column_stack([self.data[k] for k in COLUMNS])
+
+    def to_csv(self, path) -> None:
+        header = ",".join(COLUMNS)
+        atomic_write(Path(path), lambda tmp: np.savetxt(tmp, self._matrix(), delimiter=",", header=header,
+                                                        comments="", fmt="%.17g"))
+
+    def to_parquet(self, path) -> None:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        table = pa.table({k: self.data[k] for k in COLUMNS})
+        table = table.replace_schema_metadata({"units": json.dumps(self.units())})
+        atomic_write(Path(path), lambda tmp: pq.write_table(table, tmp))
+
+    def run_json(self) -> dict:
+        return {"metadata": self.metadata, "units": self.units(), "metrics": self.metrics}
+
+    def to_json(self, path) -> None:
+        text = json.dumps(self.run_json(), indent=2, sort_keys=True, allow_nan=True) + "\n"
+        atomic_write(Path(path), lambda tmp: tmp.write_text(text))
+
+    def save(self, out_dir) -> dict[str, Path]:
+        """Write ``log.csv``, ``log.parquet`` and ``run.json`` into ``out_dir`` (created if needed)."""
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        paths = {"csv": out / "log.csv", "parquet": out / "log.parquet", "json": out / "run.json"}
+        self.to_csv(paths["csv"])
+        self.to_parquet(paths["parquet"])
+        self.to_json(paths["json"])
+        return paths
+
+
+__all__ = ["SimResult", "COLUMNS", "atomic_write", "step_metrics", "versions"]

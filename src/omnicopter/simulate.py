@@ -1,0 +1,121 @@
+"""Closed-loop simulation: a scenario flown by a flight controller on a vehicle, in the C core.
+
+:func:`simulate` samples the scenario's reference at the position-loop rate, fills the C run
+configuration (noise, disturbances, rates, seed) and runs ``oc_closed_loop_run``; Python does no per-step
+work. The result is a :class:`~omnicopter.results.SimResult`.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import model
+from ._core import ffi, lib
+from .controllers import FlightController
+from .design import Gains
+from .params import Vehicle, load_vehicle
+from .results import SimResult
+from .scenario import Scenario, load_scenario
+
+
+def _steps(scenario: Scenario) -> dict[str, int]:
+    r = scenario["rates"]
+    return {"n_steps": int(round(scenario.duration_s * r["physics_hz"])),
+            "attitude_every": int(round(r["physics_hz"] / r["attitude_hz"])),
+            "position_every": int(round(r["physics_hz"] / r["position_hz"])),
+            "log_every": int(round(r["physics_hz"] / r["log_hz"]))}
+
+
+def initial_state(vehicle: Vehicle, scenario: Scenario) -> np.ndarray:
+    """The 21-element simulator state at t = 0."""
+    ini = scenario["initial"]
+    body = model.body_state(ini["position_m"], ini["velocity_m_s"], np.radians(ini["euler_deg"]))
+    rotors = model.hover_rotor_speeds(vehicle) if ini["rotors"] == "hover" else np.zeros(5)
+    fan = math.radians(scenario["controller"]["fan_angle_deg"])
+    return np.concatenate([body, rotors, [fan] * 3])
+
+
+def _disturbance(scenario: Scenario):
+    d = scenario["disturbance"]
+    c = ffi.new("oc_disturbance *")
+    amp = [list(d["force_amplitude_n"])] * 3 + [list(d["torque_amplitude_nm"])] * 3
+    om = [list(d["force_omega_rad_s"])] * 3 + [list(d["torque_omega_rad_s"])] * 3
+    c.amplitude = amp
+    c.omega_rad_s = om
+    c.phase_rad = [[0.0, 0.0]] * 6
+    return c
+
+
+def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturbance: bool | None = None):
+    """The C ``oc_run_config`` for a scenario, with the buffers it points to (keep them alive together).
+
+    Returns ``(cfg, keepalive)``.
+    """
+    s = _steps(scenario)
+    dt = 1.0 / scenario["rates"]["physics_hz"]
+    n_ref = s["n_steps"] // s["position_every"] + 1
+    ref_rows = scenario.reference().sample(np.arange(n_ref) * s["position_every"] * dt).rows()
+    cfg = ffi.new("oc_run_config *")
+    cfg.dt_s = dt
+    for k, v in s.items():
+        setattr(cfg, k, v)
+    nz = scenario["noise"]
+    noise_on = nz["enabled"] if noise is None else noise
+    cfg.noise_std_pos_m = math.sqrt(nz["position_variance_m2"]) if noise_on else 0.0
+    cfg.noise_std_vel_m_s = math.sqrt(nz["velocity_variance_m2_s2"]) if noise_on else 0.0
+    cfg.noise_std_att_rad = math.sqrt(nz["attitude_variance_rad2"]) if noise_on else 0.0
+    cfg.noise_std_rate_rad_s = math.sqrt(nz["rate_variance_rad2_s2"]) if noise_on else 0.0
+    if not 0 <= int(seed) < 2 ** 64:
+        raise ValueError(f"seed must be an integer in [0, 2**64), got {seed}")
+    cfg.seed = int(seed)
+    cfg.fan_angle_cmd_rad = [math.radians(scenario["controller"]["fan_angle_deg"])] * 3
+    disarm = scenario["reference"]["disarm_at_s"]
+    cfg.disarm_step = int(round(disarm / dt)) if disarm >= 0 else -1
+    cfg.ideal_actuators = int(scenario["actuators"]["model"] == "ideal")
+    dist_on = scenario["disturbance"]["enabled"] if disturbance is None else disturbance
+    dist = _disturbance(scenario) if dist_on else ffi.NULL
+    cfg.disturbance = dist
+    cfg.reference = ffi.from_buffer("double[]", ref_rows)
+    cfg.n_reference = n_ref
+    return cfg, (dist, ref_rows)
+
+
+def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str | None = None, seed: int = 0,
+             gains: Gains | None = None, noise: bool | None = None, disturbance: bool | None = None,
+             actuators: str | None = None, **gain_overrides) -> SimResult:
+    """Fly ``scenario`` with ``vehicle`` and return the logged result.
+
+    Parameters
+    ----------
+    vehicle, scenario : name, path or object
+    controller : {"pd", "lyapunov", "lqr"}, optional
+        The attitude law; by default the scenario's ``controller.law``.
+    seed : int
+        Seed of the measurement-noise generator; the same seed gives byte-identical logs.
+    gains : Gains, optional
+        All gains; by default the paper's LQR design mapped onto the chosen law
+        (:func:`omnicopter.design.equivalent_gains`), then the scenario's overrides, then ``gain_overrides``.
+    noise, disturbance : bool, optional
+        Force measurement noise or the disturbances on or off (default: as the scenario says).
+    actuators : {"ideal", "lag"}, optional
+        Override the scenario's actuator model.
+    """
+    v = load_vehicle(vehicle)
+    sc = load_scenario(scenario)
+    if actuators is not None:
+        sc = sc.replace(actuators={"model": actuators})
+    law = controller or sc.controller_law
+    overrides = {**sc.gain_overrides(), **gain_overrides}
+    fc = FlightController.create(v, law, gains, **overrides)
+    cfg, keep = run_config(sc, seed, noise, disturbance)
+    x = initial_state(v, sc)
+    rows = cfg.n_steps // cfg.log_every + 1
+    log = np.zeros((rows, lib.OC_LOG_NCOL))
+    summary = ffi.new("oc_run_summary *")
+    n = lib.oc_closed_loop_run(v.c_params, v.c_cache, fc.c_params, fc.c_cache, cfg,
+                               ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", log), summary)
+    flags = {"noise": bool(cfg.noise_std_pos_m or cfg.noise_std_att_rad), "disturbance": keep[0] != ffi.NULL}
+    return SimResult.from_log(log[:n], vehicle=v, scenario=sc, controller=fc, seed=seed, **flags,
+                              diverged=bool(summary.diverged),
+                              saturated_fraction=summary.saturated_updates / max(summary.attitude_updates, 1))
