@@ -63,69 +63,77 @@ static void log_row(double *row, double t, const double x[OC_NX_SIM], const oc_f
     row[OC_LOG_SAT] = (double)s->saturation;
 }
 
-long oc_closed_loop_run(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_fc_params *fp,
-                        const oc_fc_cache *fcache, const oc_run_config *cfg, double x[OC_NX_SIM],
-                        double *log, oc_run_summary *summary)
+void oc_closed_loop_start(const oc_run_config *cfg, const double x[OC_NX_SIM], oc_run_state *st)
 {
-    oc_rng rng;
-    oc_fc_state fs;
-    oc_fc_measurement meas;
-    oc_fc_reference ref;
-    oc_actuator_cmd cmd;
-    oc_plant_inputs in;
-    const double *ref_row = cfg->reference;
-    long k, rows = 0, ref_index = 0;
     int i;
+    oc_rng_seed(&st->rng, cfg->seed);
+    oc_fc_reset(&st->fc);
+    for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = x[OC_X_ROTOR + i];
+    for (i = 0; i < 3; ++i) st->cmd.fan_angle_rad[i] = cfg->fan_angle_cmd_rad[i];
+    for (i = 0; i < 3; ++i) st->ref.p_N[i] = st->ref.v_N[i] = st->ref.a_N[i] = 0.0f;
+    st->ref.yaw_rad = 0.0f;
+    st->k = 0;
+    st->ref_index = 0;
+    st->ref_row = 0;
+    st->summary.steps_done = 0;
+    st->summary.attitude_updates = 0;
+    st->summary.saturated_updates = 0;
+    st->summary.diverged = 0;
+    /* The position loop's tilt compensation reads the attitude measurement: take one before it runs. */
+    measure(x, cfg, &st->rng, 0, &st->meas);
+}
 
-    oc_rng_seed(&rng, cfg->seed);
-    oc_fc_reset(&fs);
-    for (i = 0; i < 5; ++i) cmd.rotor_speed_rad_s[i] = x[OC_X_ROTOR + i];
-    for (i = 0; i < 3; ++i) cmd.fan_angle_rad[i] = cfg->fan_angle_cmd_rad[i];
+long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_fc_params *fp,
+                            const oc_fc_cache *fcache, const oc_run_config *cfg, double x[OC_NX_SIM],
+                            oc_run_state *st, long n_steps, double *log)
+{
+    oc_plant_inputs in;
+    const long k_before = st->k;
+    long end = st->k + n_steps, rows = 0;
+    const int logging = log && cfg->log_every > 0;
+    int i;
+    if (end > cfg->n_steps) end = cfg->n_steps;
     in.params = vp;
     in.cache = vc;
-    in.cmd = &cmd;
+    in.cmd = &st->cmd;
     in.disturbance = cfg->disturbance;
-    summary->steps_done = 0;
-    summary->attitude_updates = 0;
-    summary->saturated_updates = 0;
-    summary->diverged = 0;
-    /* The position loop's tilt compensation reads the attitude measurement, taken before the first one. */
-    measure(x, cfg, &rng, 0, &meas);
 
-    for (k = 0; k < cfg->n_steps; ++k) {
+    for (; st->k < end && !st->summary.diverged; ++st->k) {
+        const long k = st->k;
         const double t = (double)k * cfg->dt_s;
         if (k % cfg->position_every == 0) {
-            ref_row = cfg->reference + OC_REF_NCOL * (ref_index < cfg->n_reference ? ref_index : cfg->n_reference - 1);
-            ++ref_index;
+            const double *row;
+            st->ref_row = st->ref_index < cfg->n_reference ? st->ref_index : cfg->n_reference - 1;
+            ++st->ref_index;
+            row = cfg->reference + OC_REF_NCOL * st->ref_row;
             for (i = 0; i < 3; ++i) {
-                ref.p_N[i] = (float)ref_row[i];
-                ref.v_N[i] = (float)ref_row[3 + i];
-                ref.a_N[i] = (float)ref_row[6 + i];
+                st->ref.p_N[i] = (float)row[i];
+                st->ref.v_N[i] = (float)row[3 + i];
+                st->ref.a_N[i] = (float)row[6 + i];
             }
-            ref.yaw_rad = (float)ref_row[9];
-            measure(x, cfg, &rng, 1, &meas);
-            oc_fc_position_update(fp, &ref, &meas, &fs);
+            st->ref.yaw_rad = (float)row[9];
+            measure(x, cfg, &st->rng, 1, &st->meas);
+            oc_fc_position_update(fp, &st->ref, &st->meas, &st->fc);
         }
         if (cfg->disarm_step >= 0 && k >= cfg->disarm_step) {
-            for (i = 0; i < 5; ++i) cmd.rotor_speed_rad_s[i] = 0.0;
+            for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = 0.0;
         } else if (k % cfg->attitude_every == 0) {
-            measure(x, cfg, &rng, 0, &meas);
-            oc_fc_attitude_update(fp, fcache, &meas, &fs);
-            for (i = 0; i < 5; ++i) cmd.rotor_speed_rad_s[i] = (double)fs.rotor_speed_rad_s[i];
-            ++summary->attitude_updates;
-            if (fs.saturation) ++summary->saturated_updates;
+            measure(x, cfg, &st->rng, 0, &st->meas);
+            oc_fc_attitude_update(fp, fcache, &st->meas, &st->fc);
+            for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = (double)st->fc.rotor_speed_rad_s[i];
+            ++st->summary.attitude_updates;
+            if (st->fc.saturation) ++st->summary.saturated_updates;
         }
-        if (cfg->ideal_actuators) apply_ideal(vp, &cmd, x);
-        if (log && cfg->log_every > 0 && k % cfg->log_every == 0)
-            log_row(log + OC_LOG_NCOL * rows++, t, x, &fs, ref_row, &cmd);
+        if (cfg->ideal_actuators) apply_ideal(vp, &st->cmd, x);
+        if (logging && k % cfg->log_every == 0)
+            log_row(log + OC_LOG_NCOL * rows++, t, x, &st->fc, cfg->reference + OC_REF_NCOL * st->ref_row, &st->cmd);
         oc_sim_step(&in, t, cfg->dt_s, x);
-        summary->steps_done = k + 1;
-        if (!(fabs(x[OC_X_POS + 2]) < 1e6) || x[OC_X_QUAT] != x[OC_X_QUAT]) {
-            summary->diverged = 1;
-            break;
-        }
+        st->summary.steps_done = k + 1;
+        if (!(fabs(x[OC_X_POS + 2]) < 1e6) || x[OC_X_QUAT] != x[OC_X_QUAT]) st->summary.diverged = 1;
     }
-    if (log && cfg->log_every > 0 && !summary->diverged && cfg->n_steps % cfg->log_every == 0)
-        log_row(log + OC_LOG_NCOL * rows++, (double)cfg->n_steps * cfg->dt_s, x, &fs, ref_row, &cmd);
+    if (logging && k_before < cfg->n_steps && st->k == cfg->n_steps && !st->summary.diverged &&
+        cfg->n_steps % cfg->log_every == 0)
+        log_row(log + OC_LOG_NCOL * rows++, (double)cfg->n_steps * cfg->dt_s, x, &st->fc,
+                cfg->reference + OC_REF_NCOL * st->ref_row, &st->cmd);
     return rows;
 }

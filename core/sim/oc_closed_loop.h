@@ -11,9 +11,11 @@
 #define OC_CLOSED_LOOP_H
 
 #include <stdint.h>
+#include "oc_actuators.h"
 #include "oc_disturbance.h"
 #include "oc_fc.h"
 #include "oc_state.h"
+#include "oc_rng.h"
 #include "oc_vehicle.h"
 
 /* Reference rows: p_N (3), v_N (3), a_N (3), yaw, one per position update. */
@@ -65,12 +67,29 @@ typedef struct {
     int diverged;                   /* 1 if the state became non-finite (run stopped) */
 } oc_run_summary;
 
+/* Everything a run carries from one step to the next, so that it can be advanced in pieces. */
+typedef struct {
+    oc_rng rng;
+    oc_fc_state fc;
+    oc_fc_measurement meas;
+    oc_fc_reference ref;
+    oc_actuator_cmd cmd;
+    long k;                         /* physics steps done */
+    long ref_index;
+    long ref_row;                   /* reference row in use */
+    oc_run_summary summary;
+} oc_run_state;
+
+/* Prepares a run from plant state x (rotor commands start at the current rotor speeds). */
+void oc_closed_loop_start(const oc_run_config *cfg, const double x[OC_NX_SIM], oc_run_state *st);
+
 /*
- * Runs cfg->n_steps physics steps from state x (updated in place). log must hold
- * (n_steps / log_every + 1) rows of OC_LOG_NCOL doubles when log_every > 0. Returns the number of log rows.
+ * Advances up to n_steps physics steps (never past cfg->n_steps), updating x and st, and appends log rows
+ * to log (OC_LOG_NCOL doubles each; NULL for none). The row at t = n_steps dt is written when the run ends
+ * on a logging step. Returns the number of rows written. A full run writes n_steps / log_every + 1 rows.
  */
-long oc_closed_loop_run(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_fc_params *fp,
-                        const oc_fc_cache *fcache, const oc_run_config *cfg, double x[OC_NX_SIM],
-                        double *log, oc_run_summary *summary);
+long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_fc_params *fp,
+                            const oc_fc_cache *fcache, const oc_run_config *cfg, double x[OC_NX_SIM],
+                            oc_run_state *st, long n_steps, double *log);
 
 #endif

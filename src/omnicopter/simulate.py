@@ -14,9 +14,14 @@ from . import model
 from ._core import ffi, lib
 from .controllers import FlightController
 from .design import Gains
+from .progress import Progress
 from .params import Vehicle, load_vehicle
 from .results import SimResult
 from .scenario import Scenario, load_scenario
+
+
+#: Simulated seconds per call into C: fine enough for a live progress bar, coarse enough to cost nothing.
+CHUNK_S = 2.0
 
 
 def _steps(scenario: Scenario) -> dict[str, int]:
@@ -83,7 +88,7 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
 
 def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str | None = None, seed: int = 0,
              gains: Gains | None = None, noise: bool | None = None, disturbance: bool | None = None,
-             actuators: str | None = None, **gain_overrides) -> SimResult:
+             actuators: str | None = None, progress: bool = False, **gain_overrides) -> SimResult:
     """Fly ``scenario`` with ``vehicle`` and return the logged result.
 
     Parameters
@@ -100,6 +105,8 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
         Force measurement noise or the disturbances on or off (default: as the scenario says).
     actuators : {"ideal", "lag"}, optional
         Override the scenario's actuator model.
+    progress : bool
+        Show a progress bar on standard error when the run takes longer than a second.
     """
     v = load_vehicle(vehicle)
     sc = load_scenario(scenario)
@@ -110,12 +117,20 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
     fc = FlightController.create(v, law, gains, **overrides)
     cfg, keep = run_config(sc, seed, noise, disturbance)
     x = initial_state(v, sc)
-    rows = cfg.n_steps // cfg.log_every + 1
-    log = np.zeros((rows, lib.OC_LOG_NCOL))
-    summary = ffi.new("oc_run_summary *")
-    n = lib.oc_closed_loop_run(v.c_params, v.c_cache, fc.c_params, fc.c_cache, cfg,
-                               ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", log), summary)
+    log = np.zeros((cfg.n_steps // cfg.log_every + 1, lib.OC_LOG_NCOL))
+    st = ffi.new("oc_run_state *")
+    x_c, log_c = ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", log)
+    lib.oc_closed_loop_start(cfg, x_c, st)
+    chunk = max(1, int(round(CHUNK_S / cfg.dt_s)))
+    rows = 0
+    with Progress(cfg.n_steps, f"{sc.name} ({law})", enabled=progress) as bar:
+        while st.k < cfg.n_steps and not st.summary.diverged:
+            rows += lib.oc_closed_loop_advance(v.c_params, v.c_cache, fc.c_params, fc.c_cache, cfg, x_c, st, chunk,
+                                               log_c + rows * lib.OC_LOG_NCOL)
+            bar.update(st.k)
+    summary = st.summary
+    log = log[:rows]
     flags = {"noise": bool(cfg.noise_std_pos_m or cfg.noise_std_att_rad), "disturbance": keep[0] != ffi.NULL}
-    return SimResult.from_log(log[:n], vehicle=v, scenario=sc, controller=fc, seed=seed, **flags,
+    return SimResult.from_log(log, vehicle=v, scenario=sc, controller=fc, seed=seed, **flags,
                               diverged=bool(summary.diverged),
                               saturated_fraction=summary.saturated_updates / max(summary.attitude_updates, 1))

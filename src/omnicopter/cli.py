@@ -1,0 +1,170 @@
+"""The ``omnicopter`` command line. Every command has ``--help``; bad input exits with status 2 and one line
+on standard error naming the file, the field and what is allowed."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .errors import OmnicopterError
+
+EXIT_USAGE = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line: the message and where to look."""
+
+    def error(self, message):  # noqa: D401 - argparse's interface
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _cmd_scenarios(args) -> int:
+    from .scenario import builtin_scenario_text, builtin_scenarios, load_scenario
+
+    if args.action == "show":
+        if not args.name:
+            raise OmnicopterError("omnicopter scenarios show: give a scenario name (omnicopter scenarios lists them)")
+        sys.stdout.write(builtin_scenario_text(args.name))
+        return 0
+    for name in builtin_scenarios():
+        print(f"{name:<16} {load_scenario(name).description}")
+    return 0
+
+
+def _cmd_vehicles(args) -> int:
+    from importlib import resources
+
+    from .params import builtin_vehicles, load_vehicle
+
+    if args.action == "show":
+        if args.name not in builtin_vehicles():
+            load_vehicle(args.name or "")  # raises the standard unknown-name error
+        sys.stdout.write(resources.files("omnicopter").joinpath("vehicles", args.name + ".toml").read_text())
+        return 0
+    for name in builtin_vehicles():
+        print(f"{name:<16} {load_vehicle(name).description}")
+    return 0
+
+
+def _cmd_run(args) -> int:
+    from . import plots
+    from .params import load_vehicle
+    from .scenario import load_scenario
+    from .simulate import simulate
+
+    vehicle = load_vehicle(args.vehicle)
+    scenario = load_scenario(args.scenario)
+    law = args.controller or scenario.controller_law
+    out = Path(args.out) if args.out else Path("results") / f"{scenario.name}-{law}"
+    result = simulate(vehicle, scenario, law, seed=args.seed, noise=False if args.no_noise else None,
+                      disturbance=False if args.no_disturbance else None, actuators=args.actuators, progress=True)
+    paths = result.save(out)
+    figures = plots.standard_set(result, out)
+    m = result.metrics
+    print(f"{scenario.name} with {law}: final error {m['final_error_m']:.3f} m, RMS tracking error "
+          f"{m['rms_tracking_error_m']:.3f} m, saturated {m['saturation_time_s']:.2f} s")
+    print(f"wrote {', '.join(str(p) for p in [*paths.values(), *figures])}")
+    return 0
+
+
+def _cmd_gains(args) -> int:
+    from . import design
+    from .params import load_vehicle
+
+    v = load_vehicle(args.vehicle)
+    res = design.paper_lqr(v)
+    if args.json:
+        print(json.dumps({"vehicle": v.name, "law": "lqr", "Q": design.PAPER_Q.tolist(), "R": design.PAPER_R.tolist(),
+                          "K": res.K.tolist(), "poles": [[p.real, p.imag] for p in res.poles]}))
+        return 0
+    print(f"LQR on the attitude model (6) of {v.name}: Q = diag(1, 0.001, 1, 0.001, 1, 0.001), R = 0.01 I")
+    print("K_c (u = -K x, x = [phi, phi', theta, theta', psi, psi']):")
+    for row in res.K:
+        print("  " + " ".join(f"{x:9.4f}" for x in np.round(row, 4) + 0.0))
+    print("closed-loop poles: " + ", ".join(f"{p.real:.3f}{p.imag:+.3f}j" for p in res.poles))
+    return 0
+
+
+def _cmd_reproduce(args) -> int:
+    from . import reproduce
+
+    out = Path(args.out)
+    metrics = reproduce.run(out, vehicle=args.vehicle, seed=args.seed, log=lambda *_: None)
+    print(f"K_c matches the paper to 4 decimals: {metrics['kc']['match_4_decimals']}")
+    for law, m in metrics["point_to_point"].items():
+        print(f"point-to-point {law:>8}: final error {m['final_error_m']:.3f} m, settling {m['settling_time_s']:.2f} s")
+    print(f"wrote {out / 'report.md'} and figures in {metrics['wall_time_s']:.1f} s")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from . import __version__
+
+    p = _Parser(prog="omnicopter", description="Model, control and simulate the Omnicopter MAV (DETC2012-70486).")
+    p.add_argument("--version", action="version", version=f"omnicopter {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    s = sub.add_parser("scenarios", help="list the built-in scenarios, or print one's TOML",
+                       description="List the built-in scenarios, or print one's TOML file (a starting point for "
+                                   "your own).")
+    s.add_argument("action", nargs="?", choices=["list", "show"], default="list")
+    s.add_argument("name", nargs="?", help="scenario name, with 'show'")
+    s.set_defaults(func=_cmd_scenarios)
+
+    s = sub.add_parser("vehicles", help="list the built-in vehicles, or print one's TOML",
+                       description="List the built-in vehicles, or print one's TOML file.")
+    s.add_argument("action", nargs="?", choices=["list", "show"], default="list")
+    s.add_argument("name", nargs="?", help="vehicle name, with 'show'")
+    s.set_defaults(func=_cmd_vehicles)
+
+    s = sub.add_parser("run", help="fly a scenario and write logs and plots",
+                       description="Fly a scenario; write DIR/log.csv, DIR/log.parquet, DIR/run.json (units, "
+                                   "metadata, metrics) and PNG plots of position, attitude, controls and the 3D path.")
+    s.add_argument("scenario", help="built-in scenario name or TOML file")
+    s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
+    s.add_argument("--controller", choices=["pd", "lyapunov", "lqr"], help="attitude law (default: the scenario's)")
+    s.add_argument("--seed", type=int, default=0, help="seed of the measurement noise (default: %(default)s)")
+    s.add_argument("--out", help="output folder (default: results/SCENARIO-CONTROLLER)")
+    s.add_argument("--no-noise", action="store_true", help="switch the measurement noise off")
+    s.add_argument("--no-disturbance", action="store_true", help="switch the periodic disturbances off")
+    s.add_argument("--actuators", choices=["ideal", "lag"], help="actuator model (default: the scenario's)")
+    s.set_defaults(func=_cmd_run)
+
+    s = sub.add_parser("gains", help="print controller gains",
+                       description="Print the LQR gain table of the paper's design (section IV-C) for a vehicle.")
+    s.add_argument("law", choices=["lqr"], help="which design")
+    s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
+    s.add_argument("--json", action="store_true", help="print one JSON object; its K is the 3 x 6 gain matrix")
+    s.set_defaults(func=_cmd_gains)
+
+    s = sub.add_parser("reproduce", help="reproduce the paper's simulations and write report.md",
+                       description="Run the paper's simulations (K_c table, Fig. 3 with the three controllers, "
+                                   "Figs. 4-6) and write the figures and report.md.")
+    s.add_argument("--out", default="results/reproduce", help="output folder (default: %(default)s)")
+    s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
+    s.add_argument("--seed", type=int, default=2012, help="seed of the measurement noise (default: %(default)s)")
+    s.set_defaults(func=_cmd_reproduce)
+    return p
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except OmnicopterError as exc:
+        print(f"omnicopter {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except ValueError as exc:
+        print(f"omnicopter {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except OSError as exc:
+        print(f"omnicopter {args.command}: error: {exc.filename or ''}: {exc.strerror}", file=sys.stderr)
+        return EXIT_USAGE
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,91 @@
+"""Allocation U1..U4 -> rotor speeds: round trip, the null-space rule, saturation priorities."""
+import numpy as np
+import pytest
+
+from omnicopter import design
+from omnicopter.controllers import SAT_ATTITUDE, SAT_CLIPPED, SAT_THRUST, FlightController
+from oracle import paper_controls
+
+
+@pytest.fixture(scope="module")
+def fc():
+    from omnicopter import load_vehicle
+    return FlightController.create(load_vehicle("stevens2012"))
+
+
+def test_effectiveness_rows_are_section_VIB(vehicle):
+    k1, k2, km = (vehicle.central_thrust_coefficient_n_s2, vehicle.fan_thrust_coefficient_n_s2,
+                  vehicle.central_moment_coefficient_nm_s2)
+    expected = np.array([[k1, k1, k2, k2, k2], [0, 0, 0, -k2, k2], [0, 0, -k2, k2 / 2, k2 / 2], [km, -km, 0, 0, 0]])
+    np.testing.assert_allclose(design.allocation_effectiveness(vehicle), expected, rtol=1e-12, atol=1e-20)
+
+
+def test_round_trip_U_to_speeds_to_U(fc, vehicle, rng):
+    W = vehicle.weight_n
+    for _ in range(300):
+        U = np.array([rng.uniform(0.6, 1.6) * W, rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3),
+                      rng.uniform(-0.1, 0.1)])
+        a = fc.allocate(U)
+        assert a.saturation == 0
+        back = paper_controls(vehicle, a.rotor_speeds_rad_s.astype(float))
+        np.testing.assert_allclose(back, U, atol=2e-5 * W)
+        np.testing.assert_allclose(a.U_achieved, U, atol=2e-5 * W)
+        assert np.all(a.rotor_speeds_rad_s <= np.array(vehicle.rotor_speed_max_rad_s) + 1e-3)
+
+
+def test_hover_uses_equal_fans_and_the_least_squares_centre(fc, vehicle):
+    """Hand case: U = (mg, 0, 0, 0) forces w3 = w4 = w5 and w1 = w2; the free fan level s is the one
+    minimising the normalised squared distance of all five rotors from mid-range (an independent 1-D fit)."""
+    a = fc.allocate([vehicle.weight_n, 0, 0, 0])
+    w = a.rotor_speeds_rad_s.astype(float) ** 2
+    assert w[2] == pytest.approx(w[3], rel=1e-5) and w[3] == pytest.approx(w[4], rel=1e-5)
+    assert w[0] == pytest.approx(w[1], rel=1e-5)
+    k1, k2 = vehicle.central_thrust_coefficient_n_s2, vehicle.fan_thrust_coefficient_n_s2
+    wc_max, wf_max = vehicle.central_speed_max_rad_s ** 2, vehicle.fan_speed_max_rad_s ** 2
+    fan = np.linspace(0, wf_max, 200001)
+    central = (vehicle.weight_n - 3 * k2 * fan) / (2 * k1)
+    cost = 2 * (central / wc_max - 0.5) ** 2 + 3 * (fan / wf_max - 0.5) ** 2
+    best = fan[np.argmin(cost)]
+    assert w[2] == pytest.approx(best, rel=1e-3)
+
+
+def test_null_vector_changes_no_control(fc, vehicle):
+    n = fc.null_vector().astype(float)
+    D = np.array(vehicle.rotor_speed_max_rad_s) ** 2
+    E = design.allocation_effectiveness(vehicle)
+    np.testing.assert_allclose(E @ (D * n), 0.0, atol=1e-6)
+    assert np.linalg.norm(n) == pytest.approx(1.0, rel=1e-6)
+
+
+def test_too_much_thrust_keeps_attitude(fc, vehicle):
+    U = [40.0, 0.2, -0.1, 0.05]
+    a = fc.allocate(U)
+    assert a.saturation & SAT_THRUST and not a.saturation & SAT_ATTITUDE
+    np.testing.assert_allclose(a.U_achieved[1:], U[1:], atol=1e-4)
+    assert a.U_achieved[0] < 40.0
+
+
+def test_too_little_thrust_keeps_attitude(fc):
+    """A yaw torque needs central differential thrust: kM (w1 - w2) = U4 forces U1 >= kF1 U4 / kM."""
+    U = [0.5, 0.0, 0.0, 0.05]
+    a = fc.allocate(U)
+    assert a.saturation == SAT_THRUST
+    np.testing.assert_allclose(a.U_achieved[1:], U[1:], atol=1e-4)
+    k1, km = fc.vehicle.central_thrust_coefficient_n_s2, fc.vehicle.central_moment_coefficient_nm_s2
+    assert a.U_achieved[0] == pytest.approx(k1 * 0.05 / km, rel=1e-3)
+
+
+def test_impossible_roll_is_scaled_down_not_distorted(fc, vehicle):
+    U = np.array([vehicle.weight_n, 5.0, 1.0, 0.0])  # U2 far beyond the fans' differential thrust
+    a = fc.allocate(U)
+    assert a.saturation & SAT_ATTITUDE
+    lam = a.U_achieved[1] / U[1]
+    assert 0 < lam < 1
+    assert a.U_achieved[2] == pytest.approx(lam * U[2], rel=1e-3, abs=1e-4)  # same direction
+    assert not a.saturation & SAT_CLIPPED
+
+
+def test_zero_thrust_gives_stopped_rotors(fc):
+    a = fc.allocate([0.0, 0.0, 0.0, 0.0])
+    np.testing.assert_allclose(a.rotor_speeds_rad_s, 0.0, atol=1e-3)
+    assert a.saturation == 0

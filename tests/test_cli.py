@@ -1,0 +1,126 @@
+"""The command line: every command, and bad input exiting 2 with one line and no files written."""
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from omnicopter.cli import main
+from omnicopter.scenario import builtin_scenario_text
+
+
+def run_cli(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "omnicopter.cli", *args], capture_output=True, text=True, cwd=cwd)
+
+
+def test_help_for_every_command():
+    for cmd in ([], ["scenarios"], ["vehicles"], ["run"], ["gains"], ["reproduce"]):
+        with pytest.raises(SystemExit) as info:
+            main([*cmd, "--help"])
+        assert info.value.code == 0
+
+
+def test_scenarios_list_and_show(capsys):
+    assert main(["scenarios"]) == 0
+    out = capsys.readouterr().out
+    for name in ("point-to-point", "trajectory", "hover", "takeoff-land"):
+        assert name in out
+    assert main(["scenarios", "show", "point-to-point"]) == 0
+    assert capsys.readouterr().out == builtin_scenario_text("point-to-point")
+
+
+def test_gains_lqr_json(capsys):
+    assert main(["gains", "lqr", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    K = doc["K"]
+    assert len(K) == 3 and all(len(row) == 6 for row in K)
+    assert [round(K[i][2 * i + 1], 4) for i in range(3)] == [2.9846, 3.1560, 1.7550]
+
+
+def test_run_writes_logs_metadata_and_plots(tmp_path):
+    out = tmp_path / "run"
+    res = run_cli("run", "hover", "--controller", "lqr", "--seed", "5", "--out", str(out), "--no-disturbance")
+    assert res.returncode == 0, res.stderr
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["attitude.png", "controls.png", "log.csv", "log.parquet", "path3d.png", "position.png", "run.json"]
+    header = (out / "log.csv").read_text().splitlines()[0].split(",")
+    for col in ("t", "x", "y", "z", "vx", "vy", "vz", "roll", "pitch", "yaw", "p", "q", "r", "x_ref", "y_ref",
+                "z_ref", "U1", "U2", "U3", "U4", "omega1", "omega5", "alpha", "beta", "gamma"):
+        assert col in header
+    doc = json.loads((out / "run.json").read_text())
+    assert doc["metadata"]["controller"] == "lqr" and doc["metadata"]["seed"] == 5
+    assert doc["metadata"]["disturbance"] is False
+    assert doc["units"]["z"] == "m" and doc["units"]["U4"] == "N m"
+    for key in ("final_error_m", "rms_tracking_error_m", "peak_roll_deg", "saturation_time_s"):
+        assert key in doc["metrics"]
+    import pyarrow.parquet as pq
+    table = pq.read_table(out / "log.parquet")
+    assert table.num_rows == len((out / "log.csv").read_text().splitlines()) - 1
+    assert not [p for p in out.iterdir() if p.name.startswith(".")]  # no temporary files left
+
+
+def _bad_scenario(tmp_path, old, new):
+    text = builtin_scenario_text("point-to-point")
+    assert old in text
+    path = tmp_path / "bad.toml"
+    path.write_text(text.replace(old, new, 1))
+    return path
+
+
+BAD_SCENARIOS = [
+    ("unknown key", "duration_s = 20.0", "duration_s = 20.0\nduraton = 3", "duraton"),
+    ("negative duration", "duration_s = 20.0", "duration_s = -1.0", "duration_s"),
+    ("wrong type", "enabled = true\nposition", "enabled = \"yes\"\nposition", "noise.enabled"),
+    ("bad law", 'law = "pd"', 'law = "pid"', "controller.law"),
+    ("waypoint length", "waypoints = [[0.0, 0.5, 0.5, -0.8, 0.0]]", "waypoints = [[0.0, 0.5, 0.5]]",
+     "reference.waypoints[0]"),
+    ("waypoint under ground", "waypoints = [[0.0, 0.5, 0.5, -0.8, 0.0]]", "waypoints = [[0.0, 0.5, 0.5, 3.0, 0.0]]",
+     "reference.waypoints[0]"),
+    ("NaN variance", "position_variance_m2 = 0.01", "position_variance_m2 = nan", "noise.position_variance_m2"),
+    ("rate not dividing", "[noise]", "[rates]\nattitude_hz = 300.0\n\n[noise]", "rates.attitude_hz"),
+]
+
+
+@pytest.mark.parametrize("case, old, new, field", BAD_SCENARIOS, ids=[b[0] for b in BAD_SCENARIOS])
+def test_bad_scenario_file_exits_2_with_one_line_and_writes_nothing(tmp_path, case, old, new, field):
+    path = _bad_scenario(tmp_path, old, new)
+    out = tmp_path / "out"
+    res = run_cli("run", str(path), "--out", str(out))
+    assert res.returncode == 2
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1, res.stderr
+    assert str(path) in lines[0] and field in lines[0]
+    assert "Traceback" not in res.stderr
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("args, fragment", [
+    (["run", "no-such-scenario"], "unknown scenario"),
+    (["run", "hover", "--vehicle", "no-such-vehicle"], "unknown vehicle"),
+    (["run", "hover", "--vehicle", "missing.toml"], "file not found"),
+    (["run", "hover", "--seed", "-3"], "seed"),
+    (["run", "hover", "--controller", "pid"], "invalid choice"),
+    (["scenarios", "show", "nope"], "unknown scenario"),
+    (["gains", "lqr", "--vehicle", "nope"], "unknown vehicle"),
+])
+def test_bad_arguments_exit_2_with_one_line(tmp_path, args, fragment):
+    res = run_cli(*args, cwd=tmp_path)
+    assert res.returncode == 2
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0], res.stderr
+    assert not os.listdir(tmp_path)
+
+
+def test_reproduce_writes_report_and_figures(tmp_path):
+    out = tmp_path / "rep"
+    res = run_cli("reproduce", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    for name in ("report.md", "metrics.json", "fig3_point_to_point.png", "fig4_position.png", "fig4_attitude.png",
+                 "fig5_controls.png", "fig6_path3d.png"):
+        assert (out / name).stat().st_size > 0, name
+    report = (out / "report.md").read_text()
+    assert "Agreement to 4 decimals: **yes**" in report
+    assert "![Fig. 3](fig3_point_to_point.png)" in report
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["kc"]["match_4_decimals"] is True
