@@ -24,7 +24,9 @@ HEADERS = [
     "fc/oc_allocation.h",
     "fc/oc_fc.h",
     "sim/oc_rng.h",
+    "sim/oc_metrics.h",
     "sim/oc_closed_loop.h",
+    "sim/oc_batch.h",
 ]
 SOURCES = sorted(str(p.relative_to(CORE.parent)) for d in ("model", "fc", "sim") for p in (CORE / d).glob("*.c"))
 _INT_DEFINE = re.compile(r"^#define\s+\w+\s+-?\d+\s*$")
@@ -48,7 +50,10 @@ ffibuilder.set_source(
     "\n".join(f'#include "{h.split("/")[1]}"' for h in HEADERS),
     sources=SOURCES,
     include_dirs=[str((CORE / d).relative_to(CORE.parent)) for d in ("model", "fc", "sim")],
-    extra_compile_args=["-std=c99", "-O2", "-fno-math-errno"],
+    # -O2 measured faster than -O3 and -march builds here; LTO lets the plant's small functions inline across
+    # files (+30 %). No -ffast-math and no FMA contraction (-std=c99 keeps it off): results are bit-reproducible.
+    extra_compile_args=["-std=c99", "-O2", "-fno-math-errno", "-flto", "-fopenmp"],
+    extra_link_args=["-O2", "-flto", "-fopenmp"],
     libraries=["m"],
 )
 

@@ -17,7 +17,7 @@ typedef struct {
 
 double oc_clamp(double v, double lo, double hi);
 
-void oc_actuator_derivative(const oc_vehicle_params *p, const double rotor_speed_rad_s[5],
+void oc_actuator_derivative(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double rotor_speed_rad_s[5],
                             const double fan_angle_rad[3], const oc_actuator_cmd *cmd,
                             double rotor_accel[5], double fan_rate[3]);
 

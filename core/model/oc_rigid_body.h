@@ -9,6 +9,7 @@
 #define OC_RIGID_BODY_H
 
 #include "oc_vehicle.h"
+#include "oc_wrench.h"
 
 void oc_rigid_body_derivative(const oc_vehicle_params *p, const oc_vehicle_cache *c,
                               const double x[13], const double f_B[3], const double tau_B[3],
@@ -21,5 +22,9 @@ void oc_rigid_body_derivative(const oc_vehicle_params *p, const oc_vehicle_cache
 void oc_state_derivative(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double x[13],
                          const double rotor_speed_rad_s[5], const double fan_angle_rad[3],
                          const double d1_N[3], const double d2_B[3], double xdot[13]);
+/* The same with the rotor geometry for the current fan angles in a memo (oc_axes_memo_update). */
+void oc_state_derivative_memo(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double x[13],
+                              const double rotor_speed_rad_s[5], const oc_axes_memo *memo,
+                              const double d1_N[3], const double d2_B[3], double xdot[13]);
 
 #endif

@@ -8,8 +8,9 @@ void oc_sim_derivative(const void *plant_inputs, double t, const double *x, doub
     const oc_plant_inputs *in = (const oc_plant_inputs *)plant_inputs;
     double d1[3] = {0.0, 0.0, 0.0}, d2[3] = {0.0, 0.0, 0.0};
     if (in->disturbance) oc_disturbance_eval(in->disturbance, t, d1, d2);
-    oc_state_derivative(in->params, in->cache, x, x + OC_X_ROTOR, x + OC_X_FAN, d1, d2, xdot);
-    oc_actuator_derivative(in->params, x + OC_X_ROTOR, x + OC_X_FAN, in->cmd, xdot + OC_X_ROTOR,
+    oc_axes_memo_update(in->params, in->cache, x + OC_X_FAN, in->axes_memo);
+    oc_state_derivative_memo(in->params, in->cache, x, x + OC_X_ROTOR, in->axes_memo, d1, d2, xdot);
+    oc_actuator_derivative(in->params, in->cache, x + OC_X_ROTOR, x + OC_X_FAN, in->cmd, xdot + OC_X_ROTOR,
                            xdot + OC_X_FAN);
 }
 

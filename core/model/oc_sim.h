@@ -10,12 +10,14 @@
 #include "oc_disturbance.h"
 #include "oc_state.h"
 #include "oc_vehicle.h"
+#include "oc_wrench.h"
 
 typedef struct {
     const oc_vehicle_params *params;
     const oc_vehicle_cache *cache;
     const oc_actuator_cmd *cmd;
     const oc_disturbance *disturbance; /* may be NULL: no disturbance */
+    oc_axes_memo *axes_memo;           /* working memory (required): rotor geometry for the fan angles */
 } oc_plant_inputs;
 
 void oc_sim_derivative(const void *plant_inputs, double t, const double *x, double *xdot);

@@ -4,7 +4,13 @@
 int oc_vehicle_cache_init(const oc_vehicle_params *p, oc_vehicle_cache *c)
 {
     int i;
-    if (!(p->mass_kg > 0.0)) return -1;
+    if (!(p->mass_kg > 0.0) || !(p->servo_time_constant_s > 0.0)) return -1;
+    c->inv_mass = 1.0 / p->mass_kg;
+    c->inv_servo_time_constant = 1.0 / p->servo_time_constant_s;
+    for (i = 0; i < OC_N_ROTORS; ++i) {
+        if (!(p->motor_time_constant_s[i] > 0.0)) return -1;
+        c->inv_motor_time_constant[i] = 1.0 / p->motor_time_constant_s[i];
+    }
     for (i = 0; i < 3; ++i) {
         if (!(p->inertia_kg_m2[i] > 0.0)) return -1;
         c->inv_inertia[i] = 1.0 / p->inertia_kg_m2[i];

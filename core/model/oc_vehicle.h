@@ -39,13 +39,16 @@ typedef struct {
 } oc_vehicle_params;
 
 typedef struct {
+    double inv_mass;
     double inv_inertia[3];
+    double inv_motor_time_constant[5];
+    double inv_servo_time_constant;
     double rotor_pos_B_m[5][3];
     double fan_inward_B[3][3];        /* unit vector from each fan towards the body z axis */
     double reaction_coeff[5];         /* moment coefficient actually applied (0 where disabled) */
 } oc_vehicle_cache;
 
-/* Returns 0, or -1 when a parameter makes the cache undefined (non-positive mass or inertia). */
+/* Returns 0, or -1 when a parameter makes the cache undefined (non-positive mass, inertia or time constant). */
 int oc_vehicle_cache_init(const oc_vehicle_params *p, oc_vehicle_cache *c);
 
 #endif

@@ -42,40 +42,64 @@ void oc_body_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c,
                     const double rotor_speed_rad_s[5], const double fan_angle_rad[3],
                     const double omega_B_rad_s[3], double f_B[3], double tau_B[3])
 {
-    double axis[5][3];
+    oc_axes_memo memo;
+    memo.valid = 0;
+    oc_axes_memo_update(p, c, fan_angle_rad, &memo);
+    oc_body_wrench_memo(p, &memo, rotor_speed_rad_s, omega_B_rad_s, f_B, tau_B);
+}
+
+void oc_axes_memo_update(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double fan_angle_rad[3],
+                         oc_axes_memo *memo)
+{
+    int i, k;
+    if (memo->valid && memo->fan_angle_rad[0] == fan_angle_rad[0] && memo->fan_angle_rad[1] == fan_angle_rad[1] &&
+        memo->fan_angle_rad[2] == fan_angle_rad[2])
+        return;
+    oc_rotor_axes(c, fan_angle_rad, memo->axis_B);
+    for (i = 0; i < OC_N_ROTORS; ++i) {
+        double f[3], tau[3];
+        unit_wrench(p, c, i, memo->axis_B[i], f, tau);
+        for (k = 0; k < 3; ++k) {
+            memo->E[k][i] = f[k];
+            memo->E[3 + k][i] = tau[k];
+        }
+    }
+    for (k = 0; k < 3; ++k) memo->fan_angle_rad[k] = fan_angle_rad[k];
+    memo->valid = 1;
+}
+
+void oc_body_wrench_memo(const oc_vehicle_params *p, const oc_axes_memo *memo, const double rotor_speed_rad_s[5],
+                         const double omega_B_rad_s[3], double f_B[3], double tau_B[3])
+{
+    double w[5], out[6];
     double h_B[3] = {0.0, 0.0, 0.0}; /* total rotor angular momentum, body frame */
     double gyro[3];
     int i, k;
-    oc_rotor_axes(c, fan_angle_rad, axis);
-    for (k = 0; k < 3; ++k) f_B[k] = tau_B[k] = 0.0;
     for (i = 0; i < OC_N_ROTORS; ++i) {
-        const double w = rotor_speed_rad_s[i] * rotor_speed_rad_s[i];
         const double h = p->rotor_spin[i] * p->rotor_inertia_kg_m2[i] * rotor_speed_rad_s[i];
-        double f[3], tau[3];
-        unit_wrench(p, c, i, axis[i], f, tau);
-        for (k = 0; k < 3; ++k) {
-            f_B[k] += w * f[k];
-            tau_B[k] += w * tau[k];
-            h_B[k] += h * axis[i][k];
-        }
+        w[i] = rotor_speed_rad_s[i] * rotor_speed_rad_s[i];
+        for (k = 0; k < 3; ++k) h_B[k] += h * memo->axis_B[i][k];
+    }
+    for (k = 0; k < 6; ++k) {
+        double acc = 0.0;
+        for (i = 0; i < OC_N_ROTORS; ++i) acc += memo->E[k][i] * w[i];
+        out[k] = acc;
     }
     /* A spinning rotor carried by a rotating body exerts -omega x h on it. */
     cross(omega_B_rad_s, h_B, gyro);
-    for (k = 0; k < 3; ++k) tau_B[k] -= gyro[k];
+    for (k = 0; k < 3; ++k) {
+        f_B[k] = out[k];
+        tau_B[k] = out[3 + k] - gyro[k];
+    }
 }
 
 void oc_wrench_effectiveness(const oc_vehicle_params *p, const oc_vehicle_cache *c,
                              const double fan_angle_rad[3], double E[6][5])
 {
-    double axis[5][3];
+    oc_axes_memo memo;
     int i, k;
-    oc_rotor_axes(c, fan_angle_rad, axis);
-    for (i = 0; i < OC_N_ROTORS; ++i) {
-        double f[3], tau[3];
-        unit_wrench(p, c, i, axis[i], f, tau);
-        for (k = 0; k < 3; ++k) {
-            E[k][i] = f[k];
-            E[3 + k][i] = tau[k];
-        }
-    }
+    memo.valid = 0;
+    oc_axes_memo_update(p, c, fan_angle_rad, &memo);
+    for (k = 0; k < 6; ++k)
+        for (i = 0; i < OC_N_ROTORS; ++i) E[k][i] = memo.E[k][i];
 }

@@ -13,6 +13,24 @@
 /* Unit thrust axes of the five rotors in the body frame for the given fan tilt angles. */
 void oc_rotor_axes(const oc_vehicle_cache *c, const double fan_angle_rad[3], double axis_B[5][3]);
 
+/* The rotor axes and the effectiveness of the last fan angles seen, reused while the angles stay bitwise
+ * the same (fixed fans), so that neither the trigonometry nor the geometry is redone at every RK4 stage.
+ * Working state: one per simulated vehicle. */
+typedef struct {
+    double fan_angle_rad[3];
+    double axis_B[5][3];
+    double E[6][5];
+    int valid;
+} oc_axes_memo;
+
+/* Brings the memo up to date for these fan angles. */
+void oc_axes_memo_update(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double fan_angle_rad[3],
+                         oc_axes_memo *memo);
+
+/* Force and torque from a current memo: [f_B; tau_B] = E Omega^2 - [0; omega_B x h]. */
+void oc_body_wrench_memo(const oc_vehicle_params *p, const oc_axes_memo *memo, const double rotor_speed_rad_s[5],
+                         const double omega_B_rad_s[3], double f_B[3], double tau_B[3]);
+
 /* Force (N) and torque (N m) on the body, body frame. */
 void oc_body_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c,
                     const double rotor_speed_rad_s[5], const double fan_angle_rad[3],

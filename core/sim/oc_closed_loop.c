@@ -33,13 +33,11 @@ static void apply_ideal(const oc_vehicle_params *vp, const oc_actuator_cmd *cmd,
         x[OC_X_FAN + i] = oc_clamp(cmd->fan_angle_rad[i], vp->fan_angle_min_rad, vp->fan_angle_max_rad);
 }
 
-static void log_row(double *row, double t, const double x[OC_NX_SIM], const oc_fc_state *s,
+static void log_row(double *row, double t, const double x[OC_NX_SIM], const double e[3], const oc_fc_state *s,
                     const double *ref, const oc_actuator_cmd *cmd)
 {
-    double e[3];
     int k;
     row[OC_LOG_T] = t;
-    oc_euler_from_quat(x + OC_X_QUAT, e);
     for (k = 0; k < 3; ++k) {
         row[OC_LOG_POS + k] = x[OC_X_POS + k];
         row[OC_LOG_VEL + k] = x[OC_X_VEL + k];
@@ -63,6 +61,24 @@ static void log_row(double *row, double t, const double x[OC_NX_SIM], const oc_f
     row[OC_LOG_SAT] = (double)s->saturation;
 }
 
+/* One sample: metrics always, a log row when a log is kept. */
+static void sample(oc_run_state *st, const oc_run_config *cfg, double t, const double x[OC_NX_SIM], double *row)
+{
+    const double *ref = cfg->reference + OC_REF_NCOL * st->ref_row;
+    double e[3];
+    oc_euler_from_quat(x + OC_X_QUAT, e);
+    oc_metrics_sample(&st->metrics, x + OC_X_POS, ref, e, st->fc.U);
+    if (row) log_row(row, t, x, e, &st->fc, ref, &st->cmd);
+}
+
+void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out)
+{
+    const double frac = st->summary.attitude_updates > 0
+                            ? (double)st->summary.saturated_updates / (double)st->summary.attitude_updates : 0.0;
+    oc_metrics_finish(&st->metrics, frac, (double)cfg->n_steps * cfg->dt_s, st->summary.steps_done,
+                      st->summary.diverged, out);
+}
+
 void oc_closed_loop_start(const oc_run_config *cfg, const double x[OC_NX_SIM], oc_run_state *st)
 {
     int i;
@@ -72,6 +88,7 @@ void oc_closed_loop_start(const oc_run_config *cfg, const double x[OC_NX_SIM], o
     for (i = 0; i < 3; ++i) st->cmd.fan_angle_rad[i] = cfg->fan_angle_cmd_rad[i];
     for (i = 0; i < 3; ++i) st->ref.p_N[i] = st->ref.v_N[i] = st->ref.a_N[i] = 0.0f;
     st->ref.yaw_rad = 0.0f;
+    st->axes.valid = 0;
     st->k = 0;
     st->ref_index = 0;
     st->ref_row = 0;
@@ -79,6 +96,8 @@ void oc_closed_loop_start(const oc_run_config *cfg, const double x[OC_NX_SIM], o
     st->summary.attitude_updates = 0;
     st->summary.saturated_updates = 0;
     st->summary.diverged = 0;
+    oc_metrics_begin(&st->metrics, cfg->reference, cfg->n_reference, x + OC_X_POS,
+                     (double)cfg->log_every * cfg->dt_s);
     /* The position loop's tilt compensation reads the attitude measurement: take one before it runs. */
     measure(x, cfg, &st->rng, 0, &st->meas);
 }
@@ -90,13 +109,13 @@ long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache 
     oc_plant_inputs in;
     const long k_before = st->k;
     long end = st->k + n_steps, rows = 0;
-    const int logging = log && cfg->log_every > 0;
     int i;
     if (end > cfg->n_steps) end = cfg->n_steps;
     in.params = vp;
     in.cache = vc;
     in.cmd = &st->cmd;
     in.disturbance = cfg->disturbance;
+    in.axes_memo = &st->axes;
 
     for (; st->k < end && !st->summary.diverged; ++st->k) {
         const long k = st->k;
@@ -125,15 +144,18 @@ long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache 
             if (st->fc.saturation) ++st->summary.saturated_updates;
         }
         if (cfg->ideal_actuators) apply_ideal(vp, &st->cmd, x);
-        if (logging && k % cfg->log_every == 0)
-            log_row(log + OC_LOG_NCOL * rows++, t, x, &st->fc, cfg->reference + OC_REF_NCOL * st->ref_row, &st->cmd);
+        if (k % cfg->log_every == 0) {
+            sample(st, cfg, t, x, log ? log + OC_LOG_NCOL * rows : 0);
+            if (log) ++rows;
+        }
         oc_sim_step(&in, t, cfg->dt_s, x);
         st->summary.steps_done = k + 1;
         if (!(fabs(x[OC_X_POS + 2]) < 1e6) || x[OC_X_QUAT] != x[OC_X_QUAT]) st->summary.diverged = 1;
     }
-    if (logging && k_before < cfg->n_steps && st->k == cfg->n_steps && !st->summary.diverged &&
-        cfg->n_steps % cfg->log_every == 0)
-        log_row(log + OC_LOG_NCOL * rows++, (double)cfg->n_steps * cfg->dt_s, x, &st->fc,
-                cfg->reference + OC_REF_NCOL * st->ref_row, &st->cmd);
+    if (k_before < cfg->n_steps && st->k == cfg->n_steps && !st->summary.diverged &&
+        cfg->n_steps % cfg->log_every == 0) {
+        sample(st, cfg, (double)cfg->n_steps * cfg->dt_s, x, log ? log + OC_LOG_NCOL * rows : 0);
+        if (log) ++rows;
+    }
     return rows;
 }

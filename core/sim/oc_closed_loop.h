@@ -4,8 +4,8 @@
  * on measurements corrupted by white Gaussian noise from a seeded generator, as in the paper's section V.
  *
  * Order within a physics step k (t = k dt): position update if due, attitude update if due (both read the
- * state at t), then one RK4 step with the rotor commands held. Row r of the log is the state at
- * t = r log_every dt, written before the step.
+ * state at t), then one RK4 step with the rotor commands held. Sample r (a log row when a log is kept, and
+ * an input to the metrics always) is the state at t = r log_every dt, taken before the step.
  */
 #ifndef OC_CLOSED_LOOP_H
 #define OC_CLOSED_LOOP_H
@@ -14,9 +14,11 @@
 #include "oc_actuators.h"
 #include "oc_disturbance.h"
 #include "oc_fc.h"
+#include "oc_metrics.h"
 #include "oc_state.h"
 #include "oc_rng.h"
 #include "oc_vehicle.h"
+#include "oc_wrench.h"
 
 /* Reference rows: p_N (3), v_N (3), a_N (3), yaw, one per position update. */
 #define OC_REF_NCOL 10
@@ -45,7 +47,7 @@ typedef struct {
     long n_steps;
     int attitude_every;
     int position_every;
-    int log_every;                  /* 0: no log */
+    int log_every;                  /* physics steps per sample (log rows and metrics), >= 1 */
     double noise_std_pos_m;         /* per sample, each axis */
     double noise_std_vel_m_s;
     double noise_std_att_rad;
@@ -74,14 +76,19 @@ typedef struct {
     oc_fc_measurement meas;
     oc_fc_reference ref;
     oc_actuator_cmd cmd;
+    oc_axes_memo axes;              /* rotor axes reused while the fan angles stay the same */
     long k;                         /* physics steps done */
     long ref_index;
     long ref_row;                   /* reference row in use */
     oc_run_summary summary;
+    oc_metrics_acc metrics;
 } oc_run_state;
 
 /* Prepares a run from plant state x (rotor commands start at the current rotor speeds). */
 void oc_closed_loop_start(const oc_run_config *cfg, const double x[OC_NX_SIM], oc_run_state *st);
+
+/* The run's metrics so far (complete once st->k == cfg->n_steps or the run diverged). */
+void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out);
 
 /*
  * Advances up to n_steps physics steps (never past cfg->n_steps), updating x and st, and appends log rows

@@ -114,10 +114,13 @@ static void test_free_fall(const oc_vehicle_params *p, const oc_vehicle_cache *c
     double x[OC_NX_SIM];
     oc_actuator_cmd cmd = {{0, 0, 0, 0, 0}, {PI / 2, PI / 2, PI / 2}};
     oc_plant_inputs in;
+    oc_axes_memo memo;
+    memo.valid = 0;
     in.params = p;
     in.cache = c;
     in.cmd = &cmd;
     in.disturbance = 0;
+    in.axes_memo = &memo;
     oc_sim_state_init(body, zero5, angles, x);
     oc_sim_run_open_loop(&in, 0.0, 0.001, 2000, x);
     OC_CHECK_NEAR(x[OC_X_POS + 2], -100.0 + 0.5 * 9.81 * 4.0, 1e-9);

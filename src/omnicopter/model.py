@@ -139,6 +139,8 @@ class Plant:
         self._inputs.cache = self.vehicle.c_cache
         self._inputs.cmd = self._cmd
         self._inputs.disturbance = ffi.NULL
+        self._axes = ffi.new("oc_axes_memo *")
+        self._inputs.axes_memo = self._axes
         self.command(self.state[X_ROTOR:X_ROTOR + 5], self.state[X_FAN:X_FAN + 3])
 
     def command(self, rotor_speeds, fan_angles=FANS_VERTICAL_RAD) -> None:

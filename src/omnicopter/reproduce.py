@@ -12,7 +12,7 @@ import numpy as np
 
 from . import design, plots
 from .params import load_vehicle
-from .results import atomic_write, versions
+from .results import atomic_write, json_safe, versions
 from .simulate import simulate
 
 LAWS = ("pd", "lyapunov", "lqr")
@@ -77,7 +77,7 @@ def run(out_dir, vehicle="stevens2012", seed: int = 2012, log=print) -> dict:
         "seed": seed, "vehicle": v.name, "versions": versions(),
     }
     metrics["wall_time_s"] = time.perf_counter() - t0
-    text = json.dumps(metrics, indent=2, sort_keys=True) + "\n"
+    text = json.dumps(json_safe(metrics), indent=2, sort_keys=True, allow_nan=False) + "\n"
     atomic_write(out / "metrics.json", lambda tmp: tmp.write_text(text))
     report = _report(metrics, v)
     atomic_write(out / "report.md", lambda tmp: tmp.write_text(report))

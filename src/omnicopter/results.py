@@ -62,6 +62,17 @@ def atomic_write(path: Path, write: Callable[[Path], None]) -> None:
             tmp.unlink()
 
 
+def json_safe(obj):
+    """Replace non-finite floats by None, recursively (JSON has no NaN)."""
+    if isinstance(obj, float):
+        return obj if np.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [json_safe(v) for v in obj]
+    return obj
+
+
 def versions() -> dict[str, str]:
     import numpy
     import scipy
@@ -69,24 +80,6 @@ def versions() -> dict[str, str]:
     from . import __version__
     return {"omnicopter": __version__, "python": platform.python_version(), "numpy": numpy.__version__,
             "scipy": scipy.__version__}
-
-
-def step_metrics(t, pos, target, start, band_fraction: float = 0.05, band_min_m: float = 0.01) -> dict[str, float]:
-    """Settling time and overshoot of a move from ``start`` to ``target`` (true position, not measured).
-
-    Settling time: the last time the distance to the target exceeds ``max(band_fraction * distance,
-    band_min_m)``. Overshoot: the largest excursion past the target along the move direction, in percent of
-    the distance.
-    """
-    move = np.asarray(target, float) - np.asarray(start, float)
-    dist = float(np.linalg.norm(move))
-    err = np.linalg.norm(pos - target, axis=1)
-    band = max(band_fraction * dist, band_min_m)
-    outside = np.nonzero(err > band)[0]
-    settling = float(t[outside[-1] + 1]) if outside.size and outside[-1] + 1 < t.size else (
-        float("nan") if outside.size else 0.0)
-    overshoot = float(max(0.0, np.max((pos - target) @ (move / dist))) / dist * 100.0) if dist > 0 else 0.0
-    return {"settling_time_s": settling, "overshoot_percent": overshoot, "settling_band_m": band}
 
 
 @dataclass
@@ -100,7 +93,9 @@ class SimResult:
     metadata : dict
         Vehicle, scenario, controller law and gains, seed, rates, noise and disturbance switches, versions.
     metrics : dict
-        See :meth:`compute_metrics`.
+        Computed by the C core while the run went (``core/sim/oc_metrics.h``): final, RMS and largest
+        tracking error (m), peak roll and pitch (deg), thrust impulse (N s), RMS of U2..U4, time saturated (s),
+        and for moves to a fixed point settling time (s), overshoot (%) and the settling band (m).
     """
 
     data: dict[str, np.ndarray]
@@ -108,19 +103,17 @@ class SimResult:
     metrics: dict[str, float] = field(default_factory=dict)
 
     @classmethod
-    def from_log(cls, log: np.ndarray, *, vehicle, scenario, controller, seed, noise, disturbance, diverged,
-                 saturated_fraction) -> "SimResult":
+    def from_log(cls, log: np.ndarray, *, vehicle, scenario, controller, seed, noise, disturbance,
+                 metrics: dict) -> "SimResult":
         data = {name: np.ascontiguousarray(log[:, idx]) for name, (idx, _) in COLUMNS.items()}
         meta = {
             "vehicle": vehicle.name, "vehicle_file": vehicle.source_file, "scenario": scenario.name,
             "scenario_file": scenario.source_file, "controller": controller.law,
             "gains": controller.gains.to_dict(), "seed": int(seed), "duration_s": scenario.duration_s,
             "rates_hz": dict(scenario["rates"]), "noise": noise, "disturbance": disturbance,
-            "diverged": diverged, "versions": versions(),
+            "diverged": metrics["diverged"], "versions": versions(),
         }
-        res = cls(data, meta)
-        res.metrics = res.compute_metrics(saturated_fraction)
-        return res
+        return cls(data, meta, {k: v for k, v in metrics.items() if k != "diverged"})
 
     @property
     def t(self) -> np.ndarray:
@@ -131,29 +124,6 @@ class SimResult:
 
     def reference(self) -> np.ndarray:
         return np.column_stack([self.data[k] for k in ("x_ref", "y_ref", "z_ref")])
-
-    def compute_metrics(self, saturated_fraction: float = float("nan")) -> dict[str, float]:
-        """Final error, RMS tracking error, settling time, overshoot (moves to a fixed final reference), peak
-        attitude, control effort and time spent saturated."""
-        t, pos, ref = self.t, self.position(), self.reference()
-        err = np.linalg.norm(pos - ref, axis=1)
-        dt = float(t[1] - t[0]) if t.size > 1 else 0.0
-        m: dict[str, float] = {
-            "final_error_m": float(err[-1]),
-            "rms_tracking_error_m": float(np.sqrt(np.mean(err ** 2))),
-            "max_tracking_error_m": float(np.max(err)),
-            "peak_roll_deg": float(np.degrees(np.max(np.abs(self.data["roll"])))),
-            "peak_pitch_deg": float(np.degrees(np.max(np.abs(self.data["pitch"])))),
-            "thrust_impulse_n_s": float(np.sum(self.data["U1"]) * dt),
-            "rms_U2_n": float(np.sqrt(np.mean(self.data["U2"] ** 2))),
-            "rms_U3_n": float(np.sqrt(np.mean(self.data["U3"] ** 2))),
-            "rms_U4_nm": float(np.sqrt(np.mean(self.data["U4"] ** 2))),
-            "saturation_time_s": float(saturated_fraction * self.metadata["duration_s"]),
-        }
-        final_ref = ref[-1]
-        if np.allclose(ref[len(ref) // 2:], final_ref):  # a move that ends at a fixed point
-            m.update(step_metrics(t, pos, final_ref, pos[0]))
-        return m
 
     # ---- output ---------------------------------------------------------------------------------
     def units(self) -> dict[str, str]:
@@ -176,10 +146,11 @@ class SimResult:
         atomic_write(Path(path), lambda tmp: pq.write_table(table, tmp))
 
     def run_json(self) -> dict:
-        return {"metadata": self.metadata, "units": self.units(), "metrics": self.metrics}
+        """The content of ``run.json``; metrics that do not apply (NaN) become ``null``."""
+        return {"metadata": self.metadata, "units": self.units(), "metrics": json_safe(self.metrics)}
 
     def to_json(self, path) -> None:
-        text = json.dumps(self.run_json(), indent=2, sort_keys=True, allow_nan=True) + "\n"
+        text = json.dumps(self.run_json(), indent=2, sort_keys=True, allow_nan=False) + "\n"
         atomic_write(Path(path), lambda tmp: tmp.write_text(text))
 
     def save(self, out_dir) -> dict[str, Path]:
@@ -193,4 +164,4 @@ class SimResult:
         return paths
 
 
-__all__ = ["SimResult", "COLUMNS", "atomic_write", "step_metrics", "versions"]
+__all__ = ["SimResult", "COLUMNS", "atomic_write", "json_safe", "versions"]

@@ -128,9 +128,21 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
             rows += lib.oc_closed_loop_advance(v.c_params, v.c_cache, fc.c_params, fc.c_cache, cfg, x_c, st, chunk,
                                                log_c + rows * lib.OC_LOG_NCOL)
             bar.update(st.k)
-    summary = st.summary
-    log = log[:rows]
+    metrics = ffi.new("oc_run_metrics *")
+    lib.oc_closed_loop_metrics(cfg, st, metrics)
     flags = {"noise": bool(cfg.noise_std_pos_m or cfg.noise_std_att_rad), "disturbance": keep[0] != ffi.NULL}
-    return SimResult.from_log(log, vehicle=v, scenario=sc, controller=fc, seed=seed, **flags,
-                              diverged=bool(summary.diverged),
-                              saturated_fraction=summary.saturated_updates / max(summary.attitude_updates, 1))
+    return SimResult.from_log(log[:rows], vehicle=v, scenario=sc, controller=fc, seed=seed, **flags,
+                              metrics=metrics_dict(metrics[0]))
+
+
+#: Metric names, in the order of the C struct oc_run_metrics.
+METRIC_NAMES = ("final_error_m", "rms_tracking_error_m", "max_tracking_error_m", "peak_roll_deg", "peak_pitch_deg",
+                "thrust_impulse_n_s", "rms_U2_n", "rms_U3_n", "rms_U4_nm", "saturation_time_s", "settling_time_s",
+                "overshoot_percent", "settling_band_m")
+
+
+def metrics_dict(m) -> dict:
+    """The C metrics of one run as a dict (``diverged`` as bool; NaN where a metric does not apply)."""
+    out = {name: float(getattr(m, name)) for name in METRIC_NAMES}
+    out["diverged"] = bool(m.diverged)
+    return out

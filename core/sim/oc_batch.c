@@ -1,0 +1,88 @@
+#include "oc_batch.h"
+#include <string.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+int oc_batch_max_threads(void)
+{
+#ifdef _OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
+
+static void run_one(const oc_run_config *cfg, const oc_batch *b, long i, double *x, oc_run_metrics *metrics,
+                    double *log)
+{
+    oc_run_config c = *cfg;
+    oc_disturbance dist;
+    oc_run_state st;
+    const oc_vehicle_params *vp = b->vehicle + i * b->vehicle_stride;
+    const oc_vehicle_cache *vc = b->vehicle_cache + i * b->vehicle_stride;
+    const oc_fc_params *fp = b->fc + i * b->fc_stride;
+    const oc_fc_cache *fcc = b->fc_cache + i * b->fc_stride;
+    int ch, k;
+
+    c.seed = b->seed[i];
+    if (b->noise_scale) {
+        const double s = b->noise_scale[i];
+        c.noise_std_pos_m *= s;
+        c.noise_std_vel_m_s *= s;
+        c.noise_std_att_rad *= s;
+        c.noise_std_rate_rad_s *= s;
+    }
+    if (cfg->disturbance && b->disturbance_phase_rad) {
+        dist = *cfg->disturbance;
+        for (ch = 0; ch < 6; ++ch)
+            for (k = 0; k < 2; ++k) dist.phase_rad[ch][k] += b->disturbance_phase_rad[i];
+        c.disturbance = &dist;
+    }
+    c.reference = b->reference + i * b->reference_stride;
+    memcpy(x, b->x0 + i * b->x0_stride, sizeof(double) * OC_NX_SIM);
+    oc_closed_loop_start(&c, x, &st);
+    oc_closed_loop_advance(vp, vc, fp, fcc, &c, x, &st, c.n_steps, log);
+    oc_closed_loop_metrics(&c, &st, metrics);
+}
+
+int oc_batch_run(const oc_run_config *cfg, const oc_batch *b, long first, long count, double *x_final,
+                 oc_run_metrics *metrics, double *log, int n_threads)
+{
+    const long log_rows = cfg->n_steps / cfg->log_every + 1;
+    long j;
+    int status = 0;
+#ifdef _OPENMP
+    if (n_threads <= 0) n_threads = omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(n_threads)
+#else
+    if (n_threads > 1) status = -1;
+#endif
+    for (j = 0; j < count; ++j)
+        run_one(cfg, b, first + j, x_final + j * OC_NX_SIM, metrics + j,
+                log ? log + j * log_rows * OC_LOG_NCOL : 0);
+    return status;
+}
+
+long oc_batch_perturb(const oc_vehicle_params *nominal, const double *factors, long n, oc_vehicle_params *out,
+                      oc_vehicle_cache *out_cache)
+{
+    long i;
+    int r;
+    for (i = 0; i < n; ++i) {
+        const double *f = factors + i * OC_PERTURB_N;
+        oc_vehicle_params *p = out + i;
+        *p = *nominal;
+        p->mass_kg *= f[OC_PERTURB_MASS];
+        p->inertia_kg_m2[0] *= f[OC_PERTURB_IXX];
+        p->inertia_kg_m2[1] *= f[OC_PERTURB_IYY];
+        p->inertia_kg_m2[2] *= f[OC_PERTURB_IZZ];
+        for (r = 0; r < OC_N_ROTORS; ++r) {
+            p->thrust_coeff_n_s2[r] *= r < OC_N_CENTRAL ? f[OC_PERTURB_KF_CENTRAL] : f[OC_PERTURB_KF_FAN];
+            p->motor_time_constant_s[r] *= f[OC_PERTURB_MOTOR_TAU];
+        }
+        for (r = 0; r < OC_N_CENTRAL; ++r) p->moment_coeff_nm_s2[r] *= f[OC_PERTURB_KM_CENTRAL];
+        if (oc_vehicle_cache_init(p, out_cache + i) != 0) return i;
+    }
+    return -1;
+}
