@@ -30,3 +30,53 @@ void oc_disturbance_eval(const oc_disturbance *d, double t, double d1_N[3], doub
         d2_B[k] = out[3 + k];
     }
 }
+
+void oc_disturbance_plan_init(const oc_disturbance *d, oc_disturbance_plan *plan)
+{
+    int ch, k, j;
+    plan->n = 0;
+    plan->h = 0.0;
+    for (ch = 0; ch < 6; ++ch)
+        for (k = 0; k < 2; ++k) {
+            const double om = d->omega_rad_s[ch][k], ph = d->phase_rad[ch][k];
+            plan->term[ch][k] = -1;
+            if (d->amplitude[ch][k] == 0.0) continue;
+            for (j = 0; j < plan->n; ++j)
+                if (plan->omega[j] == om && plan->phase[j] == ph) break;
+            if (j == plan->n) {
+                plan->omega[j] = om;
+                plan->phase[j] = ph;
+                ++plan->n;
+            }
+            plan->term[ch][k] = j;
+        }
+}
+
+void oc_disturbance_eval_step(const oc_disturbance *d, oc_disturbance_plan *plan, double t, double h,
+                              double out[3][6])
+{
+    double s[3][12];
+    int j, ch, k, st;
+    if (plan->h != h) {
+        for (j = 0; j < plan->n; ++j) {
+            plan->cos_half[j] = cos(0.5 * h * plan->omega[j]);
+            plan->sin_half[j] = sin(0.5 * h * plan->omega[j]);
+        }
+        plan->h = h;
+    }
+    for (j = 0; j < plan->n; ++j) {
+        const double a = plan->omega[j] * t + plan->phase[j];
+        const double s0 = sin(a), c0 = cos(a);
+        const double c1 = c0 * plan->cos_half[j] - s0 * plan->sin_half[j];
+        s[0][j] = s0;
+        s[1][j] = s0 * plan->cos_half[j] + c0 * plan->sin_half[j];
+        s[2][j] = s[1][j] * plan->cos_half[j] + c1 * plan->sin_half[j];
+    }
+    for (st = 0; st < 3; ++st)
+        for (ch = 0; ch < 6; ++ch) {
+            double v = 0.0;
+            for (k = 0; k < 2; ++k)
+                if (plan->term[ch][k] >= 0) v += d->amplitude[ch][k] * s[st][plan->term[ch][k]];
+            out[st][ch] = v;
+        }
+}

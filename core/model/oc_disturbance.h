@@ -13,4 +13,22 @@ typedef struct {
 
 void oc_disturbance_eval(const oc_disturbance *d, double t, double d1_N[3], double d2_B[3]);
 
+/*
+ * The disturbance at the three distinct RK4 stage times t, t + h/2, t + h for one sincos per distinct sine:
+ * the later values follow by the angle-addition formulas with cos and sin of omega h/2, which are cached
+ * for the step h. plan is working memory, set up by oc_disturbance_plan_init for this disturbance.
+ */
+typedef struct {
+    int n;                           /* distinct (omega, phase) pairs */
+    double omega[12], phase[12];
+    int term[6][2];                  /* index of each channel term's sine, -1 when its amplitude is 0 */
+    double h;                        /* step of the cached half-step rotation (0: none yet) */
+    double cos_half[12], sin_half[12];
+} oc_disturbance_plan;
+
+void oc_disturbance_plan_init(const oc_disturbance *d, oc_disturbance_plan *plan);
+/* out[s][0..2] = d1_N, out[s][3..5] = d2_B at stage time s = 0 (t), 1 (t + h/2), 2 (t + h). */
+void oc_disturbance_eval_step(const oc_disturbance *d, oc_disturbance_plan *plan, double t, double h,
+                              double out[3][6]);
+
 #endif

@@ -3,20 +3,30 @@
 #include "oc_rk4.h"
 #include "oc_rotation.h"
 
-void oc_sim_derivative(const void *plant_inputs, double t, const double *x, double *xdot)
+/* RK4 stage -> which of the three distinct stage times it is evaluated at. */
+static const int STAGE_TIME[4] = {0, 1, 1, 2};
+
+void oc_sim_derivative(const void *plant_inputs, int stage, double t, const double *x, double *xdot)
 {
     const oc_plant_inputs *in = (const oc_plant_inputs *)plant_inputs;
-    double d1[3] = {0.0, 0.0, 0.0}, d2[3] = {0.0, 0.0, 0.0};
-    if (in->disturbance) oc_disturbance_eval(in->disturbance, t, d1, d2);
+    const double *d = in->stage_disturbance[STAGE_TIME[stage]];
+    (void)t;
     oc_axes_memo_update(in->params, in->cache, x + OC_X_FAN, in->axes_memo);
-    oc_state_derivative_memo(in->params, in->cache, x, x + OC_X_ROTOR, in->axes_memo, d1, d2, xdot);
+    oc_state_derivative_memo(in->params, in->cache, x, x + OC_X_ROTOR, in->axes_memo, d, d + 3, xdot);
     oc_actuator_derivative(in->params, in->cache, x + OC_X_ROTOR, x + OC_X_FAN, in->cmd, xdot + OC_X_ROTOR,
                            xdot + OC_X_FAN);
 }
 
-void oc_sim_step(const oc_plant_inputs *in, double t, double dt, double x[OC_NX_SIM])
+void oc_sim_step(oc_plant_inputs *in, double t, double dt, double x[OC_NX_SIM])
 {
     double work[5 * OC_NX_SIM];
+    int s, k;
+    if (in->disturbance) {
+        oc_disturbance_eval_step(in->disturbance, in->disturbance_plan, t, dt, in->stage_disturbance);
+    } else {
+        for (s = 0; s < 3; ++s)
+            for (k = 0; k < 6; ++k) in->stage_disturbance[s][k] = 0.0;
+    }
     oc_rk4_step(oc_sim_derivative, in, OC_NX_SIM, t, dt, x, work);
     oc_quat_normalize(x + OC_X_QUAT);
 }
@@ -30,7 +40,7 @@ void oc_sim_state_init(const double body[13], const double rotor_speed_rad_s[5],
     for (i = 0; i < 3; ++i) x[OC_X_FAN + i] = fan_angle_rad[i];
 }
 
-void oc_sim_run_open_loop(const oc_plant_inputs *in, double t0, double dt, long n_steps, double x[OC_NX_SIM])
+void oc_sim_run_open_loop(oc_plant_inputs *in, double t0, double dt, long n_steps, double x[OC_NX_SIM])
 {
     long k;
     for (k = 0; k < n_steps; ++k) oc_sim_step(in, t0 + (double)k * dt, dt, x);

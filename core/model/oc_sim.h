@@ -18,10 +18,12 @@ typedef struct {
     const oc_actuator_cmd *cmd;
     const oc_disturbance *disturbance; /* may be NULL: no disturbance */
     oc_axes_memo *axes_memo;           /* working memory (required): rotor geometry for the fan angles */
+    oc_disturbance_plan *disturbance_plan; /* working memory, required with a disturbance */
+    double stage_disturbance[3][6];    /* filled by oc_sim_step: d1, d2 at t, t + h/2, t + h */
 } oc_plant_inputs;
 
-void oc_sim_derivative(const void *plant_inputs, double t, const double *x, double *xdot);
-void oc_sim_step(const oc_plant_inputs *in, double t, double dt, double x[OC_NX_SIM]);
+void oc_sim_derivative(const void *plant_inputs, int stage, double t, const double *x, double *xdot);
+void oc_sim_step(oc_plant_inputs *in, double t, double dt, double x[OC_NX_SIM]);
 
 /* Puts the plant at rest: body state x13 copied in, rotors and fans at the given speeds and angles. */
 void oc_sim_state_init(const double body[13], const double rotor_speed_rad_s[5],
@@ -31,6 +33,6 @@ void oc_sim_state_init(const double body[13], const double rotor_speed_rad_s[5],
  * Open-loop run with constant commands, n_steps of dt; used by the hover benchmark and tests.
  * Writes the final state into x.
  */
-void oc_sim_run_open_loop(const oc_plant_inputs *in, double t0, double dt, long n_steps, double x[OC_NX_SIM]);
+void oc_sim_run_open_loop(oc_plant_inputs *in, double t0, double dt, long n_steps, double x[OC_NX_SIM]);
 
 #endif

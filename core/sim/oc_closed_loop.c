@@ -89,6 +89,7 @@ void oc_closed_loop_start(const oc_run_config *cfg, const double x[OC_NX_SIM], o
     for (i = 0; i < 3; ++i) st->ref.p_N[i] = st->ref.v_N[i] = st->ref.a_N[i] = 0.0f;
     st->ref.yaw_rad = 0.0f;
     st->axes.valid = 0;
+    if (cfg->disturbance) oc_disturbance_plan_init(cfg->disturbance, &st->disturbance_plan);
     st->k = 0;
     st->ref_index = 0;
     st->ref_row = 0;
@@ -116,6 +117,7 @@ long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache 
     in.cmd = &st->cmd;
     in.disturbance = cfg->disturbance;
     in.axes_memo = &st->axes;
+    in.disturbance_plan = &st->disturbance_plan;
 
     for (; st->k < end && !st->summary.diverged; ++st->k) {
         const long k = st->k;

@@ -77,6 +77,7 @@ typedef struct {
     oc_fc_reference ref;
     oc_actuator_cmd cmd;
     oc_axes_memo axes;              /* rotor axes reused while the fan angles stay the same */
+    oc_disturbance_plan disturbance_plan;
     long k;                         /* physics steps done */
     long ref_index;
     long ref_row;                   /* reference row in use */

@@ -70,6 +70,51 @@ def _cmd_run(args) -> int:
     return 0
 
 
+def _cmd_montecarlo(args) -> int:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from . import plots
+    from .batch import simulate_batch, summarize
+    from .params import load_vehicle
+    from .results import atomic_write, json_safe, versions
+    from .scenario import load_scenario
+
+    if args.n < 1:
+        raise OmnicopterError(f"-n must be a positive number of runs, got {args.n}")
+    if args.threads is not None and args.threads < 1:
+        raise OmnicopterError(f"--threads must be >= 1, got {args.threads}")
+    vehicle = load_vehicle(args.vehicle)
+    scenario = load_scenario(args.scenario)
+    if args.perturb:
+        from .batch import Perturbation
+        perturb = Perturbation.from_file(args.perturb)
+    else:
+        perturb = None
+    law = args.controller or scenario.controller_law
+    out = Path(args.out) if args.out else Path("results") / f"montecarlo-{scenario.name}-{law}"
+    res = simulate_batch(vehicle, scenario, n=args.n, seed=args.seed, perturb=perturb, controller=law,
+                         threads=args.threads, log_every=1, log_runs=min(args.n, ENVELOPE_RUNS), progress=True)
+    summary = summarize(res, args.failure_error)
+    summary["metadata"]["versions"] = versions()
+    out.mkdir(parents=True, exist_ok=True)
+    table = pa.table(res.table())
+    atomic_write(out / "runs.parquet", lambda tmp: pq.write_table(table, tmp))
+    text = json.dumps(json_safe(summary), indent=2, sort_keys=True, allow_nan=False) + "\n"
+    atomic_write(out / "summary.json", lambda tmp: tmp.write_text(text))
+    plots.envelope(res.log, out / "envelope.png", f"{scenario.name}, {law}: trajectory envelope")
+    plots.histograms(res.metrics, out / "histograms.png", title=f"{scenario.name}, {law}: {res.n} runs")
+    fe = summary["metrics"]["final_error_m"]
+    print(f"{res.n} runs of {scenario.name} with {law}: final error median {fe['p50']:.3f} m, p95 {fe['p95']:.3f} m;"
+          f" {summary['failures']} failures ({summary['failure_rule']})" if fe else f"{res.n} runs: all diverged")
+    print(f"wrote {out / 'runs.parquet'}, {out / 'summary.json'}, {out / 'envelope.png'}, {out / 'histograms.png'}")
+    return 0
+
+
+#: Runs whose time series are kept for the envelope plot of ``omnicopter montecarlo``.
+ENVELOPE_RUNS = 200
+
+
 def _cmd_gains(args) -> int:
     from . import design
     from .params import load_vehicle
@@ -132,6 +177,24 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--no-disturbance", action="store_true", help="switch the periodic disturbances off")
     s.add_argument("--actuators", choices=["ideal", "lag"], help="actuator model (default: the scenario's)")
     s.set_defaults(func=_cmd_run)
+
+    s = sub.add_parser("montecarlo", help="many runs of a scenario: statistics over seeds and perturbations",
+                       description="Fly a scenario N times (own noise seed each, optional parameter perturbations), "
+                                   "in C across threads; write DIR/runs.parquet (one row per run: seed, factors, "
+                                   "metrics), DIR/summary.json (mean, std, percentiles, failures) and plots (trajectory "
+                                   f"envelope of the first {ENVELOPE_RUNS} runs, metric histograms). The same seed "
+                                   "gives the same bytes whatever the thread count.")
+    s.add_argument("scenario", help="built-in scenario name or TOML file")
+    s.add_argument("-n", type=int, required=True, help="number of runs")
+    s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
+    s.add_argument("--controller", choices=["pd", "lyapunov", "lqr"], help="attitude law (default: the scenario's)")
+    s.add_argument("--seed", type=int, default=0, help="master seed of noise seeds and perturbations (default: %(default)s)")
+    s.add_argument("--perturb", help="TOML file of per-run perturbations (docs/montecarlo.md)")
+    s.add_argument("--threads", type=int, help="threads (default: all cores)")
+    s.add_argument("--failure-error", type=float, default=0.25,
+                   help="a run fails if it diverged or ended farther than this from the reference, m (default: %(default)s)")
+    s.add_argument("--out", help="output folder (default: results/montecarlo-SCENARIO-CONTROLLER)")
+    s.set_defaults(func=_cmd_montecarlo)
 
     s = sub.add_parser("gains", help="print controller gains",
                        description="Print the LQR gain table of the paper's design (section IV-C) for a vehicle.")

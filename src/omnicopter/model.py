@@ -141,6 +141,8 @@ class Plant:
         self._inputs.disturbance = ffi.NULL
         self._axes = ffi.new("oc_axes_memo *")
         self._inputs.axes_memo = self._axes
+        self._plan = ffi.new("oc_disturbance_plan *")
+        self._inputs.disturbance_plan = self._plan
         self.command(self.state[X_ROTOR:X_ROTOR + 5], self.state[X_FAN:X_FAN + 3])
 
     def command(self, rotor_speeds, fan_angles=FANS_VERTICAL_RAD) -> None:
@@ -156,6 +158,7 @@ class Plant:
         self._dist.amplitude = amp.tolist()
         self._dist.omega_rad_s = om.tolist()
         self._dist.phase_rad = ph.tolist()
+        lib.oc_disturbance_plan_init(self._dist, self._plan)
         self._inputs.disturbance = self._dist
 
     def run(self, dt: float, n_steps: int, t0: float = 0.0) -> np.ndarray:

@@ -120,6 +120,47 @@ def path3d(results, path, title: str = "3D path") -> Path:
     return _save(fig, path)
 
 
+def envelope(log: np.ndarray, path, title: str = "Trajectory envelope") -> Path:
+    """x, y, z over time across runs: median, 5-95 % band and min-max, from logged runs (n, rows, ncol)."""
+    from .results import COLUMNS
+
+    plt = _pyplot()
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+    t = log[0, :, COLUMNS["t"][0]]
+    for ax, key in zip(axes, ("x", "y", "z")):
+        y = log[:, :, COLUMNS[key][0]]
+        lo, p5, med, p95, hi = np.percentile(y, [0, 5, 50, 95, 100], axis=0)
+        ax.fill_between(t, lo, hi, color="C0", alpha=0.15, lw=0, label="min-max")
+        ax.fill_between(t, p5, p95, color="C0", alpha=0.35, lw=0, label="5-95 %")
+        ax.plot(t, med, "C0", lw=1.2, label="median")
+        ax.plot(t, log[0, :, COLUMNS[key + "_ref"][0]], "k", lw=0.8, alpha=0.6, label="reference")
+        ax.set_ylabel(f"{key} [m]")
+        ax.grid(alpha=0.3)
+    axes[2].invert_yaxis()
+    axes[-1].set_xlabel("t [s]")
+    axes[0].legend(loc="best", fontsize=8)
+    fig.suptitle(f"{title} ({log.shape[0]} runs)")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def histograms(metrics: dict, path, names=("final_error_m", "rms_tracking_error_m", "settling_time_s",
+                                           "peak_pitch_deg"), title: str = "Metrics over runs") -> Path:
+    """One histogram per metric (finite values only)."""
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, len(names), figsize=(3.2 * len(names), 3.2))
+    for ax, name in zip(np.atleast_1d(axes), names):
+        x = np.asarray(metrics[name])
+        x = x[np.isfinite(x)]
+        if x.size:
+            ax.hist(x, bins=min(50, max(5, int(np.sqrt(x.size)))), color="C0", alpha=0.8)
+        ax.set_title(name, fontsize=9)
+        ax.grid(alpha=0.3)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
 def standard_set(result: SimResult, out_dir, prefix: str = "") -> list[Path]:
     """The four figures of one run: position, attitude, controls, 3D path."""
     out = Path(out_dir)
@@ -130,4 +171,4 @@ def standard_set(result: SimResult, out_dir, prefix: str = "") -> list[Path]:
             path3d(result, out / f"{prefix}path3d.png", f"{name}: 3D path")]
 
 
-__all__ = ["position", "attitude", "controls", "path3d", "standard_set"]
+__all__ = ["position", "attitude", "controls", "path3d", "envelope", "histograms", "standard_set"]

@@ -142,12 +142,15 @@ class Scenario:
         pts = tuple((w[0], w[1], w[2], w[3], math.radians(w[4])) for w in r["waypoints"])
         return Waypoints((*ini["position_m"], yaw0), pts, r["interpolation"])
 
-    def replace(self, **section_updates: dict) -> "Scenario":
-        """A copy with fields changed per section, e.g. ``replace(noise={"enabled": False})``; validated."""
+    def replace(self, **updates) -> "Scenario":
+        """A copy with fields changed, validated: a section takes a dict of its fields
+        (``replace(noise={"enabled": False})``), a top-level field its value (``replace(duration_s=5.0)``)."""
         data = self.to_dict()
-        for section, updates in section_updates.items():
-            target = data if section == "" else data.setdefault(section, {})
-            target.update(updates)
+        for key, value in updates.items():
+            if key in SCENARIO_SCHEMA[""]:
+                data[key] = value
+            else:
+                data.setdefault(key, {}).update(value)
         return _from_dict(data, self.source_file or self.name)
 
     def to_dict(self) -> dict:

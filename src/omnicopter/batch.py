@@ -1,0 +1,280 @@
+"""Batched simulation and Monte Carlo: many runs of one scenario, in C, across threads.
+
+:func:`simulate_batch` flies ``n`` copies of a scenario, each with its own noise seed and optionally its own
+perturbed vehicle, noise level and disturbance phase, and returns per-run metrics always and time series
+only when asked (``log_every``), so that 100,000 runs of 20 s fit in memory. Each run is the same C code as
+:func:`omnicopter.simulate` (a batch of one is the single run, bit for bit), and the results do not depend
+on the number of threads.
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ._core import ffi, lib
+from ._schema import Field, load_toml, validate
+from .controllers import FlightController
+from .errors import InputFileError
+from .params import Vehicle, load_vehicle
+from .progress import Progress
+from .scenario import Scenario, load_scenario
+from .simulate import METRIC_NAMES, initial_state, run_config
+
+#: Perturbable quantities: name -> column of the C factor table (core/sim/oc_batch.h).
+PERTURBABLE = {
+    "mass": lib.OC_PERTURB_MASS, "inertia_xx": lib.OC_PERTURB_IXX, "inertia_yy": lib.OC_PERTURB_IYY,
+    "inertia_zz": lib.OC_PERTURB_IZZ, "thrust_coefficient_central": lib.OC_PERTURB_KF_CENTRAL,
+    "thrust_coefficient_fan": lib.OC_PERTURB_KF_FAN, "moment_coefficient_central": lib.OC_PERTURB_KM_CENTRAL,
+    "motor_time_constant": lib.OC_PERTURB_MOTOR_TAU,
+}
+#: Not vehicle parameters, but drawn the same way: the noise level and the disturbance phase.
+EXTRA = ("sensor_noise", "disturbance_phase")
+_DIST = Field("str", "", "distribution of the multiplicative factor", choices=("normal", "uniform"))
+PERTURB_SCHEMA = {name: {"distribution": _DIST,
+                         "std": Field("float", "", "normal: standard deviation of the factor around 1", min=0.0,
+                                      max=0.5, default=0.0),
+                         "half_range": Field("float", "", "uniform: factor in [1 - h, 1 + h]", min=0.0, max=0.9,
+                                             default=0.0)}
+                  for name in (*PERTURBABLE, "sensor_noise")}
+PERTURB_SCHEMA["disturbance_phase"] = {
+    "distribution": Field("str", "", "phase offset of the disturbance sines, uniform in [0, 2 pi)",
+                          choices=("uniform",)),
+}
+#: Normal draws are truncated at this many standard deviations, so no factor can reach zero.
+TRUNCATE_SIGMA = 4.0
+
+
+@dataclass(frozen=True)
+class Perturbation:
+    """Per-run random factors ``{name: (distribution, width)}``; see :data:`PERTURBABLE` and :data:`EXTRA`.
+
+    ``("normal", s)``: factor ~ N(1, s^2) truncated at 4 s; ``("uniform", h)``: factor ~ U(1 - h, 1 + h);
+    ``disturbance_phase``: ``("uniform", None)``, a phase offset ~ U(0, 2 pi).
+    """
+
+    spec: dict[str, tuple[str, float | None]] = field(default_factory=dict)
+
+    @classmethod
+    def from_file(cls, path) -> "Perturbation":
+        data = load_toml(Path(path), str(path))
+        for name in data:
+            if name not in PERTURB_SCHEMA:
+                raise InputFileError(str(path), name, "unknown quantity", ", ".join(PERTURB_SCHEMA))
+        # Every section is optional: validate the ones given.
+        v = validate(data, {"": {}, **{name: PERTURB_SCHEMA[name] for name in data}}, str(path))
+        spec = {}
+        for name in data:
+            d = v[name]
+            if name == "disturbance_phase":
+                spec[name] = ("uniform", None)
+                continue
+            width = d["std"] if d["distribution"] == "normal" else d["half_range"]
+            other = "half_range" if d["distribution"] == "normal" else "std"
+            if name in data and other in data[name]:
+                raise InputFileError(str(path), f"{name}.{other}", f"does not apply to a {d['distribution']} factor",
+                                     "std with normal, half_range with uniform")
+            spec[name] = (d["distribution"], width)
+        return cls(spec)
+
+    def draw(self, n: int, rng: np.random.Generator) -> dict[str, np.ndarray]:
+        """Factors for n runs: the C factor table (n x 8), noise scales, phase offsets."""
+        table = np.ones((n, lib.OC_PERTURB_N))
+        noise = np.ones(n)
+        phase = np.zeros(n)
+        for name in sorted(self.spec):  # a fixed order: the same seed gives the same draws
+            dist, width = self.spec[name]
+            if name == "disturbance_phase":
+                phase = rng.uniform(0.0, 2 * math.pi, n)
+                continue
+            if dist == "normal":
+                z = rng.standard_normal(n)
+                z = np.clip(z, -TRUNCATE_SIGMA, TRUNCATE_SIGMA)
+                f = 1.0 + width * z
+            else:
+                f = rng.uniform(1.0 - width, 1.0 + width, n)
+            if name == "sensor_noise":
+                noise = f
+            else:
+                table[:, PERTURBABLE[name]] = f
+        return {"table": np.ascontiguousarray(table), "noise_scale": noise, "phase": phase}
+
+
+@dataclass
+class BatchResult:
+    """Results of a batch.
+
+    Attributes
+    ----------
+    metrics : dict of ndarray
+        One array of length n per metric (names of :data:`omnicopter.simulate.METRIC_NAMES`), plus
+        ``diverged``.
+    seeds : ndarray of uint64
+    factors : dict of ndarray
+        The perturbation factors each run was flown with (1 where not perturbed).
+    final_state : ndarray (n, 21)
+    log : ndarray (runs logged, rows, ncol) or None
+        Time series (C log columns, :data:`omnicopter.results.COLUMNS`) when ``log_every`` was given.
+    """
+
+    metrics: dict[str, np.ndarray]
+    seeds: np.ndarray
+    factors: dict[str, np.ndarray]
+    final_state: np.ndarray
+    log: np.ndarray | None
+    metadata: dict[str, Any]
+
+    @property
+    def n(self) -> int:
+        return len(self.seeds)
+
+    def table(self) -> dict[str, np.ndarray]:
+        """One row per run: index, seed, factors, metrics."""
+        out = {"run": np.arange(self.n), "seed": self.seeds}
+        out.update({f"factor_{k}": v for k, v in self.factors.items()})
+        out.update(self.metrics)
+        return out
+
+
+def _metrics_arrays(buf, n: int) -> dict[str, np.ndarray]:
+    names = {name: (np.float64, ffi.offsetof("oc_run_metrics", name)) for name in METRIC_NAMES}
+    dtype = np.dtype({"names": [*names, "diverged"],
+                      "formats": [np.float64] * len(names) + [np.intc],
+                      "offsets": [o for _, o in names.values()] + [ffi.offsetof("oc_run_metrics", "diverged")],
+                      "itemsize": ffi.sizeof("oc_run_metrics")})
+    arr = np.frombuffer(ffi.buffer(buf, n * ffi.sizeof("oc_run_metrics")), dtype=dtype)
+    out = {name: np.array(arr[name]) for name in names}
+    out["diverged"] = arr["diverged"].astype(bool)
+    return out
+
+
+def summarize(result: BatchResult, failure_error_m: float) -> dict:
+    """Statistics of each metric over the runs that did not diverge (NaN values ignored) and the number of
+    failures: runs that diverged or ended farther than ``failure_error_m`` from the reference."""
+    ok = ~result.metrics["diverged"]
+    stats = {}
+    for name in METRIC_NAMES:
+        x = result.metrics[name][ok]
+        x = x[np.isfinite(x)]
+        if x.size == 0:
+            stats[name] = None
+            continue
+        p = np.percentile(x, [5, 25, 50, 75, 95])
+        stats[name] = {"mean": float(x.mean()), "std": float(x.std()), "min": float(x.min()), "p5": float(p[0]),
+                       "p25": float(p[1]), "p50": float(p[2]), "p75": float(p[3]), "p95": float(p[4]),
+                       "max": float(x.max()), "count": int(x.size)}
+    failed = result.metrics["diverged"] | ~(result.metrics["final_error_m"] <= failure_error_m)
+    return {"n": result.n, "failures": int(failed.sum()), "failure_rule": f"diverged or final_error_m > "
+            f"{failure_error_m:g}", "diverged": int(result.metrics["diverged"].sum()), "metrics": stats,
+            "metadata": result.metadata}
+
+
+def run_seeds(seed: int, n: int) -> np.ndarray:
+    """The noise seeds of n runs derived from one master seed (numpy SeedSequence)."""
+    return np.random.SeedSequence(int(seed)).generate_state(n, dtype=np.uint64)
+
+
+def simulate_batch(vehicle: Vehicle | str, scenario: Scenario | str, n: int = None, seeds=None, seed: int = 0,
+                   perturb: Perturbation | dict | str | None = None, controller: str | None = None,
+                   log_every: int | None = None, threads: int | None = None, noise: bool | None = None,
+                   disturbance: bool | None = None, actuators: str | None = None, progress: bool = False,
+                   log_runs: int | None = None, chunk: int | None = None) -> BatchResult:
+    """Fly ``n`` runs of ``scenario``.
+
+    Parameters
+    ----------
+    n : int
+        Number of runs (or ``len(seeds)``).
+    seeds : array of int, optional
+        Noise seeds, one per run; by default derived from ``seed`` (:func:`run_seeds`).
+    seed : int
+        Master seed of the seeds and of the perturbation draws.
+    perturb : Perturbation, dict or path to a TOML file, optional
+        Per-run parameter perturbations (the controller keeps its nominal design).
+    log_every : int, optional
+        Keep time series, one row every ``log_every`` logged samples of the scenario's log rate; None: metrics
+        only. The metrics are computed from the same samples.
+    log_runs : int, optional
+        With ``log_every``: keep the time series of the first ``log_runs`` runs only (default: all).
+    threads : int, optional
+        Threads (default: all cores).
+    """
+    v = load_vehicle(vehicle)
+    sc = load_scenario(scenario)
+    if actuators is not None:
+        sc = sc.replace(actuators={"model": actuators})
+    if seeds is None:
+        if n is None or n < 1:
+            raise ValueError(f"n must be a positive integer, got {n}")
+        seeds = run_seeds(seed, n)
+    seeds = np.ascontiguousarray(seeds, dtype=np.uint64)
+    n = len(seeds)
+    if log_every is not None:
+        if int(log_every) < 1:
+            raise ValueError(f"log_every must be >= 1, got {log_every}")
+        base = sc["rates"]["physics_hz"] / sc["rates"]["log_hz"]
+        sc = sc.replace(rates={"log_hz": sc["rates"]["physics_hz"] / (base * int(log_every))})
+    if isinstance(perturb, (str, Path)):
+        perturb = Perturbation.from_file(perturb)
+    elif isinstance(perturb, dict):
+        perturb = Perturbation(dict(perturb))
+    rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([int(seed), 1])))
+    drawn = (perturb or Perturbation()).draw(n, rng)
+
+    fc = FlightController.create(v, controller or sc.controller_law, None, **sc.gain_overrides())
+    cfg, keep = run_config(sc, 0, noise, disturbance)
+    x0 = initial_state(v, sc)
+
+    b = ffi.new("oc_batch *")
+    b.n = n
+    if perturb and any(k in PERTURBABLE for k in perturb.spec):
+        params = ffi.new("oc_vehicle_params[]", n)
+        caches = ffi.new("oc_vehicle_cache[]", n)
+        bad = lib.oc_batch_perturb(v.c_params, ffi.from_buffer("double[]", drawn["table"]), n, params, caches)
+        if bad >= 0:
+            raise ValueError(f"run {bad}: a perturbation factor made a parameter non-positive")
+        b.vehicle, b.vehicle_cache, b.vehicle_stride = params, caches, 1
+    else:
+        params = caches = None
+        b.vehicle, b.vehicle_cache, b.vehicle_stride = v.c_params, v.c_cache, 0
+    b.fc, b.fc_cache, b.fc_stride = fc.c_params, fc.c_cache, 0
+    b.seed = ffi.from_buffer("uint64_t[]", seeds)
+    noise_scale = np.ascontiguousarray(drawn["noise_scale"])
+    phase = np.ascontiguousarray(drawn["phase"])
+    b.noise_scale = ffi.from_buffer("double[]", noise_scale)
+    b.disturbance_phase_rad = ffi.from_buffer("double[]", phase)
+    b.reference, b.reference_stride = cfg.reference, 0
+    b.x0, b.x0_stride = ffi.from_buffer("double[]", x0), 0
+
+    n_threads = int(threads) if threads else (os.cpu_count() or 1)
+    final = np.zeros((n, lib.OC_NX_SIM))
+    metrics = ffi.new("oc_run_metrics[]", n)
+    rows = cfg.n_steps // cfg.log_every + 1
+    n_logged = 0 if log_every is None else (n if log_runs is None else max(0, min(int(log_runs), n)))
+    log = np.zeros((n_logged, rows, lib.OC_LOG_NCOL)) if log_every is not None else None
+    step = chunk or max(1, min(n, 1024))
+    # Chunks: the logged runs first (their own chunks), then the rest; a chunk is one call into C.
+    bounds = [(f, min(f + step, n_logged)) for f in range(0, n_logged, step)]
+    bounds += [(f, min(f + step, n)) for f in range(n_logged, n, step)]
+    with Progress(n, f"{sc.name} x {n}", enabled=progress) as bar:
+        for first, last in bounds:
+            count = last - first
+            out_log = ffi.from_buffer("double[]", log[first:last]) if first < n_logged else ffi.NULL
+            lib.oc_batch_run(cfg, b, first, count, ffi.from_buffer("double[]", final[first:last]),
+                             metrics + first, out_log, n_threads)
+            bar.update(last)
+    del keep, params, caches
+    factors = {name: drawn["table"][:, col] for name, col in PERTURBABLE.items()}
+    factors["sensor_noise"] = noise_scale
+    factors["disturbance_phase"] = phase
+    meta = {"vehicle": v.name, "scenario": sc.name, "controller": fc.law, "n": n, "seed": int(seed),
+            "perturb": {k: list(val) for k, val in (perturb or Perturbation()).spec.items()},
+            "log_every": log_every, "duration_s": sc.duration_s, "gains": fc.gains.to_dict()}
+    return BatchResult(_metrics_arrays(metrics, n), seeds, factors, final, log, meta)
+
+
+__all__ = ["simulate_batch", "BatchResult", "Perturbation", "PERTURBABLE", "run_seeds", "summarize"]
