@@ -19,7 +19,6 @@ HEADERS = [
     "model/oc_ground.h",
     "model/oc_actuators.h",
     "model/oc_disturbance.h",
-    "model/oc_rk4.h",
     "model/oc_sim.h",
     "fc/oc_allocation.h",
     "fc/oc_fc.h",
@@ -52,8 +51,8 @@ ffibuilder.set_source(
     include_dirs=[str((CORE / d).relative_to(CORE.parent)) for d in ("model", "fc", "sim")],
     # -O2 measured faster than -O3 and -march builds here; LTO lets the plant's small functions inline across
     # files (+30 %). No -ffast-math and no FMA contraction (-std=c99 keeps it off): results are bit-reproducible.
-    extra_compile_args=["-std=c99", "-O2", "-fno-math-errno", "-flto", "-fopenmp"],
-    extra_link_args=["-O2", "-flto", "-fopenmp"],
+    extra_compile_args=["-std=c99", "-O2", "-fno-math-errno", "-flto", "-fopenmp", "-fno-semantic-interposition"],
+    extra_link_args=["-O2", "-flto", "-fopenmp", "-fno-semantic-interposition"],
     libraries=["m"],
 )
 

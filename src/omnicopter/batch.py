@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import os
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -127,6 +128,7 @@ class BatchResult:
     final_state: np.ndarray
     log: np.ndarray | None
     metadata: dict[str, Any]
+    c_seconds: float = 0.0  # wall time spent in the C batch calls (not part of the results)
 
     @property
     def n(self) -> int:
@@ -260,12 +262,15 @@ def simulate_batch(vehicle: Vehicle | str, scenario: Scenario | str, n: int = No
     # Chunks: the logged runs first (their own chunks), then the rest; a chunk is one call into C.
     bounds = [(f, min(f + step, n_logged)) for f in range(0, n_logged, step)]
     bounds += [(f, min(f + step, n)) for f in range(n_logged, n, step)]
+    c_seconds = 0.0
     with Progress(n, f"{sc.name} x {n}", enabled=progress) as bar:
         for first, last in bounds:
             count = last - first
             out_log = ffi.from_buffer("double[]", log[first:last]) if first < n_logged else ffi.NULL
+            t0 = time.perf_counter()
             lib.oc_batch_run(cfg, b, first, count, ffi.from_buffer("double[]", final[first:last]),
                              metrics + first, out_log, n_threads)
+            c_seconds += time.perf_counter() - t0
             bar.update(last)
     del keep, params, caches
     factors = {name: drawn["table"][:, col] for name, col in PERTURBABLE.items()}
@@ -274,7 +279,7 @@ def simulate_batch(vehicle: Vehicle | str, scenario: Scenario | str, n: int = No
     meta = {"vehicle": v.name, "scenario": sc.name, "controller": fc.law, "n": n, "seed": int(seed),
             "perturb": {k: list(val) for k, val in (perturb or Perturbation()).spec.items()},
             "log_every": log_every, "duration_s": sc.duration_s, "gains": fc.gains.to_dict()}
-    return BatchResult(_metrics_arrays(metrics, n), seeds, factors, final, log, meta)
+    return BatchResult(_metrics_arrays(metrics, n), seeds, factors, final, log, meta, c_seconds)
 
 
 __all__ = ["simulate_batch", "BatchResult", "Perturbation", "PERTURBABLE", "run_seeds", "summarize"]

@@ -1,0 +1,144 @@
+"""Simulation speed: single closed-loop runs, batches, the reproduce job, and peer simulators.
+
+    python benchmarks/simulation.py [--quick] [--json] [--peers] [--threads N]
+
+Rows (ours always; peers with --peers, in a virtual environment this script creates at
+benchmarks/.peers-venv with PyPI's rotorpy and crazyflow):
+- single vehicle: the point-to-point closed loop with noise and disturbances, 20 s at 1 kHz RK4, one thread;
+  time inside C. Baselines in the same run: our own open-loop plant stepped from a Python RK4 loop, and
+  RotorPy (its quadrotor and SE3 controller, 20 s at 1 kHz, its scipy integrator).
+- batched, N = 1, 100, 10,000, 100,000 (--quick: 1, 100, 1,000): vehicle-steps per second with all threads;
+  runs of 20 s, except N = 100,000 whose runs last 2 s (the same work per step, a tenth of the wall time).
+  Peer: crazyflow (its default drone, dynamics, integrator and default attitude controller, fused JAX steps,
+  CPU), N = 1, 100, 10,000.
+- `omnicopter reproduce` end to end, wall seconds (a subprocess: imports, design, seven runs, figures, report).
+The peers' quadrotors are not our vehicle: a speed ratio compares simulators at the same step rate and
+duration, not the same physics.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # idle BLAS threads would compete with the batch threads
+
+from omnicopter import load_scenario, model  # noqa: E402
+from omnicopter.batch import simulate_batch  # noqa: E402
+
+HERE = Path(__file__).resolve().parent
+PEERS_VENV = HERE / ".peers-venv"
+STEPS_20S = 20_000
+
+
+def single(threads: int = 1, repeat: int = 3) -> float:
+    best = min(simulate_batch("stevens2012", "point-to-point", seeds=[1], threads=threads).c_seconds
+               for _ in range(repeat))
+    return STEPS_20S / best
+
+
+def python_loop_baseline(seconds: float = 0.3) -> float:
+    import numpy as np
+
+    v = model.load_vehicle("stevens2012")
+    W = model.hover_rotor_speeds(v)
+    x = model.body_state((0, 0, -1))
+    dt = 1e-3
+    n = int(seconds / dt)
+    t0 = time.perf_counter()
+    for _ in range(n):
+        k1 = model.state_derivative(v, x, W)
+        k2 = model.state_derivative(v, x + 0.5 * dt * k1, W)
+        k3 = model.state_derivative(v, x + 0.5 * dt * k2, W)
+        k4 = model.state_derivative(v, x + dt * k3, W)
+        x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        x[6:10] /= np.linalg.norm(x[6:10])
+    return n / (time.perf_counter() - t0)
+
+
+def batched(n: int, threads: int | None) -> tuple[float, float]:
+    sc = load_scenario("point-to-point")
+    duration = 2.0 if n >= 100_000 else sc.duration_s
+    sc = sc.replace(duration_s=duration)
+    res = simulate_batch("stevens2012", sc, n=n, seed=1, threads=threads)
+    return n * duration * 1000 / res.c_seconds, duration
+
+
+def reproduce_wall() -> float:
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "omnicopter", "reproduce", "--out", tmp], check=True,
+                       capture_output=True)
+        return time.perf_counter() - t0
+
+
+def peers_python() -> Path:
+    py = PEERS_VENV / "bin" / "python"
+    if not py.exists():
+        subprocess.run([sys.executable, "-m", "venv", str(PEERS_VENV)], check=True)
+        subprocess.run([str(py), "-m", "pip", "install", "--quiet", "rotorpy", "crazyflow"], check=True)
+    return py
+
+
+def run_peer(py: Path, script: str, *args: str) -> list[dict]:
+    out = subprocess.run([str(py), str(HERE / "peers" / script), *args], capture_output=True, text=True, timeout=3000)
+    if out.returncode != 0:
+        raise RuntimeError(f"{script} failed: {out.stderr.strip().splitlines()[-1:]}")
+    return [json.loads(line) for line in out.stdout.splitlines() if line.startswith("{")]
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="our rows only, smaller N (under a minute)")
+    ap.add_argument("--json", action="store_true", help="print the table as one JSON object")
+    ap.add_argument("--peers", action="store_true", help="also measure RotorPy and crazyflow (creates a venv)")
+    ap.add_argument("--threads", type=int, default=os.cpu_count(), help="threads for the batched rows")
+    args = ap.parse_args()
+
+    rows = []
+    ours = single()
+    base = python_loop_baseline()
+    rows.append({"row": "single vehicle, point-to-point closed loop, 20 s @ 1 kHz, 1 thread", "unit": "steps/s",
+                 "ours": ours, "target": 3e6, "baseline": base,
+                 "baseline_name": "our plant from a Python RK4 loop (open loop)"})
+    sizes = (1, 100, 1000) if args.quick else (1, 100, 10_000, 100_000)
+    for n in sizes:
+        speed, duration = batched(n, args.threads)
+        rows.append({"row": f"batched N = {n:,}, {duration:g} s runs, {args.threads} threads",
+                     "unit": "vehicle-steps/s", "ours": speed, "target": 25e6 if n >= 10_000 else None, "n": n})
+    if not args.quick:
+        rows.append({"row": "omnicopter reproduce, end to end", "unit": "s", "ours": reproduce_wall(), "target": 5.0})
+    if args.peers and not args.quick:
+        py = peers_python()
+        rp = run_peer(py, "rotorpy_p2p.py", "20")[0]
+        rows[0]["peer"], rows[0]["peer_name"] = rp["steps_per_s"], "RotorPy (quadrotor, SE3, scipy RK45 per step)"
+        cf = {r["n"]: r for r in run_peer(py, "crazyflow_batch.py", "20", "1,100,10000")}
+        for r in rows:
+            if r.get("n") in cf:
+                r["peer"], r["peer_name"] = cf[r["n"]]["vehicle_steps_per_s"], "crazyflow (quadrotor, JAX, CPU)"
+
+    machine = f"{platform.machine()}, {os.cpu_count()} cores, {platform.processor() or 'cpu'}, Python {platform.python_version()}"
+    if args.json:
+        print(json.dumps({"machine": machine, "rows": rows}))
+        return
+    print(f"omnicopter simulation speed on {machine}")
+    print(f"{'row':<66}{'ours':>14}{'target':>10}{'ratio':>8}  vs")
+    for r in rows:
+        target = "" if r.get("target") is None else (f"{r['target']:.0f}" if r["unit"] == "s" else f"{r['target']:.0e}")
+        ours_s = f"{r['ours']:.2f} s" if r["unit"] == "s" else f"{r['ours']:,.0f}"
+        ref = r.get("peer") or r.get("baseline")
+        ratio = f"{r['ours'] / ref:.1f}" if ref else ""
+        vs = r.get("peer_name") or r.get("baseline_name") or ""
+        print(f"{r['row']:<66}{ours_s:>14}{target:>10}{ratio:>8}  {vs}")
+        if r.get("peer") and r.get("baseline"):
+            print(f"{'':<66}{'':>14}{'':>10}{r['ours'] / r['baseline']:>8.1f}  {r['baseline_name']}")
+
+
+if __name__ == "__main__":
+    main()
