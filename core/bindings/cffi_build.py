@@ -20,9 +20,14 @@ HEADERS = [
     "model/oc_actuators.h",
     "model/oc_disturbance.h",
     "model/oc_sim.h",
+    "model/oc_power.h",
     "fc/oc_allocation.h",
     "fc/oc_fc.h",
+    "fc/oc_estimator.h",
+    "fc/oc_motor.h",
+    "fc/oc_flight.h",
     "sim/oc_rng.h",
+    "sim/oc_imu.h",
     "sim/oc_metrics.h",
     "sim/oc_closed_loop.h",
     "sim/oc_batch.h",
@@ -42,8 +47,11 @@ def _declarations(text: str) -> str:
     return "\n".join(lines)
 
 
+#: The flight code's number type (core/fc/oc_fc_real.h) as cffi must see it: that header is macros.
+REAL = "typedef float oc_real;"
+
 ffibuilder = FFI()
-ffibuilder.cdef("\n".join(_declarations((CORE / h).read_text()) for h in HEADERS))
+ffibuilder.cdef(REAL + "\n" + "\n".join(_declarations((CORE / h).read_text()) for h in HEADERS))
 ffibuilder.set_source(
     "omnicopter._core",
     "\n".join(f'#include "{h.split("/")[1]}"' for h in HEADERS),

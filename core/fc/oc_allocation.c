@@ -2,34 +2,35 @@
 #include <math.h>
 
 /* Tolerances on normalised squared speeds (1 = the rotor's maximum). */
-#define OC_ALLOC_EPS 1e-6f
-#define OC_ALLOC_BISECT_ITERS 16
+#define OC_ALLOC_EPS OC_R(1e-6)
+/* Magnitudes below this (in normalised units) are treated as exact zeros. */
+#define OC_ALLOC_TINY OC_R(1e-6)
 
 /* Inverts a 4 x 4 matrix by Gauss-Jordan with partial pivoting; returns -1 if singular. */
-static int invert4(float a[4][4], float inv[4][4])
+static int invert4(oc_real a[4][4], oc_real inv[4][4])
 {
     int i, j, k;
     for (i = 0; i < 4; ++i)
-        for (j = 0; j < 4; ++j) inv[i][j] = (i == j) ? 1.0f : 0.0f;
+        for (j = 0; j < 4; ++j) inv[i][j] = (i == j) ? OC_R(1.0) : OC_R(0.0);
     for (k = 0; k < 4; ++k) {
         int piv = k;
-        float best = fabsf(a[k][k]);
+        oc_real best = OC_FABS(a[k][k]);
         for (i = k + 1; i < 4; ++i)
-            if (fabsf(a[i][k]) > best) best = fabsf(a[i][k]), piv = i;
-        if (best < 1e-12f) return -1;
+            if (OC_FABS(a[i][k]) > best) best = OC_FABS(a[i][k]), piv = i;
+        if (best < OC_R(1e-12)) return -1;
         if (piv != k)
             for (j = 0; j < 4; ++j) {
-                float t = a[k][j]; a[k][j] = a[piv][j]; a[piv][j] = t;
+                oc_real t = a[k][j]; a[k][j] = a[piv][j]; a[piv][j] = t;
                 t = inv[k][j]; inv[k][j] = inv[piv][j]; inv[piv][j] = t;
             }
         {
-            const float d = 1.0f / a[k][k];
+            const oc_real d = OC_R(1.0) / a[k][k];
             for (j = 0; j < 4; ++j) a[k][j] *= d, inv[k][j] *= d;
         }
         for (i = 0; i < 4; ++i) {
             if (i == k) continue;
             {
-                const float f = a[i][k];
+                const oc_real f = a[i][k];
                 for (j = 0; j < 4; ++j) a[i][j] -= f * a[k][j], inv[i][j] -= f * inv[k][j];
             }
         }
@@ -39,81 +40,107 @@ static int invert4(float a[4][4], float inv[4][4])
 
 int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
 {
-    float ED[4][5], G[4][4], Ginv[4][4], proj[5][5];
-    float best = -1.0f, norm;
+    oc_real ED[4][5], G[4][4], Ginv[4][4], proj[5][5];
+    oc_real best = -OC_R(1.0), norm;
     int i, j, k, col = 0;
 
     for (j = 0; j < 5; ++j) {
         c->w_max[j] = p->speed_max_rad_s[j] * p->speed_max_rad_s[j];
         c->lo[j] = (p->speed_min_rad_s[j] * p->speed_min_rad_s[j]) / c->w_max[j];
-        c->mid[j] = 0.5f * (1.0f + c->lo[j]);
-        c->inv_range2[j] = 1.0f / ((1.0f - c->lo[j]) * (1.0f - c->lo[j]));
+        c->mid[j] = OC_R(0.5) * (OC_R(1.0) + c->lo[j]);
+        c->inv_range2[j] = OC_R(1.0) / ((OC_R(1.0) - c->lo[j]) * (OC_R(1.0) - c->lo[j]));
         for (i = 0; i < 4; ++i) ED[i][j] = p->E[i][j] * c->w_max[j];
     }
     for (i = 0; i < 4; ++i)
         for (k = 0; k < 4; ++k) {
-            float s = 0.0f;
+            oc_real s = OC_R(0.0);
             for (j = 0; j < 5; ++j) s += ED[i][j] * ED[k][j];
             G[i][k] = s;
         }
     if (invert4(G, Ginv) != 0) return -1;
     for (j = 0; j < 5; ++j)
         for (k = 0; k < 4; ++k) {
-            float s = 0.0f;
+            oc_real s = OC_R(0.0);
             for (i = 0; i < 4; ++i) s += ED[i][j] * Ginv[i][k];
-            c->P[j][k] = s;
+            c->P[j][k] = OC_FABS(s) < OC_ALLOC_TINY ? OC_R(0.0) : s;
         }
     /* Null space projector I - P (E D); its largest column is the best-conditioned null vector. */
     for (j = 0; j < 5; ++j)
         for (k = 0; k < 5; ++k) {
-            float s = (j == k) ? 1.0f : 0.0f;
+            oc_real s = (j == k) ? OC_R(1.0) : OC_R(0.0);
             for (i = 0; i < 4; ++i) s -= c->P[j][i] * ED[i][k];
             proj[j][k] = s;
         }
     for (k = 0; k < 5; ++k) {
-        float s = 0.0f;
+        oc_real s = OC_R(0.0);
         for (j = 0; j < 5; ++j) s += proj[j][k] * proj[j][k];
         if (s > best) best = s, col = k;
     }
-    if (best < 1e-8f) return -1;
-    norm = 1.0f / sqrtf(best);
+    if (best < OC_R(1e-8)) return -1;
+    norm = OC_R(1.0) / OC_SQRT(best);
     /* Sign: the null direction that raises the fans (last rotor) is positive, for a readable s. */
-    if (proj[4][col] < 0.0f) norm = -norm;
-    c->n_weight = 0.0f;
+    if (proj[4][col] < OC_R(0.0)) norm = -norm;
+    c->n_weight = OC_R(0.0);
     for (j = 0; j < 5; ++j) {
         c->n[j] = proj[j][col] * norm;
         c->n_weight += c->n[j] * c->n[j] * c->inv_range2[j];
     }
-    c->n_weight = 1.0f / c->n_weight;
+    c->n_weight = OC_R(1.0) / c->n_weight;
+    for (j = 0; j < 5; ++j) c->pref_coeff[j] = c->n[j] * c->inv_range2[j] * c->n_weight;
+    for (j = 0; j < 5; ++j) {
+        c->col[j] = c->P[j][0];
+        c->inv_n[j] = OC_FABS(c->n[j]) < OC_ALLOC_TINY ? OC_R(0.0) : OC_R(1.0) / c->n[j];
+        c->inv_col[j] = OC_FABS(c->col[j]) < OC_ALLOC_TINY ? OC_R(0.0) : OC_R(1.0) / c->col[j];
+    }
+    /* Constraint m = 2 j (upper limit of rotor j) and 2 j + 1 (lower limit): alpha U1 + beta s + gamma <= 0
+     * with beta = +n_j and -n_j. A pair bounds U1 when one constraint caps s and the other floors it. */
+    c->n_pairs = 0;
+    for (i = 0; i < 10; ++i) {
+        const oc_real bi = (i & 1) ? -c->n[i >> 1] : c->n[i >> 1];
+        if (bi < OC_ALLOC_TINY) continue;
+        for (k = 0; k < 10; ++k) {
+            const oc_real bk = (k & 1) ? -c->n[k >> 1] : c->n[k >> 1];
+            oc_real ca;
+            if (bk > -OC_ALLOC_TINY || (k >> 1) == (i >> 1)) continue;
+            /* alpha / beta is col_j / n_j for both limits of rotor j */
+            ca = c->col[i >> 1] * c->inv_n[i >> 1] - c->col[k >> 1] * c->inv_n[k >> 1];
+            if (c->n_pairs == OC_ALLOC_MAX_PAIRS) continue;
+            c->pair_upper[c->n_pairs] = (unsigned char)i;
+            c->pair_lower[c->n_pairs] = (unsigned char)k;
+            /* 0 marks parallel constraints (rotors moving alike, e.g. two fans): feasible iff cg <= 0 */
+            c->pair_inv_ca[c->n_pairs++] = OC_FABS(ca) < OC_ALLOC_TINY ? OC_R(0.0) : OC_R(1.0) / ca;
+        }
+    }
     return 0;
 }
 
-/* w = P U (normalised). */
-static void particular(const oc_alloc_cache *c, const float U[4], float w[5])
+/* w = P U (normalised). P is sparse for the Omnicopter (a fan takes no part in yaw): zeros are skipped,
+ * which on a soft-float CPU saves a multiply-add each. */
+static void particular(const oc_alloc_cache *c, const oc_real U[4], oc_real w[5])
 {
     int j, k;
     for (j = 0; j < 5; ++j) {
-        float s = 0.0f;
-        for (k = 0; k < 4; ++k) s += c->P[j][k] * U[k];
+        oc_real s = OC_R(0.0);
+        for (k = 0; k < 4; ++k)
+            if (c->P[j][k] != OC_R(0.0) && U[k] != OC_R(0.0)) s += c->P[j][k] * U[k];
         w[j] = s;
     }
 }
 
 /* Interval of s keeping lo <= w + s n <= 1; returns 0 if empty. */
-static int s_interval(const oc_alloc_cache *c, const float w[5], float *s_lo, float *s_hi)
+static int s_interval(const oc_alloc_cache *c, const oc_real w[5], oc_real *s_lo, oc_real *s_hi)
 {
     int j;
-    *s_lo = -1e30f;
-    *s_hi = 1e30f;
+    *s_lo = -OC_R(1e30);
+    *s_hi = OC_R(1e30);
     for (j = 0; j < 5; ++j) {
-        const float nj = c->n[j];
-        if (fabsf(nj) < 1e-6f) {
-            if (w[j] < c->lo[j] - OC_ALLOC_EPS || w[j] > 1.0f + OC_ALLOC_EPS) return 0;
+        if (c->inv_n[j] == OC_R(0.0)) {
+            if (w[j] < c->lo[j] - OC_ALLOC_EPS || w[j] > OC_R(1.0) + OC_ALLOC_EPS) return 0;
             continue;
         }
         {
-            float a = (c->lo[j] - w[j]) / nj, b = (1.0f - w[j]) / nj;
-            if (a > b) { const float t = a; a = b; b = t; }
+            oc_real a = (c->lo[j] - w[j]) * c->inv_n[j], b = (OC_R(1.0) - w[j]) * c->inv_n[j];
+            if (a > b) { const oc_real t = a; a = b; b = t; }
             if (a > *s_lo) *s_lo = a;
             if (b < *s_hi) *s_hi = b;
         }
@@ -122,120 +149,125 @@ static int s_interval(const oc_alloc_cache *c, const float w[5], float *s_lo, fl
 }
 
 /*
- * With w = a + U1 col + s n, the range [u_lo, u_hi] of U1 for which some s keeps every rotor in limits:
- * each limit is alpha U1 + beta s + gamma <= 0; eliminating s pairs each upper bound on s with each lower.
+ * With w = a + U1 col + s n, the range [u_lo, u_hi] of U1 for which some s keeps every rotor in limits.
+ * gamma / beta of each constraint: upper (a_j - 1) / n_j, lower (a_j - lo_j) / n_j.
  */
-static int thrust_range(const oc_alloc_cache *c, const float a[5], const float col[5], float *u_lo, float *u_hi)
+static int thrust_range(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_lo, oc_real *u_hi)
 {
-    float alpha[10], beta[10], gamma[10];
-    int i, j, m = 0;
+    oc_real g[10];
+    int j, q;
+    *u_lo = -OC_R(1e30);
+    *u_hi = OC_R(1e30);
     for (j = 0; j < 5; ++j) {
-        /* a + U1 col + s n <= 1  and  -(a + U1 col + s n) + lo <= 0 */
-        alpha[m] = col[j], beta[m] = c->n[j], gamma[m] = a[j] - 1.0f, ++m;
-        alpha[m] = -col[j], beta[m] = -c->n[j], gamma[m] = c->lo[j] - a[j], ++m;
-    }
-    *u_lo = -1e30f;
-    *u_hi = 1e30f;
-    for (i = 0; i < 10; ++i) {
-        if (fabsf(beta[i]) < 1e-6f) {
-            /* alpha U1 + gamma <= 0 */
-            if (fabsf(alpha[i]) < 1e-12f) {
-                if (gamma[i] > OC_ALLOC_EPS) return 0;
-            } else if (alpha[i] > 0.0f) {
-                if (-gamma[i] / alpha[i] < *u_hi) *u_hi = -gamma[i] / alpha[i];
-            } else if (-gamma[i] / alpha[i] > *u_lo) {
-                *u_lo = -gamma[i] / alpha[i];
+        if (c->inv_n[j] == OC_R(0.0)) {
+            /* lo - a_j <= U1 col_j <= 1 - a_j */
+            oc_real x = (OC_R(1.0) - a[j]) * c->inv_col[j], y = (c->lo[j] - a[j]) * c->inv_col[j];
+            if (c->inv_col[j] == OC_R(0.0)) {
+                if (a[j] > OC_R(1.0) + OC_ALLOC_EPS || a[j] < c->lo[j] - OC_ALLOC_EPS) return 0;
+                g[2 * j] = g[2 * j + 1] = OC_R(0.0);
+                continue;
             }
+            if (x < y) { const oc_real t = x; x = y; y = t; }
+            if (x < *u_hi) *u_hi = x;
+            if (y > *u_lo) *u_lo = y;
+            g[2 * j] = g[2 * j + 1] = OC_R(0.0);
             continue;
         }
-        if (beta[i] <= 0.0f) continue;
-        for (j = 0; j < 10; ++j) {
-            float ca, cg;
-            if (beta[j] >= 0.0f || fabsf(beta[j]) < 1e-6f) continue;
-            /* s <= -(alpha_i U1 + gamma_i)/beta_i and s >= -(alpha_j U1 + gamma_j)/beta_j */
-            ca = alpha[i] / beta[i] - alpha[j] / beta[j];
-            cg = gamma[i] / beta[i] - gamma[j] / beta[j];
-            /* feasible iff ca U1 + cg <= 0 */
-            if (fabsf(ca) < 1e-12f) {
-                if (cg > OC_ALLOC_EPS) return 0;
-            } else if (ca > 0.0f) {
-                if (-cg / ca < *u_hi) *u_hi = -cg / ca;
-            } else if (-cg / ca > *u_lo) {
-                *u_lo = -cg / ca;
-            }
+        g[2 * j] = (a[j] - OC_R(1.0)) * c->inv_n[j];
+        g[2 * j + 1] = (a[j] - c->lo[j]) * c->inv_n[j];
+    }
+    for (q = 0; q < c->n_pairs; ++q) {
+        /* s <= -(alpha_i U1 + gamma_i)/beta_i and s >= -(alpha_k U1 + gamma_k)/beta_k:
+         * feasible iff ca U1 + cg <= 0, ca = alpha_i/beta_i - alpha_k/beta_k, cg = gamma_i/beta_i - gamma_k/beta_k */
+        const oc_real inv_ca = c->pair_inv_ca[q];
+        const oc_real cg = g[c->pair_upper[q]] - g[c->pair_lower[q]];
+        const oc_real bound = -cg * inv_ca;
+        if (inv_ca == OC_R(0.0)) {
+            if (cg > OC_ALLOC_EPS) return 0;
+        } else if (inv_ca > OC_R(0.0)) {
+            if (bound < *u_hi) *u_hi = bound;
+        } else if (bound > *u_lo) {
+            *u_lo = bound;
         }
     }
     return *u_lo <= *u_hi;
 }
 
-/* Thrust-feasibility of attitude controls scaled by lam (U1 free). */
-static int attitude_fits(const oc_alloc_cache *c, const float U[4], float lam, float *u_lo, float *u_hi)
-{
-    float Ua[4], a[5], col[5];
-    const float e1[4] = {1.0f, 0.0f, 0.0f, 0.0f};
-    Ua[0] = 0.0f;
-    Ua[1] = lam * U[1];
-    Ua[2] = lam * U[2];
-    Ua[3] = lam * U[3];
-    particular(c, Ua, a);
-    particular(c, e1, col);
-    return thrust_range(c, a, col, u_lo, u_hi);
-}
-
-static float clampf(float v, float lo, float hi)
+static oc_real clampf(oc_real v, oc_real lo, oc_real hi)
 {
     return v < lo ? lo : (v > hi ? hi : v);
 }
 
-void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const float U[4], oc_alloc_result *out)
+/* The least-squares s: rotors nearest the middle of their normalised ranges. */
+static oc_real preferred_s(const oc_alloc_cache *c, const oc_real w[5])
 {
-    float Uc[4], w[5], s_lo, s_hi, s_pref, s;
+    oc_real s = OC_R(0.0);
+    int j;
+    for (j = 0; j < 5; ++j) s -= c->pref_coeff[j] * (w[j] - c->mid[j]);
+    return s;
+}
+
+void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_real U[4], oc_alloc_result *out)
+{
+    oc_real Uc[4], w[5], s_lo, s_hi, s;
     int i, j;
     for (i = 0; i < 4; ++i) Uc[i] = U[i];
     out->saturation = OC_SAT_NONE;
 
     particular(c, Uc, w);
     if (!s_interval(c, w, &s_lo, &s_hi)) {
-        float u_lo, u_hi;
-        if (attitude_fits(c, Uc, 1.0f, &u_lo, &u_hi)) {
+        oc_real a[5], u_lo, u_hi, Ua[4];
+        Ua[0] = OC_R(0.0);
+        for (i = 1; i < 4; ++i) Ua[i] = Uc[i];
+        particular(c, Ua, a);
+        if (thrust_range(c, a, &u_lo, &u_hi)) {
             Uc[0] = clampf(Uc[0], u_lo, u_hi);
             out->saturation |= OC_SAT_THRUST;
         } else {
-            float lam_ok = 0.0f, lam_bad = 1.0f;
-            int it;
-            for (it = 0; it < OC_ALLOC_BISECT_ITERS; ++it) {
-                const float lam = 0.5f * (lam_ok + lam_bad);
-                if (attitude_fits(c, Uc, lam, &u_lo, &u_hi)) lam_ok = lam;
-                else lam_bad = lam;
+            /* Scale the attitude demand: U1 and s as for zero attitude, then the largest factor that fits. */
+            const oc_real zero[5] = {OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0)};
+            oc_real lam = OC_R(1.0), b[5];
+            if (thrust_range(c, zero, &u_lo, &u_hi)) Uc[0] = clampf(Uc[0], u_lo, u_hi);
+            for (j = 0; j < 5; ++j) b[j] = Uc[0] * c->col[j];
+            if (s_interval(c, b, &s_lo, &s_hi)) {
+                s = clampf(preferred_s(c, b), s_lo, s_hi);
+                for (j = 0; j < 5; ++j) {
+                    const oc_real bj = b[j] + s * c->n[j];
+                    oc_real lj = lam;
+                    if (a[j] > OC_ALLOC_TINY) lj = (OC_R(1.0) - bj) / a[j];
+                    else if (a[j] < -OC_ALLOC_TINY) lj = (c->lo[j] - bj) / a[j];
+                    if (lj < lam) lam = lj;
+                }
+                if (lam < OC_R(0.0)) lam = OC_R(0.0);
+            } else {
+                lam = OC_R(0.0);
             }
-            if (attitude_fits(c, Uc, lam_ok, &u_lo, &u_hi)) {
-                for (i = 1; i < 4; ++i) Uc[i] *= lam_ok;
-                Uc[0] = clampf(Uc[0], u_lo, u_hi);
-            }
+            for (i = 1; i < 4; ++i) Uc[i] *= lam;
             out->saturation |= OC_SAT_ATTITUDE | OC_SAT_THRUST;
         }
         particular(c, Uc, w);
         if (!s_interval(c, w, &s_lo, &s_hi)) {
             /* Rounding only: take the middle of the (nearly empty) interval, then clip. */
-            const float mid = 0.5f * (s_lo + s_hi);
+            const oc_real mid = OC_R(0.5) * (s_lo + s_hi);
             s_lo = s_hi = mid;
         }
     }
-    s_pref = 0.0f;
-    for (j = 0; j < 5; ++j) s_pref -= c->n[j] * (w[j] - c->mid[j]) * c->inv_range2[j];
-    s_pref *= c->n_weight;
-    s = clampf(s_pref, s_lo, s_hi);
+    s = clampf(preferred_s(c, w), s_lo, s_hi);
 
     for (j = 0; j < 5; ++j) {
-        float wj = w[j] + s * c->n[j];
-        if (wj < c->lo[j] - OC_ALLOC_EPS || wj > 1.0f + OC_ALLOC_EPS) out->saturation |= OC_SAT_CLIPPED;
-        wj = clampf(wj, c->lo[j], 1.0f);
-        out->rotor_speed_rad_s[j] = p->speed_max_rad_s[j] * sqrtf(wj);
+        oc_real wj = w[j] + s * c->n[j];
+        if (wj < c->lo[j] - OC_ALLOC_EPS || wj > OC_R(1.0) + OC_ALLOC_EPS) out->saturation |= OC_SAT_CLIPPED;
+        wj = clampf(wj, c->lo[j], OC_R(1.0));
+        out->rotor_speed_rad_s[j] = p->speed_max_rad_s[j] * OC_SQRT(wj);
     }
+}
+
+void oc_alloc_achieved(const oc_alloc_params *p, const oc_real rotor_speed_rad_s[5], oc_real U[4])
+{
+    int i, j;
     for (i = 0; i < 4; ++i) {
-        float u = 0.0f;
-        for (j = 0; j < 5; ++j)
-            u += p->E[i][j] * out->rotor_speed_rad_s[j] * out->rotor_speed_rad_s[j];
-        out->U_achieved[i] = u;
+        oc_real u = OC_R(0.0);
+        for (j = 0; j < 5; ++j) u += p->E[i][j] * rotor_speed_rad_s[j] * rotor_speed_rad_s[j];
+        U[i] = u;
     }
 }

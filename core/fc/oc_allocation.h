@@ -12,12 +12,16 @@
  * interval of s where all five rotors are within limits.
  *
  * Saturation, attitude before thrust: when no s fits, U1 is moved to the nearest value for which one does
- * (Fourier-Motzkin elimination of s over the ten limit constraints); when no U1 fits either, the attitude
- * controls U2..U4 are scaled down together by the largest factor that fits (bisection), and as a last resort
- * the speeds are clipped. Each case sets a flag.
+ * (Fourier-Motzkin elimination of s over the ten limit constraints, its pairwise coefficients precomputed so
+ * that a call costs multiplications only); when no U1 fits either, the attitude controls U2..U4 are scaled
+ * down together, keeping their direction, by the largest factor that fits with U1 and s at their values for
+ * zero attitude demand (one division per rotor: cheap enough for the 8-bit flight computer, and never
+ * infeasible); as a last resort the speeds are clipped. Each case sets a flag.
  */
 #ifndef OC_ALLOCATION_H
 #define OC_ALLOCATION_H
+
+#include "oc_fc_real.h"
 
 #define OC_ALLOC_N_U 4
 #define OC_ALLOC_N_W 5
@@ -28,28 +32,38 @@
 #define OC_SAT_CLIPPED 4
 
 typedef struct {
-    float E[4][5];             /* U = E w, w = Omega^2 ((rad/s)^2) */
-    float speed_min_rad_s[5];
-    float speed_max_rad_s[5];
+    oc_real E[4][5];             /* U = E w, w = Omega^2 ((rad/s)^2) */
+    oc_real speed_min_rad_s[5];
+    oc_real speed_max_rad_s[5];
 } oc_alloc_params;
 
+#define OC_ALLOC_MAX_PAIRS 25
+
 typedef struct {
-    float P[5][4];             /* pinv(E D) */
-    float n[5];                /* unit null vector of E D */
-    float w_max[5];            /* squared speed limits */
-    float lo[5];               /* normalised lower limits w_min / w_max */
-    float mid[5], inv_range2[5];
-    float n_weight;            /* 1 / sum(n_i^2 inv_range2_i) */
+    oc_real P[5][4];             /* pinv(E D) */
+    oc_real n[5];                /* unit null vector of E D */
+    oc_real inv_n[5];            /* 1 / n_j, 0 where n_j is 0 */
+    oc_real col[5];              /* P e1: how normalised squared speeds move with U1 */
+    oc_real inv_col[5];          /* 1 / col_j, 0 where col_j is 0 */
+    int n_pairs;                 /* Fourier-Motzkin pairs (upper bound on s, lower bound on s) */
+    unsigned char pair_upper[OC_ALLOC_MAX_PAIRS], pair_lower[OC_ALLOC_MAX_PAIRS];  /* constraint indices */
+    oc_real pair_inv_ca[OC_ALLOC_MAX_PAIRS];  /* 1 / (alpha_i/beta_i - alpha_j/beta_j); 0: parallel */
+    oc_real w_max[5];            /* squared speed limits */
+    oc_real lo[5];               /* normalised lower limits w_min / w_max */
+    oc_real mid[5], inv_range2[5];
+    oc_real n_weight;            /* 1 / sum(n_i^2 inv_range2_i) */
+    oc_real pref_coeff[5];       /* n_j inv_range2_j n_weight: the least-squares s is -sum pref_coeff (w - mid) */
 } oc_alloc_cache;
 
 typedef struct {
-    float rotor_speed_rad_s[5];
-    float U_achieved[4];       /* E w of the returned speeds */
+    oc_real rotor_speed_rad_s[5];
     int saturation;            /* OC_SAT_* flags */
 } oc_alloc_result;
 
 /* 0 on success; -1 if E D does not have full row rank (the vehicle cannot produce every U independently). */
 int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c);
-void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const float U[4], oc_alloc_result *out);
+void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_real U[4], oc_alloc_result *out);
+/* U = E Omega^2 of given speeds: what an allocation achieved (reporting; the flight step does not need it). */
+void oc_alloc_achieved(const oc_alloc_params *p, const oc_real rotor_speed_rad_s[5], oc_real U[4]);
 
 #endif

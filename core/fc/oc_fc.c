@@ -1,16 +1,15 @@
 #include "oc_fc.h"
 #include <math.h>
 
-#define OC_PI_F 3.14159265358979f
 
-float oc_fc_wrap_pi(float a)
+oc_real oc_fc_wrap_pi(oc_real a)
 {
-    while (a >= OC_PI_F) a -= 2.0f * OC_PI_F;
-    while (a < -OC_PI_F) a += 2.0f * OC_PI_F;
+    while (a >= OC_PI_R) a -= OC_R(2.0) * OC_PI_R;
+    while (a < -OC_PI_R) a += OC_R(2.0) * OC_PI_R;
     return a;
 }
 
-static float clampf(float v, float lo, float hi)
+static oc_real clampf(oc_real v, oc_real lo, oc_real hi)
 {
     return v < lo ? lo : (v > hi ? hi : v);
 }
@@ -23,42 +22,54 @@ int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c)
 void oc_fc_reset(oc_fc_state *s)
 {
     int i;
-    for (i = 0; i < 3; ++i) s->a_des_N[i] = s->euler_des_rad[i] = 0.0f;
-    for (i = 0; i < 4; ++i) s->U[i] = s->U_achieved[i] = 0.0f;
-    for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = 0.0f;
+    for (i = 0; i < 3; ++i) s->a_des_N[i] = s->euler_des_rad[i] = OC_R(0.0);
+    for (i = 0; i < 4; ++i) s->U[i] = OC_R(0.0);
+    for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = OC_R(0.0);
     s->saturation = OC_SAT_NONE;
+    s->yaw_memo_valid = 0;
 }
 
 void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, const oc_fc_measurement *m,
                            oc_fc_state *s)
 {
-    const float g = p->gravity_m_s2;
-    const float cy = cosf(ref->yaw_rad), sy = sinf(ref->yaw_rad);
-    float a1, a2, thrust;
+    const oc_real g = p->gravity_m_s2;
+    oc_real a1, a2, thrust, cy, sy;
     int i;
+    /* The reference yaw seldom changes: its sine and cosine are kept (trigonometry is dear on the AVR). */
+    if (!s->yaw_memo_valid || s->yaw_ref_memo != ref->yaw_rad) {
+        s->yaw_ref_memo = ref->yaw_rad;
+        s->cos_yaw_ref = OC_COS(ref->yaw_rad);
+        s->sin_yaw_ref = OC_SIN(ref->yaw_rad);
+        s->yaw_memo_valid = 1;
+    }
+    cy = s->cos_yaw_ref;
+    sy = s->sin_yaw_ref;
     for (i = 0; i < 3; ++i)
         s->a_des_N[i] = ref->a_N[i] + p->pos_kd[i] * (ref->v_N[i] - m->v_N[i]) +
                         p->pos_kp[i] * (ref->p_N[i] - m->p_N[i]);
     a1 = s->a_des_N[0];
     a2 = s->a_des_N[1];
     /* Small-angle inverse of eps1'' = -g (cos psi theta + sin psi phi), eps2'' = -g (sin psi theta - cos psi phi). */
-    s->euler_des_rad[0] = clampf((-sy * a1 + cy * a2) / g, -p->tilt_max_rad, p->tilt_max_rad);
-    s->euler_des_rad[1] = clampf(-(cy * a1 + sy * a2) / g, -p->tilt_max_rad, p->tilt_max_rad);
+    {
+        const oc_real inv_g = OC_R(1.0) / g;
+        s->euler_des_rad[0] = clampf((-sy * a1 + cy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
+        s->euler_des_rad[1] = clampf(-(cy * a1 + sy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
+    }
     s->euler_des_rad[2] = ref->yaw_rad;
     /* eps3'' = g - U1 cos(phi) cos(theta) / m  (NED: positive a_des,z is downwards). */
     thrust = p->mass_kg * (g - s->a_des_N[2]);
     if (p->tilt_compensation) {
-        float tilt = cosf(m->euler_rad[0]) * cosf(m->euler_rad[1]);
-        if (tilt < 0.5f) tilt = 0.5f;
+        oc_real tilt = m->tilt_cos;
+        if (tilt < OC_R(0.5)) tilt = OC_R(0.5);
         thrust /= tilt;
     }
-    s->U[0] = thrust > 0.0f ? thrust : 0.0f;
+    s->U[0] = thrust > OC_R(0.0) ? thrust : OC_R(0.0);
 }
 
-void oc_fc_attitude_law(const oc_fc_params *p, const float euler_des[3], const float euler[3],
-                        const float omega_B[3], float U234[3])
+void oc_fc_attitude_law(const oc_fc_params *p, const oc_real euler_des[3], const oc_real euler[3],
+                        const oc_real omega_B[3], oc_real U234[3])
 {
-    float err[3];
+    oc_real err[3];
     int i;
     for (i = 0; i < 3; ++i) err[i] = euler[i] - euler_des[i];
     err[2] = oc_fc_wrap_pi(err[2]);
@@ -68,10 +79,10 @@ void oc_fc_attitude_law(const oc_fc_params *p, const float euler_des[3], const f
         break;
     case OC_LAW_LQR: {
         /* The LQR state uses Euler-angle rates, from the body rates by the exact kinematics of section III. */
-        const float sr = sinf(euler[0]), cr = cosf(euler[0]);
-        const float cp = cosf(euler[1]), tp = tanf(euler[1]);
-        const float a = sr * omega_B[1] + cr * omega_B[2];
-        float x[6];
+        const oc_real sr = OC_SIN(euler[0]), cr = OC_COS(euler[0]);
+        const oc_real cp = OC_COS(euler[1]), tp = OC_TAN(euler[1]);
+        const oc_real a = sr * omega_B[1] + cr * omega_B[2];
+        oc_real x[6];
         int j;
         x[0] = err[0];
         x[1] = omega_B[0] + a * tp;
@@ -80,7 +91,7 @@ void oc_fc_attitude_law(const oc_fc_params *p, const float euler_des[3], const f
         x[4] = err[2];
         x[5] = a / cp;
         for (i = 0; i < 3; ++i) {
-            float u = 0.0f;
+            oc_real u = OC_R(0.0);
             for (j = 0; j < 6; ++j) u -= p->lqr_K[i][j] * x[j];
             U234[i] = u;
         }
@@ -100,6 +111,5 @@ void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc
     oc_fc_attitude_law(p, s->euler_des_rad, m->euler_rad, m->omega_B, s->U + 1);
     oc_alloc_solve(&p->alloc, &c->alloc, s->U, &r);
     for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = r.rotor_speed_rad_s[i];
-    for (i = 0; i < 4; ++i) s->U_achieved[i] = r.U_achieved[i];
     s->saturation = r.saturation;
 }

@@ -36,6 +36,24 @@ typedef struct {
     double gear_friction_coeff;       /* Coulomb friction coefficient, regularised */
     double gear_tilt_stiffness_nm_rad;/* levelling torque of the legs, per rad of tilt */
     double gear_tilt_damping_nm_s_rad;/* rotational damping while in contact */
+    /* Power: ESCs (Omega = k_v V u, u from the pulse width) and the battery */
+    double esc_speed_per_volt_rad_s_v[5];
+    double esc_pwm_min_us;
+    double esc_pwm_max_us;
+    double battery_cells;
+    double battery_cell_full_v;
+    double battery_cell_empty_v;
+    double battery_capacity_c;        /* coulombs (mAh x 3.6) */
+    double battery_resistance_ohm;    /* internal resistance of the pack */
+    double drive_efficiency;          /* shaft power / electrical power */
+    /* IMU (MPU-6000 class): white noise densities, residual biases, bias random walks */
+    double imu_gyro_noise_rad_s_rthz;
+    double imu_gyro_bias_rad_s[3];
+    double imu_gyro_bias_walk_rad_s_rts;
+    double imu_accel_noise_m_s2_rthz;
+    double imu_accel_bias_m_s2[3];
+    double imu_accel_bias_walk_m_s2_rts;
+    double imu_heading_noise_rad;     /* magnetometer heading, per sample */
 } oc_vehicle_params;
 
 typedef struct {

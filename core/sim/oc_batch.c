@@ -21,8 +21,8 @@ static void run_one(const oc_run_config *cfg, const oc_batch *b, long i, double 
     oc_run_state st;
     const oc_vehicle_params *vp = b->vehicle + i * b->vehicle_stride;
     const oc_vehicle_cache *vc = b->vehicle_cache + i * b->vehicle_stride;
-    const oc_fc_params *fp = b->fc + i * b->fc_stride;
-    const oc_fc_cache *fcc = b->fc_cache + i * b->fc_stride;
+    const oc_flight_params *fp = b->fc + i * b->fc_stride;
+    const oc_flight_cache *fcc = b->fc_cache + i * b->fc_stride;
     int ch, k;
 
     c.seed = b->seed[i];
@@ -41,7 +41,7 @@ static void run_one(const oc_run_config *cfg, const oc_batch *b, long i, double 
     }
     c.reference = b->reference + i * b->reference_stride;
     memcpy(x, b->x0 + i * b->x0_stride, sizeof(double) * OC_NX_SIM);
-    oc_closed_loop_start(&c, x, &st);
+    oc_closed_loop_start(vp, &c, x, &st);
     oc_closed_loop_advance(vp, vc, fp, fcc, &c, x, &st, c.n_steps, log);
     oc_closed_loop_metrics(&c, &st, metrics);
 }

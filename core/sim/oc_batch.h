@@ -16,8 +16,8 @@ typedef struct {
     const oc_vehicle_params *vehicle;       /* vehicle[i * vehicle_stride]; stride 0: all share one */
     const oc_vehicle_cache *vehicle_cache;
     long vehicle_stride;
-    const oc_fc_params *fc;                 /* fc[i * fc_stride] */
-    const oc_fc_cache *fc_cache;
+    const oc_flight_params *fc;             /* fc[i * fc_stride] */
+    const oc_flight_cache *fc_cache;
     long fc_stride;
     const uint64_t *seed;                   /* n noise seeds */
     const double *noise_scale;              /* n multipliers of the configured noise, or NULL for 1 */

@@ -10,20 +10,24 @@ static void measure(const double x[OC_NX_SIM], const oc_run_config *cfg, oc_rng 
     int k;
     if (position) {
         for (k = 0; k < 3; ++k) {
-            m->p_N[k] = (float)(x[OC_X_POS + k] + cfg->noise_std_pos_m * oc_rng_normal(rng));
-            m->v_N[k] = (float)(x[OC_X_VEL + k] + cfg->noise_std_vel_m_s * oc_rng_normal(rng));
+            m->p_N[k] = (oc_real)(x[OC_X_POS + k] + cfg->noise_std_pos_m * oc_rng_normal(rng));
+            m->v_N[k] = (oc_real)(x[OC_X_VEL + k] + cfg->noise_std_vel_m_s * oc_rng_normal(rng));
         }
     } else {
         double e[3];
         oc_euler_from_quat(x + OC_X_QUAT, e);
+        double em[3];
         for (k = 0; k < 3; ++k) {
-            m->euler_rad[k] = (float)(e[k] + cfg->noise_std_att_rad * oc_rng_normal(rng));
-            m->omega_B[k] = (float)(x[OC_X_RATE + k] + cfg->noise_std_rate_rad_s * oc_rng_normal(rng));
+            em[k] = e[k] + cfg->noise_std_att_rad * oc_rng_normal(rng);
+            m->euler_rad[k] = (oc_real)em[k];
+            m->omega_B[k] = (oc_real)(x[OC_X_RATE + k] + cfg->noise_std_rate_rad_s * oc_rng_normal(rng));
         }
+        m->tilt_cos = (oc_real)(cos(em[0]) * cos(em[1]));
     }
 }
 
 /* Ideal actuators: the plant's rotor and fan states take their saturated commands at once. */
+
 static void apply_ideal(const oc_vehicle_params *vp, const oc_actuator_cmd *cmd, double x[OC_NX_SIM])
 {
     int i;
@@ -33,11 +37,16 @@ static void apply_ideal(const oc_vehicle_params *vp, const oc_actuator_cmd *cmd,
         x[OC_X_FAN + i] = oc_clamp(cmd->fan_angle_rad[i], vp->fan_angle_min_rad, vp->fan_angle_max_rad);
 }
 
-static void log_row(double *row, double t, const double x[OC_NX_SIM], const double e[3], const oc_fc_state *s,
-                    const double *ref, const oc_actuator_cmd *cmd)
+static void log_row(double *row, double t, const double x[OC_NX_SIM], const double e[3], const oc_run_state *st,
+                    const double *ref)
 {
+    const oc_fc_state *s = &st->fc;
+    const oc_actuator_cmd *cmd = &st->cmd;
     int k;
     row[OC_LOG_T] = t;
+    for (k = 0; k < 3; ++k) row[OC_LOG_EULER_USED + k] = st->meas.euler_rad[k];
+    row[OC_LOG_BATTERY_V] = st->battery_v;
+    for (k = 0; k < 5; ++k) row[OC_LOG_PWM + k] = st->pwm_us[k];
     for (k = 0; k < 3; ++k) {
         row[OC_LOG_POS + k] = x[OC_X_POS + k];
         row[OC_LOG_VEL + k] = x[OC_X_VEL + k];
@@ -51,7 +60,7 @@ static void log_row(double *row, double t, const double x[OC_NX_SIM], const doub
     row[OC_LOG_REF_YAW] = ref[9];
     for (k = 0; k < 4; ++k) {
         row[OC_LOG_U + k] = s->U[k];
-        row[OC_LOG_U_ACHIEVED + k] = s->U_achieved[k];
+        row[OC_LOG_U_ACHIEVED + k] = st->U_achieved[k];
         row[OC_LOG_QUAT + k] = x[OC_X_QUAT + k];
     }
     for (k = 0; k < 5; ++k) {
@@ -68,7 +77,7 @@ static void sample(oc_run_state *st, const oc_run_config *cfg, double t, const d
     double e[3];
     oc_euler_from_quat(x + OC_X_QUAT, e);
     oc_metrics_sample(&st->metrics, x + OC_X_POS, ref, e, st->fc.U);
-    if (row) log_row(row, t, x, e, &st->fc, ref, &st->cmd);
+    if (row) log_row(row, t, x, e, st, ref);
 }
 
 void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out)
@@ -79,8 +88,10 @@ void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc
                       st->summary.diverged, out);
 }
 
-void oc_closed_loop_start(const oc_run_config *cfg, const double x[OC_NX_SIM], oc_run_state *st)
+void oc_closed_loop_start(const oc_vehicle_params *vp, const oc_run_config *cfg, const double x[OC_NX_SIM],
+                          oc_run_state *st)
 {
+    double current;
     int i;
     oc_rng_seed(&st->rng, cfg->seed);
     oc_fc_reset(&st->fc);
@@ -97,16 +108,68 @@ void oc_closed_loop_start(const oc_run_config *cfg, const double x[OC_NX_SIM], o
     st->summary.attitude_updates = 0;
     st->summary.saturated_updates = 0;
     st->summary.diverged = 0;
+    oc_flight_reset(&st->flight);
+    oc_imu_reset(vp, &st->imu);
+    st->battery.charge_used_c = 0.0;
+    oc_battery_output(vp, &st->battery, x + OC_X_ROTOR, &st->battery_v, &current);
+    for (i = 0; i < 5; ++i) st->pwm_us[i] = 0;
+    for (i = 0; i < 4; ++i) st->U_achieved[i] = OC_R(0.0);
+    st->record = 0;
+    st->record_capacity = 0;
+    st->record_count = 0;
     oc_metrics_begin(&st->metrics, cfg->reference, cfg->n_reference, x + OC_X_POS,
                      (double)cfg->log_every * cfg->dt_s);
     /* The position loop's tilt compensation reads the attitude measurement: take one before it runs. */
     measure(x, cfg, &st->rng, 0, &st->meas);
 }
 
-long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_fc_params *fp,
-                            const oc_fc_cache *fcache, const oc_run_config *cfg, double x[OC_NX_SIM],
+/* IMU mode: one tick of the vehicle's own flight step on simulated IMU samples. */
+static void imu_tick(const oc_vehicle_params *vp, const oc_flight_params *fp, const oc_flight_cache *fcache,
+                     const oc_run_config *cfg, oc_plant_inputs *in, double t, double x[OC_NX_SIM], oc_run_state *st)
+{
+    double xdot[OC_NX_SIM], d1[3] = {0.0, 0.0, 0.0}, d2[3] = {0.0, 0.0, 0.0};
+    oc_imu_sample imu;
+    oc_flight_sensors sensors;
+    oc_flight_output out;
+    int k;
+    if (cfg->disturbance) oc_disturbance_eval(cfg->disturbance, t, d1, d2);
+    for (k = 0; k < 3; ++k) {
+        in->stage_disturbance[0][k] = d1[k];
+        in->stage_disturbance[0][3 + k] = d2[k];
+    }
+    oc_sim_derivative(in, 0, t, x, xdot);
+    oc_imu_sample_state(vp, &st->imu, &st->rng, x, xdot, cfg->dt_s * cfg->attitude_every, &imu);
+    for (k = 0; k < 3; ++k) {
+        sensors.gyro_B[k] = (oc_real)imu.gyro_B[k];
+        sensors.accel_B[k] = (oc_real)imu.accel_B[k];
+        sensors.p_N[k] = st->meas.p_N[k];   /* the latest position fix (taken at position ticks) */
+        sensors.v_N[k] = st->meas.v_N[k];
+    }
+    sensors.heading_rad = (oc_real)imu.heading_rad;
+    sensors.heading_valid = 1;
+    sensors.battery_v = (oc_real)st->battery_v;
+    st->flight.fc = st->fc;
+    oc_flight_step(fp, fcache, &st->flight, &sensors, &st->ref, &out);
+    if (st->record && st->record_count < st->record_capacity) {
+        oc_flight_record *r = st->record + st->record_count++;
+        r->sensors = sensors;
+        r->ref = st->ref;
+        r->out = out;
+    }
+    st->fc = st->flight.fc;
+    for (k = 0; k < 3; ++k) {
+        st->meas.euler_rad[k] = st->flight.meas.euler_rad[k];
+        st->meas.omega_B[k] = st->flight.meas.omega_B[k];
+    }
+    st->meas.tilt_cos = st->flight.meas.tilt_cos;
+    for (k = 0; k < 5; ++k) st->pwm_us[k] = out.pwm_us[k];
+}
+
+long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
+                            const oc_flight_cache *fcache, const oc_run_config *cfg, double x[OC_NX_SIM],
                             oc_run_state *st, long n_steps, double *log)
 {
+    double current;
     oc_plant_inputs in;
     const long k_before = st->k;
     long end = st->k + n_steps, rows = 0;
@@ -128,29 +191,41 @@ long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache 
             ++st->ref_index;
             row = cfg->reference + OC_REF_NCOL * st->ref_row;
             for (i = 0; i < 3; ++i) {
-                st->ref.p_N[i] = (float)row[i];
-                st->ref.v_N[i] = (float)row[3 + i];
-                st->ref.a_N[i] = (float)row[6 + i];
+                st->ref.p_N[i] = (oc_real)row[i];
+                st->ref.v_N[i] = (oc_real)row[3 + i];
+                st->ref.a_N[i] = (oc_real)row[6 + i];
             }
-            st->ref.yaw_rad = (float)row[9];
+            st->ref.yaw_rad = (oc_real)row[9];
             measure(x, cfg, &st->rng, 1, &st->meas);
-            oc_fc_position_update(fp, &st->ref, &st->meas, &st->fc);
+            if (cfg->sensors == OC_SENSORS_PAPER) oc_fc_position_update(&fp->fc, &st->ref, &st->meas, &st->fc);
         }
         if (cfg->disarm_step >= 0 && k >= cfg->disarm_step) {
             for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = 0.0;
         } else if (k % cfg->attitude_every == 0) {
-            measure(x, cfg, &st->rng, 0, &st->meas);
-            oc_fc_attitude_update(fp, fcache, &st->meas, &st->fc);
-            for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = (double)st->fc.rotor_speed_rad_s[i];
+            if (cfg->sensors == OC_SENSORS_IMU) {
+                imu_tick(vp, fp, fcache, cfg, &in, t, x, st);
+            } else {
+                measure(x, cfg, &st->rng, 0, &st->meas);
+                oc_fc_attitude_update(&fp->fc, &fcache->fc, &st->meas, &st->fc);
+                oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
+            }
+            if (cfg->actuators == OC_ACTUATORS_ESC) {
+                oc_esc_speeds(vp, st->pwm_us, st->battery_v, st->cmd.rotor_speed_rad_s);
+            } else {
+                for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = (double)st->fc.rotor_speed_rad_s[i];
+            }
+            oc_alloc_achieved(&fp->fc.alloc, st->fc.rotor_speed_rad_s, st->U_achieved);
             ++st->summary.attitude_updates;
             if (st->fc.saturation) ++st->summary.saturated_updates;
         }
-        if (cfg->ideal_actuators) apply_ideal(vp, &st->cmd, x);
+        if (cfg->actuators == OC_ACTUATORS_IDEAL) apply_ideal(vp, &st->cmd, x);
         if (k % cfg->log_every == 0) {
             sample(st, cfg, t, x, log ? log + OC_LOG_NCOL * rows : 0);
             if (log) ++rows;
         }
         oc_sim_step(&in, t, cfg->dt_s, x);
+        oc_battery_output(vp, &st->battery, x + OC_X_ROTOR, &st->battery_v, &current);
+        st->battery.charge_used_c += current * cfg->dt_s;
         st->summary.steps_done = k + 1;
         if (!(fabs(x[OC_X_POS + 2]) < 1e6) || x[OC_X_QUAT] != x[OC_X_QUAT]) st->summary.diverged = 1;
     }

@@ -13,7 +13,9 @@
 #include <stdint.h>
 #include "oc_actuators.h"
 #include "oc_disturbance.h"
-#include "oc_fc.h"
+#include "oc_flight.h"
+#include "oc_imu.h"
+#include "oc_power.h"
 #include "oc_metrics.h"
 #include "oc_state.h"
 #include "oc_rng.h"
@@ -40,7 +42,18 @@
 #define OC_LOG_FAN 41
 #define OC_LOG_SAT 44
 #define OC_LOG_QUAT 45
-#define OC_LOG_NCOL 49
+#define OC_LOG_EULER_USED 49         /* the attitude the controller used: measured (paper) or estimated (IMU) */
+#define OC_LOG_BATTERY_V 52
+#define OC_LOG_PWM 53
+#define OC_LOG_NCOL 58
+
+/* Where the attitude loop's attitude comes from. */
+#define OC_SENSORS_PAPER 0          /* true Euler angles and rates plus white noise (section V) */
+#define OC_SENSORS_IMU 1            /* gyro + accelerometer + heading -> oc_estimator, as on the vehicle */
+/* What drives the rotors. */
+#define OC_ACTUATORS_LAG 0          /* speed commands, first-order motor lags */
+#define OC_ACTUATORS_IDEAL 1        /* speed commands reached at once (the paper's simulations) */
+#define OC_ACTUATORS_ESC 2          /* pulse widths -> ESC speed from battery voltage, then the lags */
 
 typedef struct {
     double dt_s;
@@ -55,8 +68,8 @@ typedef struct {
     uint64_t seed;
     double fan_angle_cmd_rad[3];
     long disarm_step;               /* from this step on the rotors are commanded to 0; < 0: never */
-    int ideal_actuators;            /* 1: rotor speeds and fan angles jump to their (saturated) commands,
-                                       as in the paper's simulations; 0: first-order lags and servo model */
+    int actuators;                  /* OC_ACTUATORS_* */
+    int sensors;                    /* OC_SENSORS_* */
     const oc_disturbance *disturbance;  /* NULL: none */
     const double *reference;            /* n_reference rows of OC_REF_NCOL */
     long n_reference;
@@ -68,6 +81,13 @@ typedef struct {
     long saturated_updates;         /* attitude updates whose allocation saturated */
     int diverged;                   /* 1 if the state became non-finite (run stopped) */
 } oc_run_summary;
+
+/* One attitude tick of the flight code in IMU mode: what it was given and what it commanded. */
+typedef struct {
+    oc_flight_sensors sensors;
+    oc_fc_reference ref;
+    oc_flight_output out;
+} oc_flight_record;
 
 /* Everything a run carries from one step to the next, so that it can be advanced in pieces. */
 typedef struct {
@@ -83,10 +103,21 @@ typedef struct {
     long ref_row;                   /* reference row in use */
     oc_run_summary summary;
     oc_metrics_acc metrics;
+    oc_flight_state flight;         /* IMU mode: estimator and the flight code's own state */
+    oc_imu_state imu;
+    oc_battery_state battery;
+    double battery_v;
+    uint16_t pwm_us[5];
+    oc_real U_achieved[4];          /* E Omega^2 of the commanded speeds (reporting) */
+    oc_flight_record *record;       /* IMU mode: the first record_capacity ticks are kept here (NULL: none) */
+    long record_capacity;
+    long record_count;
 } oc_run_state;
 
-/* Prepares a run from plant state x (rotor commands start at the current rotor speeds). */
-void oc_closed_loop_start(const oc_run_config *cfg, const double x[OC_NX_SIM], oc_run_state *st);
+/* Prepares a run from plant state x (rotor commands start at the current rotor speeds). Leaves st->record
+ * NULL; set it (and record_capacity) after this call to keep the flight code's inputs and outputs. */
+void oc_closed_loop_start(const oc_vehicle_params *vp, const oc_run_config *cfg, const double x[OC_NX_SIM],
+                          oc_run_state *st);
 
 /* The run's metrics so far (complete once st->k == cfg->n_steps or the run diverged). */
 void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out);
@@ -96,8 +127,8 @@ void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc
  * to log (OC_LOG_NCOL doubles each; NULL for none). The row at t = n_steps dt is written when the run ends
  * on a logging step. Returns the number of rows written. A full run writes n_steps / log_every + 1 rows.
  */
-long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_fc_params *fp,
-                            const oc_fc_cache *fcache, const oc_run_config *cfg, double x[OC_NX_SIM],
+long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
+                            const oc_flight_cache *fcache, const oc_run_config *cfg, double x[OC_NX_SIM],
                             oc_run_state *st, long n_steps, double *log);
 
 #endif

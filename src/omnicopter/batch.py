@@ -19,7 +19,6 @@ import numpy as np
 
 from ._core import ffi, lib
 from ._schema import Field, load_toml, validate
-from .controllers import FlightController
 from .errors import InputFileError
 from .params import Vehicle, load_vehicle
 from .progress import Progress
@@ -227,7 +226,7 @@ def simulate_batch(vehicle: Vehicle | str, scenario: Scenario | str, n: int = No
     rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([int(seed), 1])))
     drawn = (perturb or Perturbation()).draw(n, rng)
 
-    fc = FlightController.create(v, controller or sc.controller_law, None, **sc.gain_overrides())
+    fc = sc.flight_controller(v, controller)
     cfg, keep = run_config(sc, 0, noise, disturbance)
     x0 = initial_state(v, sc)
 

@@ -133,6 +133,28 @@ def _cmd_gains(args) -> int:
     return 0
 
 
+def _cmd_export_gains(args) -> int:
+    from .export import flight_params_header
+    from .params import load_vehicle
+    from .results import atomic_write
+    from .scenario import load_scenario
+
+    vehicle = load_vehicle(args.vehicle)
+    scenario = load_scenario(args.scenario)
+    fc = scenario.flight_controller(vehicle, args.controller)
+    command = (f"omnicopter export-gains --vehicle {args.vehicle} --scenario {args.scenario} "
+               f"--controller {fc.law}")
+    text = flight_params_header(fc, command)
+    if args.out:
+        out = Path(args.out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write(out, lambda tmp: tmp.write_text(text))
+        print(f"wrote {out}")
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
 def _cmd_reproduce(args) -> int:
     from . import reproduce
 
@@ -202,6 +224,18 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
     s.add_argument("--json", action="store_true", help="print one JSON object; its K is the 3 x 6 gain matrix")
     s.set_defaults(func=_cmd_gains)
+
+    s = sub.add_parser("export-gains", help="write the flight code's parameter block as a C header",
+                       description="Write the generated, labelled C header (oc_params_generated.h) with the "
+                                   "flight parameters the simulator flies: vehicle constants, control law and "
+                                   "gains, allocation, estimator, motor map, loop rates. The firmware builds "
+                                   "include it (firmware/Makefile).")
+    s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
+    s.add_argument("--scenario", default="hover",
+                   help="scenario whose rates, estimator and gain overrides to use (default: %(default)s)")
+    s.add_argument("--controller", choices=["pd", "lyapunov", "lqr"], help="attitude law (default: the scenario's)")
+    s.add_argument("--out", help="output file (default: standard output)")
+    s.set_defaults(func=_cmd_export_gains)
 
     s = sub.add_parser("reproduce", help="reproduce the paper's simulations and write report.md",
                        description="Run the paper's simulations (K_c table, Fig. 3 with the three controllers, "

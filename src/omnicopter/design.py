@@ -19,6 +19,9 @@ import scipy.linalg
 
 from .params import Vehicle, load_vehicle
 
+#: Entries smaller than this, relative to a matrix's largest, are round-off of exact zeros.
+ROUND_OFF = 1e-12
+
 #: The paper's weights, section IV-C.
 PAPER_Q = np.diag([1.0, 0.001, 1.0, 0.001, 1.0, 0.001])
 PAPER_R = 0.01 * np.eye(3)
@@ -184,7 +187,8 @@ def equivalent_gains(vehicle: Vehicle | str, lqr_result: LQRResult | None = None
     ``k_{7+i} = b_i pd_kp_i``, ``k_{10+i} = b_i pd_kd_i``."""
     v = load_vehicle(vehicle)
     res = lqr_result or paper_lqr(v)
-    K = np.asarray(res.K)
+    K = np.array(res.K)
+    K[np.abs(K) < ROUND_OFF * np.abs(K).max()] = 0.0  # the CARE's round-off where the design is decoupled
     b = attitude_gains_b(v)
     kp = np.array([K[i, 2 * i] for i in range(3)])
     kd = np.array([K[i, 2 * i + 1] for i in range(3)])
@@ -210,4 +214,7 @@ def allocation_effectiveness(vehicle: Vehicle | str, fan_angles=None) -> np.ndar
     v = load_vehicle(vehicle)
     E = model.effectiveness(v, model.FANS_VERTICAL_RAD if fan_angles is None else fan_angles)
     l_roll, l_pitch = control_arms(v)
-    return np.vstack([-E[2], E[3] / l_roll, E[4] / l_pitch, E[5]])
+    E_U = np.vstack([-E[2], E[3] / l_roll, E[4] / l_pitch, E[5]])
+    # cos(90 deg) and sin(180 deg) leave ~1e-17 relative round-off where the geometry has exact zeros
+    E_U[np.abs(E_U) < ROUND_OFF * np.abs(E_U).max()] = 0.0
+    return E_U

@@ -75,10 +75,36 @@ VEHICLE_SCHEMA: dict[str, dict[str, Field]] = {
         "tilt_stiffness_nm_rad": F("float", "N m/rad", "levelling stiffness of the legs", min=0.0, max=1e5),
         "tilt_damping_nm_s_rad": F("float", "N m s/rad", "rotational damping in contact", min=0.0, max=1e4),
     },
+    "esc": {
+        "pwm_min_us": F("float", "us", "pulse width for zero throttle", min=500.0, max=2500.0),
+        "pwm_max_us": F("float", "us", "pulse width for full throttle", min=500.0, max=2500.0),
+        "central_speed_per_volt_rad_s_v": F("float", "rad/s/V", "central rotors: speed at full throttle per volt",
+                                            min=0.0, min_open=True, max=1e4),
+        "fan_speed_per_volt_rad_s_v": F("float", "rad/s/V", "fans: speed at full throttle per volt",
+                                        min=0.0, min_open=True, max=1e4),
+    },
+    "battery": {
+        "cells": F("int", "", "cells in series", min=1, max=14),
+        "cell_full_v": F("float", "V", "open-circuit voltage of a full cell", min=1.0, max=5.0),
+        "cell_empty_v": F("float", "V", "open-circuit voltage of an empty cell", min=1.0, max=5.0),
+        "capacity_mah": F("float", "mAh", "capacity of the pack(s) feeding the motors", min=1.0, max=1e6),
+        "internal_resistance_ohm": F("float", "ohm", "pack internal resistance", min=0.0, max=10.0),
+        "drive_efficiency": F("float", "", "rotor shaft power / battery power", min=0.05, max=1.0),
+    },
+    "imu": {
+        "gyro_noise_density_rad_s_rthz": F("float", "rad/s/sqrt(Hz)", "gyro white noise density", min=0.0, max=1.0),
+        "gyro_bias_rad_s": F("float[3]", "rad/s", "gyro bias left after calibration", min=-1.0, max=1.0),
+        "gyro_bias_walk_rad_s_rts": F("float", "rad/s/sqrt(s)", "gyro bias random walk", min=0.0, max=1.0),
+        "accel_noise_density_m_s2_rthz": F("float", "m/s^2/sqrt(Hz)", "accelerometer white noise density",
+                                           min=0.0, max=10.0),
+        "accel_bias_m_s2": F("float[3]", "m/s^2", "accelerometer bias left after calibration", min=-5.0, max=5.0),
+        "accel_bias_walk_m_s2_rts": F("float", "m/s^2/sqrt(s)", "accelerometer bias random walk", min=0.0, max=1.0),
+        "heading_noise_rad": F("float", "rad", "magnetometer heading noise per sample", min=0.0, max=1.0),
+    },
 }
 
 _ATTR_PREFIX = {"": "", "body": "", "geometry": "", "central_rotors": "central_", "fans": "fan_",
-                "fan_servos": "servo_", "landing_gear": "gear_"}
+                "fan_servos": "servo_", "landing_gear": "gear_", "esc": "esc_", "battery": "battery_", "imu": "imu_"}
 _BUILTIN_DIR = "vehicles"
 
 
@@ -130,6 +156,23 @@ class Vehicle:
     gear_friction_coefficient: float
     gear_tilt_stiffness_nm_rad: float
     gear_tilt_damping_nm_s_rad: float
+    esc_pwm_min_us: float
+    esc_pwm_max_us: float
+    esc_central_speed_per_volt_rad_s_v: float
+    esc_fan_speed_per_volt_rad_s_v: float
+    battery_cells: int
+    battery_cell_full_v: float
+    battery_cell_empty_v: float
+    battery_capacity_mah: float
+    battery_internal_resistance_ohm: float
+    battery_drive_efficiency: float
+    imu_gyro_noise_density_rad_s_rthz: float
+    imu_gyro_bias_rad_s: tuple[float, float, float]
+    imu_gyro_bias_walk_rad_s_rts: float
+    imu_accel_noise_density_m_s2_rthz: float
+    imu_accel_bias_m_s2: tuple[float, float, float]
+    imu_accel_bias_walk_m_s2_rts: float
+    imu_heading_noise_rad: float
     sources: dict[str, str] = field(default_factory=dict, compare=False, repr=False)
     source_file: str = field(default="", compare=False, repr=False)
 
@@ -143,6 +186,15 @@ class Vehicle:
     def rotor_speed_max_rad_s(self) -> tuple[float, ...]:
         """Upper speed limits of rotors 1..5 (paper numbering)."""
         return (self.central_speed_max_rad_s,) * 2 + (self.fan_speed_max_rad_s,) * 3
+
+    @property
+    def speed_per_volt_rad_s_v(self) -> tuple[float, ...]:
+        """ESC speed constants of rotors 1..5."""
+        return (self.esc_central_speed_per_volt_rad_s_v,) * 2 + (self.esc_fan_speed_per_volt_rad_s_v,) * 3
+
+    @property
+    def battery_empty_v(self) -> float:
+        return self.battery_cells * self.battery_cell_empty_v
 
     @property
     def weight_n(self) -> float:
@@ -176,6 +228,22 @@ class Vehicle:
         p.gear_friction_coeff = self.gear_friction_coefficient
         p.gear_tilt_stiffness_nm_rad = self.gear_tilt_stiffness_nm_rad
         p.gear_tilt_damping_nm_s_rad = self.gear_tilt_damping_nm_s_rad
+        p.esc_speed_per_volt_rad_s_v = list(self.speed_per_volt_rad_s_v)
+        p.esc_pwm_min_us = self.esc_pwm_min_us
+        p.esc_pwm_max_us = self.esc_pwm_max_us
+        p.battery_cells = self.battery_cells
+        p.battery_cell_full_v = self.battery_cell_full_v
+        p.battery_cell_empty_v = self.battery_cell_empty_v
+        p.battery_capacity_c = self.battery_capacity_mah * 3.6
+        p.battery_resistance_ohm = self.battery_internal_resistance_ohm
+        p.drive_efficiency = self.battery_drive_efficiency
+        p.imu_gyro_noise_rad_s_rthz = self.imu_gyro_noise_density_rad_s_rthz
+        p.imu_gyro_bias_rad_s = list(self.imu_gyro_bias_rad_s)
+        p.imu_gyro_bias_walk_rad_s_rts = self.imu_gyro_bias_walk_rad_s_rts
+        p.imu_accel_noise_m_s2_rthz = self.imu_accel_noise_density_m_s2_rthz
+        p.imu_accel_bias_m_s2 = list(self.imu_accel_bias_m_s2)
+        p.imu_accel_bias_walk_m_s2_rts = self.imu_accel_bias_walk_m_s2_rts
+        p.imu_heading_noise_rad = self.imu_heading_noise_rad
         return p
 
     @cached_property
@@ -226,6 +294,11 @@ def _check_physics(v: dict, file: str) -> None:
         if not lo < hi:
             raise InputFileError(file, f"{section}.speed_min_rad_s",
                                  f"{lo:g} is not below speed_max_rad_s = {hi:g}", f"< {hi:g} [rad/s]")
+    for section, lo_key, hi_key, unit in (("esc", "pwm_min_us", "pwm_max_us", "us"),
+                                          ("battery", "cell_empty_v", "cell_full_v", "V")):
+        lo, hi = v[section][lo_key], v[section][hi_key]
+        if not lo < hi:
+            raise InputFileError(file, f"{section}.{lo_key}", f"{lo:g} is not below {hi_key} = {hi:g}", f"< {hi:g} [{unit}]")
     lo, hi = v["fan_servos"]["angle_min_deg"], v["fan_servos"]["angle_max_deg"]
     if not lo < hi:
         raise InputFileError(file, "fan_servos.angle_min_deg", f"{lo:g} is not below angle_max_deg = {hi:g}",

@@ -44,6 +44,9 @@ for _names, _start, _unit in (
     (["alpha", "beta", "gamma"], _L.OC_LOG_FAN, "rad"),
     (["saturation"], _L.OC_LOG_SAT, "flags (1 thrust, 2 attitude, 4 clipped)"),
     (["qw", "qx", "qy", "qz"], _L.OC_LOG_QUAT, "1"),
+    (["roll_used", "pitch_used", "yaw_used"], _L.OC_LOG_EULER_USED, "rad (the attitude the controller used)"),
+    (["battery_v"], _L.OC_LOG_BATTERY_V, "V"),
+    ([f"pwm{i}" for i in range(1, 6)], _L.OC_LOG_PWM, "us"),
 ):
     for _n, _i in _cols(_names, _start).items():
         COLUMNS[_n] = (_i, _unit)
@@ -109,7 +112,9 @@ class SimResult:
         meta = {
             "vehicle": vehicle.name, "vehicle_file": vehicle.source_file, "scenario": scenario.name,
             "scenario_file": scenario.source_file, "controller": controller.law,
-            "gains": controller.gains.to_dict(), "seed": int(seed), "duration_s": scenario.duration_s,
+            "gains": controller.gains.to_dict(), "estimator": controller.estimator.to_dict(),
+            "sensors": scenario["sensors"]["attitude"], "actuators": scenario["actuators"]["model"],
+            "seed": int(seed), "duration_s": scenario.duration_s,
             "rates_hz": dict(scenario["rates"]), "noise": noise, "disturbance": disturbance,
             "diverged": metrics["diverged"], "versions": versions(),
         }

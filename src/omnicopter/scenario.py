@@ -51,8 +51,17 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
     },
     "actuators": {
         "model": F("str", "", "ideal: rotors and fans follow their commands at once, as in the paper's simulations;"
-                   " lag: first-order motor lags and the servo model of the vehicle file",
-                   choices=("ideal", "lag"), default="lag"),
+                   " lag: first-order motor lags and the servo model of the vehicle file; esc: the flight code's"
+                   " pulse widths through the ESC and battery model, then the lags",
+                   choices=("ideal", "lag", "esc"), default="lag"),
+    },
+    "sensors": {
+        "attitude": F("str", "", "paper: true attitude and rates plus white noise (section V); imu: gyro, "
+                      "accelerometer and magnetometer of the vehicle file through the flight code's estimator",
+                      choices=("paper", "imu"), default="paper"),
+        "estimator_kp": F("float", "1/s", "Mahony proportional gain", min=0.0, max=100.0, default=1.0),
+        "estimator_ki": F("float", "1/s^2", "Mahony integral (gyro bias) gain", min=0.0, max=100.0, default=0.05),
+        "heading_gain": F("float", "", "weight of the magnetometer heading", min=0.0, max=100.0, default=0.5),
     },
     "rates": {
         "physics_hz": F("float", "Hz", "RK4 step rate", min=10.0, max=1e6, default=1000.0),
@@ -131,6 +140,18 @@ class Scenario:
         out["tilt_compensation"] = c["tilt_compensation"]
         return out
 
+    def flight_controller(self, vehicle, law: str | None = None, gains=None, **gain_overrides):
+        """The :class:`~omnicopter.controllers.FlightController` this scenario flies: its law (or ``law``), its
+        gain overrides, loop rates and estimator gains."""
+        from .controllers import EstimatorGains, FlightController
+
+        s = self.sections["sensors"]
+        est = EstimatorGains(kp=s["estimator_kp"], ki=s["estimator_ki"], heading_gain=s["heading_gain"])
+        return FlightController.create(vehicle, law or self.controller_law, gains, estimator=est,
+                                       attitude_hz=self.sections["rates"]["attitude_hz"],
+                                       position_hz=self.sections["rates"]["position_hz"],
+                                       **{**self.gain_overrides(), **gain_overrides})
+
     def reference(self):
         """The reference trajectory object (:mod:`omnicopter.trajectories`)."""
         r = self.sections["reference"]
@@ -182,9 +203,10 @@ def _from_dict(data: dict, file: str) -> Scenario:
         if rates[name] > rates["physics_hz"] or abs(ratio - round(ratio)) > 1e-9 * ratio:
             raise InputFileError(file, f"rates.{name}", f"{rates[name]:g} Hz does not divide physics_hz = "
                                  f"{rates['physics_hz']:g} Hz", "physics_hz / N for a whole N >= 1")
-    if rates["position_hz"] > rates["attitude_hz"]:
-        raise InputFileError(file, "rates.position_hz", "the position loop cannot run faster than the attitude loop",
-                             f"<= attitude_hz = {rates['attitude_hz']:g} Hz")
+    ratio = rates["attitude_hz"] / rates["position_hz"]
+    if rates["position_hz"] > rates["attitude_hz"] or abs(ratio - round(ratio)) > 1e-9 * ratio:
+        raise InputFileError(file, "rates.position_hz", f"{rates['position_hz']:g} Hz does not divide attitude_hz = "
+                             f"{rates['attitude_hz']:g} Hz", "attitude_hz / N for a whole N >= 1")
     return Scenario(top["name"], top["description"], top["duration_s"], v, file)
 
 

@@ -12,7 +12,6 @@ import numpy as np
 
 from . import model
 from ._core import ffi, lib
-from .controllers import FlightController
 from .design import Gains
 from .progress import Progress
 from .params import Vehicle, load_vehicle
@@ -77,7 +76,9 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     cfg.fan_angle_cmd_rad = [math.radians(scenario["controller"]["fan_angle_deg"])] * 3
     disarm = scenario["reference"]["disarm_at_s"]
     cfg.disarm_step = int(round(disarm / dt)) if disarm >= 0 else -1
-    cfg.ideal_actuators = int(scenario["actuators"]["model"] == "ideal")
+    cfg.actuators = {"lag": lib.OC_ACTUATORS_LAG, "ideal": lib.OC_ACTUATORS_IDEAL,
+                     "esc": lib.OC_ACTUATORS_ESC}[scenario["actuators"]["model"]]
+    cfg.sensors = {"paper": lib.OC_SENSORS_PAPER, "imu": lib.OC_SENSORS_IMU}[scenario["sensors"]["attitude"]]
     dist_on = scenario["disturbance"]["enabled"] if disturbance is None else disturbance
     dist = _disturbance(scenario) if dist_on else ffi.NULL
     cfg.disturbance = dist
@@ -88,7 +89,8 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
 
 def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str | None = None, seed: int = 0,
              gains: Gains | None = None, noise: bool | None = None, disturbance: bool | None = None,
-             actuators: str | None = None, progress: bool = False, **gain_overrides) -> SimResult:
+             actuators: str | None = None, progress: bool = False, record_ticks: int = 0,
+             **gain_overrides) -> SimResult:
     """Fly ``scenario`` with ``vehicle`` and return the logged result.
 
     Parameters
@@ -107,20 +109,27 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
         Override the scenario's actuator model.
     progress : bool
         Show a progress bar on standard error when the run takes longer than a second.
+    record_ticks : int
+        IMU mode: keep the flight code's inputs and outputs of its first ``record_ticks`` attitude ticks in
+        ``result.flight_record`` (a cffi array of ``oc_flight_record``), for replay on the firmware targets.
     """
     v = load_vehicle(vehicle)
     sc = load_scenario(scenario)
     if actuators is not None:
         sc = sc.replace(actuators={"model": actuators})
     law = controller or sc.controller_law
-    overrides = {**sc.gain_overrides(), **gain_overrides}
-    fc = FlightController.create(v, law, gains, **overrides)
+    fc = sc.flight_controller(v, law, gains, **gain_overrides)
     cfg, keep = run_config(sc, seed, noise, disturbance)
     x = initial_state(v, sc)
     log = np.zeros((cfg.n_steps // cfg.log_every + 1, lib.OC_LOG_NCOL))
     st = ffi.new("oc_run_state *")
     x_c, log_c = ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", log)
-    lib.oc_closed_loop_start(cfg, x_c, st)
+    lib.oc_closed_loop_start(v.c_params, cfg, x_c, st)
+    record = ffi.new("oc_flight_record[]", record_ticks) if record_ticks else ffi.NULL
+    if record_ticks:
+        if sc["sensors"]["attitude"] != "imu":
+            raise ValueError("record_ticks needs a scenario with [sensors] attitude = \"imu\"")
+        st.record, st.record_capacity = record, record_ticks
     chunk = max(1, int(round(CHUNK_S / cfg.dt_s)))
     rows = 0
     with Progress(cfg.n_steps, f"{sc.name} ({law})", enabled=progress) as bar:
@@ -131,8 +140,13 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
     metrics = ffi.new("oc_run_metrics *")
     lib.oc_closed_loop_metrics(cfg, st, metrics)
     flags = {"noise": bool(cfg.noise_std_pos_m or cfg.noise_std_att_rad), "disturbance": keep[0] != ffi.NULL}
-    return SimResult.from_log(log[:rows], vehicle=v, scenario=sc, controller=fc, seed=seed, **flags,
-                              metrics=metrics_dict(metrics[0]))
+    result = SimResult.from_log(log[:rows], vehicle=v, scenario=sc, controller=fc, seed=seed, **flags,
+                                metrics=metrics_dict(metrics[0]))
+    if record_ticks:
+        result.flight_record = record          # cffi array; the first flight_record_count entries are filled
+        result.flight_record_count = int(st.record_count)
+        result.controller = fc
+    return result
 
 
 #: Metric names, in the order of the C struct oc_run_metrics.

@@ -1,0 +1,181 @@
+"""Flight code on the vehicle's chips: AVR cycles under simavr, Cortex-M4F instructions under QEMU, flash/RAM.
+
+    python benchmarks/firmware_cycles.py [--json] [--ticks N] [--build DIR]
+
+1. Records N consecutive attitude ticks (default 250, one second) of the flight code in the simulator: the
+   `point-to-point` scenario flown on the IMU -> estimator -> controller path with ESC commands, so the ticks
+   include the start's saturated allocations, position-loop ticks and steady flight. Writes the parameter
+   block (omnicopter export-gains) and the recording as headers.
+2. Builds core/fc unchanged for the ATmega2560 (avr-gcc -Os) and the Cortex-M4F (arm-none-eabi-gcc, hard
+   float) with firmware/Makefile: the APM2 flight image, the M4F flight image, and a replay image per chip.
+3. AVR: runs the replay image under simavr (firmware/host/simavr_cycles.c) reading simavr's cycle counter at
+   the firmware's GPIOR0 markers; checks the counting chain on code of known length (4001 cycles) and the
+   marker overhead (2 cycles); compares the pulse widths the AVR commanded with the simulator's, tick by tick.
+   Cortex-M4F: runs its replay image in qemu-system-arm (mps2-an386) with one instruction per block and counts
+   the executed instructions between its markers (QEMU counts instructions, not cycles), checked on a loop
+   of known length.
+4. Prints a table, or with --json one object:
+   {"atmega2560": {"cycles_min", "cycles_max", "flash_bytes", "ram_bytes", ...},
+    "cortex_m4f": {"instructions_min", "instructions_max", "flash_bytes", "ram_bytes", ...}}.
+   Exits 1 if the chain check fails, the AVR's commands differ from the simulator's by more than 1 us, or
+   the slowest unsaturated step no longer fits the generated attitude-loop period (BOUND below).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+F_CPU_HZ = 16_000_000
+AVR_CALIBRATION_CYCLES = 4001          # 1000-pass SBIW/BRNE loop with its two LDI (firmware/bench/avr/target.h)
+M4F_CALIBRATION_INSTRUCTIONS = 2001    # MOV + 1000 x (SUBS, BNE) (firmware/bench/m4f/target.h)
+PWM_TOLERANCE_US = 1
+
+
+def record(ticks: int, gen: Path) -> dict:
+    from omnicopter import load_scenario, simulate
+    from omnicopter.export import flight_params_header, recorded_flight_header
+
+    sc = load_scenario("point-to-point").replace(sensors={"attitude": "imu"}, actuators={"model": "esc"})
+    res = simulate("stevens2012", sc, "pd", seed=1, record_ticks=ticks)
+    gen.mkdir(parents=True, exist_ok=True)
+    cmd = "python benchmarks/firmware_cycles.py"
+    (gen / "oc_params_generated.h").write_text(flight_params_header(res.controller, cmd))
+    (gen / "oc_recorded_flight.h").write_text(recorded_flight_header(res.flight_record, res.flight_record_count, cmd))
+    rec = res.flight_record
+    n = res.flight_record_count
+    return {"pwm": np.array([[rec[i].out.pwm_us[k] for k in range(5)] for i in range(n)]),
+            "saturated": np.array([rec[i].out.saturation != 0 for i in range(n)]),
+            "attitude_hz": res.controller.attitude_hz}
+
+
+def build(build: Path, gen: Path) -> None:
+    subprocess.run(["make", "-s", "-C", str(ROOT / "firmware"), f"BUILD={build}", f"GEN={gen}", "all"], check=True)
+
+
+def sizes_avr(elf: Path) -> dict:
+    out = subprocess.run(["avr-size", "-A", str(elf)], capture_output=True, text=True, check=True).stdout
+    sec = {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\.\w+)\s+(\d+)", out, re.M)}
+    return {"flash_bytes": sec.get(".text", 0) + sec.get(".data", 0), "ram_bytes": sec.get(".data", 0) + sec.get(".bss", 0)}
+
+
+def sizes_arm(elf: Path) -> dict:
+    out = subprocess.run(["arm-none-eabi-size", str(elf)], capture_output=True, text=True, check=True).stdout
+    text, data, bss = (int(x) for x in out.splitlines()[1].split()[:3])
+    return {"flash_bytes": text + data, "ram_bytes": data + bss}
+
+
+def run_avr(build: Path) -> dict:
+    out = subprocess.run([str(build / "host" / "simavr_cycles"), str(build / "avr" / "replay_avr.elf")],
+                         capture_output=True, text=True)
+    line = [l for l in out.stdout.splitlines() if l.startswith("{")][-1]
+    d = json.loads(line)
+    raw = bytes.fromhex(d["uart_hex"])
+    d["pwm"] = np.frombuffer(raw, dtype="<u2").reshape(-1, 5)
+    return d
+
+
+def run_m4f(build: Path) -> dict:
+    elf = build / "m4f" / "replay_m4f.elf"
+    with tempfile.TemporaryDirectory() as tmp:
+        trace = Path(tmp) / "trace.txt"
+        subprocess.run(["qemu-system-arm", "-M", "mps2-an386", "-nographic", "-semihosting-config",
+                        "enable=on,target=native", "-kernel", str(elf), "-singlestep", "-d", "exec,nochain",
+                        "-D", str(trace)], check=True, timeout=600, capture_output=True)
+        counts, calib, current, inside = [], None, None, None
+        with open(trace) as fh:
+            for line in fh:
+                name = line.rsplit(" ", 1)[-1].strip()
+                if name in ("oc_mark_start", "oc_mark_calib_start"):
+                    inside, current = name, 0
+                elif name in ("oc_mark_stop", "oc_mark_calib_stop"):
+                    if inside == "oc_mark_start":
+                        counts.append(current)
+                    elif inside == "oc_mark_calib_start":
+                        calib = current
+                    inside = None
+                elif inside:
+                    current += 1
+    return {"raw_steps": counts, "raw_calibration": calib}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--json", action="store_true", help="print one JSON object")
+    ap.add_argument("--ticks", type=int, default=250, help="recorded attitude ticks to replay (default: %(default)s)")
+    ap.add_argument("--build", default=str(ROOT / "build" / "firmware"), help="build folder")
+    args = ap.parse_args()
+    for tool in ("avr-gcc", "arm-none-eabi-gcc", "qemu-system-arm", "pkg-config"):
+        if not shutil.which(tool):
+            print(f"firmware_cycles: {tool} not found; install the toolchains (README, 'Firmware')", file=sys.stderr)
+            return 2
+    build_dir = Path(args.build)
+    gen = build_dir / "gen"
+    rec = record(args.ticks, gen)
+    build(build_dir, gen)
+
+    avr = run_avr(build_dir)
+    steps = np.array(avr["steps"])
+    n = min(len(steps), len(rec["pwm"]), len(avr["pwm"]))
+    pwm_diff = int(np.abs(avr["pwm"][:n].astype(int) - rec["pwm"][:n].astype(int)).max()) if n else 10 ** 6
+    unsat = steps[:n][~rec["saturated"][:n]]
+    sat = steps[:n][rec["saturated"][:n]]
+    period_cycles = F_CPU_HZ / rec["attitude_hz"]
+    m4 = run_m4f(build_dir)
+    overhead = m4["raw_calibration"] - M4F_CALIBRATION_INSTRUCTIONS if m4["raw_calibration"] is not None else 0
+    instr = np.array(m4["raw_steps"]) - overhead
+
+    result = {
+        "atmega2560": {"cycles_min": int(steps.min()), "cycles_max": int(steps.max()),
+                       "cycles_median": float(np.median(steps)),
+                       "cycles_max_unsaturated": int(unsat.max()) if unsat.size else None,
+                       "cycles_max_saturated": int(sat.max()) if sat.size else None,
+                       "us_max": float(steps.max() / F_CPU_HZ * 1e6),
+                       "loop_rate_max_hz": float(F_CPU_HZ / steps.max()),
+                       "loop_rate_max_unsaturated_hz": float(F_CPU_HZ / unsat.max()) if unsat.size else None,
+                       "calibration_cycles": avr["calibration"], "marker_overhead_cycles": avr["overhead"],
+                       "ticks": int(n), "pwm_max_difference_us": pwm_diff,
+                       **sizes_avr(build_dir / "avr" / "omnicopter_apm2.elf")},
+        "cortex_m4f": {"instructions_min": int(instr.min()), "instructions_max": int(instr.max()),
+                       "instructions_median": float(np.median(instr)),
+                       "calibration_instructions": int(m4["raw_calibration"] - overhead),
+                       "marker_overhead_instructions": int(overhead), "ticks": int(instr.size),
+                       **sizes_arm(build_dir / "m4f" / "omnicopter_m4f.elf")},
+        "bound": {"attitude_hz": rec["attitude_hz"], "period_cycles": period_cycles},
+    }
+    failures = []
+    if avr["calibration"] != AVR_CALIBRATION_CYCLES or avr["overhead"] != 2:
+        failures.append(f"AVR counting chain: loop {avr['calibration']} (expected {AVR_CALIBRATION_CYCLES}), overhead {avr['overhead']}")
+    if pwm_diff > PWM_TOLERANCE_US or n != len(rec["pwm"]):
+        failures.append(f"AVR commands differ from the simulator's by {pwm_diff} us over {n} ticks")
+    if unsat.size and unsat.max() > period_cycles:
+        failures.append(f"slowest unsaturated AVR step {unsat.max()} cycles exceeds the {rec['attitude_hz']:g} Hz period ({period_cycles:.0f})")
+    result["failures"] = failures
+    if args.json:
+        print(json.dumps(result))
+    else:
+        a, m = result["atmega2560"], result["cortex_m4f"]
+        print(f"{'target':<12}{'min':>10}{'median':>10}{'max':>10}{'flash B':>10}{'RAM B':>8}  notes")
+        print(f"{'ATmega2560':<12}{a['cycles_min']:>10}{a['cycles_median']:>10.0f}{a['cycles_max']:>10}"
+              f"{a['flash_bytes']:>10}{a['ram_bytes']:>8}  cycles @ 16 MHz: max {a['us_max']:.0f} us, loop <= "
+              f"{a['loop_rate_max_hz']:.0f} Hz (unsaturated: {a['loop_rate_max_unsaturated_hz']:.0f} Hz)")
+        print(f"{'Cortex-M4F':<12}{m['instructions_min']:>10}{m['instructions_median']:>10.0f}{m['instructions_max']:>10}"
+              f"{m['flash_bytes']:>10}{m['ram_bytes']:>8}  instructions (QEMU)")
+        print(f"chain: AVR loop {a['calibration_cycles']} cycles (4001 expected), marker overhead "
+              f"{a['marker_overhead_cycles']}; M4F loop {m['calibration_instructions']} instructions (2001); "
+              f"AVR vs simulator commands: max {a['pwm_max_difference_us']} us over {a['ticks']} ticks")
+        for f in failures:
+            print("FAIL:", f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

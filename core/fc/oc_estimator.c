@@ -1,0 +1,110 @@
+#include "oc_estimator.h"
+
+void oc_est_reset(oc_est_state *s)
+{
+    s->q[0] = OC_R(1.0);
+    s->q[1] = s->q[2] = s->q[3] = OC_R(0.0);
+    s->bias_rad_s[0] = s->bias_rad_s[1] = s->bias_rad_s[2] = OC_R(0.0);
+    s->yaw_rad = OC_R(0.0);
+    s->initialised = 0;
+}
+
+static oc_real wrap_pi(oc_real a)
+{
+    while (a >= OC_PI_R) a -= OC_R(2.0) * OC_PI_R;
+    while (a < -OC_PI_R) a += OC_R(2.0) * OC_PI_R;
+    return a;
+}
+
+/* v = R(q)^T e3: NED down in the body frame (third row of R). */
+static void down_in_body(const oc_real q[4], oc_real v[3])
+{
+    v[0] = OC_R(2.0) * (q[1] * q[3] - q[0] * q[2]);
+    v[1] = OC_R(2.0) * (q[2] * q[3] + q[0] * q[1]);
+    v[2] = OC_R(1.0) - OC_R(2.0) * (q[1] * q[1] + q[2] * q[2]);
+}
+
+static oc_real yaw_of(const oc_real q[4])
+{
+    return OC_ATAN2(OC_R(2.0) * (q[0] * q[3] + q[1] * q[2]), OC_R(1.0) - OC_R(2.0) * (q[2] * q[2] + q[3] * q[3]));
+}
+
+/* Level attitude from gravity alone (and the heading when given): the first sample's alignment. */
+static void align(oc_est_state *s, const oc_real accel_B[3], oc_real heading_rad, int heading_valid)
+{
+    const oc_real roll = OC_ATAN2(-accel_B[1], -accel_B[2]);
+    const oc_real pitch = OC_ATAN2(accel_B[0], OC_SQRT(accel_B[1] * accel_B[1] + accel_B[2] * accel_B[2]));
+    const oc_real yaw = heading_valid ? heading_rad : OC_R(0.0);
+    const oc_real cr = OC_COS(OC_R(0.5) * roll), sr = OC_SIN(OC_R(0.5) * roll);
+    const oc_real cp = OC_COS(OC_R(0.5) * pitch), sp = OC_SIN(OC_R(0.5) * pitch);
+    const oc_real cy = OC_COS(OC_R(0.5) * yaw), sy = OC_SIN(OC_R(0.5) * yaw);
+    s->q[0] = cr * cp * cy + sr * sp * sy;
+    s->q[1] = sr * cp * cy - cr * sp * sy;
+    s->q[2] = cr * sp * cy + sr * cp * sy;
+    s->q[3] = cr * cp * sy - sr * sp * cy;
+    s->initialised = 1;
+}
+
+void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B[3], const oc_real accel_B[3],
+                   oc_real heading_rad, int heading_valid, oc_real dt_s)
+{
+    oc_real v[3], e[3] = {OC_R(0.0), OC_R(0.0), OC_R(0.0)}, w[3], dq[4], n2;
+    const oc_real fn = OC_SQRT(accel_B[0] * accel_B[0] + accel_B[1] * accel_B[1] + accel_B[2] * accel_B[2]);
+    int k;
+    if (!s->initialised) {
+        if (fn > OC_R(0.0)) align(s, accel_B, heading_rad, heading_valid);
+        s->yaw_rad = yaw_of(s->q);
+        return;
+    }
+    down_in_body(s->q, v);
+    if (fn > OC_R(0.0) && OC_FABS(fn - p->gravity_m_s2) < p->accel_reject_m_s2) {
+        const oc_real inv = OC_R(-1.0) / fn;
+        const oc_real u0 = accel_B[0] * inv, u1 = accel_B[1] * inv, u2 = accel_B[2] * inv;
+        e[0] = u1 * v[2] - u2 * v[1];
+        e[1] = u2 * v[0] - u0 * v[2];
+        e[2] = u0 * v[1] - u1 * v[0];
+    }
+    if (heading_valid) {
+        /* s->yaw_rad is the yaw of q as left by the last oc_est_euler (or alignment): one atan2 per tick. */
+        const oc_real eh = p->k_heading * wrap_pi(heading_rad - s->yaw_rad);
+        for (k = 0; k < 3; ++k) e[k] += eh * v[k];
+    }
+    for (k = 0; k < 3; ++k) {
+        oc_real b = s->bias_rad_s[k] - p->ki * e[k] * dt_s;
+        if (b > p->bias_max_rad_s) b = p->bias_max_rad_s;
+        if (b < -p->bias_max_rad_s) b = -p->bias_max_rad_s;
+        s->bias_rad_s[k] = b;
+        w[k] = gyro_B[k] - b + p->kp * e[k];
+    }
+    /* q += dt/2 q (x) (0, w), with dt/2 folded into w */
+    for (k = 0; k < 3; ++k) w[k] *= OC_R(0.5) * dt_s;
+    dq[0] = -s->q[1] * w[0] - s->q[2] * w[1] - s->q[3] * w[2];
+    dq[1] = s->q[0] * w[0] + s->q[2] * w[2] - s->q[3] * w[1];
+    dq[2] = s->q[0] * w[1] + s->q[3] * w[0] - s->q[1] * w[2];
+    dq[3] = s->q[0] * w[2] + s->q[1] * w[1] - s->q[2] * w[0];
+    for (k = 0; k < 4; ++k) s->q[k] += dq[k];
+    /* Renormalise by one Newton step of 1/sqrt around 1: |q|^2 stays within 1e-6 of 1 between ticks, where
+     * (3 - |q|^2)/2 equals 1/|q| to float precision, without a square root or a division. */
+    n2 = s->q[0] * s->q[0] + s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3];
+    n2 = OC_R(0.5) * (OC_R(3.0) - n2);
+    for (k = 0; k < 4; ++k) s->q[k] *= n2;
+}
+
+void oc_est_euler(oc_est_state *s, oc_real euler_rad[3], oc_real *tilt_cos)
+{
+    const oc_real *q = s->q;
+    const oc_real r33 = OC_R(1.0) - OC_R(2.0) * (q[1] * q[1] + q[2] * q[2]);
+    oc_real sp = OC_R(2.0) * (q[0] * q[2] - q[1] * q[3]);
+    if (sp > OC_R(1.0)) sp = OC_R(1.0);
+    if (sp < OC_R(-1.0)) sp = OC_R(-1.0);
+    euler_rad[0] = OC_ATAN2(OC_R(2.0) * (q[0] * q[1] + q[2] * q[3]), r33);
+    euler_rad[1] = OC_ASIN(sp);
+    euler_rad[2] = s->yaw_rad = yaw_of(q);
+    *tilt_cos = r33;
+}
+
+void oc_est_rates(const oc_est_state *s, const oc_real gyro_B[3], oc_real omega_B[3])
+{
+    int k;
+    for (k = 0; k < 3; ++k) omega_B[k] = gyro_B[k] - s->bias_rad_s[k];
+}

@@ -1,0 +1,41 @@
+/*
+ * Attitude estimator: a Mahony complementary filter on the unit quaternion (body -> NED).
+ *
+ * The gyro is integrated, q' = 1/2 q (x) (0, omega_gyro - b + kp e), and corrected towards two references:
+ *   - gravity: the accelerometer's specific force f_B points up in free hover, so u = -f_B / |f_B| is the
+ *     measured down direction and v = R(q)^T e3 the estimated one; e_g = u x v turns v onto u;
+ *   - heading (magnetometer or an external yaw): e_h = wrap(psi_meas - psi) v, a turn about NED down;
+ * e = e_g + k_heading e_h. The gyro bias follows b' = -ki e (clamped to +-bias_max). The accelerometer term
+ * is skipped when | |f_B| - g | exceeds accel_reject (manoeuvres, touchdown shocks).
+ * Gains: kp sets the crossover (1/s) between gyro and accelerometer, ki the bias-tracking time (~ kp/ki s).
+ */
+#ifndef OC_ESTIMATOR_H
+#define OC_ESTIMATOR_H
+
+#include "oc_fc_real.h"
+
+typedef struct {
+    oc_real kp;                 /* 1/s */
+    oc_real ki;                 /* 1/s^2 */
+    oc_real k_heading;          /* weight of the heading error relative to gravity's */
+    oc_real accel_reject_m_s2;
+    oc_real gravity_m_s2;
+    oc_real bias_max_rad_s;
+} oc_est_params;
+
+typedef struct {
+    oc_real q[4];               /* w, x, y, z */
+    oc_real bias_rad_s[3];
+    oc_real yaw_rad;            /* yaw of q before the last update's correction (kept for the heading error) */
+    int initialised;
+} oc_est_state;
+
+void oc_est_reset(oc_est_state *s);
+/* One update with a gyro and accelerometer sample (body frame) taken dt_s after the last. */
+void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B[3], const oc_real accel_B[3],
+                   oc_real heading_rad, int heading_valid, oc_real dt_s);
+/* Roll, pitch, yaw (ZYX) of the estimate and cos(roll) cos(pitch); the bias-corrected body rates. */
+void oc_est_euler(oc_est_state *s, oc_real euler_rad[3], oc_real *tilt_cos);
+void oc_est_rates(const oc_est_state *s, const oc_real gyro_B[3], oc_real omega_B[3]);
+
+#endif

@@ -1,0 +1,38 @@
+#include "oc_flight.h"
+
+int oc_flight_init(const oc_flight_params *p, oc_flight_cache *c)
+{
+    return oc_fc_init(&p->fc, &c->fc);
+}
+
+void oc_flight_reset(oc_flight_state *s)
+{
+    int k;
+    oc_fc_reset(&s->fc);
+    oc_est_reset(&s->est);
+    for (k = 0; k < 3; ++k)
+        s->meas.p_N[k] = s->meas.v_N[k] = s->meas.euler_rad[k] = s->meas.omega_B[k] = OC_R(0.0);
+    s->meas.tilt_cos = OC_R(1.0);
+    s->tick = 0;
+}
+
+void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
+                    const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out)
+{
+    int k;
+    oc_est_update(&p->est, &s->est, in->gyro_B, in->accel_B, in->heading_rad, in->heading_valid, p->dt_s);
+    oc_est_euler(&s->est, s->meas.euler_rad, &s->meas.tilt_cos);
+    oc_est_rates(&s->est, in->gyro_B, s->meas.omega_B);
+    if (s->tick % p->position_every == 0) {
+        for (k = 0; k < 3; ++k) {
+            s->meas.p_N[k] = in->p_N[k];
+            s->meas.v_N[k] = in->v_N[k];
+        }
+        oc_fc_position_update(&p->fc, ref, &s->meas, &s->fc);
+    }
+    oc_fc_attitude_update(&p->fc, &c->fc, &s->meas, &s->fc);
+    oc_motor_commands(&p->motor, s->fc.rotor_speed_rad_s, in->battery_v, out->pwm_us);
+    for (k = 0; k < 5; ++k) out->rotor_speed_rad_s[k] = s->fc.rotor_speed_rad_s[k];
+    out->saturation = s->fc.saturation;
+    ++s->tick;
+}

@@ -1,0 +1,56 @@
+/*
+ * The whole control step as the vehicle runs it, one call per attitude-loop tick:
+ *   estimator update (gyro, accelerometer, heading)  ->  position loop every position_every ticks
+ *   (position and velocity measurements, reference)  ->  attitude law  ->  allocation  ->  motor commands.
+ * The simulator calls the same function in its IMU mode, and the firmware images call it from their
+ * fixed-rate loops (firmware/).
+ */
+#ifndef OC_FLIGHT_H
+#define OC_FLIGHT_H
+
+#include <stdint.h>
+#include "oc_estimator.h"
+#include "oc_fc.h"
+#include "oc_motor.h"
+
+typedef struct {
+    oc_fc_params fc;
+    oc_est_params est;
+    oc_motor_params motor;
+    oc_real dt_s;               /* attitude-loop period */
+    int32_t position_every;     /* attitude ticks per position-loop update */
+} oc_flight_params;
+
+typedef struct {
+    oc_fc_cache fc;
+} oc_flight_cache;
+
+typedef struct {
+    oc_fc_state fc;
+    oc_est_state est;
+    oc_fc_measurement meas;
+    int32_t tick;
+} oc_flight_state;
+
+typedef struct {
+    oc_real gyro_B[3];          /* rad/s */
+    oc_real accel_B[3];         /* specific force, m/s^2 */
+    oc_real heading_rad;
+    int32_t heading_valid;
+    oc_real p_N[3];             /* position and velocity (motion capture, GPS) */
+    oc_real v_N[3];
+    oc_real battery_v;
+} oc_flight_sensors;
+
+typedef struct {
+    uint16_t pwm_us[5];
+    oc_real rotor_speed_rad_s[5];
+    int32_t saturation;
+} oc_flight_output;
+
+int oc_flight_init(const oc_flight_params *p, oc_flight_cache *c);
+void oc_flight_reset(oc_flight_state *s);
+void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
+                    const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out);
+
+#endif

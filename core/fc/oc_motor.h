@@ -1,0 +1,25 @@
+/*
+ * Rotor speed -> motor command, section VI-B's last link ("rotor speeds, which are in turn transformed into
+ * supply voltages"). The ESCs take a pulse width; their steady speed is proportional to throttle and supply
+ * voltage: Omega = k_v V u, u = (pwm - pwm_min) / (pwm_max - pwm_min). The flight code inverts this with
+ * the measured battery voltage, so a sagging battery does not lower the thrust, and rounds to whole
+ * microseconds, as the timer hardware does.
+ */
+#ifndef OC_MOTOR_H
+#define OC_MOTOR_H
+
+#include <stdint.h>
+#include "oc_fc_real.h"
+
+typedef struct {
+    oc_real volt_per_speed_v_s_rad[5];  /* 1 / k_v of each ESC + motor + rotor (k_v: speed per volt at full
+                                           throttle), stored inverted so that no division is needed */
+    oc_real pwm_min_us;                 /* throttle 0 */
+    oc_real pwm_max_us;                 /* throttle 1 */
+    oc_real battery_min_v;              /* below this the measured voltage is not trusted */
+} oc_motor_params;
+
+void oc_motor_commands(const oc_motor_params *p, const oc_real speed_rad_s[5], oc_real battery_v,
+                       uint16_t pwm_us[5]);
+
+#endif

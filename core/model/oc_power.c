@@ -1,0 +1,29 @@
+#include "oc_power.h"
+
+void oc_battery_output(const oc_vehicle_params *p, const oc_battery_state *b, const double rotor_speed_rad_s[5],
+                       double *voltage_v, double *current_a)
+{
+    double frac = b->charge_used_c / p->battery_capacity_c, power = 0.0, v_oc, cur;
+    int i;
+    if (frac > 1.0) frac = 1.0;
+    v_oc = p->battery_cells * (p->battery_cell_full_v - (p->battery_cell_full_v - p->battery_cell_empty_v) * frac);
+    for (i = 0; i < 5; ++i) {
+        const double w = rotor_speed_rad_s[i];
+        power += p->moment_coeff_nm_s2[i] * w * w * w;
+    }
+    cur = power / (p->drive_efficiency * v_oc);
+    *current_a = cur;
+    *voltage_v = v_oc - p->battery_resistance_ohm * cur;
+}
+
+void oc_esc_speeds(const oc_vehicle_params *p, const uint16_t pwm_us[5], double voltage_v, double speed_rad_s[5])
+{
+    const double span = p->esc_pwm_max_us - p->esc_pwm_min_us;
+    int i;
+    for (i = 0; i < 5; ++i) {
+        double u = ((double)pwm_us[i] - p->esc_pwm_min_us) / span;
+        if (u < 0.0) u = 0.0;
+        if (u > 1.0) u = 1.0;
+        speed_rad_s[i] = p->esc_speed_per_volt_rad_s_v[i] * voltage_v * u;
+    }
+}

@@ -1,0 +1,52 @@
+# Firmware builds of core/fc, unchanged, for the ArduPilotMega 2 (ATmega2560) and a Cortex-M4F, plus the
+# host harness that counts AVR cycles under simavr. Driven by benchmarks/firmware_cycles.py; also usable alone:
+#   make -C firmware GEN=firmware/generated all
+# GEN holds oc_params_generated.h (omnicopter export-gains) and, for the replay images,
+# oc_recorded_flight.h (written by benchmarks/firmware_cycles.py).
+ROOT := $(abspath ..)
+BUILD ?= $(ROOT)/build/firmware
+GEN ?= $(ROOT)/firmware/generated
+FC_SRC := $(wildcard $(ROOT)/core/fc/*.c)
+WARN := -Wall -Wextra -Wno-unused-function
+
+AVR_CC := avr-gcc
+AVR_FLAGS := -mmcu=atmega2560 -DF_CPU=16000000UL -Os -std=c99 $(WARN) -ffunction-sections -fdata-sections \
+	-I$(ROOT)/core/fc -I$(GEN)
+AVR_LD := -Wl,--gc-sections -lm
+
+ARM_CC := arm-none-eabi-gcc
+ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -std=c99 $(WARN) \
+	-ffunction-sections -fdata-sections -fsingle-precision-constant -I$(ROOT)/core/fc -I$(GEN)
+ARM_LD := -T$(ROOT)/firmware/m4f/link.ld -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm
+
+.PHONY: all avr m4f harness clean
+all: avr m4f harness
+
+avr: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/avr/replay_avr.elf
+m4f: $(BUILD)/m4f/omnicopter_m4f.elf $(BUILD)/m4f/replay_m4f.elf
+harness: $(BUILD)/host/simavr_cycles
+
+$(BUILD)/avr/omnicopter_apm2.elf: $(FC_SRC) $(wildcard apm2/*.c apm2/*.h) $(GEN)/oc_params_generated.h
+	@mkdir -p $(@D)
+	$(AVR_CC) $(AVR_FLAGS) -Iapm2 $(FC_SRC) apm2/*.c -o $@ $(AVR_LD)
+
+# simavr reads the MCU and clock from a .mmcu section, which --gc-sections would drop.
+$(BUILD)/avr/replay_avr.elf: $(FC_SRC) bench/replay.c bench/avr/target.h $(GEN)/oc_params_generated.h $(GEN)/oc_recorded_flight.h
+	@mkdir -p $(@D)
+	$(AVR_CC) $(AVR_FLAGS) -Ibench/avr -I/usr/include/simavr/avr $(FC_SRC) bench/replay.c -o $@ $(AVR_LD) \
+		-Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
+
+$(BUILD)/m4f/omnicopter_m4f.elf: $(FC_SRC) m4f/main.c m4f/startup.c m4f/link.ld $(GEN)/oc_params_generated.h
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_FLAGS) $(FC_SRC) m4f/main.c m4f/startup.c -o $@ $(ARM_LD)
+
+$(BUILD)/m4f/replay_m4f.elf: $(FC_SRC) bench/replay.c bench/m4f/target.h m4f/startup.c m4f/link.ld $(GEN)/oc_params_generated.h $(GEN)/oc_recorded_flight.h
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_FLAGS) -Ibench/m4f $(FC_SRC) bench/replay.c m4f/startup.c -o $@ $(ARM_LD)
+
+$(BUILD)/host/simavr_cycles: host/simavr_cycles.c
+	@mkdir -p $(@D)
+	cc -O2 -std=c99 -Wall $< -o $@ $$(pkg-config --cflags --libs simavr) -lelf
+
+clean:
+	rm -rf $(BUILD)

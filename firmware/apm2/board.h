@@ -1,0 +1,21 @@
+/*
+ * Board layer of the ArduPilotMega 2.x (ATmega2560 at 16 MHz): everything that touches hardware, kept
+ * apart from the flight code (core/fc), which it only calls. The main loop (main.c) is:
+ *   board_wait_tick -> board_read_sensors -> oc_flight_step -> board_write_pwm.
+ */
+#ifndef OC_BOARD_H
+#define OC_BOARD_H
+
+#include <stdint.h>
+#include "oc_flight.h"
+
+/* Clocks, SPI to the MPU-6000, ADC, the loop timer at rate_hz and the five PWM outputs (ESCs disarmed). */
+void board_init(uint16_t rate_hz);
+/* Blocks until the next loop tick; returns the ticks missed since the last call (0 when on time). */
+uint8_t board_wait_tick(void);
+/* IMU (MPU-6000 over SPI), magnetometer heading (not read: heading_valid = 0), battery voltage (ADC). */
+void board_read_sensors(oc_flight_sensors *s);
+/* Pulse widths of the five ESC outputs, microseconds. */
+void board_write_pwm(const uint16_t pwm_us[5]);
+
+#endif

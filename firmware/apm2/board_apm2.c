@@ -1,0 +1,141 @@
+/*
+ * ArduPilotMega 2.x hardware. Pins (APM 2.5 schematic): MPU-6000 chip select PB0 on SPI (PB1 SCK, PB2 MOSI,
+ * PB3 MISO); ESC outputs 1-2 on Timer1 OC1A/OC1B (PB5, PB6), 3-5 on Timer4 OC4A/OC4B/OC4C (PH3, PH4, PH5);
+ * battery voltage on ADC1 through the power module's divider. The MPU-6000 lies flat with its x axis
+ * forward, so its frame is (forward, left, up): body = (x, -y, -z). Another mounting changes AXIS_SIGN only.
+ */
+#include "board.h"
+
+#include <avr/interrupt.h>
+#include <avr/io.h>
+
+#define MPU_CS_DDR DDRB
+#define MPU_CS_PORT PORTB
+#define MPU_CS_BIT PB0
+#define MPU_REG_PWR_MGMT_1 0x6B
+#define MPU_REG_GYRO_CONFIG 0x1B
+#define MPU_REG_ACCEL_CONFIG 0x1C
+#define MPU_REG_ACCEL_XOUT_H 0x3B
+#define MPU_GYRO_2000DPS 0x18
+#define MPU_ACCEL_8G 0x10
+/* Scale factors of those ranges: 16.4 LSB per deg/s, 4096 LSB per g. */
+#define GYRO_RAD_S_PER_LSB (0.0174532925f / 16.4f)
+#define ACCEL_M_S2_PER_LSB (9.80665f / 4096.0f)
+/* Power module: 10.1 : 1 divider, 5 V reference, 10-bit ADC. */
+#define BATTERY_V_PER_LSB (5.0f / 1023.0f * 10.1f)
+/* PWM timers: clk/8 = 0.5 us per count, 400 Hz frame. */
+#define PWM_COUNTS_PER_US 2
+#define PWM_FRAME_COUNTS 5000
+
+/* Chip axes -> body axes (x forward, y right, z down). */
+static const int8_t AXIS_SIGN[3] = {1, -1, -1};
+
+static volatile uint8_t tick_pending;
+
+ISR(TIMER5_COMPA_vect)
+{
+    if (tick_pending < 255) ++tick_pending;
+}
+
+static uint8_t spi_transfer(uint8_t b)
+{
+    SPDR = b;
+    while (!(SPSR & (1 << SPIF))) {
+    }
+    return SPDR;
+}
+
+static void mpu_write(uint8_t reg, uint8_t value)
+{
+    MPU_CS_PORT &= (uint8_t)~(1 << MPU_CS_BIT);
+    spi_transfer(reg);
+    spi_transfer(value);
+    MPU_CS_PORT |= (1 << MPU_CS_BIT);
+}
+
+static void pwm_init(void)
+{
+    DDRB |= (1 << PB5) | (1 << PB6);
+    DDRH |= (1 << PH3) | (1 << PH4) | (1 << PH5);
+    /* Fast PWM, TOP = ICRn (mode 14), non-inverting outputs, clk/8. */
+    TCCR1A = (1 << COM1A1) | (1 << COM1B1) | (1 << WGM11);
+    TCCR1B = (1 << WGM13) | (1 << WGM12) | (1 << CS11);
+    ICR1 = PWM_FRAME_COUNTS - 1;
+    TCCR4A = (1 << COM4A1) | (1 << COM4B1) | (1 << COM4C1) | (1 << WGM41);
+    TCCR4B = (1 << WGM43) | (1 << WGM42) | (1 << CS41);
+    ICR4 = PWM_FRAME_COUNTS - 1;
+}
+
+void board_init(uint16_t rate_hz)
+{
+    static const uint16_t disarmed[5] = {1000, 1000, 1000, 1000, 1000};
+    cli();
+    /* SPI master, clk/16 = 1 MHz (the MPU-6000's register-access limit), mode 3. */
+    MPU_CS_DDR |= (1 << MPU_CS_BIT);
+    MPU_CS_PORT |= (1 << MPU_CS_BIT);
+    DDRB |= (1 << PB1) | (1 << PB2);
+    SPCR = (1 << SPE) | (1 << MSTR) | (1 << CPOL) | (1 << CPHA) | (1 << SPR0);
+    mpu_write(MPU_REG_PWR_MGMT_1, 0x03);          /* clock from the z gyro */
+    mpu_write(MPU_REG_GYRO_CONFIG, MPU_GYRO_2000DPS);
+    mpu_write(MPU_REG_ACCEL_CONFIG, MPU_ACCEL_8G);
+    /* ADC: AVcc reference, clk/128. */
+    ADMUX = (1 << REFS0) | 1;
+    ADCSRA = (1 << ADEN) | (1 << ADPS2) | (1 << ADPS1) | (1 << ADPS0);
+    pwm_init();
+    board_write_pwm(disarmed);
+    /* Loop timer: Timer5 CTC at rate_hz, clk/64 (4 us per count). */
+    TCCR5A = 0;
+    TCCR5B = (1 << WGM52) | (1 << CS51) | (1 << CS50);
+    OCR5A = (uint16_t)(250000UL / rate_hz - 1);
+    TIMSK5 = (1 << OCIE5A);
+    tick_pending = 0;
+    sei();
+}
+
+uint8_t board_wait_tick(void)
+{
+    uint8_t missed;
+    while (!tick_pending) {
+    }
+    cli();
+    missed = (uint8_t)(tick_pending - 1);
+    tick_pending = 0;
+    sei();
+    return missed;
+}
+
+static int16_t read16(void)
+{
+    const uint8_t hi = spi_transfer(0);
+    return (int16_t)((uint16_t)hi << 8 | spi_transfer(0));
+}
+
+void board_read_sensors(oc_flight_sensors *s)
+{
+    int16_t raw[7];
+    uint8_t i;
+    MPU_CS_PORT &= (uint8_t)~(1 << MPU_CS_BIT);
+    spi_transfer(MPU_REG_ACCEL_XOUT_H | 0x80);
+    for (i = 0; i < 7; ++i) raw[i] = read16();   /* accel x, y, z, temperature, gyro x, y, z */
+    MPU_CS_PORT |= (1 << MPU_CS_BIT);
+    for (i = 0; i < 3; ++i) {
+        /* An accelerometer measures specific force: +1 g along its up axis at rest, i.e. -g on body z. */
+        s->accel_B[i] = (oc_real)AXIS_SIGN[i] * (oc_real)raw[i] * ACCEL_M_S2_PER_LSB;
+        s->gyro_B[i] = (oc_real)AXIS_SIGN[i] * (oc_real)raw[4 + i] * GYRO_RAD_S_PER_LSB;
+    }
+    s->heading_valid = 0;
+    s->heading_rad = 0.0f;
+    ADCSRA |= (1 << ADSC);
+    while (ADCSRA & (1 << ADSC)) {
+    }
+    s->battery_v = (oc_real)ADC * BATTERY_V_PER_LSB;
+}
+
+void board_write_pwm(const uint16_t pwm_us[5])
+{
+    OCR1A = pwm_us[0] * PWM_COUNTS_PER_US;
+    OCR1B = pwm_us[1] * PWM_COUNTS_PER_US;
+    OCR4A = pwm_us[2] * PWM_COUNTS_PER_US;
+    OCR4B = pwm_us[3] * PWM_COUNTS_PER_US;
+    OCR4C = pwm_us[4] * PWM_COUNTS_PER_US;
+}
