@@ -129,6 +129,9 @@ def main() -> int:
     unsat = steps[:n][~rec["saturated"][:n]]
     sat = steps[:n][rec["saturated"][:n]]
     period_cycles = F_CPU_HZ / rec["attitude_hz"]
+    host = subprocess.run([str(build_dir / "host" / "replay_host")], capture_output=True, text=True, check=True)
+    host_pwm = np.array([[int(x) for x in line.split()] for line in host.stdout.splitlines()])
+    host_diff = int(np.abs(host_pwm - rec["pwm"]).max()) if host_pwm.shape == rec["pwm"].shape else 10 ** 6
     m4 = run_m4f(build_dir)
     overhead = m4["raw_calibration"] - M4F_CALIBRATION_INSTRUCTIONS if m4["raw_calibration"] is not None else 0
     instr = np.array(m4["raw_steps"]) - overhead
@@ -149,6 +152,7 @@ def main() -> int:
                        "calibration_instructions": int(m4["raw_calibration"] - overhead),
                        "marker_overhead_instructions": int(overhead), "ticks": int(instr.size),
                        **sizes_arm(build_dir / "m4f" / "omnicopter_m4f.elf")},
+        "host_build": {"ticks": int(len(host_pwm)), "pwm_max_difference_us": host_diff},
         "bound": {"attitude_hz": rec["attitude_hz"], "period_cycles": period_cycles},
     }
     failures = []
@@ -156,6 +160,8 @@ def main() -> int:
         failures.append(f"AVR counting chain: loop {avr['calibration']} (expected {AVR_CALIBRATION_CYCLES}), overhead {avr['overhead']}")
     if pwm_diff > PWM_TOLERANCE_US or n != len(rec["pwm"]):
         failures.append(f"AVR commands differ from the simulator's by {pwm_diff} us over {n} ticks")
+    if host_diff != 0:
+        failures.append(f"host build of core/fc differs from the simulator's by {host_diff} us")
     if unsat.size and unsat.max() > period_cycles:
         failures.append(f"slowest unsaturated AVR step {unsat.max()} cycles exceeds the {rec['attitude_hz']:g} Hz period ({period_cycles:.0f})")
     result["failures"] = failures
@@ -171,7 +177,8 @@ def main() -> int:
               f"{m['flash_bytes']:>10}{m['ram_bytes']:>8}  instructions (QEMU)")
         print(f"chain: AVR loop {a['calibration_cycles']} cycles (4001 expected), marker overhead "
               f"{a['marker_overhead_cycles']}; M4F loop {m['calibration_instructions']} instructions (2001); "
-              f"AVR vs simulator commands: max {a['pwm_max_difference_us']} us over {a['ticks']} ticks")
+              f"AVR vs simulator commands: max {a['pwm_max_difference_us']} us over {a['ticks']} ticks; host build vs "
+              f"simulator: max {result['host_build']['pwm_max_difference_us']} us")
         for f in failures:
             print("FAIL:", f)
     return 1 if failures else 0

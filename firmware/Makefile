@@ -19,12 +19,13 @@ ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -std
 	-ffunction-sections -fdata-sections -fsingle-precision-constant -I$(ROOT)/core/fc -I$(GEN)
 ARM_LD := -T$(ROOT)/firmware/m4f/link.ld -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm
 
-.PHONY: all avr m4f harness clean
-all: avr m4f harness
+.PHONY: all avr m4f harness host clean
+all: avr m4f harness host
 
 avr: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/avr/replay_avr.elf
 m4f: $(BUILD)/m4f/omnicopter_m4f.elf $(BUILD)/m4f/replay_m4f.elf
 harness: $(BUILD)/host/simavr_cycles
+host: $(BUILD)/host/replay_host
 
 $(BUILD)/avr/omnicopter_apm2.elf: $(FC_SRC) $(wildcard apm2/*.c apm2/*.h) $(GEN)/oc_params_generated.h
 	@mkdir -p $(@D)
@@ -47,6 +48,11 @@ $(BUILD)/m4f/replay_m4f.elf: $(FC_SRC) bench/replay.c bench/m4f/target.h m4f/sta
 $(BUILD)/host/simavr_cycles: host/simavr_cycles.c
 	@mkdir -p $(@D)
 	cc -O2 -std=c99 -Wall $< -o $@ $$(pkg-config --cflags --libs simavr) -lelf
+
+# The same replay built natively with the host's C compiler (parity with the simulator's build).
+$(BUILD)/host/replay_host: $(FC_SRC) bench/replay.c bench/host/target.h $(GEN)/oc_params_generated.h $(GEN)/oc_recorded_flight.h
+	@mkdir -p $(@D)
+	cc -O2 -std=c99 $(WARN) -Ibench/host -I$(ROOT)/core/fc -I$(GEN) $(FC_SRC) bench/replay.c -o $@ -lm
 
 clean:
 	rm -rf $(BUILD)

@@ -47,22 +47,31 @@ def _declarations(text: str) -> str:
     return "\n".join(lines)
 
 
-#: The flight code's number type (core/fc/oc_fc_real.h) as cffi must see it: that header is macros.
-REAL = "typedef float oc_real;"
 
-ffibuilder = FFI()
-ffibuilder.cdef(REAL + "\n" + "\n".join(_declarations((CORE / h).read_text()) for h in HEADERS))
-ffibuilder.set_source(
-    "omnicopter._core",
-    "\n".join(f'#include "{h.split("/")[1]}"' for h in HEADERS),
-    sources=SOURCES,
-    include_dirs=[str((CORE / d).relative_to(CORE.parent)) for d in ("model", "fc", "sim")],
-    # -O2 measured faster than -O3 and -march builds here; LTO lets the plant's small functions inline across
-    # files (+30 %). No -ffast-math and no FMA contraction (-std=c99 keeps it off): results are bit-reproducible.
-    extra_compile_args=["-std=c99", "-O2", "-fno-math-errno", "-flto", "-fopenmp", "-fno-semantic-interposition"],
-    extra_link_args=["-O2", "-flto", "-fopenmp", "-fno-semantic-interposition"],
-    libraries=["m"],
-)
+
+def make_builder(module: str, real: str, defines: list[tuple[str, str | None]]) -> FFI:
+    """An FFI builder of the whole core as ``module``, with the flight code's number type ``real``."""
+    ffi = FFI()
+    ffi.cdef(f"typedef {real} oc_real;\n" + "\n".join(_declarations((CORE / h).read_text()) for h in HEADERS))
+    ffi.set_source(
+        module,
+        "\n".join(f'#include "{h.split("/")[1]}"' for h in HEADERS),
+        sources=SOURCES,
+        include_dirs=[str((CORE / d).relative_to(CORE.parent)) for d in ("model", "fc", "sim")],
+        define_macros=defines,
+        # -O2 measured faster than -O3 and -march builds here; LTO lets the plant's small functions inline
+        # across files. No -ffast-math and no FMA contraction (-std=c99 keeps it off): bit-reproducible.
+        extra_compile_args=["-std=c99", "-O2", "-fno-math-errno", "-flto", "-fopenmp", "-fno-semantic-interposition"],
+        extra_link_args=["-O2", "-flto", "-fopenmp", "-fno-semantic-interposition"],
+        libraries=["m"],
+    )
+    return ffi
+
+
+#: The package's core: the flight code in single precision, as on the vehicle (core/fc/oc_fc_real.h).
+ffibuilder = make_builder("omnicopter._core", "float", [])
+#: The same sources with the flight code in double precision, only to measure what float32 costs.
+ffibuilder_fc64 = make_builder("omnicopter._core_fc64", "double", [("OC_FC_DOUBLE", None)])
 
 if __name__ == "__main__":
     ffibuilder.compile(verbose=True)

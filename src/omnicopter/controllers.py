@@ -6,11 +6,11 @@ its cache (computed by ``oc_fc_init`` in C), and exposes the controller's own fu
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
 
 import numpy as np
 
 from . import design
+from . import _core
 from ._core import ffi, lib
 from .errors import UnknownNameError
 from .params import Vehicle, load_vehicle
@@ -50,9 +50,32 @@ class FlightController:
             g = design.with_overrides(g, **overrides)
         return cls(v, law, g, estimator or EstimatorGains(), float(attitude_hz), float(position_hz))
 
-    @cached_property
+    @property
     def c_params(self):
         """The C ``oc_flight_params``: control laws, estimator, motor map and loop timing."""
+        return self.c_params_in(_core)
+
+    @property
+    def c_cache(self):
+        return self.c_cache_in(_core)
+
+    def c_params_in(self, core):
+        """``oc_flight_params`` in a given build of the core (``omnicopter._core`` or ``_core_fc64``)."""
+        key = f"_c_params_{core.__name__}"
+        if key not in self.__dict__:
+            self.__dict__[key] = self._build_c_params(core.ffi)
+        return self.__dict__[key]
+
+    def c_cache_in(self, core):
+        key = f"_c_cache_{core.__name__}"
+        if key not in self.__dict__:
+            c = core.ffi.new("oc_flight_cache *")
+            if core.lib.oc_flight_init(self.c_params_in(core), c) != 0:
+                raise ValueError(f"vehicle {self.vehicle.name!r}: the allocation's effectiveness matrix is rank deficient")
+            self.__dict__[key] = c
+        return self.__dict__[key]
+
+    def _build_c_params(self, ffi):
         v = self.vehicle
         f = ffi.new("oc_flight_params *")
         self._fill_fc(f.fc)
@@ -89,13 +112,6 @@ class FlightController:
         p.alloc.E = design.allocation_effectiveness(v).tolist()
         p.alloc.speed_min_rad_s = list(v.rotor_speed_min_rad_s)
         p.alloc.speed_max_rad_s = list(v.rotor_speed_max_rad_s)
-
-    @cached_property
-    def c_cache(self):
-        c = ffi.new("oc_flight_cache *")
-        if lib.oc_flight_init(self.c_params, c) != 0:
-            raise ValueError(f"vehicle {self.vehicle.name!r}: the allocation's effectiveness matrix is rank deficient")
-        return c
 
     # ---- the C flight code's functions, one call each ---------------------------------------------
     def attitude_law(self, euler_des, euler, omega_B) -> np.ndarray:

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from functools import cached_property
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -200,11 +199,35 @@ class Vehicle:
     def weight_n(self) -> float:
         return self.mass_kg * self.gravity_m_s2
 
-    @cached_property
+    @property
     def c_params(self):
         """The C core's ``oc_vehicle_params`` for this vehicle (built once, read-only by convention)."""
-        from ._core import ffi
+        from . import _core
+        return self.c_params_in(_core)
 
+    @property
+    def c_cache(self):
+        """The C core's ``oc_vehicle_cache``, computed by ``oc_vehicle_cache_init``."""
+        from . import _core
+        return self.c_cache_in(_core)
+
+    def c_params_in(self, core):
+        """``oc_vehicle_params`` in a given build of the core (``omnicopter._core`` or ``_core_fc64``)."""
+        key = f"_c_params_{core.__name__}"
+        if key not in self.__dict__:  # frozen dataclass: cache beside the fields, as cached_property does
+            self.__dict__[key] = self._build_c_params(core.ffi)
+        return self.__dict__[key]
+
+    def c_cache_in(self, core):
+        key = f"_c_cache_{core.__name__}"
+        if key not in self.__dict__:
+            c = core.ffi.new("oc_vehicle_cache *")
+            if core.lib.oc_vehicle_cache_init(self.c_params_in(core), c) != 0:  # unreachable after validation
+                raise InputFileError(self.source_file or self.name, "body", "mass, inertia and time constants must be positive")
+            self.__dict__[key] = c
+        return self.__dict__[key]
+
+    def _build_c_params(self, ffi):
         p = ffi.new("oc_vehicle_params *")
         p.mass_kg = self.mass_kg
         p.inertia_kg_m2 = list(self.inertia_kg_m2)
@@ -245,16 +268,6 @@ class Vehicle:
         p.imu_accel_bias_walk_m_s2_rts = self.imu_accel_bias_walk_m_s2_rts
         p.imu_heading_noise_rad = self.imu_heading_noise_rad
         return p
-
-    @cached_property
-    def c_cache(self):
-        """The C core's ``oc_vehicle_cache``, computed by ``oc_vehicle_cache_init``."""
-        from ._core import ffi, lib
-
-        c = ffi.new("oc_vehicle_cache *")
-        if lib.oc_vehicle_cache_init(self.c_params, c) != 0:  # unreachable after validation
-            raise InputFileError(self.source_file or self.name, "body", "mass and inertia must be positive")
-        return c
 
     def replace(self, **changes: Any) -> "Vehicle":
         """A copy with some attributes changed, validated like a file (errors name ``<replace>``)."""

@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from . import model
+from . import _core
 from ._core import ffi, lib
 from .design import Gains
 from .progress import Progress
@@ -18,6 +19,14 @@ from .params import Vehicle, load_vehicle
 from .results import SimResult
 from .scenario import Scenario, load_scenario
 
+
+def _core_fc64():
+    from . import _core_fc64
+    return _core_fc64
+
+
+#: Builds of the core by the flight code's number type.
+CORES = {"float32": lambda: _core, "float64": _core_fc64}
 
 #: Simulated seconds per call into C: fine enough for a live progress bar, coarse enough to cost nothing.
 CHUNK_S = 2.0
@@ -40,7 +49,7 @@ def initial_state(vehicle: Vehicle, scenario: Scenario) -> np.ndarray:
     return np.concatenate([body, rotors, [fan] * 3])
 
 
-def _disturbance(scenario: Scenario):
+def _disturbance(scenario: Scenario, ffi=ffi):
     d = scenario["disturbance"]
     c = ffi.new("oc_disturbance *")
     amp = [list(d["force_amplitude_n"])] * 3 + [list(d["torque_amplitude_nm"])] * 3
@@ -51,7 +60,8 @@ def _disturbance(scenario: Scenario):
     return c
 
 
-def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturbance: bool | None = None):
+def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturbance: bool | None = None,
+               core=_core):
     """The C ``oc_run_config`` for a scenario, with the buffers it points to (keep them alive together).
 
     Returns ``(cfg, keepalive)``.
@@ -60,6 +70,7 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     dt = 1.0 / scenario["rates"]["physics_hz"]
     n_ref = s["n_steps"] // s["position_every"] + 1
     ref_rows = scenario.reference().sample(np.arange(n_ref) * s["position_every"] * dt).rows()
+    ffi, lib = core.ffi, core.lib
     cfg = ffi.new("oc_run_config *")
     cfg.dt_s = dt
     for k, v in s.items():
@@ -80,7 +91,7 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
                      "esc": lib.OC_ACTUATORS_ESC}[scenario["actuators"]["model"]]
     cfg.sensors = {"paper": lib.OC_SENSORS_PAPER, "imu": lib.OC_SENSORS_IMU}[scenario["sensors"]["attitude"]]
     dist_on = scenario["disturbance"]["enabled"] if disturbance is None else disturbance
-    dist = _disturbance(scenario) if dist_on else ffi.NULL
+    dist = _disturbance(scenario, ffi) if dist_on else ffi.NULL
     cfg.disturbance = dist
     cfg.reference = ffi.from_buffer("double[]", ref_rows)
     cfg.n_reference = n_ref
@@ -90,7 +101,7 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
 def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str | None = None, seed: int = 0,
              gains: Gains | None = None, noise: bool | None = None, disturbance: bool | None = None,
              actuators: str | None = None, progress: bool = False, record_ticks: int = 0,
-             **gain_overrides) -> SimResult:
+             precision: str = "float32", **gain_overrides) -> SimResult:
     """Fly ``scenario`` with ``vehicle`` and return the logged result.
 
     Parameters
@@ -112,6 +123,9 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
     record_ticks : int
         IMU mode: keep the flight code's inputs and outputs of its first ``record_ticks`` attitude ticks in
         ``result.flight_record`` (a cffi array of ``oc_flight_record``), for replay on the firmware targets.
+    precision : {"float32", "float64"}
+        The flight code's number type: float32 as on the vehicle (default), or the same sources built in double
+        (``omnicopter._core_fc64``) to measure what single precision costs. The plant is double either way.
     """
     v = load_vehicle(vehicle)
     sc = load_scenario(scenario)
@@ -119,12 +133,16 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
         sc = sc.replace(actuators={"model": actuators})
     law = controller or sc.controller_law
     fc = sc.flight_controller(v, law, gains, **gain_overrides)
-    cfg, keep = run_config(sc, seed, noise, disturbance)
+    if precision not in CORES:
+        raise ValueError(f"precision must be one of {sorted(CORES)}, got {precision!r}")
+    core = CORES[precision]()
+    ffi, lib = core.ffi, core.lib
+    cfg, keep = run_config(sc, seed, noise, disturbance, core)
     x = initial_state(v, sc)
     log = np.zeros((cfg.n_steps // cfg.log_every + 1, lib.OC_LOG_NCOL))
     st = ffi.new("oc_run_state *")
     x_c, log_c = ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", log)
-    lib.oc_closed_loop_start(v.c_params, cfg, x_c, st)
+    lib.oc_closed_loop_start(v.c_params_in(core), cfg, x_c, st)
     record = ffi.new("oc_flight_record[]", record_ticks) if record_ticks else ffi.NULL
     if record_ticks:
         if sc["sensors"]["attitude"] != "imu":
@@ -134,8 +152,8 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
     rows = 0
     with Progress(cfg.n_steps, f"{sc.name} ({law})", enabled=progress) as bar:
         while st.k < cfg.n_steps and not st.summary.diverged:
-            rows += lib.oc_closed_loop_advance(v.c_params, v.c_cache, fc.c_params, fc.c_cache, cfg, x_c, st, chunk,
-                                               log_c + rows * lib.OC_LOG_NCOL)
+            rows += lib.oc_closed_loop_advance(v.c_params_in(core), v.c_cache_in(core), fc.c_params_in(core),
+                                               fc.c_cache_in(core), cfg, x_c, st, chunk, log_c + rows * lib.OC_LOG_NCOL)
             bar.update(st.k)
     metrics = ffi.new("oc_run_metrics *")
     lib.oc_closed_loop_metrics(cfg, st, metrics)

@@ -1,0 +1,91 @@
+/* Host unit tests of core/fc (float): allocation round trip on a hand-computed effectiveness, the estimator's
+ * alignment and rest, motor commands. Built with sanitizers in CI. */
+#include "oc_flight.h"
+#include "oc_test.h"
+
+static void make_params(oc_flight_params *p)
+{
+    const float k1 = 2e-5f, k2 = 1e-7f, km = 5e-7f;
+    int i, j;
+    const float E[4][5] = {{k1, k1, k2, k2, k2}, {0, 0, 0, -k2, k2}, {0, 0, -k2, 0.5f * k2, 0.5f * k2}, {km, -km, 0, 0, 0}};
+    for (i = 0; i < 4; ++i)
+        for (j = 0; j < 5; ++j) p->fc.alloc.E[i][j] = E[i][j];
+    for (j = 0; j < 5; ++j) {
+        p->fc.alloc.speed_min_rad_s[j] = 0.0f;
+        p->fc.alloc.speed_max_rad_s[j] = j < 2 ? 730.0f : 3000.0f;
+        p->motor.volt_per_speed_v_s_rad[j] = j < 2 ? 1.0f / 70.0f : 1.0f / 285.0f;
+    }
+    p->fc.law = OC_LAW_PD;
+    p->fc.mass_kg = 1.0f;
+    p->fc.gravity_m_s2 = 9.81f;
+    for (i = 0; i < 3; ++i) {
+        p->fc.b[i] = 2.0f;
+        p->fc.pos_kp[i] = 1.0f;
+        p->fc.pos_kd[i] = 2.0f;
+        p->fc.pd_kp[i] = 10.0f;
+        p->fc.pd_kd[i] = 3.0f;
+    }
+    p->fc.tilt_max_rad = 0.5f;
+    p->fc.tilt_compensation = 1;
+    p->est.kp = 1.0f;
+    p->est.ki = 0.05f;
+    p->est.k_heading = 0.5f;
+    p->est.accel_reject_m_s2 = 2.0f;
+    p->est.gravity_m_s2 = 9.81f;
+    p->est.bias_max_rad_s = 0.2f;
+    p->motor.pwm_min_us = 1000.0f;
+    p->motor.pwm_max_us = 2000.0f;
+    p->motor.battery_min_v = 9.0f;
+    p->dt_s = 0.004f;
+    p->position_every = 5;
+}
+
+static void test_allocation_round_trip(const oc_flight_params *p, const oc_flight_cache *c)
+{
+    const float U[4] = {9.81f, 0.1f, -0.05f, 0.02f};
+    oc_alloc_result r;
+    float back[4];
+    int i;
+    oc_alloc_solve(&p->fc.alloc, &c->fc.alloc, U, &r);
+    oc_alloc_achieved(&p->fc.alloc, r.rotor_speed_rad_s, back);
+    OC_CHECK_NEAR(r.saturation, 0, 0);
+    for (i = 0; i < 4; ++i) OC_CHECK_NEAR(back[i], U[i], 2e-4);
+}
+
+static void test_estimator_at_rest(const oc_flight_params *p)
+{
+    oc_est_state s;
+    const float gyro[3] = {0, 0, 0}, accel[3] = {0, 0, -9.81f};
+    float e[3], tilt;
+    int k;
+    oc_est_reset(&s);
+    for (k = 0; k < 1000; ++k) oc_est_update(&p->est, &s, gyro, accel, 0.3f, 1, p->dt_s), oc_est_euler(&s, e, &tilt);
+    OC_CHECK_NEAR(e[0], 0.0, 1e-5);
+    OC_CHECK_NEAR(e[1], 0.0, 1e-5);
+    OC_CHECK_NEAR(e[2], 0.3, 1e-4);
+    OC_CHECK_NEAR(tilt, 1.0, 1e-6);
+}
+
+static void test_motor_commands(const oc_flight_params *p)
+{
+    const float speeds[5] = {0.0f, 350.0f, 1425.0f, 2850.0f, 1e5f};
+    uint16_t pwm[5];
+    oc_motor_commands(&p->motor, speeds, 10.0f, pwm);
+    OC_CHECK_NEAR(pwm[0], 1000, 0);
+    OC_CHECK_NEAR(pwm[1], 1500, 0);  /* 350 / (70 x 10) = 0.5 */
+    OC_CHECK_NEAR(pwm[2], 1500, 0);  /* 1425 / (285 x 10) = 0.5 */
+    OC_CHECK_NEAR(pwm[3], 2000, 0);
+    OC_CHECK_NEAR(pwm[4], 2000, 0);  /* clamped */
+}
+
+int main(void)
+{
+    oc_flight_params p;
+    oc_flight_cache c;
+    make_params(&p);
+    if (oc_flight_init(&p, &c) != 0) return 1;
+    test_allocation_round_trip(&p, &c);
+    test_estimator_at_rest(&p);
+    test_motor_commands(&p);
+    return OC_TEST_RESULT();
+}
