@@ -58,7 +58,8 @@ def record(ticks: int, gen: Path) -> dict:
 
 
 def build(build: Path, gen: Path) -> None:
-    subprocess.run(["make", "-s", "-C", str(ROOT / "firmware"), f"BUILD={build}", f"GEN={gen}", "all"], check=True)
+    subprocess.run(["make", "-s", "-C", str(ROOT / "firmware"), f"BUILD={build}", f"GEN={gen}", "images", "bench"],
+                   check=True)
 
 
 def sizes_avr(elf: Path) -> dict:

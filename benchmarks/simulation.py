@@ -128,9 +128,9 @@ def main() -> None:
         print(json.dumps({"machine": machine, "rows": rows}))
         return
     print(f"omnicopter simulation speed on {machine}")
-    print(f"{'row':<66}{'ours':>14}{'target':>10}{'ratio':>8}  vs")
+    print(f"{'row':<66}{'ours':>14}{'target':>10}{'ratio':>8}  vs (ratio = ours / theirs)")
     for r in rows:
-        target = "" if r.get("target") is None else (f"{r['target']:.0f}" if r["unit"] == "s" else f"{r['target']:.0e}")
+        target = "" if r.get("target") is None else (f"{r['target']:.0f} s" if r["unit"] == "s" else f"{r['target'] / 1e6:g}M")
         ours_s = f"{r['ours']:.2f} s" if r["unit"] == "s" else f"{r['ours']:,.0f}"
         ref = r.get("peer") or r.get("baseline")
         ratio = f"{r['ours'] / ref:.1f}" if ref else ""

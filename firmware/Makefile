@@ -1,6 +1,7 @@
 # Firmware builds of core/fc, unchanged, for the ArduPilotMega 2 (ATmega2560) and a Cortex-M4F, plus the
-# host harness that counts AVR cycles under simavr. Driven by benchmarks/firmware_cycles.py; also usable alone:
-#   make -C firmware GEN=firmware/generated all
+# host harness that counts AVR cycles under simavr. Driven by benchmarks/firmware_cycles.py; the flight images
+# alone, from the committed parameter block:
+#   make -C firmware
 # GEN holds oc_params_generated.h (omnicopter export-gains) and, for the replay images,
 # oc_recorded_flight.h (written by benchmarks/firmware_cycles.py).
 ROOT := $(abspath ..)
@@ -19,13 +20,11 @@ ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -std
 	-ffunction-sections -fdata-sections -fsingle-precision-constant -I$(ROOT)/core/fc -I$(GEN)
 ARM_LD := -T$(ROOT)/firmware/m4f/link.ld -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm
 
-.PHONY: all avr m4f harness host clean
-all: avr m4f harness host
-
-avr: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/avr/replay_avr.elf
-m4f: $(BUILD)/m4f/omnicopter_m4f.elf $(BUILD)/m4f/replay_m4f.elf
-harness: $(BUILD)/host/simavr_cycles
-host: $(BUILD)/host/replay_host
+.PHONY: all images bench clean
+# The flight images (needs only the parameter block).
+all images: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/m4f/omnicopter_m4f.elf
+# The replay images, the simavr harness and the host replay (need oc_recorded_flight.h in GEN too).
+bench: $(BUILD)/avr/replay_avr.elf $(BUILD)/m4f/replay_m4f.elf $(BUILD)/host/simavr_cycles $(BUILD)/host/replay_host
 
 $(BUILD)/avr/omnicopter_apm2.elf: $(FC_SRC) $(wildcard apm2/*.c apm2/*.h) $(GEN)/oc_params_generated.h
 	@mkdir -p $(@D)

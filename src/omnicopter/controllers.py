@@ -11,6 +11,7 @@ import numpy as np
 
 from . import design
 from . import _core
+from ._memo import per_core
 from ._core import ffi, lib
 from .errors import UnknownNameError
 from .params import Vehicle, load_vehicle
@@ -61,19 +62,15 @@ class FlightController:
 
     def c_params_in(self, core):
         """``oc_flight_params`` in a given build of the core (``omnicopter._core`` or ``_core_fc64``)."""
-        key = f"_c_params_{core.__name__}"
-        if key not in self.__dict__:
-            self.__dict__[key] = self._build_c_params(core.ffi)
-        return self.__dict__[key]
+        return per_core(self, "c_params", core, lambda: self._build_c_params(core.ffi))
 
     def c_cache_in(self, core):
-        key = f"_c_cache_{core.__name__}"
-        if key not in self.__dict__:
+        def build():
             c = core.ffi.new("oc_flight_cache *")
             if core.lib.oc_flight_init(self.c_params_in(core), c) != 0:
                 raise ValueError(f"vehicle {self.vehicle.name!r}: the allocation's effectiveness matrix is rank deficient")
-            self.__dict__[key] = c
-        return self.__dict__[key]
+            return c
+        return per_core(self, "c_cache", core, build)
 
     def _build_c_params(self, ffi):
         v = self.vehicle

@@ -12,6 +12,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from ._memo import per_core
 from ._schema import Field, load_toml, validate
 from .errors import InputFileError, UnknownNameError
 
@@ -213,19 +214,16 @@ class Vehicle:
 
     def c_params_in(self, core):
         """``oc_vehicle_params`` in a given build of the core (``omnicopter._core`` or ``_core_fc64``)."""
-        key = f"_c_params_{core.__name__}"
-        if key not in self.__dict__:  # frozen dataclass: cache beside the fields, as cached_property does
-            self.__dict__[key] = self._build_c_params(core.ffi)
-        return self.__dict__[key]
+        return per_core(self, "c_params", core, lambda: self._build_c_params(core.ffi))
 
     def c_cache_in(self, core):
-        key = f"_c_cache_{core.__name__}"
-        if key not in self.__dict__:
+        def build():
             c = core.ffi.new("oc_vehicle_cache *")
             if core.lib.oc_vehicle_cache_init(self.c_params_in(core), c) != 0:  # unreachable after validation
-                raise InputFileError(self.source_file or self.name, "body", "mass, inertia and time constants must be positive")
-            self.__dict__[key] = c
-        return self.__dict__[key]
+                raise InputFileError(self.source_file or self.name, "body",
+                                     "mass, inertia and time constants must be positive")
+            return c
+        return per_core(self, "c_cache", core, build)
 
     def _build_c_params(self, ffi):
         p = ffi.new("oc_vehicle_params *")
