@@ -36,6 +36,8 @@ void oc_disturbance_plan_init(const oc_disturbance *d, oc_disturbance_plan *plan
     int ch, k, j;
     plan->n = 0;
     plan->h = 0.0;
+    plan->t_end = NAN;
+    plan->chained = 0;
     for (ch = 0; ch < 6; ++ch)
         for (k = 0; k < 2; ++k) {
             const double om = d->omega_rad_s[ch][k], ph = d->phase_rad[ch][k];
@@ -64,14 +66,28 @@ void oc_disturbance_eval_step(const oc_disturbance *d, oc_disturbance_plan *plan
         }
         plan->h = h;
     }
-    for (j = 0; j < plan->n; ++j) {
-        const double a = plan->omega[j] * t + plan->phase[j];
-        const double s0 = sin(a), c0 = cos(a);
-        const double c1 = c0 * plan->cos_half[j] - s0 * plan->sin_half[j];
-        s[0][j] = s0;
-        s[1][j] = s0 * plan->cos_half[j] + c0 * plan->sin_half[j];
-        s[2][j] = s[1][j] * plan->cos_half[j] + c1 * plan->sin_half[j];
+    /* Follow on from the last step when t is its end time (to rounding), else evaluate exactly. */
+    if (plan->chained < OC_DIST_REANCHOR && fabs(t - plan->t_end) <= 1e-9 * h) {
+        ++plan->chained;
+    } else {
+        for (j = 0; j < plan->n; ++j) {
+            const double a = plan->omega[j] * t + plan->phase[j];
+            plan->sin_end[j] = sin(a);
+            plan->cos_end[j] = cos(a);
+        }
+        plan->chained = 0;
     }
+    for (j = 0; j < plan->n; ++j) {
+        const double s0 = plan->sin_end[j], c0 = plan->cos_end[j];
+        const double chh = plan->cos_half[j], shh = plan->sin_half[j];
+        const double s1 = s0 * chh + c0 * shh, c1 = c0 * chh - s0 * shh;
+        s[0][j] = s0;
+        s[1][j] = s1;
+        s[2][j] = s1 * chh + c1 * shh;
+        plan->cos_end[j] = c1 * chh - s1 * shh;
+        plan->sin_end[j] = s[2][j];
+    }
+    plan->t_end = t + h;
     for (st = 0; st < 3; ++st)
         for (ch = 0; ch < 6; ++ch) {
             double v = 0.0;

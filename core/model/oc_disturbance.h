@@ -14,16 +14,24 @@ typedef struct {
 void oc_disturbance_eval(const oc_disturbance *d, double t, double d1_N[3], double d2_B[3]);
 
 /*
- * The disturbance at the three distinct RK4 stage times t, t + h/2, t + h for one sincos per distinct sine:
- * the later values follow by the angle-addition formulas with cos and sin of omega h/2, which are cached
- * for the step h. plan is working memory, set up by oc_disturbance_plan_init for this disturbance.
+ * The disturbance at the three distinct RK4 stage times t, t + h/2, t + h: the later values follow from the
+ * first by the angle-addition formulas with cos and sin of omega h/2 (cached for the step h), and a step that
+ * starts where the last one ended takes its first values from it, so that sines are evaluated exactly only
+ * every OC_DIST_REANCHOR steps (rounding then stays below 1e-13 of the amplitude). plan is working memory,
+ * set up by oc_disturbance_plan_init for this disturbance.
  */
+#define OC_DIST_REANCHOR 256
+
 typedef struct {
     int n;                           /* distinct (omega, phase) pairs */
     double omega[12], phase[12];
     int term[6][2];                  /* index of each channel term's sine, -1 when its amplitude is 0 */
     double h;                        /* step of the cached half-step rotation (0: none yet) */
     double cos_half[12], sin_half[12];
+    /* sin and cos at the end of the last step, reused as the next step's start when it follows on: */
+    double t_end;                    /* that end time (NaN: none) */
+    double sin_end[12], cos_end[12];
+    int chained;                     /* steps since the last exact evaluation */
 } oc_disturbance_plan;
 
 void oc_disturbance_plan_init(const oc_disturbance *d, oc_disturbance_plan *plan);

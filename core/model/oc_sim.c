@@ -13,7 +13,7 @@ void oc_sim_derivative(const void *plant_inputs, int stage, double t, const doub
     (void)t;
     oc_axes_memo_update(in->params, in->cache, x + OC_X_FAN, in->axes_memo);
     oc_state_derivative_memo(in->params, in->cache, x, x + OC_X_ROTOR, in->axes_memo, d, d + 3, xdot);
-    oc_actuator_derivative(in->params, in->cache, x + OC_X_ROTOR, x + OC_X_FAN, in->cmd, xdot + OC_X_ROTOR,
+    oc_actuator_derivative(in->params, in->cache, x + OC_X_ROTOR, x + OC_X_FAN, &in->saturated_cmd, xdot + OC_X_ROTOR,
                            xdot + OC_X_FAN);
 }
 
@@ -21,6 +21,7 @@ void oc_sim_step(oc_plant_inputs *in, double t, double dt, double x[OC_NX_SIM])
 {
     double work[5 * OC_NX_SIM];
     int s, k;
+    oc_actuator_saturate(in->params, in->cmd, &in->saturated_cmd);
     if (in->disturbance) {
         oc_disturbance_eval_step(in->disturbance, in->disturbance_plan, t, dt, in->stage_disturbance);
     } else {

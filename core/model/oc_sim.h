@@ -20,6 +20,7 @@ typedef struct {
     oc_axes_memo *axes_memo;           /* working memory (required): rotor geometry for the fan angles */
     oc_disturbance_plan *disturbance_plan; /* working memory, required with a disturbance */
     double stage_disturbance[3][6];    /* filled by oc_sim_step: d1, d2 at t, t + h/2, t + h */
+    oc_actuator_cmd saturated_cmd;     /* filled by oc_sim_step: cmd within the actuators' limits */
 } oc_plant_inputs;
 
 void oc_sim_derivative(const void *plant_inputs, int stage, double t, const double *x, double *xdot);

@@ -64,6 +64,23 @@ void oc_axes_memo_update(const oc_vehicle_params *p, const oc_vehicle_cache *c, 
             memo->E[3 + k][i] = tau[k];
         }
     }
+    memo->nz = 0;
+    for (k = 0; k < 6; ++k) {
+        memo->row_start[k] = memo->nz;
+        for (i = 0; i < OC_N_ROTORS; ++i)
+            if (memo->E[k][i] != 0.0) {
+                memo->nz_col[memo->nz] = (unsigned char)i;
+                memo->nz_val[memo->nz++] = memo->E[k][i];
+            }
+    }
+    memo->row_start[6] = memo->nz;
+    memo->n_h = 0;
+    for (i = 0; i < OC_N_ROTORS; ++i) {
+        const double sj = p->rotor_spin[i] * p->rotor_inertia_kg_m2[i];
+        if (sj == 0.0) continue;
+        for (k = 0; k < 3; ++k) memo->h_coeff[memo->n_h][k] = sj * memo->axis_B[i][k];
+        memo->h_rotor[memo->n_h++] = i;
+    }
     for (k = 0; k < 3; ++k) memo->fan_angle_rad[k] = fan_angle_rad[k];
     memo->valid = 1;
 }
@@ -72,17 +89,26 @@ void oc_body_wrench_memo(const oc_vehicle_params *p, const oc_axes_memo *memo, c
                          const double omega_B_rad_s[3], double f_B[3], double tau_B[3])
 {
     double w[5], out[6];
-    double h_B[3] = {0.0, 0.0, 0.0}; /* total rotor angular momentum, body frame */
+    double h_B[3]; /* total rotor angular momentum, body frame */
     double gyro[3];
     int i, k;
-    for (i = 0; i < OC_N_ROTORS; ++i) {
-        const double h = p->rotor_spin[i] * p->rotor_inertia_kg_m2[i] * rotor_speed_rad_s[i];
-        w[i] = rotor_speed_rad_s[i] * rotor_speed_rad_s[i];
-        for (k = 0; k < 3; ++k) h_B[k] += h * memo->axis_B[i][k];
+    (void)p;
+    for (i = 0; i < OC_N_ROTORS; ++i) w[i] = rotor_speed_rad_s[i] * rotor_speed_rad_s[i];
+    {
+        double hx = 0.0, hy = 0.0, hz = 0.0;  /* in registers: the array version stalled on store-to-load */
+        for (i = 0; i < memo->n_h; ++i) {
+            const double om = rotor_speed_rad_s[memo->h_rotor[i]];
+            hx += memo->h_coeff[i][0] * om;
+            hy += memo->h_coeff[i][1] * om;
+            hz += memo->h_coeff[i][2] * om;
+        }
+        h_B[0] = hx;
+        h_B[1] = hy;
+        h_B[2] = hz;
     }
     for (k = 0; k < 6; ++k) {
         double acc = 0.0;
-        for (i = 0; i < OC_N_ROTORS; ++i) acc += memo->E[k][i] * w[i];
+        for (i = memo->row_start[k]; i < memo->row_start[k + 1]; ++i) acc += memo->nz_val[i] * w[memo->nz_col[i]];
         out[k] = acc;
     }
     /* A spinning rotor carried by a rotating body exerts -omega x h on it. */

@@ -20,6 +20,15 @@ typedef struct {
     double fan_angle_rad[3];
     double axis_B[5][3];
     double E[6][5];
+    /* E's nonzero entries in row-major order (fixed vertical fans: 12 of 30), and each rotor's angular
+     * momentum per rad/s, s_i J_i d_i (zero for rotors without inertia): the per-stage work is then only
+     * what is not zero. */
+    int nz;
+    int row_start[7];                  /* entries of row k: row_start[k] .. row_start[k + 1] - 1 */
+    unsigned char nz_col[30];
+    double nz_val[30];
+    double h_coeff[5][3];
+    int h_rotor[5], n_h;
     int valid;
 } oc_axes_memo;
 

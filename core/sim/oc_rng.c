@@ -44,16 +44,20 @@ double oc_rng_uniform(oc_rng *r)
 
 double oc_rng_normal(oc_rng *r)
 {
-    double u1, u2, radius;
-    const double two_pi = 6.283185307179586;
+    /* Marsaglia's polar method: exact normals from pairs of uniforms on (-1, 1) inside the unit circle,
+     * with one log and one square root per pair and no trigonometry (faster than Box-Muller here). */
+    double u, v, s, f;
     if (r->has_spare) {
         r->has_spare = 0;
         return r->spare;
     }
-    u1 = oc_rng_uniform(r);
-    u2 = oc_rng_uniform(r);
-    radius = sqrt(-2.0 * log(u1));
-    r->spare = radius * sin(two_pi * u2);
+    do {
+        u = 2.0 * oc_rng_uniform(r) - 1.0;
+        v = 2.0 * oc_rng_uniform(r) - 1.0;
+        s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    f = sqrt(-2.0 * log(s) / s);
+    r->spare = v * f;
     r->has_spare = 1;
-    return radius * cos(two_pi * u2);
+    return u * f;
 }

@@ -1,7 +1,7 @@
 /*
  * Seeded pseudo-random numbers for the simulator: xoshiro256** (Blackman and Vigna) seeded through
- * splitmix64, and standard normals by the Box-Muller transform. The same seed gives the same sequence on
- * every platform (integer arithmetic; the normals use libm's log, sqrt, cos and sin in double).
+ * splitmix64, and standard normals by Marsaglia's polar method. The same seed gives the same sequence on
+ * every platform (integer arithmetic; the normals use libm's log and sqrt in double).
  */
 #ifndef OC_RNG_H
 #define OC_RNG_H
