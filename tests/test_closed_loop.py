@@ -25,7 +25,8 @@ def test_each_law_reaches_the_target_without_noise(law):
 
 
 def test_each_law_reaches_the_target_with_noise_and_disturbances(p2p):
-    """Measured: final error 1-3 cm for each law (seed 7); the bound is 6 cm, below the 10 cm noise std."""
+    """Measured: 2.4 cm from the target over the last 2 s for each law (seed 7); the bound is 6 cm, below the
+    10 cm noise std."""
     for law, r in p2p.items():
         final = r.position()[-200:]  # the last 2 s
         assert np.linalg.norm(final.mean(axis=0) - TARGET) < 0.06, law
@@ -34,14 +35,14 @@ def test_each_law_reaches_the_target_with_noise_and_disturbances(p2p):
 
 def test_equivalent_gains_give_almost_identical_responses(p2p):
     """The paper's claim, quantified: PD and Lyapunov agree to float rounding (< 0.1 mm); LQR, which uses
-    Euler-angle rather than body rates, within 2 mm (measured 0.4 mm) over the 1.07 m move."""
+    Euler-angle rather than body rates, within 2 mm (measured 0.8 mm, seed 7) over the 1.07 m move."""
     pos = {law: r.position() for law, r in p2p.items()}
     assert np.max(np.linalg.norm(pos["pd"] - pos["lyapunov"], axis=1)) < 1e-4
     assert np.max(np.linalg.norm(pos["pd"] - pos["lqr"], axis=1)) < 2e-3
 
 
 def test_trajectory_tracking_with_noise():
-    """Measured: RMS 6.2 cm, max 21 cm (seed 2012); bounds 10 and 30 cm."""
+    """Measured: RMS 5.3 cm, max 17 cm (seed 2012); bounds 10 and 30 cm."""
     r = simulate("stevens2012", "trajectory", "pd", seed=2012)
     assert r.metrics["rms_tracking_error_m"] < 0.10
     assert r.metrics["max_tracking_error_m"] < 0.30

@@ -47,11 +47,12 @@ def test_imu_noise_has_the_datasheet_density(vehicle):
 
 
 def test_estimator_tracks_the_attitude_in_flight():
-    """IMU mode through the flight code's Mahony filter, hover with disturbances: the estimated roll and
-    pitch stay within 0.5 deg RMS of the truth (measured about 0.1 deg), yaw within 2 deg."""
+    """IMU mode through the flight code's Mahony filter, hover with disturbances: the estimate stays within
+    1 deg RMS of the truth (measured roll 0.44, pitch 0.21, yaw 0.22 deg, seed 2; the accelerometer's residual
+    bias alone tilts it by 0.3 deg) and the vehicle holds its height."""
     r = simulate("stevens2012", load_scenario("hover").replace(sensors={"attitude": "imu"}), seed=2)
     d = r.data
-    for used, true, bound in (("roll_used", "roll", 0.5), ("pitch_used", "pitch", 0.5), ("yaw_used", "yaw", 2.0)):
+    for used, true, bound in (("roll_used", "roll", 1.0), ("pitch_used", "pitch", 1.0), ("yaw_used", "yaw", 1.0)):
         err = np.degrees(np.angle(np.exp(1j * (d[used] - d[true]))))
         assert np.sqrt(np.mean(err[100:] ** 2)) < bound, used
     assert abs(np.mean(d["z"][-500:]) + 1.0) < 0.2

@@ -193,10 +193,6 @@ static int thrust_range(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_
     return *u_lo <= *u_hi;
 }
 
-static oc_real clampf(oc_real v, oc_real lo, oc_real hi)
-{
-    return v < lo ? lo : (v > hi ? hi : v);
-}
 
 /* The least-squares s: rotors nearest the middle of their normalised ranges. */
 static oc_real preferred_s(const oc_alloc_cache *c, const oc_real w[5])
@@ -221,16 +217,16 @@ void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_
         for (i = 1; i < 4; ++i) Ua[i] = Uc[i];
         particular(c, Ua, a);
         if (thrust_range(c, a, &u_lo, &u_hi)) {
-            Uc[0] = clampf(Uc[0], u_lo, u_hi);
+            Uc[0] = oc_clamp_r(Uc[0], u_lo, u_hi);
             out->saturation |= OC_SAT_THRUST;
         } else {
             /* Scale the attitude demand: U1 and s as for zero attitude, then the largest factor that fits. */
             const oc_real zero[5] = {OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0)};
             oc_real lam = OC_R(1.0), b[5];
-            if (thrust_range(c, zero, &u_lo, &u_hi)) Uc[0] = clampf(Uc[0], u_lo, u_hi);
+            if (thrust_range(c, zero, &u_lo, &u_hi)) Uc[0] = oc_clamp_r(Uc[0], u_lo, u_hi);
             for (j = 0; j < 5; ++j) b[j] = Uc[0] * c->col[j];
             if (s_interval(c, b, &s_lo, &s_hi)) {
-                s = clampf(preferred_s(c, b), s_lo, s_hi);
+                s = oc_clamp_r(preferred_s(c, b), s_lo, s_hi);
                 for (j = 0; j < 5; ++j) {
                     const oc_real bj = b[j] + s * c->n[j];
                     oc_real lj = lam;
@@ -252,12 +248,12 @@ void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_
             s_lo = s_hi = mid;
         }
     }
-    s = clampf(preferred_s(c, w), s_lo, s_hi);
+    s = oc_clamp_r(preferred_s(c, w), s_lo, s_hi);
 
     for (j = 0; j < 5; ++j) {
         oc_real wj = w[j] + s * c->n[j];
         if (wj < c->lo[j] - OC_ALLOC_EPS || wj > OC_R(1.0) + OC_ALLOC_EPS) out->saturation |= OC_SAT_CLIPPED;
-        wj = clampf(wj, c->lo[j], OC_R(1.0));
+        wj = oc_clamp_r(wj, c->lo[j], OC_R(1.0));
         out->rotor_speed_rad_s[j] = p->speed_max_rad_s[j] * OC_SQRT(wj);
     }
 }

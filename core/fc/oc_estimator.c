@@ -1,4 +1,5 @@
 #include "oc_estimator.h"
+#include "oc_fc.h"
 
 void oc_est_reset(oc_est_state *s)
 {
@@ -9,12 +10,6 @@ void oc_est_reset(oc_est_state *s)
     s->initialised = 0;
 }
 
-static oc_real wrap_pi(oc_real a)
-{
-    while (a >= OC_PI_R) a -= OC_R(2.0) * OC_PI_R;
-    while (a < -OC_PI_R) a += OC_R(2.0) * OC_PI_R;
-    return a;
-}
 
 /* v = R(q)^T e3: NED down in the body frame (third row of R). */
 static void down_in_body(const oc_real q[4], oc_real v[3])
@@ -66,7 +61,7 @@ void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B
     }
     if (heading_valid) {
         /* s->yaw_rad is the yaw of q as left by the last oc_est_euler (or alignment): one atan2 per tick. */
-        const oc_real eh = p->k_heading * wrap_pi(heading_rad - s->yaw_rad);
+        const oc_real eh = p->k_heading * oc_fc_wrap_pi(heading_rad - s->yaw_rad);
         for (k = 0; k < 3; ++k) e[k] += eh * v[k];
     }
     for (k = 0; k < 3; ++k) {

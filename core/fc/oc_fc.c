@@ -9,10 +9,6 @@ oc_real oc_fc_wrap_pi(oc_real a)
     return a;
 }
 
-static oc_real clampf(oc_real v, oc_real lo, oc_real hi)
-{
-    return v < lo ? lo : (v > hi ? hi : v);
-}
 
 int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c)
 {
@@ -52,8 +48,8 @@ void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, co
     /* Small-angle inverse of eps1'' = -g (cos psi theta + sin psi phi), eps2'' = -g (sin psi theta - cos psi phi). */
     {
         const oc_real inv_g = OC_R(1.0) / g;
-        s->euler_des_rad[0] = clampf((-sy * a1 + cy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
-        s->euler_des_rad[1] = clampf(-(cy * a1 + sy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
+        s->euler_des_rad[0] = oc_clamp_r((-sy * a1 + cy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
+        s->euler_des_rad[1] = oc_clamp_r(-(cy * a1 + sy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
     }
     s->euler_des_rad[2] = ref->yaw_rad;
     /* eps3'' = g - U1 cos(phi) cos(theta) / m  (NED: positive a_des,z is downwards). */

@@ -32,4 +32,9 @@ typedef float oc_real;
 
 #define OC_PI_R OC_R(3.14159265358979323846)
 
+static inline oc_real oc_clamp_r(oc_real v, oc_real lo, oc_real hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
 #endif
