@@ -1,4 +1,4 @@
-"""Per-object memo of C structs, one per build of the core (``_core``, ``_core_fc64``).
+"""C structs of Python objects, one per build of the core (``_core``; ``_core_fc64`` for precision tests).
 
 Frozen dataclasses hold them beside their fields in ``__dict__``, as ``functools.cached_property`` does.
 """
@@ -12,3 +12,44 @@ def per_core(obj: Any, name: str, core, build: Callable[[], Any]) -> Any:
     if key not in obj.__dict__:
         obj.__dict__[key] = build()
     return obj.__dict__[key]
+
+
+class CoreStructs:
+    """Mixin for an object with a C parameter struct and a cache computed from it in C.
+
+    Subclasses set ``_CACHE_TYPE`` (the cache's C type), ``_CACHE_INIT`` (the C function filling it, returning
+    0 on success) and implement ``_build_c_params(ffi)`` and ``_cache_error()``.
+    """
+
+    _CACHE_TYPE = ""
+    _CACHE_INIT = ""
+
+    @property
+    def c_params(self):
+        """The parameter struct in the package's core (single-precision flight code)."""
+        from . import _core
+        return self.c_params_in(_core)
+
+    @property
+    def c_cache(self):
+        """The cache computed from :attr:`c_params` by the core."""
+        from . import _core
+        return self.c_cache_in(_core)
+
+    def c_params_in(self, core):
+        """The parameter struct in a given build of the core (``omnicopter._core`` or ``_core_fc64``)."""
+        return per_core(self, "c_params", core, lambda: self._build_c_params(core.ffi))
+
+    def c_cache_in(self, core):
+        def build():
+            c = core.ffi.new(self._CACHE_TYPE + " *")
+            if getattr(core.lib, self._CACHE_INIT)(self.c_params_in(core), c) != 0:
+                raise self._cache_error()
+            return c
+        return per_core(self, "c_cache", core, build)
+
+    def _build_c_params(self, ffi):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def _cache_error(self) -> Exception:  # pragma: no cover - abstract
+        raise NotImplementedError

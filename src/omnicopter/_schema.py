@@ -152,3 +152,21 @@ def validate(data: dict, schema: dict[str, dict[str, Field]], file: str,
                 values[key] = f.default
         out[section] = values
     return out
+
+
+def load_named(name_or_path, kind: str, package: str, folder: str, builtins: list[str], from_dict):
+    """Load a built-in TOML file by name (``<package>/<folder>/<name>.toml``) or a file by path, and build
+    the object with ``from_dict(data, display_name)``. A name that is neither raises
+    :class:`~omnicopter.errors.UnknownNameError` listing the built-ins."""
+    from importlib import resources
+
+    from .errors import UnknownNameError
+
+    text = str(name_or_path)
+    path = Path(text)
+    if not path.exists() and "/" not in text and not text.endswith(".toml"):
+        if text not in builtins:
+            raise UnknownNameError(kind, text, builtins)
+        with resources.as_file(resources.files(package).joinpath(folder, text + ".toml")) as builtin:
+            return from_dict(load_toml(builtin, text), text)
+    return from_dict(load_toml(path, text), text)

@@ -10,8 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import design
-from . import _core
-from ._memo import per_core
+from ._memo import CoreStructs
 from ._core import ffi, lib
 from .errors import UnknownNameError
 from .params import Vehicle, load_vehicle
@@ -21,7 +20,7 @@ SAT_THRUST, SAT_ATTITUDE, SAT_CLIPPED = lib.OC_SAT_THRUST, lib.OC_SAT_ATTITUDE, 
 
 
 @dataclass(frozen=True)
-class FlightController:
+class FlightController(CoreStructs):
     """A control law with its gains for one vehicle.
 
     Parameters
@@ -51,26 +50,11 @@ class FlightController:
             g = design.with_overrides(g, **overrides)
         return cls(v, law, g, estimator or EstimatorGains(), float(attitude_hz), float(position_hz))
 
-    @property
-    def c_params(self):
-        """The C ``oc_flight_params``: control laws, estimator, motor map and loop timing."""
-        return self.c_params_in(_core)
+    _CACHE_TYPE = "oc_flight_cache"
+    _CACHE_INIT = "oc_flight_init"
 
-    @property
-    def c_cache(self):
-        return self.c_cache_in(_core)
-
-    def c_params_in(self, core):
-        """``oc_flight_params`` in a given build of the core (``omnicopter._core`` or ``_core_fc64``)."""
-        return per_core(self, "c_params", core, lambda: self._build_c_params(core.ffi))
-
-    def c_cache_in(self, core):
-        def build():
-            c = core.ffi.new("oc_flight_cache *")
-            if core.lib.oc_flight_init(self.c_params_in(core), c) != 0:
-                raise ValueError(f"vehicle {self.vehicle.name!r}: the allocation's effectiveness matrix is rank deficient")
-            return c
-        return per_core(self, "c_cache", core, build)
+    def _cache_error(self) -> Exception:
+        return ValueError(f"vehicle {self.vehicle.name!r}: the allocation's effectiveness matrix is rank deficient")
 
     def _build_c_params(self, ffi):
         v = self.vehicle

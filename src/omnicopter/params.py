@@ -12,8 +12,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from ._memo import per_core
-from ._schema import Field, load_toml, validate
+from ._memo import CoreStructs
+from ._schema import Field, load_named, validate
 from .errors import InputFileError, UnknownNameError
 
 F = Field
@@ -116,7 +116,7 @@ def _attr(section: str, key: str) -> str:
 
 
 @dataclass(frozen=True)
-class Vehicle:
+class Vehicle(CoreStructs):
     """A validated Omnicopter parameter set (SI units; angles in the file in degrees, here in radians
     where the name ends in ``_rad``).
 
@@ -200,30 +200,11 @@ class Vehicle:
     def weight_n(self) -> float:
         return self.mass_kg * self.gravity_m_s2
 
-    @property
-    def c_params(self):
-        """The C core's ``oc_vehicle_params`` for this vehicle (built once, read-only by convention)."""
-        from . import _core
-        return self.c_params_in(_core)
+    _CACHE_TYPE = "oc_vehicle_cache"
+    _CACHE_INIT = "oc_vehicle_cache_init"
 
-    @property
-    def c_cache(self):
-        """The C core's ``oc_vehicle_cache``, computed by ``oc_vehicle_cache_init``."""
-        from . import _core
-        return self.c_cache_in(_core)
-
-    def c_params_in(self, core):
-        """``oc_vehicle_params`` in a given build of the core (``omnicopter._core`` or ``_core_fc64``)."""
-        return per_core(self, "c_params", core, lambda: self._build_c_params(core.ffi))
-
-    def c_cache_in(self, core):
-        def build():
-            c = core.ffi.new("oc_vehicle_cache *")
-            if core.lib.oc_vehicle_cache_init(self.c_params_in(core), c) != 0:  # unreachable after validation
-                raise InputFileError(self.source_file or self.name, "body",
-                                     "mass, inertia and time constants must be positive")
-            return c
-        return per_core(self, "c_cache", core, build)
+    def _cache_error(self) -> Exception:  # unreachable after validation
+        return InputFileError(self.source_file or self.name, "body", "mass, inertia and time constants must be positive")
 
     def _build_c_params(self, ffi):
         p = ffi.new("oc_vehicle_params *")
@@ -351,15 +332,7 @@ def load_vehicle(name_or_path: "str | Path | Vehicle") -> Vehicle:
     """
     if isinstance(name_or_path, Vehicle):
         return name_or_path
-    text = str(name_or_path)
-    path = Path(text)
-    if not path.exists() and "/" not in text and not text.endswith(".toml"):
-        if text not in builtin_vehicles():
-            raise UnknownNameError("vehicle", text, builtin_vehicles())
-        resource = resources.files(__package__).joinpath(_BUILTIN_DIR, text + ".toml")
-        with resources.as_file(resource) as builtin:
-            return _from_dict(load_toml(builtin, text), text)
-    return _from_dict(load_toml(path, text), text)
+    return load_named(name_or_path, "vehicle", __package__, _BUILTIN_DIR, builtin_vehicles(), _from_dict)
 
 
 def vehicle_fields() -> list[tuple[str, Field]]:

@@ -12,7 +12,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from ._schema import Field, load_toml, validate
+from ._schema import Field, load_named, validate
 from .errors import InputFileError, UnknownNameError
 from .trajectories import Helix, Waypoints
 
@@ -233,11 +233,4 @@ def load_scenario(name_or_path: "str | Path | Scenario") -> Scenario:
     """
     if isinstance(name_or_path, Scenario):
         return name_or_path
-    text = str(name_or_path)
-    path = Path(text)
-    if not path.exists() and "/" not in text and not text.endswith(".toml"):
-        if text not in builtin_scenarios():
-            raise UnknownNameError("scenario", text, builtin_scenarios())
-        with resources.as_file(resources.files(__package__).joinpath("scenarios", text + ".toml")) as p:
-            return _from_dict(load_toml(p, text), text)
-    return _from_dict(load_toml(path, text), text)
+    return load_named(name_or_path, "scenario", __package__, "scenarios", builtin_scenarios(), _from_dict)
