@@ -72,6 +72,11 @@ def run(out_dir, vehicle="stevens2012", seed: int = 2012, log=print) -> dict:
         "trajectory": {law: r.metrics for law, r in traj_laws.items()},
         "point_to_point_motor_lag": {law: r.metrics for law, r in lagged.items()},
         "takeoff_land": landing.metrics,
+        "motor_lag_vertical_offset_m": float(np.mean(lagged["pd"].data["z"][-200:] - lagged["pd"].data["z_ref"][-200:])),
+        "motor_lag_thrust_shortfall_n": float(v.mass_kg * lagged["pd"].metadata["gains"]["pos_kp"][2]
+                                              * np.mean(lagged["pd"].data["z"][-200:] - lagged["pd"].data["z_ref"][-200:])),
+        "printed_altitude_law_poles": [[complex(p).real, complex(p).imag] for p in np.roots(
+            [1.0, -design.DEFAULT_POS_KD[2], -design.DEFAULT_POS_KP[2]])],
         "takeoff_land_final_state": {"z_m": float(landing.data["z"][-1]), "vz_m_s": float(landing.data["vz"][-1]),
                                      "rotor_speed_max_rad_s": float(max(landing.data[f"omega{i}"][-1] for i in range(1, 6)))},
         "seed": seed, "vehicle": v.name, "versions": versions(),
@@ -147,13 +152,14 @@ def _report(m: dict, v) -> str:
               "The same point-to-point run with first-order motor lags (50 ms) instead of ideal actuators:", ""]
     lines += _metric_rows(lag, step_keys)
     lines += ["", "![motor lag](extra_motor_lag.png)", "",
-              "The vehicle now settles about "
-              f"{100 * lag['pd']['final_error_m']:.0f} cm from the target, mostly low. The cause is the paper's yaw "
-              "gain (10 N m/rad) acting on attitude noise (0.01 rad): U4 swings by about 0.1 N m rms, a third of the "
-              "central rotors' yaw authority, so their commanded speeds swing widely; a motor that lags averages its "
-              "speed, and thrust, which goes as speed squared, falls short of the commanded mean (Jensen's "
-              "inequality), by about 0.4 N here. A PD law has no integral action to remove that offset. The paper's "
-              "simulation, driven by U directly, cannot show it.", "",
+              "The vehicle now ends "
+              f"{100 * lag['pd']['final_error_m']:.0f} cm from the target and holds "
+              f"{100 * m['motor_lag_vertical_offset_m']:.0f} cm below it on average over the last 2 s. The cause is the paper's yaw gain (10 N m/rad) acting on attitude "
+              f"noise (0.01 rad): U4 swings by {lag['pd']['rms_U4_nm']:.2f} N m rms, a third of the central rotors' yaw "
+              "authority, so their commanded speeds swing widely; a motor that lags averages its speed, and thrust, "
+              "which goes as speed squared, falls short of the commanded mean (Jensen's inequality), by "
+              f"{m['motor_lag_thrust_shortfall_n']:.2f} N here (m kp_z times the offset). A PD law has no integral "
+              "action to remove that offset. The paper's simulation, driven by U directly, cannot show it.", "",
               "## Take-off and landing (section VI-B)", "",
               "![take-off and landing](extra_takeoff_land.png)", "",
               f"From rest on the ground with the motors stopped: climb to 1 m, hold, land, stop the motors. Final "
@@ -162,6 +168,9 @@ def _report(m: dict, v) -> str:
               f"{m['takeoff_land_final_state']['vz_m_s']:.2e} m/s, rotors at "
               f"{m['takeoff_land_final_state']['rotor_speed_max_rad_s']:.2f} rad/s.", "",
               "## Errata applied", "",
-              "The printed altitude laws (8) and (12) do not stabilise the vehicle in NED; with them every run above "
-              "diverges. See docs/errata.md (E3, E4) for the derivations and the laws used.", ""]
+              "The printed altitude laws (8) and (12) do not stabilise the vehicle in NED: with the altitude gains used "
+              "here the printed PD law (8) puts the closed-loop poles at "
+              + ", ".join(f"{re:.2f}{im:+.2f}j" for re, im in m["printed_altitude_law_poles"])
+              + " (one in the right half-plane), and the printed Lyapunov law (12) turns the damping negative. "
+              "See docs/errata.md (E3, E4) for the derivations and the laws used.", ""]
     return "\n".join(lines)
