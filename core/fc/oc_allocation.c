@@ -87,6 +87,14 @@ int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
     }
     c->n_weight = OC_R(1.0) / c->n_weight;
     for (j = 0; j < 5; ++j) c->pref_coeff[j] = c->n[j] * c->inv_range2[j] * c->n_weight;
+    c->p_nz = 0;
+    for (j = 0; j < 5; ++j)
+        for (k = 0; k < 4; ++k)
+            if (c->P[j][k] != OC_R(0.0)) {
+                c->p_row[c->p_nz] = (unsigned char)j;
+                c->p_col[c->p_nz] = (unsigned char)k;
+                c->p_val[c->p_nz++] = c->P[j][k];
+            }
     for (j = 0; j < 5; ++j) {
         c->col[j] = c->P[j][0];
         c->inv_n[j] = OC_FABS(c->n[j]) < OC_ALLOC_TINY ? OC_R(0.0) : OC_R(1.0) / c->n[j];
@@ -114,17 +122,14 @@ int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
     return 0;
 }
 
-/* w = P U (normalised). P is sparse for the Omnicopter (a fan takes no part in yaw): zeros are skipped,
- * which on a soft-float CPU saves a multiply-add each. */
+/* w = P U (normalised). P is sparse for the Omnicopter (a fan takes no part in yaw): only its nonzero
+ * entries, listed at init, are multiplied (a soft-float multiply-add costs ~250 cycles on the AVR, and so
+ * would a float comparison to skip one at run time). */
 static void particular(const oc_alloc_cache *c, const oc_real U[4], oc_real w[5])
 {
-    int j, k;
-    for (j = 0; j < 5; ++j) {
-        oc_real s = OC_R(0.0);
-        for (k = 0; k < 4; ++k)
-            if (c->P[j][k] != OC_R(0.0) && U[k] != OC_R(0.0)) s += c->P[j][k] * U[k];
-        w[j] = s;
-    }
+    int j, q;
+    for (j = 0; j < 5; ++j) w[j] = OC_R(0.0);
+    for (q = 0; q < c->p_nz; ++q) w[c->p_row[q]] += c->p_val[q] * U[c->p_col[q]];
 }
 
 /* Interval of s keeping lo <= w + s n <= 1; returns 0 if empty. */

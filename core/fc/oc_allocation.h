@@ -41,6 +41,9 @@ typedef struct {
 
 typedef struct {
     oc_real P[5][4];             /* pinv(E D) */
+    int p_nz;                    /* P's nonzero entries, row by row: P[p_row[q]][p_col[q]] = p_val[q] */
+    unsigned char p_row[20], p_col[20];
+    oc_real p_val[20];
     oc_real n[5];                /* unit null vector of E D */
     oc_real inv_n[5];            /* 1 / n_j, 0 where n_j is 0 */
     oc_real col[5];              /* P e1: how normalised squared speeds move with U1 */
