@@ -181,6 +181,8 @@ long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache 
     in.disturbance = cfg->disturbance;
     in.axes_memo = &st->axes;
     in.disturbance_plan = &st->disturbance_plan;
+    /* oc_sim_step fills these each step; the IMU's derivative can come before the first step of this call. */
+    oc_actuator_saturate(vp, &st->cmd, &in.saturated_cmd);
 
     for (; st->k < end && !st->summary.diverged; ++st->k) {
         const long k = st->k;
