@@ -13,9 +13,12 @@ int oc_batch_max_threads(void)
 #endif
 }
 
-static void run_one(const oc_run_config *cfg, const oc_batch *b, long i, double *x, oc_run_metrics *metrics,
+static void run_one(const oc_run_config *cfg, const oc_batch *b, long i, double *x_out, oc_run_metrics *metrics,
                     double *log)
 {
+    /* The state lives on this thread's stack while the run goes: neighbouring runs' outputs share cache
+     * lines, and writing them every step made two threads barely faster than one (false sharing). */
+    double x[OC_NX_SIM];
     oc_run_config c = *cfg;
     oc_disturbance dist;
     oc_run_state st;
@@ -44,6 +47,7 @@ static void run_one(const oc_run_config *cfg, const oc_batch *b, long i, double 
     oc_closed_loop_start(vp, &c, x, &st);
     oc_closed_loop_advance(vp, vc, fp, fcc, &c, x, &st, c.n_steps, log);
     oc_closed_loop_metrics(&c, &st, metrics);
+    memcpy(x_out, x, sizeof(double) * OC_NX_SIM);
 }
 
 int oc_batch_run(const oc_run_config *cfg, const oc_batch *b, long first, long count, double *x_final,
