@@ -37,7 +37,7 @@ PEERS_VENV = HERE / ".peers-venv"
 STEPS_20S = 20_000
 
 
-def single(threads: int = 1, repeat: int = 3) -> float:
+def single(threads: int = 1, repeat: int = 5) -> float:
     best = min(simulate_batch("stevens2012", "point-to-point", seeds=[1], threads=threads).c_seconds
                for _ in range(repeat))
     return STEPS_20S / best
