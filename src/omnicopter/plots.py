@@ -35,41 +35,35 @@ def _labelled(results) -> list[tuple[str, SimResult]]:
     return [(r.metadata["controller"].upper(), r) for r in results]
 
 
-def position(results, path, title: str = "Position") -> Path:
-    """x, y, z (NED) against time with the reference; several results are overlaid."""
+def _overlay(results, keys, ref_suffix: str, ref_label: str, unit: str, scale, title: str):
+    """Three stacked time plots of ``keys``, every result overlaid, with the first result's reference."""
     plt = _pyplot()
     fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
     items = _labelled(results)
-    for ax, key in zip(axes, ("x", "y", "z")):
+    for ax, key in zip(axes, keys):
         for i, (label, r) in enumerate(items):
-            ax.plot(r.t, r.data[key], _STYLES[i % 4], label=label, lw=1.4)
-        ax.plot(items[0][1].t, items[0][1].data[key + "_ref"], "k", lw=0.8, alpha=0.6, label="reference")
-        ax.set_ylabel(f"{key} [m]")
+            ax.plot(r.t, scale(r.data[key]), _STYLES[i % 4], label=label, lw=1.3)
+        ax.plot(items[0][1].t, scale(items[0][1].data[key + ref_suffix]), "k", lw=0.7, alpha=0.6, label=ref_label)
+        ax.set_ylabel(f"{key} [{unit}]")
         ax.grid(alpha=0.3)
-    axes[2].invert_yaxis()
-    axes[2].set_ylabel("z [m] (NED, up)")
     axes[-1].set_xlabel("t [s]")
     axes[0].legend(loc="best", fontsize=8)
     fig.suptitle(title)
+    return fig, axes
+
+
+def position(results, path, title: str = "Position") -> Path:
+    """x, y, z (NED) against time with the reference; several results are overlaid."""
+    fig, axes = _overlay(results, ("x", "y", "z"), "_ref", "reference", "m", lambda v: v, title)
+    axes[2].invert_yaxis()
+    axes[2].set_ylabel("z [m] (NED, up)")
     fig.tight_layout()
     return _save(fig, path)
 
 
 def attitude(results, path, title: str = "Attitude") -> Path:
     """Roll, pitch, yaw (deg) with the desired angles of the position loop."""
-    plt = _pyplot()
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
-    items = _labelled(results)
-    for ax, key in zip(axes, ("roll", "pitch", "yaw")):
-        for i, (label, r) in enumerate(items):
-            ax.plot(r.t, np.degrees(r.data[key]), _STYLES[i % 4], label=label, lw=1.2)
-        ax.plot(items[0][1].t, np.degrees(items[0][1].data[key + "_des"]), "k", lw=0.6, alpha=0.5,
-                label="desired")
-        ax.set_ylabel(f"{key} [deg]")
-        ax.grid(alpha=0.3)
-    axes[-1].set_xlabel("t [s]")
-    axes[0].legend(loc="best", fontsize=8)
-    fig.suptitle(title)
+    fig, _ = _overlay(results, ("roll", "pitch", "yaw"), "_des", "desired", "deg", np.degrees, title)
     fig.tight_layout()
     return _save(fig, path)
 
