@@ -24,6 +24,20 @@ def test_batch_of_one_is_the_single_run_bit_for_bit():
         assert (a == b) or (np.isnan(a) and np.isnan(b)), name
 
 
+def test_a_run_does_not_depend_on_its_lane_or_block():
+    # Eleven runs of one seed fill lanes 0-7 of one SIMD block and 0-2 of the next: all alike, bit for bit,
+    # and the same as the run flown alone. Two other seeds in between change nothing for their neighbours.
+    seeds = [3] * 5 + [4, 5] + [3] * 6
+    batch = simulate_batch("stevens2012", "hover", seeds=seeds, threads=2)
+    alone = simulate_batch("stevens2012", "hover", seeds=[3])
+    same = [i for i, s in enumerate(seeds) if s == 3]
+    for i in same:
+        assert np.array_equal(batch.final_state[i], alone.final_state[0]), i
+        for name in METRIC_NAMES:
+            np.testing.assert_array_equal(batch.metrics[name][i], alone.metrics[name][0])
+    assert not np.array_equal(batch.final_state[5], batch.final_state[6])
+
+
 def test_results_do_not_depend_on_thread_count():
     kw = dict(n=12, seed=5, perturb={"mass": ("normal", 0.05), "disturbance_phase": ("uniform", None)})
     one = simulate_batch("stevens2012", "hover", threads=1, chunk=5, **kw)

@@ -20,6 +20,7 @@ HEADERS = [
     "model/oc_actuators.h",
     "model/oc_disturbance.h",
     "model/oc_sim.h",
+    "model/oc_lanes.h",
     "model/oc_power.h",
     "fc/oc_allocation.h",
     "fc/oc_fc.h",

@@ -1,5 +1,4 @@
 #include "oc_batch.h"
-#include <string.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -13,47 +12,54 @@ int oc_batch_max_threads(void)
 #endif
 }
 
-static void run_one(const oc_run_config *cfg, const oc_batch *b, long i, double *x_out, oc_run_metrics *metrics,
-                    double *log)
+/* Runs [first, first + count), count <= OC_LANES, as one block. The block lives on this thread's stack
+ * while it flies: neighbouring outputs share cache lines, and writing them every step is false sharing. */
+static void run_block(const oc_run_config *cfg, const oc_batch *b, long first, int count, double *x_out,
+                      oc_run_metrics *metrics, double *log, long log_rows)
 {
-    /* The state lives on this thread's stack while the run goes: neighbouring runs' outputs share cache
-     * lines, and writing them every step made two threads barely faster than one (false sharing). */
-    double x[OC_NX_SIM];
-    oc_run_config c = *cfg;
-    oc_disturbance dist;
-    oc_run_state st;
-    const oc_vehicle_params *vp = b->vehicle + i * b->vehicle_stride;
-    const oc_vehicle_cache *vc = b->vehicle_cache + i * b->vehicle_stride;
-    const oc_flight_params *fp = b->fc + i * b->fc_stride;
-    const oc_flight_cache *fcc = b->fc_cache + i * b->fc_stride;
-    int ch, k;
-
-    c.seed = b->seed[i];
-    if (b->noise_scale) {
-        const double s = b->noise_scale[i];
-        c.noise_std_pos_m *= s;
-        c.noise_std_vel_m_s *= s;
-        c.noise_std_att_rad *= s;
-        c.noise_std_rate_rad_s *= s;
+    oc_block blk;
+    double *logs[OC_LANES];
+    int l, ch, k;
+    oc_block_init(&blk);
+    for (l = 0; l < count; ++l) {
+        const long i = first + l;
+        oc_run_config c = *cfg;
+        oc_disturbance dist;
+        c.seed = b->seed[i];
+        if (b->noise_scale) {
+            const double s = b->noise_scale[i];
+            c.noise_std_pos_m *= s;
+            c.noise_std_vel_m_s *= s;
+            c.noise_std_att_rad *= s;
+            c.noise_std_rate_rad_s *= s;
+        }
+        if (cfg->disturbance && b->disturbance_phase_rad) {
+            dist = *cfg->disturbance;
+            for (ch = 0; ch < 6; ++ch)
+                for (k = 0; k < 2; ++k) dist.phase_rad[ch][k] += b->disturbance_phase_rad[i];
+            c.disturbance = &dist;   /* oc_block_add copies it */
+        }
+        c.reference = b->reference + i * b->reference_stride;
+        oc_block_add(&blk, b->vehicle + i * b->vehicle_stride, b->vehicle_cache + i * b->vehicle_stride,
+                     b->fc + i * b->fc_stride, b->fc_cache + i * b->fc_stride, &c, b->x0 + i * b->x0_stride);
+        logs[l] = log ? log + (long)l * log_rows * OC_LOG_NCOL : 0;
     }
-    if (cfg->disturbance && b->disturbance_phase_rad) {
-        dist = *cfg->disturbance;
-        for (ch = 0; ch < 6; ++ch)
-            for (k = 0; k < 2; ++k) dist.phase_rad[ch][k] += b->disturbance_phase_rad[i];
-        c.disturbance = &dist;
+    for (; l < OC_LANES; ++l) logs[l] = 0;
+    {
+        long rows[OC_LANES] = {0};
+        oc_block_advance(&blk, cfg->n_steps, logs, rows);
     }
-    c.reference = b->reference + i * b->reference_stride;
-    memcpy(x, b->x0 + i * b->x0_stride, sizeof(double) * OC_NX_SIM);
-    oc_closed_loop_start(vp, &c, x, &st);
-    oc_closed_loop_advance(vp, vc, fp, fcc, &c, x, &st, c.n_steps, log);
-    oc_closed_loop_metrics(&c, &st, metrics);
-    memcpy(x_out, x, sizeof(double) * OC_NX_SIM);
+    for (l = 0; l < count; ++l) {
+        oc_closed_loop_metrics(&blk.cfg[l], &blk.st[l], metrics + l);
+        oc_block_state(&blk, l, x_out + (long)l * OC_NX_SIM);
+    }
 }
 
 int oc_batch_run(const oc_run_config *cfg, const oc_batch *b, long first, long count, double *x_final,
                  oc_run_metrics *metrics, double *log, int n_threads)
 {
     const long log_rows = cfg->n_steps / cfg->log_every + 1;
+    const long n_blocks = (count + OC_LANES - 1) / OC_LANES;
     long j;
     int status = 0;
 #ifdef _OPENMP
@@ -62,9 +68,12 @@ int oc_batch_run(const oc_run_config *cfg, const oc_batch *b, long first, long c
 #else
     if (n_threads > 1) status = -1;
 #endif
-    for (j = 0; j < count; ++j)
-        run_one(cfg, b, first + j, x_final + j * OC_NX_SIM, metrics + j,
-                log ? log + j * log_rows * OC_LOG_NCOL : 0);
+    for (j = 0; j < n_blocks; ++j) {
+        const long o = j * OC_LANES;
+        const int m = count - o < OC_LANES ? (int)(count - o) : OC_LANES;
+        run_block(cfg, b, first + o, m, x_final + o * OC_NX_SIM, metrics + o,
+                  log ? log + o * log_rows * OC_LOG_NCOL : 0, log_rows);
+    }
     return status;
 }
 

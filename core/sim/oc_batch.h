@@ -1,9 +1,10 @@
 /*
  * Batches of closed-loop runs: N vehicles flown with the same run configuration, each with its own noise
  * seed, disturbance phase, noise scale, reference, initial state and optionally its own (perturbed)
- * vehicle parameters. The vehicles are independent, so threads (OpenMP) share them out; each run is the
- * same oc_closed_loop_start / oc_closed_loop_advance as a single simulation, so a batch of one is a single
- * run, bit for bit, and results do not depend on the thread count.
+ * vehicle parameters. Runs i .. i + OC_LANES - 1 (i a multiple of OC_LANES from first) fly as one oc_block,
+ * whose plant is one SIMD step over lanes; threads (OpenMP) share the blocks out. A single simulation is
+ * a block of one, so a batch of one is a single run, bit for bit; lanes never mix, so results depend on
+ * neither the thread count nor where a run sits in its block.
  */
 #ifndef OC_BATCH_H
 #define OC_BATCH_H

@@ -88,8 +88,8 @@ void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc
                       st->summary.diverged, out);
 }
 
-void oc_closed_loop_start(const oc_vehicle_params *vp, const oc_run_config *cfg, const double x[OC_NX_SIM],
-                          oc_run_state *st)
+static void run_start(const oc_vehicle_params *vp, const oc_run_config *cfg, const double x[OC_NX_SIM],
+                      oc_run_state *st)
 {
     double current;
     int i;
@@ -117,27 +117,38 @@ void oc_closed_loop_start(const oc_vehicle_params *vp, const oc_run_config *cfg,
     st->record = 0;
     st->record_capacity = 0;
     st->record_count = 0;
+    st->final_sampled = 0;
     oc_metrics_begin(&st->metrics, cfg->reference, cfg->n_reference, x + OC_X_POS,
                      (double)cfg->log_every * cfg->dt_s);
     /* The position loop's tilt compensation reads the attitude measurement: take one before it runs. */
     measure(x, cfg, &st->rng, 0, &st->meas);
 }
 
-/* IMU mode: one tick of the vehicle's own flight step on simulated IMU samples. */
-static void imu_tick(const oc_vehicle_params *vp, const oc_flight_params *fp, const oc_flight_cache *fcache,
-                     const oc_run_config *cfg, oc_plant_inputs *in, double t, double x[OC_NX_SIM], oc_run_state *st)
+/* IMU mode: one tick of the vehicle's own flight step on simulated IMU samples. The accelerometer needs
+ * the state's derivative at t: the scalar plant model's (oc_sim_derivative), with the commands held. */
+static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
+                     const oc_flight_cache *fcache, const oc_run_config *cfg, double t, const double x[OC_NX_SIM],
+                     oc_run_state *st)
 {
     double xdot[OC_NX_SIM], d1[3] = {0.0, 0.0, 0.0}, d2[3] = {0.0, 0.0, 0.0};
+    oc_plant_inputs in;
     oc_imu_sample imu;
     oc_flight_sensors sensors;
     oc_flight_output out;
     int k;
+    in.params = vp;
+    in.cache = vc;
+    in.cmd = &st->cmd;
+    in.disturbance = cfg->disturbance;
+    in.axes_memo = &st->axes;
+    in.disturbance_plan = &st->disturbance_plan;
+    oc_actuator_saturate(vp, &st->cmd, &in.saturated_cmd);
     if (cfg->disturbance) oc_disturbance_eval(cfg->disturbance, t, d1, d2);
     for (k = 0; k < 3; ++k) {
-        in->stage_disturbance[0][k] = d1[k];
-        in->stage_disturbance[0][3 + k] = d2[k];
+        in.stage_disturbance[0][k] = d1[k];
+        in.stage_disturbance[0][3 + k] = d2[k];
     }
-    oc_sim_derivative(in, 0, t, x, xdot);
+    oc_sim_derivative(&in, 0, t, x, xdot);
     oc_imu_sample_state(vp, &st->imu, &st->rng, x, xdot, cfg->dt_s * cfg->attitude_every, &imu);
     for (k = 0; k < 3; ++k) {
         sensors.gyro_B[k] = (oc_real)imu.gyro_B[k];
@@ -165,76 +176,225 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_flight_params *fp, co
     for (k = 0; k < 5; ++k) st->pwm_us[k] = out.pwm_us[k];
 }
 
-long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
-                            const oc_flight_cache *fcache, const oc_run_config *cfg, double x[OC_NX_SIM],
-                            oc_run_state *st, long n_steps, double *log)
+static void get_lane(const double x[OC_NX_SIM][OC_LANES], int l, double xl[OC_NX_SIM])
 {
-    double current;
-    oc_plant_inputs in;
-    const long k_before = st->k;
-    long end = st->k + n_steps, rows = 0;
     int i;
-    if (end > cfg->n_steps) end = cfg->n_steps;
-    in.params = vp;
-    in.cache = vc;
-    in.cmd = &st->cmd;
-    in.disturbance = cfg->disturbance;
-    in.axes_memo = &st->axes;
-    in.disturbance_plan = &st->disturbance_plan;
-    /* oc_sim_step fills these each step; the IMU's derivative can come before the first step of this call. */
-    oc_actuator_saturate(vp, &st->cmd, &in.saturated_cmd);
+    for (i = 0; i < OC_NX_SIM; ++i) xl[i] = x[i][l];
+}
 
-    for (; st->k < end && !st->summary.diverged; ++st->k) {
-        const long k = st->k;
-        const double t = (double)k * cfg->dt_s;
-        if (k % cfg->position_every == 0) {
-            const double *row;
-            st->ref_row = st->ref_index < cfg->n_reference ? st->ref_index : cfg->n_reference - 1;
-            ++st->ref_index;
-            row = cfg->reference + OC_REF_NCOL * st->ref_row;
-            for (i = 0; i < 3; ++i) {
-                st->ref.p_N[i] = (oc_real)row[i];
-                st->ref.v_N[i] = (oc_real)row[3 + i];
-                st->ref.a_N[i] = (oc_real)row[6 + i];
-            }
-            st->ref.yaw_rad = (oc_real)row[9];
-            measure(x, cfg, &st->rng, 1, &st->meas);
-            if (cfg->sensors == OC_SENSORS_PAPER) oc_fc_position_update(&fp->fc, &st->ref, &st->meas, &st->fc);
+static void put_lane(double x[OC_NX_SIM][OC_LANES], int l, const double xl[OC_NX_SIM])
+{
+    int i;
+    for (i = 0; i < OC_NX_SIM; ++i) x[i][l] = xl[i];
+}
+
+/* The commands the plant holds over the next steps: saturated once, when they change. */
+static void hold_commands(oc_block *b, int l)
+{
+    oc_actuator_cmd sat;
+    int i;
+    oc_actuator_saturate(b->vp[l], &b->st[l].cmd, &sat);
+    for (i = 0; i < 5; ++i) b->in.cmd[i][l] = sat.rotor_speed_rad_s[i];
+    for (i = 0; i < 3; ++i) b->in.cmd[5 + i][l] = sat.fan_angle_rad[i];
+}
+
+/* Puts run data into lane l; lane 0 also fills the unused lanes, so that they integrate a sane state. */
+static void fill_lane(oc_block *b, int l)
+{
+    const int last = l == 0 ? OC_LANES : l + 1;
+    int j, s, c;
+    for (j = l; j < last; ++j) {
+        oc_lanes_set_vehicle(&b->lanes, &b->work, j, b->vp[l], b->vc[l]);
+        put_lane(b->x, j, b->x0[l]);
+        b->battery.charge_used_c[j] = b->st[l].battery.charge_used_c;
+        b->battery.voltage_v[j] = b->st[l].battery_v;
+        oc_lanes_disturbance_set(&b->disturbances, j, b->cfg[l].disturbance);
+        for (s = 0; s < 3; ++s)
+            for (c = 0; c < 6; ++c) b->in.dist[s][c][j] = 0.0;
+        if (j != l) {
+            for (c = 0; c < OC_LANE_NCMD; ++c) b->in.cmd[c][j] = b->in.cmd[c][l];
         }
-        if (cfg->disarm_step >= 0 && k >= cfg->disarm_step) {
-            for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = 0.0;
-        } else if (k % cfg->attitude_every == 0) {
-            if (cfg->sensors == OC_SENSORS_IMU) {
-                imu_tick(vp, fp, fcache, cfg, &in, t, x, st);
-            } else {
-                measure(x, cfg, &st->rng, 0, &st->meas);
-                oc_fc_attitude_update(&fp->fc, &fcache->fc, &st->meas, &st->fc);
-                oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
-            }
-            if (cfg->actuators == OC_ACTUATORS_ESC) {
-                oc_esc_speeds(vp, st->pwm_us, st->battery_v, st->cmd.rotor_speed_rad_s);
-            } else {
-                for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = (double)st->fc.rotor_speed_rad_s[i];
-            }
-            oc_alloc_achieved(&fp->fc.alloc, st->fc.rotor_speed_rad_s, st->U_achieved);
-            ++st->summary.attitude_updates;
-            if (st->fc.saturation) ++st->summary.saturated_updates;
-        }
-        if (cfg->actuators == OC_ACTUATORS_IDEAL) apply_ideal(vp, &st->cmd, x);
-        if (k % cfg->log_every == 0) {
-            sample(st, cfg, t, x, log ? log + OC_LOG_NCOL * rows : 0);
-            if (log) ++rows;
-        }
-        oc_sim_step(&in, t, cfg->dt_s, x);
-        oc_battery_output(vp, &st->battery, x + OC_X_ROTOR, &st->battery_v, &current);
-        st->battery.charge_used_c += current * cfg->dt_s;
-        st->summary.steps_done = k + 1;
-        if (!(fabs(x[OC_X_POS + 2]) < 1e6) || x[OC_X_QUAT] != x[OC_X_QUAT]) st->summary.diverged = 1;
     }
-    if (k_before < cfg->n_steps && st->k == cfg->n_steps && !st->summary.diverged &&
-        cfg->n_steps % cfg->log_every == 0) {
-        sample(st, cfg, (double)cfg->n_steps * cfg->dt_s, x, log ? log + OC_LOG_NCOL * rows : 0);
-        if (log) ++rows;
+}
+
+void oc_block_init(oc_block *b)
+{
+    b->n_lanes = 0;
+}
+
+static int same_timing(const oc_run_config *a, const oc_run_config *c)
+{
+    return a->dt_s == c->dt_s && a->n_steps == c->n_steps && a->attitude_every == c->attitude_every &&
+           a->position_every == c->position_every && a->log_every == c->log_every && a->sensors == c->sensors &&
+           a->actuators == c->actuators && a->disarm_step == c->disarm_step;
+}
+
+int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
+                 const oc_flight_cache *fcache, const oc_run_config *cfg, const double x0[OC_NX_SIM])
+{
+    const int l = b->n_lanes;
+    int i;
+    if (l >= OC_LANES || (l > 0 && !same_timing(&b->cfg[0], cfg))) return -1;
+    b->cfg[l] = *cfg;
+    if (cfg->disturbance) {
+        b->disturbance[l] = *cfg->disturbance;
+        b->cfg[l].disturbance = &b->disturbance[l];
     }
-    return rows;
+    b->vp[l] = vp;
+    b->vc[l] = vc;
+    b->fp[l] = fp;
+    b->fcache[l] = fcache;
+    for (i = 0; i < OC_NX_SIM; ++i) b->x0[l][i] = b->x_end[l][i] = x0[i];
+    run_start(vp, &b->cfg[l], x0, &b->st[l]);
+    hold_commands(b, l);
+    fill_lane(b, l);
+    b->n_lanes = l + 1;
+    return l;
+}
+
+void oc_block_state(const oc_block *b, int lane, double x[OC_NX_SIM])
+{
+    int i;
+    if (b->st[lane].summary.diverged) {
+        for (i = 0; i < OC_NX_SIM; ++i) x[i] = b->x_end[lane][i];
+    } else {
+        get_lane(b->x, lane, x);
+    }
+}
+
+/* What is due at a physics step; the same for every lane of a block (they share the timing). */
+typedef struct {
+    int position, attitude, logging, disarmed, any;
+} oc_due;
+
+static oc_due due_at(const oc_run_config *cfg, long k)
+{
+    oc_due d;
+    d.position = k % cfg->position_every == 0;
+    d.disarmed = cfg->disarm_step >= 0 && k >= cfg->disarm_step;
+    d.attitude = !d.disarmed && k % cfg->attitude_every == 0;
+    d.logging = k % cfg->log_every == 0;
+    d.any = d.position || d.attitude || d.logging || d.disarmed || cfg->actuators == OC_ACTUATORS_IDEAL;
+    return d;
+}
+
+/* One run's part of physics step k before the plant moves: loops due at k, sensors, commands, a sample. */
+static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *const *log, long *rows)
+{
+    const oc_run_config *cfg = &b->cfg[l];
+    oc_run_state *st = &b->st[l];
+    const oc_vehicle_params *vp = b->vp[l];
+    const oc_flight_params *fp = b->fp[l];
+    const double t = (double)k * cfg->dt_s;
+    const int position = due.position, disarmed = due.disarmed, attitude = due.attitude, logging = due.logging;
+    double xl[OC_NX_SIM];
+    int i;
+    st->battery_v = b->battery.voltage_v[l];
+    get_lane((const double (*)[OC_LANES])b->x, l, xl);
+    if (position) {
+        const double *row;
+        st->ref_row = st->ref_index < cfg->n_reference ? st->ref_index : cfg->n_reference - 1;
+        ++st->ref_index;
+        row = cfg->reference + OC_REF_NCOL * st->ref_row;
+        for (i = 0; i < 3; ++i) {
+            st->ref.p_N[i] = (oc_real)row[i];
+            st->ref.v_N[i] = (oc_real)row[3 + i];
+            st->ref.a_N[i] = (oc_real)row[6 + i];
+        }
+        st->ref.yaw_rad = (oc_real)row[9];
+        measure(xl, cfg, &st->rng, 1, &st->meas);
+        if (cfg->sensors == OC_SENSORS_PAPER) oc_fc_position_update(&fp->fc, &st->ref, &st->meas, &st->fc);
+    }
+    if (disarmed) {
+        for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = 0.0;
+        hold_commands(b, l);
+    } else if (attitude) {
+        if (cfg->sensors == OC_SENSORS_IMU) {
+            imu_tick(vp, b->vc[l], fp, b->fcache[l], cfg, t, xl, st);
+        } else {
+            measure(xl, cfg, &st->rng, 0, &st->meas);
+            oc_fc_attitude_update(&fp->fc, &b->fcache[l]->fc, &st->meas, &st->fc);
+            oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
+        }
+        if (cfg->actuators == OC_ACTUATORS_ESC) {
+            oc_esc_speeds(vp, st->pwm_us, st->battery_v, st->cmd.rotor_speed_rad_s);
+        } else {
+            for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = (double)st->fc.rotor_speed_rad_s[i];
+        }
+        oc_alloc_achieved(&fp->fc.alloc, st->fc.rotor_speed_rad_s, st->U_achieved);
+        ++st->summary.attitude_updates;
+        if (st->fc.saturation) ++st->summary.saturated_updates;
+        hold_commands(b, l);
+    }
+    if (cfg->actuators == OC_ACTUATORS_IDEAL) {
+        apply_ideal(vp, &st->cmd, xl);
+        for (i = 0; i < 5; ++i) b->x[OC_X_ROTOR + i][l] = xl[OC_X_ROTOR + i];
+        for (i = 0; i < 3; ++i) b->x[OC_X_FAN + i][l] = xl[OC_X_FAN + i];
+    }
+    if (logging) {
+        double *row = log && log[l] ? log[l] + OC_LOG_NCOL * (rows ? rows[l] : 0) : 0;
+        sample(st, cfg, t, xl, row);
+        if (row && rows) ++rows[l];
+    }
+}
+
+/* After the plant moved at step k: a lane that diverged is frozen (its state kept) and put back at its start. */
+static void check_lanes(oc_block *b, long k)
+{
+    int l, bad[OC_LANES], any = 0;
+    for (l = 0; l < OC_LANES; ++l) {
+        bad[l] = !(fabs(b->x[OC_X_POS + 2][l]) < 1e6) | (b->x[OC_X_QUAT][l] != b->x[OC_X_QUAT][l]);
+        any |= bad[l];
+    }
+    if (!any) return;
+    for (l = 0; l < b->n_lanes; ++l) {
+        oc_run_state *st = &b->st[l];
+        if (st->summary.diverged || !bad[l]) continue;
+        st->summary.diverged = 1;
+        st->summary.steps_done = st->k = k + 1;
+        get_lane((const double (*)[OC_LANES])b->x, l, b->x_end[l]);
+        put_lane(b->x, l, b->x0[l]);
+    }
+}
+
+void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
+{
+    const oc_run_config *cfg0 = &b->cfg[0];
+    long k = b->st[0].k, end;
+    int l, live;
+    if (b->n_lanes == 0) return;
+    for (l = 1; l < b->n_lanes; ++l)
+        if (b->st[l].k > k) k = b->st[l].k;
+    end = k + n_steps;
+    if (end > cfg0->n_steps) end = cfg0->n_steps;
+    for (; k < end; ++k) {
+        const oc_due due = due_at(cfg0, k);
+        live = 0;
+        for (l = 0; l < b->n_lanes; ++l) live += !b->st[l].summary.diverged;
+        if (!live) break;
+        /* Most steps have nothing due: the runs' own code is then skipped altogether. */
+        if (due.any)
+            for (l = 0; l < b->n_lanes; ++l)
+                if (!b->st[l].summary.diverged) lane_before_step(b, l, k, due, log, rows);
+        oc_lanes_disturbance_step(&b->disturbances, k, cfg0->dt_s, b->in.dist);
+        oc_lanes_step(&b->lanes, &b->work, &b->in, cfg0->dt_s, b->x);
+        oc_lanes_battery_step(&b->lanes, (const double (*)[OC_LANES])b->x, cfg0->dt_s, &b->battery);
+        check_lanes(b, k);
+    }
+    for (l = 0; l < b->n_lanes; ++l)
+        if (!b->st[l].summary.diverged) b->st[l].summary.steps_done = b->st[l].k = k;
+    if (k == cfg0->n_steps && cfg0->n_steps % cfg0->log_every == 0) {
+        for (l = 0; l < b->n_lanes; ++l) {
+            oc_run_state *st = &b->st[l];
+            double xl[OC_NX_SIM];
+            if (st->summary.diverged || st->final_sampled) continue;
+            get_lane((const double (*)[OC_LANES])b->x, l, xl);
+            {
+                double *row = log && log[l] ? log[l] + OC_LOG_NCOL * (rows ? rows[l] : 0) : 0;
+                sample(st, &b->cfg[l], (double)cfg0->n_steps * cfg0->dt_s, xl, row);
+                if (row && rows) ++rows[l];
+            }
+            st->final_sampled = 1;
+        }
+    }
 }

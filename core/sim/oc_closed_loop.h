@@ -3,6 +3,11 @@
  * run every attitude_every (attitude loop and allocation) and position_every (position loop) physics steps
  * on measurements corrupted by white Gaussian noise from a seeded generator, as in the paper's section V.
  *
+ * Runs go in blocks of up to OC_LANES vehicles flown in lockstep (oc_block): the plant of all of them is one
+ * structure-of-arrays RK4 step (oc_lanes.h), the flight code and sensors run per vehicle. A single run is a
+ * block with one lane in use; a batch is many blocks. Lanes never mix, so a run's bytes do not depend on
+ * its lane, its block's other runs or the thread that flew the block.
+ *
  * Order within a physics step k (t = k dt): position update if due, attitude update if due (both read the
  * state at t), then one RK4 step with the rotor commands held. Sample r (a log row when a log is kept, and
  * an input to the metrics always) is the state at t = r log_every dt, taken before the step.
@@ -15,6 +20,7 @@
 #include "oc_disturbance.h"
 #include "oc_flight.h"
 #include "oc_imu.h"
+#include "oc_lanes.h"
 #include "oc_power.h"
 #include "oc_metrics.h"
 #include "oc_state.h"
@@ -112,23 +118,53 @@ typedef struct {
     oc_flight_record *record;       /* IMU mode: the first record_capacity ticks are kept here (NULL: none) */
     long record_capacity;
     long record_count;
+    int final_sampled;              /* the sample at t = n_steps dt has been taken */
 } oc_run_state;
 
-/* Prepares a run from plant state x (rotor commands start at the current rotor speeds). Leaves st->record
- * NULL; set it (and record_capacity) after this call to keep the flight code's inputs and outputs. */
-void oc_closed_loop_start(const oc_vehicle_params *vp, const oc_run_config *cfg, const double x[OC_NX_SIM],
-                          oc_run_state *st);
+/* A block of runs flown together. Lanes [0, n_lanes) are runs; the rest repeat lane 0 (never reported). */
+typedef struct {
+    int n_lanes;
+    oc_run_config cfg[OC_LANES];
+    oc_disturbance disturbance[OC_LANES];     /* each run's own copy (batches shift its phases) */
+    const oc_vehicle_params *vp[OC_LANES];
+    const oc_vehicle_cache *vc[OC_LANES];
+    const oc_flight_params *fp[OC_LANES];
+    const oc_flight_cache *fcache[OC_LANES];
+    oc_run_state st[OC_LANES];
+    double x0[OC_LANES][OC_NX_SIM];           /* initial states; a diverged lane is put back there, frozen */
+    double x_end[OC_LANES][OC_NX_SIM];        /* a diverged lane's last state */
+    oc_lanes_params lanes;
+    oc_lanes_work work;
+    oc_lanes_inputs in;
+    oc_lanes_battery battery;
+    oc_lanes_disturbance disturbances;
+    double x[OC_NX_SIM][OC_LANES];            /* the plant states, structure of arrays */
+} oc_block;
+
+void oc_block_init(oc_block *b);
+
+/*
+ * Adds a run starting from plant state x0 (rotor commands start at its rotor speeds); returns its lane, or -1
+ * when the block is full or cfg's timing (dt, steps, loop rates, logging, sensors, actuators, disarm step)
+ * differs from lane 0's. cfg is copied, its disturbance too; the vehicle, flight parameters and cfg's
+ * reference must outlive the block's use. To keep a lane's flight records, set b->st[lane].record and
+ * record_capacity after this call.
+ */
+int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
+                 const oc_flight_cache *fcache, const oc_run_config *cfg, const double x0[OC_NX_SIM]);
+
+/*
+ * Advances every run by up to n_steps physics steps (never past the configured n_steps), appending log rows
+ * to log[lane] (OC_LOG_NCOL doubles each; log or log[lane] NULL: none) and adding the rows written to
+ * rows[lane] (NULL: not counted). The row at t = n_steps dt is written when a run ends on a logging step; a
+ * full run writes n_steps / log_every + 1 rows, a diverged one stops where it diverged.
+ */
+void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows);
+
+/* The plant state of a lane (for a diverged run, the state at which it diverged). */
+void oc_block_state(const oc_block *b, int lane, double x[OC_NX_SIM]);
 
 /* The run's metrics so far (complete once st->k == cfg->n_steps or the run diverged). */
 void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out);
-
-/*
- * Advances up to n_steps physics steps (never past cfg->n_steps), updating x and st, and appends log rows
- * to log (OC_LOG_NCOL doubles each; NULL for none). The row at t = n_steps dt is written when the run ends
- * on a logging step. Returns the number of rows written. A full run writes n_steps / log_every + 1 rows.
- */
-long oc_closed_loop_advance(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
-                            const oc_flight_cache *fcache, const oc_run_config *cfg, double x[OC_NX_SIM],
-                            oc_run_state *st, long n_steps, double *log);
 
 #endif

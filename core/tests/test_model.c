@@ -1,4 +1,5 @@
 /* Host unit tests of core/model against hand-computed values. */
+#include "oc_lanes.h"
 #include "oc_rigid_body.h"
 #include "oc_rotation.h"
 #include "oc_sim.h"
@@ -127,6 +128,81 @@ static void test_free_fall(const oc_vehicle_params *p, const oc_vehicle_cache *c
     OC_CHECK_NEAR(x[OC_X_VEL + 2], 9.81 * 2.0, 1e-9);
 }
 
+/* Lane l's test state: varied attitude, rates, rotor speeds and fan angles; even lanes on the ground (gear
+ * compressed, sliding), lanes 3 and 5 with fans away from their commands (moving). */
+static void lane_state(int l, double x[OC_NX_SIM], oc_actuator_cmd *cmd)
+{
+    const double roll = 0.1 * l - 0.3, pitch = 0.05 * l - 0.2, yaw = 0.7 * l;
+    const double body[13] = {0.1 * l, -0.2 * l, (l % 2 == 0) ? 0.004 + 0.001 * l : -1.0 - l,
+                             0.3 - 0.1 * l, 0.05 * l, (l % 2 == 0) ? -0.02 * l : 0.4,
+                             1, 0, 0, 0, 0.3 * (l - 4), -0.2 * l, 0.1 + 0.05 * l};
+    const double rotors[5] = {500.0 + 10 * l, 480.0 - 7 * l, 1800.0 + 20 * l, 1900.0 - 15 * l, 1700.0 + 5 * l};
+    double fans[3] = {PI / 2, PI / 2, PI / 2};
+    int i;
+    if (l == 3 || l == 5) {
+        fans[0] = 1.2;
+        fans[1] = 1.9;
+        fans[2] = 1.4 + 0.1 * l;
+    }
+    oc_sim_state_init(body, rotors, fans, x);
+    oc_quat_from_euler(roll, pitch, yaw, x + OC_X_QUAT);
+    for (i = 0; i < 5; ++i) cmd->rotor_speed_rad_s[i] = rotors[i] * (1.0 + 0.01 * (i - 2));
+    for (i = 0; i < 3; ++i) cmd->fan_angle_rad[i] = PI / 2;
+}
+
+/* The SIMD plant of oc_lanes against the scalar model it re-writes: the same derivative in every lane
+ * (1e-12 relative), and the same trajectory over 200 RK4 steps (1e-9 relative). */
+static void test_lanes_match_scalar_model(const oc_vehicle_params *p, const oc_vehicle_cache *c)
+{
+    static oc_lanes_params lp;
+    static oc_lanes_work w;
+    static oc_lanes_inputs in;
+    static double x[OC_NX_SIM][OC_LANES], xdot[OC_NX_SIM][OC_LANES];
+    double xs[OC_LANES][OC_NX_SIM];
+    oc_actuator_cmd cmd[OC_LANES];
+    oc_axes_memo memo[OC_LANES];
+    int l, i, s, step;
+    for (l = 0; l < OC_LANES; ++l) {
+        lane_state(l, xs[l], &cmd[l]);
+        oc_lanes_set_vehicle(&lp, &w, l, p, c);
+        for (i = 0; i < OC_NX_SIM; ++i) x[i][l] = xs[l][i];
+        for (i = 0; i < 5; ++i) in.cmd[i][l] = cmd[l].rotor_speed_rad_s[i];
+        for (i = 0; i < 3; ++i) in.cmd[5 + i][l] = cmd[l].fan_angle_rad[i];
+        for (s = 0; s < 3; ++s)
+            for (i = 0; i < 6; ++i) in.dist[s][i][l] = 0.01 * (i + 1) * (l - 3.5);
+        memo[l].valid = 0;
+    }
+    oc_lanes_derivative(&lp, &w, &in, 0, (const double (*)[OC_LANES])x, xdot);
+    for (l = 0; l < OC_LANES; ++l) {
+        double ref[OC_NX_SIM];
+        oc_plant_inputs pin;
+        pin.params = p;
+        pin.cache = c;
+        pin.cmd = &cmd[l];
+        pin.disturbance = 0;
+        pin.axes_memo = &memo[l];
+        oc_actuator_saturate(p, &cmd[l], &pin.saturated_cmd);
+        for (i = 0; i < 6; ++i) pin.stage_disturbance[0][i] = in.dist[0][i][l];
+        oc_sim_derivative(&pin, 0, 0.0, xs[l], ref);
+        for (i = 0; i < OC_NX_SIM; ++i) OC_CHECK_NEAR(xdot[i][l], ref[i], 1e-12 * (1.0 + fabs(ref[i])));
+    }
+    /* Trajectories, no disturbance (the scalar step evaluates its own), ground and moving fans included. */
+    for (l = 0; l < OC_LANES; ++l)
+        for (s = 0; s < 3; ++s)
+            for (i = 0; i < 6; ++i) in.dist[s][i][l] = 0.0;
+    for (step = 0; step < 200; ++step) oc_lanes_step(&lp, &w, &in, 0.001, x);
+    for (l = 0; l < OC_LANES; ++l) {
+        oc_plant_inputs pin;
+        pin.params = p;
+        pin.cache = c;
+        pin.cmd = &cmd[l];
+        pin.disturbance = 0;
+        pin.axes_memo = &memo[l];
+        for (step = 0; step < 200; ++step) oc_sim_step(&pin, 0.001 * step, 0.001, xs[l]);
+        for (i = 0; i < OC_NX_SIM; ++i) OC_CHECK_NEAR(x[i][l], xs[l][i], 1e-9 * (1.0 + fabs(xs[l][i])));
+    }
+}
+
 int main(void)
 {
     oc_vehicle_params p;
@@ -137,5 +213,6 @@ int main(void)
     test_central(&p, &c);
     test_rotation();
     test_free_fall(&p, &c);
+    test_lanes_match_scalar_model(&p, &c);
     return OC_TEST_RESULT();
 }

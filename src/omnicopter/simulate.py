@@ -1,8 +1,8 @@
 """Closed-loop simulation: a scenario flown by a flight controller on a vehicle, in the C core.
 
 :func:`simulate` samples the scenario's reference at the position-loop rate, fills the C run
-configuration (noise, disturbances, rates, seed) and runs ``oc_closed_loop_run``; Python does no per-step
-work. The result is a :class:`~omnicopter.results.SimResult`.
+configuration (noise, disturbances, rates, seed) and flies it as a block of one lane
+(``oc_block_advance``, core/sim/oc_closed_loop.h); Python does no per-step work. The result is a :class:`~omnicopter.results.SimResult`.
 """
 from __future__ import annotations
 
@@ -140,23 +140,30 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
     cfg, keep = run_config(sc, seed, noise, disturbance, core)
     x = initial_state(v, sc)
     log = np.zeros((cfg.n_steps // cfg.log_every + 1, lib.OC_LOG_NCOL))
-    st = ffi.new("oc_run_state *")
-    x_c, log_c = ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", log)
-    lib.oc_closed_loop_start(v.c_params_in(core), cfg, x_c, st)
+    # A single run is a block of one lane: the same SIMD plant step and flight code as every batch.
+    blk = ffi.new("oc_block *")
+    lib.oc_block_init(blk)
+    if lib.oc_block_add(blk, v.c_params_in(core), v.c_cache_in(core), fc.c_params_in(core), fc.c_cache_in(core),
+                        cfg, ffi.from_buffer("double[]", x)) != 0:
+        raise RuntimeError("oc_block_add refused the run")  # cannot happen for a block's first lane
+    st = blk.st[0]
     record = ffi.new("oc_flight_record[]", record_ticks) if record_ticks else ffi.NULL
     if record_ticks:
         if sc["sensors"]["attitude"] != "imu":
             raise ValueError("record_ticks needs a scenario with [sensors] attitude = \"imu\"")
         st.record, st.record_capacity = record, record_ticks
+    logs = ffi.new("double *[]", lib.OC_LANES)
+    logs[0] = ffi.from_buffer("double[]", log)
+    rows = ffi.new("long[]", lib.OC_LANES)
     chunk = max(1, int(round(CHUNK_S / cfg.dt_s)))
-    rows = 0
     with Progress(cfg.n_steps, f"{sc.name} ({law})", enabled=progress) as bar:
         while st.k < cfg.n_steps and not st.summary.diverged:
-            rows += lib.oc_closed_loop_advance(v.c_params_in(core), v.c_cache_in(core), fc.c_params_in(core),
-                                               fc.c_cache_in(core), cfg, x_c, st, chunk, log_c + rows * lib.OC_LOG_NCOL)
+            lib.oc_block_advance(blk, chunk, logs, rows)
             bar.update(st.k)
+    lib.oc_block_state(blk, 0, ffi.from_buffer("double[]", x))
+    rows = int(rows[0])
     metrics = ffi.new("oc_run_metrics *")
-    lib.oc_closed_loop_metrics(cfg, st, metrics)
+    lib.oc_closed_loop_metrics(ffi.addressof(blk.cfg[0]), ffi.addressof(blk.st[0]), metrics)
     flags = {"noise": bool(cfg.noise_std_pos_m or cfg.noise_std_att_rad), "disturbance": keep[0] != ffi.NULL}
     result = SimResult.from_log(log[:rows], vehicle=v, scenario=sc, controller=fc, seed=seed, **flags,
                                 metrics=metrics_dict(metrics[0]))

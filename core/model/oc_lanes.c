@@ -1,0 +1,335 @@
+#include "oc_lanes.h"
+#include <math.h>
+
+/* Friction regularisation speed: the same as oc_ground.c's (m/s). */
+#define OC_LANES_FRICTION_REG_M_S 0.01
+
+/* On x86-64 Linux the kernels are compiled for AVX-512, AVX2 and the baseline and the loader picks the best
+ * the CPU has. The extension is built with -std=c99, so there is no FMA contraction and every variant gives
+ * the same bits. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(OC_NO_CLONES)
+#define OC_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define OC_SIMD_CLONES
+#endif
+
+#define L OC_LANES
+
+static void scatter_memo(oc_lanes_work *w, int l)
+{
+    const oc_axes_memo *m = &w->memo[l];
+    int i, k;
+    for (k = 0; k < 6; ++k)
+        for (i = 0; i < 5; ++i) w->E[k][i][l] = m->E[k][i];
+    for (i = 0; i < 5; ++i)
+        for (k = 0; k < 3; ++k) w->h[i][k][l] = 0.0;
+    for (i = 0; i < m->n_h; ++i)
+        for (k = 0; k < 3; ++k) w->h[m->h_rotor[i]][k][l] = m->h_coeff[i][k];
+}
+
+void oc_lanes_set_vehicle(oc_lanes_params *lp, oc_lanes_work *w, int l, const oc_vehicle_params *p,
+                          const oc_vehicle_cache *c)
+{
+    int i;
+    lp->inv_mass[l] = c->inv_mass;
+    lp->gravity[l] = p->gravity_m_s2;
+    lp->inertia_diff[0][l] = p->inertia_kg_m2[2] - p->inertia_kg_m2[1];
+    lp->inertia_diff[1][l] = p->inertia_kg_m2[0] - p->inertia_kg_m2[2];
+    lp->inertia_diff[2][l] = p->inertia_kg_m2[1] - p->inertia_kg_m2[0];
+    for (i = 0; i < 3; ++i) lp->inv_inertia[i][l] = c->inv_inertia[i];
+    for (i = 0; i < 5; ++i) lp->inv_motor_tau[i][l] = c->inv_motor_time_constant[i];
+    lp->inv_servo_tau[l] = c->inv_servo_time_constant;
+    lp->servo_rate_max[l] = p->servo_rate_max_rad_s;
+    lp->gear_k[l] = p->gear_stiffness_n_m;
+    lp->gear_c[l] = p->gear_damping_n_s_m;
+    lp->gear_mu[l] = p->gear_friction_coeff;
+    lp->gear_tilt_k[l] = p->gear_tilt_stiffness_nm_rad;
+    lp->gear_tilt_c[l] = p->gear_tilt_damping_nm_s_rad;
+    lp->inv_weight[l] = 1.0 / (p->mass_kg * p->gravity_m_s2);
+    for (i = 0; i < 5; ++i) lp->moment_coeff[i][l] = p->moment_coeff_nm_s2[i];
+    lp->battery_cells[l] = p->battery_cells;
+    lp->cell_full_v[l] = p->battery_cell_full_v;
+    lp->cell_empty_v[l] = p->battery_cell_empty_v;
+    lp->battery_capacity_c[l] = p->battery_capacity_c;
+    lp->battery_resistance_ohm[l] = p->battery_resistance_ohm;
+    lp->drive_efficiency[l] = p->drive_efficiency;
+    w->vehicle[l] = p;
+    w->cache[l] = c;
+    w->memo[l].valid = 0;
+    {
+        const double zero[3] = {0.0, 0.0, 0.0};
+        oc_axes_memo_update(p, c, zero, &w->memo[l]);
+    }
+    scatter_memo(w, l);
+}
+
+/* Whether any lane's fans will move over the next step: they stay exactly where they are (zero rate at every
+ * RK4 stage) when each angle equals its saturated command and its memo's angle. */
+static int fans_moving(const oc_lanes_work *w, const oc_lanes_inputs *in, const double x[OC_NX_SIM][L])
+{
+    int l, i, moving = 0;
+    for (i = 0; i < 3; ++i)
+        for (l = 0; l < L; ++l) moving |= x[OC_X_FAN + i][l] != in->cmd[5 + i][l];
+    if (moving) return 1;
+    for (l = 0; l < L; ++l)
+        for (i = 0; i < 3; ++i) moving |= x[OC_X_FAN + i][l] != w->memo[l].fan_angle_rad[i];
+    return moving;
+}
+
+/* Brings each lane's effectiveness up to date with its fan angles (a no-op while the fans stay put). */
+static void update_geometry(oc_lanes_work *w, const double x[OC_NX_SIM][L])
+{
+    int l;
+    for (l = 0; l < L; ++l) {
+        oc_axes_memo *m = &w->memo[l];
+        const double a0 = x[OC_X_FAN][l], a1 = x[OC_X_FAN + 1][l], a2 = x[OC_X_FAN + 2][l];
+        if (m->fan_angle_rad[0] == a0 && m->fan_angle_rad[1] == a1 && m->fan_angle_rad[2] == a2) continue;
+        {
+            const double a[3] = {a0, a1, a2};
+            oc_axes_memo_update(w->vehicle[l], w->cache[l], a, m);
+        }
+        scatter_memo(w, l);
+    }
+}
+
+/* The per-lane physics, straight-line over lanes (the compiler vectorises the l loop), in a version for each
+ * instruction set. */
+OC_SIMD_CLONES
+static void derivative_kernel(const oc_lanes_params *restrict lp, const oc_lanes_work *restrict w,
+                              const oc_lanes_inputs *restrict in, int stage,
+                              const double (*restrict x)[L], double (*restrict xdot)[L])
+{
+    const double (*d)[L] = in->dist[stage];
+    int l;
+    for (l = 0; l < L; ++l) {
+        const double qw = x[OC_X_QUAT][l], qx = x[OC_X_QUAT + 1][l], qy = x[OC_X_QUAT + 2][l],
+                     qz = x[OC_X_QUAT + 3][l];
+        const double wx = x[OC_X_RATE][l], wy = x[OC_X_RATE + 1][l], wz = x[OC_X_RATE + 2][l];
+        const double vx = x[OC_X_VEL][l], vy = x[OC_X_VEL + 1][l], vz = x[OC_X_VEL + 2][l];
+        const double z = x[OC_X_POS + 2][l];
+        /* Written out over the five rotors: inner loops would keep GCC -O2 from vectorising the lane loop. */
+        const double o0 = x[OC_X_ROTOR][l], o1 = x[OC_X_ROTOR + 1][l], o2 = x[OC_X_ROTOR + 2][l],
+                     o3 = x[OC_X_ROTOR + 3][l], o4 = x[OC_X_ROTOR + 4][l];
+        const double s0 = o0 * o0, s1 = o1 * o1, s2 = o2 * o2, s3 = o3 * o3, s4 = o4 * o4;
+        double wr[6], hx, hy, hz;
+        double fB0, fB1, fB2, tB0, tB1, tB2, fN0, fN1, fN2;
+        double normal, n, vh, scale, load, g0, g1, g2;
+        /* Rotor wrench, E Omega^2, and the rotors' angular momentum. */
+#define OC_WRENCH_ROW(k) \
+    (w->E[k][0][l] * s0 + w->E[k][1][l] * s1 + w->E[k][2][l] * s2 + w->E[k][3][l] * s3 + w->E[k][4][l] * s4)
+        wr[0] = OC_WRENCH_ROW(0);
+        wr[1] = OC_WRENCH_ROW(1);
+        wr[2] = OC_WRENCH_ROW(2);
+        wr[3] = OC_WRENCH_ROW(3);
+        wr[4] = OC_WRENCH_ROW(4);
+        wr[5] = OC_WRENCH_ROW(5);
+#undef OC_WRENCH_ROW
+        hx = w->h[0][0][l] * o0 + w->h[1][0][l] * o1 + w->h[2][0][l] * o2 + w->h[3][0][l] * o3 + w->h[4][0][l] * o4;
+        hy = w->h[0][1][l] * o0 + w->h[1][1][l] * o1 + w->h[2][1][l] * o2 + w->h[3][1][l] * o3 + w->h[4][1][l] * o4;
+        hz = w->h[0][2][l] * o0 + w->h[1][2][l] * o1 + w->h[2][2][l] * o2 + w->h[3][2][l] * o3 + w->h[4][2][l] * o4;
+        /* -omega x h: what spinning rotors on a turning body exert. */
+        fB0 = wr[0];
+        fB1 = wr[1];
+        fB2 = wr[2];
+        tB0 = wr[3] - (wy * hz - wz * hy);
+        tB1 = wr[4] - (wz * hx - wx * hz);
+        tB2 = wr[5] - (wx * hy - wy * hx);
+
+        /* Ground contact (oc_ground.c), as a select: n is the normal force, 0 off the ground. */
+        normal = lp->gear_k[l] * z + lp->gear_c[l] * vz;
+        n = ((z > 0.0) & (normal > 0.0)) ? normal : 0.0;
+        vh = sqrt(vx * vx + vy * vy + OC_LANES_FRICTION_REG_M_S * OC_LANES_FRICTION_REG_M_S);
+        scale = lp->gear_mu[l] * n / vh;
+        load = n * lp->inv_weight[l];
+        load = load > 1.0 ? 1.0 : load;
+        /* R^T e3: NED down in the body frame, the third row of R(q). */
+        {
+            const double dx = 2.0 * (qx * qz - qw * qy), dy = 2.0 * (qy * qz + qw * qx);
+            g0 = load * (-lp->gear_tilt_k[l] * dy - lp->gear_tilt_c[l] * wx);
+            g1 = load * (lp->gear_tilt_k[l] * dx - lp->gear_tilt_c[l] * wy);
+            g2 = load * (-lp->gear_tilt_c[l] * wz);
+        }
+
+        /* f_N = R(q) f_B: v + 2 w (u x v) + 2 u x (u x v). */
+        {
+            const double tx = 2.0 * (qy * fB2 - qz * fB1);
+            const double ty = 2.0 * (qz * fB0 - qx * fB2);
+            const double tz = 2.0 * (qx * fB1 - qy * fB0);
+            fN0 = fB0 + qw * tx + (qy * tz - qz * ty);
+            fN1 = fB1 + qw * ty + (qz * tx - qx * tz);
+            fN2 = fB2 + qw * tz + (qx * ty - qy * tx);
+        }
+        xdot[OC_X_POS][l] = vx;
+        xdot[OC_X_POS + 1][l] = vy;
+        xdot[OC_X_POS + 2][l] = vz;
+        xdot[OC_X_VEL][l] = (fN0 + (-scale * vx + d[0][l])) * lp->inv_mass[l];
+        xdot[OC_X_VEL + 1][l] = (fN1 + (-scale * vy + d[1][l])) * lp->inv_mass[l];
+        xdot[OC_X_VEL + 2][l] = (fN2 + (-n + d[2][l])) * lp->inv_mass[l] + lp->gravity[l];
+
+        xdot[OC_X_QUAT][l] = 0.5 * (-qx * wx - qy * wy - qz * wz);
+        xdot[OC_X_QUAT + 1][l] = 0.5 * (qw * wx + qy * wz - qz * wy);
+        xdot[OC_X_QUAT + 2][l] = 0.5 * (qw * wy + qz * wx - qx * wz);
+        xdot[OC_X_QUAT + 3][l] = 0.5 * (qw * wz + qx * wy - qy * wx);
+
+        xdot[OC_X_RATE][l] = (tB0 + (g0 + d[3][l]) - lp->inertia_diff[0][l] * wy * wz) * lp->inv_inertia[0][l];
+        xdot[OC_X_RATE + 1][l] = (tB1 + (g1 + d[4][l]) - lp->inertia_diff[1][l] * wz * wx) * lp->inv_inertia[1][l];
+        xdot[OC_X_RATE + 2][l] = (tB2 + (g2 + d[5][l]) - lp->inertia_diff[2][l] * wx * wy) * lp->inv_inertia[2][l];
+
+        xdot[OC_X_ROTOR][l] = (in->cmd[0][l] - o0) * lp->inv_motor_tau[0][l];
+        xdot[OC_X_ROTOR + 1][l] = (in->cmd[1][l] - o1) * lp->inv_motor_tau[1][l];
+        xdot[OC_X_ROTOR + 2][l] = (in->cmd[2][l] - o2) * lp->inv_motor_tau[2][l];
+        xdot[OC_X_ROTOR + 3][l] = (in->cmd[3][l] - o3) * lp->inv_motor_tau[3][l];
+        xdot[OC_X_ROTOR + 4][l] = (in->cmd[4][l] - o4) * lp->inv_motor_tau[4][l];
+        {
+            const double rmax = lp->servo_rate_max[l], inv_tau = lp->inv_servo_tau[l];
+            double r0 = (in->cmd[5][l] - x[OC_X_FAN][l]) * inv_tau;
+            double r1 = (in->cmd[6][l] - x[OC_X_FAN + 1][l]) * inv_tau;
+            double r2 = (in->cmd[7][l] - x[OC_X_FAN + 2][l]) * inv_tau;
+            r0 = r0 < -rmax ? -rmax : (r0 > rmax ? rmax : r0);
+            r1 = r1 < -rmax ? -rmax : (r1 > rmax ? rmax : r1);
+            r2 = r2 < -rmax ? -rmax : (r2 > rmax ? rmax : r2);
+            xdot[OC_X_FAN][l] = r0;
+            xdot[OC_X_FAN + 1][l] = r1;
+            xdot[OC_X_FAN + 2][l] = r2;
+        }
+    }
+}
+
+void oc_lanes_derivative(const oc_lanes_params *lp, oc_lanes_work *w, const oc_lanes_inputs *in, int stage,
+                         const double x[OC_NX_SIM][OC_LANES], double xdot[OC_NX_SIM][OC_LANES])
+{
+    update_geometry(w, x);
+    derivative_kernel(lp, w, in, stage, x, xdot);
+}
+
+/* xs = x + h k, over every state and lane. */
+static inline void stage_state(const double (*restrict x)[L], const double (*restrict k)[L], double h,
+                               double (*restrict xs)[L])
+{
+    int i, l;
+    for (i = 0; i < OC_NX_SIM; ++i)
+        for (l = 0; l < L; ++l) xs[i][l] = x[i][l] + h * k[i][l];
+}
+
+OC_SIMD_CLONES
+void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
+                   const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_SIM][OC_LANES])
+{
+    const double h2 = 0.5 * dt, h6 = dt / 6.0;
+    double (*k1)[L] = w->k[0], (*k2)[L] = w->k[1], (*k3)[L] = w->k[2], (*k4)[L] = w->k[3];
+    double (*xs)[L] = w->xs;
+    const int moving = fans_moving(w, in, (const double (*)[L])x);
+    int i, l;
+    if (moving) update_geometry(w, (const double (*)[L])x);
+    derivative_kernel(lp, w, in, 0, (const double (*)[L])x, k1);
+    stage_state((const double (*)[L])x, (const double (*)[L])k1, h2, xs);
+    if (moving) update_geometry(w, (const double (*)[L])xs);
+    derivative_kernel(lp, w, in, 1, (const double (*)[L])xs, k2);
+    stage_state((const double (*)[L])x, (const double (*)[L])k2, h2, xs);
+    if (moving) update_geometry(w, (const double (*)[L])xs);
+    derivative_kernel(lp, w, in, 1, (const double (*)[L])xs, k3);
+    stage_state((const double (*)[L])x, (const double (*)[L])k3, dt, xs);
+    if (moving) update_geometry(w, (const double (*)[L])xs);
+    derivative_kernel(lp, w, in, 2, (const double (*)[L])xs, k4);
+    for (i = 0; i < OC_NX_SIM; ++i)
+        for (l = 0; l < L; ++l) x[i][l] += h6 * (k1[i][l] + 2.0 * (k2[i][l] + k3[i][l]) + k4[i][l]);
+    for (l = 0; l < L; ++l) {
+        const double q0 = x[OC_X_QUAT][l], q1 = x[OC_X_QUAT + 1][l], q2 = x[OC_X_QUAT + 2][l],
+                     q3 = x[OC_X_QUAT + 3][l];
+        const double inv = 1.0 / sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
+        x[OC_X_QUAT][l] = q0 * inv;
+        x[OC_X_QUAT + 1][l] = q1 * inv;
+        x[OC_X_QUAT + 2][l] = q2 * inv;
+        x[OC_X_QUAT + 3][l] = q3 * inv;
+    }
+}
+
+OC_SIMD_CLONES
+void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_SIM][OC_LANES],
+                           double dt, oc_lanes_battery *restrict b)
+{
+    int l;
+    for (l = 0; l < L; ++l) {
+        const double o0 = x[OC_X_ROTOR][l], o1 = x[OC_X_ROTOR + 1][l], o2 = x[OC_X_ROTOR + 2][l],
+                     o3 = x[OC_X_ROTOR + 3][l], o4 = x[OC_X_ROTOR + 4][l];
+        /* shaft power: sum of kM Omega^3 (written out, so that the lane loop vectorises) */
+        const double power = lp->moment_coeff[0][l] * o0 * o0 * o0 + lp->moment_coeff[1][l] * o1 * o1 * o1 +
+                             lp->moment_coeff[2][l] * o2 * o2 * o2 + lp->moment_coeff[3][l] * o3 * o3 * o3 +
+                             lp->moment_coeff[4][l] * o4 * o4 * o4;
+        double frac = b->charge_used_c[l] / lp->battery_capacity_c[l], v_oc, cur;
+        frac = frac > 1.0 ? 1.0 : frac;
+        v_oc = lp->battery_cells[l] * (lp->cell_full_v[l] - (lp->cell_full_v[l] - lp->cell_empty_v[l]) * frac);
+        cur = power / (lp->drive_efficiency[l] * v_oc);
+        b->voltage_v[l] = v_oc - lp->battery_resistance_ohm[l] * cur;
+        b->charge_used_c[l] += cur * dt;
+    }
+}
+
+void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturbance *d)
+{
+    int j;
+    for (j = 0; j < 12; ++j) {
+        const double a = d ? d->amplitude[j / 2][j % 2] : 0.0;
+        ld->amp[j][l] = a;
+        ld->omega[j][l] = a != 0.0 ? d->omega_rad_s[j / 2][j % 2] : 0.0;
+        ld->phase[j][l] = a != 0.0 ? d->phase_rad[j / 2][j % 2] : 0.0;
+        ld->sin_now[j][l] = 0.0;
+        ld->cos_now[j][l] = 1.0;
+        ld->cos_half[j][l] = 1.0;
+        ld->sin_half[j][l] = 0.0;
+    }
+    for (j = 0; j < 12; ++j) {
+        int m;
+        ld->active[j] = 0;
+        for (m = 0; m < L; ++m) ld->active[j] |= ld->amp[j][m] != 0.0;
+    }
+    ld->h = 0.0;
+    ld->next_step = -1;
+}
+
+OC_SIMD_CLONES
+void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double h,
+                               double dist[restrict 3][6][OC_LANES])
+{
+    int j, l, s, c;
+    if (ld->h != h) {
+        for (j = 0; j < 12; ++j)
+            for (l = 0; l < L; ++l) {
+                ld->cos_half[j][l] = cos(0.5 * h * ld->omega[j][l]);
+                ld->sin_half[j][l] = sin(0.5 * h * ld->omega[j][l]);
+            }
+        ld->h = h;
+        ld->next_step = -1;
+    }
+    if (k != ld->next_step || k % OC_LANES_REANCHOR == 0) {
+        const double t = (double)k * h;
+        for (j = 0; j < 12; ++j) {
+            if (!ld->active[j]) continue;
+            for (l = 0; l < L; ++l) {
+                const double a = ld->omega[j][l] * t + ld->phase[j][l];
+                ld->sin_now[j][l] = sin(a);
+                ld->cos_now[j][l] = cos(a);
+            }
+        }
+    }
+    for (s = 0; s < 3; ++s)
+        for (c = 0; c < 6; ++c)
+            for (l = 0; l < L; ++l) dist[s][c][l] = 0.0;
+    for (j = 0; j < 12; ++j) {
+        double (*d0)[L] = dist[0], (*d1)[L] = dist[1], (*d2)[L] = dist[2];
+        const int ch = j / 2;
+        if (!ld->active[j]) continue;
+        for (l = 0; l < L; ++l) {
+            const double s0 = ld->sin_now[j][l], c0 = ld->cos_now[j][l];
+            const double chh = ld->cos_half[j][l], shh = ld->sin_half[j][l], a = ld->amp[j][l];
+            const double s1 = s0 * chh + c0 * shh, c1 = c0 * chh - s0 * shh;
+            const double s2 = s1 * chh + c1 * shh, c2 = c1 * chh - s1 * shh;
+            d0[ch][l] += a * s0;
+            d1[ch][l] += a * s1;
+            d2[ch][l] += a * s2;
+            ld->sin_now[j][l] = s2;
+            ld->cos_now[j][l] = c2;
+        }
+    }
+    ld->next_step = k + 1;
+}
