@@ -13,6 +13,14 @@
 #define OC_SIMD_CLONES
 #endif
 
+/* The kernels are written once over n lanes and instantiated for n = 1 (a single run) and n = OC_LANES (the
+ * SIMD path): without FMA contraction a lane gives the same bits either way (tests/test_batch.py). */
+#if defined(__GNUC__)
+#define OC_INLINE static inline __attribute__((always_inline))
+#else
+#define OC_INLINE static inline
+#endif
+
 #define L OC_LANES
 
 static void scatter_memo(oc_lanes_work *w, int l)
@@ -65,22 +73,23 @@ void oc_lanes_set_vehicle(oc_lanes_params *lp, oc_lanes_work *w, int l, const oc
 
 /* Whether any lane's fans will move over the next step: they stay exactly where they are (zero rate at every
  * RK4 stage) when each angle equals its saturated command and its memo's angle. */
-static int fans_moving(const oc_lanes_work *w, const oc_lanes_inputs *in, const double x[OC_NX_SIM][L])
+OC_INLINE int fans_moving(const oc_lanes_work *w, const oc_lanes_inputs *in, const double x[OC_NX_SIM][L],
+                          const int n)
 {
     int l, i, moving = 0;
     for (i = 0; i < 3; ++i)
-        for (l = 0; l < L; ++l) moving |= x[OC_X_FAN + i][l] != in->cmd[5 + i][l];
+        for (l = 0; l < n; ++l) moving |= x[OC_X_FAN + i][l] != in->cmd[5 + i][l];
     if (moving) return 1;
-    for (l = 0; l < L; ++l)
+    for (l = 0; l < n; ++l)
         for (i = 0; i < 3; ++i) moving |= x[OC_X_FAN + i][l] != w->memo[l].fan_angle_rad[i];
     return moving;
 }
 
 /* Brings each lane's effectiveness up to date with its fan angles (a no-op while the fans stay put). */
-static void update_geometry(oc_lanes_work *w, const double x[OC_NX_SIM][L])
+static void update_geometry(oc_lanes_work *w, const double x[OC_NX_SIM][L], int n)
 {
     int l;
-    for (l = 0; l < L; ++l) {
+    for (l = 0; l < n; ++l) {
         oc_axes_memo *m = &w->memo[l];
         const double a0 = x[OC_X_FAN][l], a1 = x[OC_X_FAN + 1][l], a2 = x[OC_X_FAN + 2][l];
         if (m->fan_angle_rad[0] == a0 && m->fan_angle_rad[1] == a1 && m->fan_angle_rad[2] == a2) continue;
@@ -92,16 +101,14 @@ static void update_geometry(oc_lanes_work *w, const double x[OC_NX_SIM][L])
     }
 }
 
-/* The per-lane physics, straight-line over lanes (the compiler vectorises the l loop), in a version for each
- * instruction set. */
-OC_SIMD_CLONES
-static void derivative_kernel(const oc_lanes_params *restrict lp, const oc_lanes_work *restrict w,
-                              const oc_lanes_inputs *restrict in, int stage,
+/* The per-lane physics, straight-line over lanes (the compiler vectorises the l loop). */
+OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_lanes_work *restrict w,
+                              const oc_lanes_inputs *restrict in, int stage, const int n,
                               const double (*restrict x)[L], double (*restrict xdot)[L])
 {
     const double (*d)[L] = in->dist[stage];
     int l;
-    for (l = 0; l < L; ++l) {
+    for (l = 0; l < n; ++l) {
         const double qw = x[OC_X_QUAT][l], qx = x[OC_X_QUAT + 1][l], qy = x[OC_X_QUAT + 2][l],
                      qz = x[OC_X_QUAT + 3][l];
         const double wx = x[OC_X_RATE][l], wy = x[OC_X_RATE + 1][l], wz = x[OC_X_RATE + 2][l];
@@ -113,7 +120,7 @@ static void derivative_kernel(const oc_lanes_params *restrict lp, const oc_lanes
         const double s0 = o0 * o0, s1 = o1 * o1, s2 = o2 * o2, s3 = o3 * o3, s4 = o4 * o4;
         double wr[6], hx, hy, hz;
         double fB0, fB1, fB2, tB0, tB1, tB2, fN0, fN1, fN2;
-        double normal, n, vh, scale, load, g0, g1, g2;
+        double normal, contact, vh, scale, load, g0, g1, g2;
         /* Rotor wrench, E Omega^2, and the rotors' angular momentum. */
 #define OC_WRENCH_ROW(k) \
     (w->E[k][0][l] * s0 + w->E[k][1][l] * s1 + w->E[k][2][l] * s2 + w->E[k][3][l] * s3 + w->E[k][4][l] * s4)
@@ -135,12 +142,12 @@ static void derivative_kernel(const oc_lanes_params *restrict lp, const oc_lanes
         tB1 = wr[4] - (wz * hx - wx * hz);
         tB2 = wr[5] - (wx * hy - wy * hx);
 
-        /* Ground contact (oc_ground.c), as a select: n is the normal force, 0 off the ground. */
+        /* Ground contact (oc_ground.c), as a select: contact is the normal force, 0 off the ground. */
         normal = lp->gear_k[l] * z + lp->gear_c[l] * vz;
-        n = ((z > 0.0) & (normal > 0.0)) ? normal : 0.0;
+        contact = ((z > 0.0) & (normal > 0.0)) ? normal : 0.0;
         vh = sqrt(vx * vx + vy * vy + OC_LANES_FRICTION_REG_M_S * OC_LANES_FRICTION_REG_M_S);
-        scale = lp->gear_mu[l] * n / vh;
-        load = n * lp->inv_weight[l];
+        scale = lp->gear_mu[l] * contact / vh;
+        load = contact * lp->inv_weight[l];
         load = load > 1.0 ? 1.0 : load;
         /* R^T e3: NED down in the body frame, the third row of R(q). */
         {
@@ -164,7 +171,7 @@ static void derivative_kernel(const oc_lanes_params *restrict lp, const oc_lanes
         xdot[OC_X_POS + 2][l] = vz;
         xdot[OC_X_VEL][l] = (fN0 + (-scale * vx + d[0][l])) * lp->inv_mass[l];
         xdot[OC_X_VEL + 1][l] = (fN1 + (-scale * vy + d[1][l])) * lp->inv_mass[l];
-        xdot[OC_X_VEL + 2][l] = (fN2 + (-n + d[2][l])) * lp->inv_mass[l] + lp->gravity[l];
+        xdot[OC_X_VEL + 2][l] = (fN2 + (-contact + d[2][l])) * lp->inv_mass[l] + lp->gravity[l];
 
         xdot[OC_X_QUAT][l] = 0.5 * (-qx * wx - qy * wy - qz * wz);
         xdot[OC_X_QUAT + 1][l] = 0.5 * (qw * wx + qy * wz - qz * wy);
@@ -198,42 +205,42 @@ static void derivative_kernel(const oc_lanes_params *restrict lp, const oc_lanes
 void oc_lanes_derivative(const oc_lanes_params *lp, oc_lanes_work *w, const oc_lanes_inputs *in, int stage,
                          const double x[OC_NX_SIM][OC_LANES], double xdot[OC_NX_SIM][OC_LANES])
 {
-    update_geometry(w, x);
-    derivative_kernel(lp, w, in, stage, x, xdot);
+    update_geometry(w, x, L);
+    derivative_kernel(lp, w, in, stage, L, x, xdot);
 }
 
 /* xs = x + h k, over every state and lane. */
-static inline void stage_state(const double (*restrict x)[L], const double (*restrict k)[L], double h,
-                               double (*restrict xs)[L])
+OC_INLINE void stage_state(const double (*restrict x)[L], const double (*restrict k)[L], double h,
+                           double (*restrict xs)[L], const int n)
 {
     int i, l;
     for (i = 0; i < OC_NX_SIM; ++i)
-        for (l = 0; l < L; ++l) xs[i][l] = x[i][l] + h * k[i][l];
+        for (l = 0; l < n; ++l) xs[i][l] = x[i][l] + h * k[i][l];
 }
 
-OC_SIMD_CLONES
-void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
-                   const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_SIM][OC_LANES])
+OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
+                          const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_SIM][OC_LANES],
+                          const int n)
 {
     const double h2 = 0.5 * dt, h6 = dt / 6.0;
     double (*k1)[L] = w->k[0], (*k2)[L] = w->k[1], (*k3)[L] = w->k[2], (*k4)[L] = w->k[3];
     double (*xs)[L] = w->xs;
-    const int moving = fans_moving(w, in, (const double (*)[L])x);
+    const int moving = fans_moving(w, in, (const double (*)[L])x, n);
     int i, l;
-    if (moving) update_geometry(w, (const double (*)[L])x);
-    derivative_kernel(lp, w, in, 0, (const double (*)[L])x, k1);
-    stage_state((const double (*)[L])x, (const double (*)[L])k1, h2, xs);
-    if (moving) update_geometry(w, (const double (*)[L])xs);
-    derivative_kernel(lp, w, in, 1, (const double (*)[L])xs, k2);
-    stage_state((const double (*)[L])x, (const double (*)[L])k2, h2, xs);
-    if (moving) update_geometry(w, (const double (*)[L])xs);
-    derivative_kernel(lp, w, in, 1, (const double (*)[L])xs, k3);
-    stage_state((const double (*)[L])x, (const double (*)[L])k3, dt, xs);
-    if (moving) update_geometry(w, (const double (*)[L])xs);
-    derivative_kernel(lp, w, in, 2, (const double (*)[L])xs, k4);
+    if (moving) update_geometry(w, (const double (*)[L])x, n);
+    derivative_kernel(lp, w, in, 0, n, (const double (*)[L])x, k1);
+    stage_state((const double (*)[L])x, (const double (*)[L])k1, h2, xs, n);
+    if (moving) update_geometry(w, (const double (*)[L])xs, n);
+    derivative_kernel(lp, w, in, 1, n, (const double (*)[L])xs, k2);
+    stage_state((const double (*)[L])x, (const double (*)[L])k2, h2, xs, n);
+    if (moving) update_geometry(w, (const double (*)[L])xs, n);
+    derivative_kernel(lp, w, in, 1, n, (const double (*)[L])xs, k3);
+    stage_state((const double (*)[L])x, (const double (*)[L])k3, dt, xs, n);
+    if (moving) update_geometry(w, (const double (*)[L])xs, n);
+    derivative_kernel(lp, w, in, 2, n, (const double (*)[L])xs, k4);
     for (i = 0; i < OC_NX_SIM; ++i)
-        for (l = 0; l < L; ++l) x[i][l] += h6 * (k1[i][l] + 2.0 * (k2[i][l] + k3[i][l]) + k4[i][l]);
-    for (l = 0; l < L; ++l) {
+        for (l = 0; l < n; ++l) x[i][l] += h6 * (k1[i][l] + 2.0 * (k2[i][l] + k3[i][l]) + k4[i][l]);
+    for (l = 0; l < n; ++l) {
         const double q0 = x[OC_X_QUAT][l], q1 = x[OC_X_QUAT + 1][l], q2 = x[OC_X_QUAT + 2][l],
                      q3 = x[OC_X_QUAT + 3][l];
         const double inv = 1.0 / sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
@@ -245,11 +252,18 @@ void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w
 }
 
 OC_SIMD_CLONES
-void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_SIM][OC_LANES],
-                           double dt, oc_lanes_battery *restrict b)
+void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
+                   const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_SIM][OC_LANES], int n)
+{
+    if (n == 1) step_lanes(lp, w, in, dt, x, 1);
+    else step_lanes(lp, w, in, dt, x, L);
+}
+
+OC_INLINE void battery_lanes(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_SIM][OC_LANES],
+                             double dt, oc_lanes_battery *restrict b, const int n)
 {
     int l;
-    for (l = 0; l < L; ++l) {
+    for (l = 0; l < n; ++l) {
         const double o0 = x[OC_X_ROTOR][l], o1 = x[OC_X_ROTOR + 1][l], o2 = x[OC_X_ROTOR + 2][l],
                      o3 = x[OC_X_ROTOR + 3][l], o4 = x[OC_X_ROTOR + 4][l];
         /* shaft power: sum of kM Omega^3 (written out, so that the lane loop vectorises) */
@@ -263,6 +277,14 @@ void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[re
         b->voltage_v[l] = v_oc - lp->battery_resistance_ohm[l] * cur;
         b->charge_used_c[l] += cur * dt;
     }
+}
+
+OC_SIMD_CLONES
+void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_SIM][OC_LANES],
+                           double dt, oc_lanes_battery *restrict b, int n)
+{
+    if (n == 1) battery_lanes(lp, x, dt, b, 1);
+    else battery_lanes(lp, x, dt, b, L);
 }
 
 void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturbance *d)
@@ -287,14 +309,13 @@ void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturba
     ld->next_step = -1;
 }
 
-OC_SIMD_CLONES
-void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double h,
-                               double dist[restrict 3][6][OC_LANES])
+OC_INLINE void disturbance_lanes(oc_lanes_disturbance *restrict ld, long k, double h,
+                                 double dist[restrict 3][6][OC_LANES], const int n)
 {
     int j, l, s, c;
     if (ld->h != h) {
         for (j = 0; j < 12; ++j)
-            for (l = 0; l < L; ++l) {
+            for (l = 0; l < n; ++l) {
                 ld->cos_half[j][l] = cos(0.5 * h * ld->omega[j][l]);
                 ld->sin_half[j][l] = sin(0.5 * h * ld->omega[j][l]);
             }
@@ -305,7 +326,7 @@ void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double
         const double t = (double)k * h;
         for (j = 0; j < 12; ++j) {
             if (!ld->active[j]) continue;
-            for (l = 0; l < L; ++l) {
+            for (l = 0; l < n; ++l) {
                 const double a = ld->omega[j][l] * t + ld->phase[j][l];
                 ld->sin_now[j][l] = sin(a);
                 ld->cos_now[j][l] = cos(a);
@@ -314,12 +335,12 @@ void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double
     }
     for (s = 0; s < 3; ++s)
         for (c = 0; c < 6; ++c)
-            for (l = 0; l < L; ++l) dist[s][c][l] = 0.0;
+            for (l = 0; l < n; ++l) dist[s][c][l] = 0.0;
     for (j = 0; j < 12; ++j) {
         double (*d0)[L] = dist[0], (*d1)[L] = dist[1], (*d2)[L] = dist[2];
         const int ch = j / 2;
         if (!ld->active[j]) continue;
-        for (l = 0; l < L; ++l) {
+        for (l = 0; l < n; ++l) {
             const double s0 = ld->sin_now[j][l], c0 = ld->cos_now[j][l];
             const double chh = ld->cos_half[j][l], shh = ld->sin_half[j][l], a = ld->amp[j][l];
             const double s1 = s0 * chh + c0 * shh, c1 = c0 * chh - s0 * shh;
@@ -332,4 +353,12 @@ void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double
         }
     }
     ld->next_step = k + 1;
+}
+
+OC_SIMD_CLONES
+void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double h,
+                               double dist[restrict 3][6][OC_LANES], int n)
+{
+    if (n == 1) disturbance_lanes(ld, k, h, dist, 1);
+    else disturbance_lanes(ld, k, h, dist, L);
 }

@@ -84,7 +84,7 @@ void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturba
 /* dist[s][channel][lane] for physics step k (t = k h) at its stage times t, t + h/2, t + h; steps are
  * taken in order (any other step, or a new h, is evaluated exactly). */
 void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double h,
-                               double dist[restrict 3][6][OC_LANES]);
+                               double dist[restrict 3][6][OC_LANES], int n);
 
 /* Puts vehicle (p, c) into lane l; p and c must outlive the work's use. */
 void oc_lanes_set_vehicle(oc_lanes_params *lp, oc_lanes_work *w, int l, const oc_vehicle_params *p,
@@ -98,10 +98,11 @@ void oc_lanes_derivative(const oc_lanes_params *lp, oc_lanes_work *w, const oc_l
 /* The battery's terminal voltage for the rotor speeds in x, then the charge drawn over dt at that current:
  * oc_battery_output for every lane. */
 void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_SIM][OC_LANES],
-                           double dt, oc_lanes_battery *restrict b);
+                           double dt, oc_lanes_battery *restrict b, int n);
 
-/* One RK4 step of dt for all lanes, then the quaternions renormalised. */
+/* One RK4 step of dt, then the quaternions renormalised. The step functions take n, the lanes to compute:
+ * 1 (lane 0 alone: a single run, scalar code) or OC_LANES (every lane, SIMD); a lane's result is the same. */
 void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
-                   const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_SIM][OC_LANES]);
+                   const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_SIM][OC_LANES], int n);
 
 #endif

@@ -360,6 +360,8 @@ static void check_lanes(oc_block *b, long k)
 void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
 {
     const oc_run_config *cfg0 = &b->cfg[0];
+    /* A block of one computes lane 0 alone; the others pad the SIMD width and are never read. */
+    const int width = b->n_lanes == 1 ? 1 : OC_LANES;
     long k = b->st[0].k, end;
     int l, live;
     if (b->n_lanes == 0) return;
@@ -376,9 +378,9 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
         if (due.any)
             for (l = 0; l < b->n_lanes; ++l)
                 if (!b->st[l].summary.diverged) lane_before_step(b, l, k, due, log, rows);
-        oc_lanes_disturbance_step(&b->disturbances, k, cfg0->dt_s, b->in.dist);
-        oc_lanes_step(&b->lanes, &b->work, &b->in, cfg0->dt_s, b->x);
-        oc_lanes_battery_step(&b->lanes, (const double (*)[OC_LANES])b->x, cfg0->dt_s, &b->battery);
+        oc_lanes_disturbance_step(&b->disturbances, k, cfg0->dt_s, b->in.dist, width);
+        oc_lanes_step(&b->lanes, &b->work, &b->in, cfg0->dt_s, b->x, width);
+        oc_lanes_battery_step(&b->lanes, (const double (*)[OC_LANES])b->x, cfg0->dt_s, &b->battery, width);
         check_lanes(b, k);
     }
     for (l = 0; l < b->n_lanes; ++l)

@@ -190,7 +190,7 @@ static void test_lanes_match_scalar_model(const oc_vehicle_params *p, const oc_v
     for (l = 0; l < OC_LANES; ++l)
         for (s = 0; s < 3; ++s)
             for (i = 0; i < 6; ++i) in.dist[s][i][l] = 0.0;
-    for (step = 0; step < 200; ++step) oc_lanes_step(&lp, &w, &in, 0.001, x);
+    for (step = 0; step < 200; ++step) oc_lanes_step(&lp, &w, &in, 0.001, x, OC_LANES);
     for (l = 0; l < OC_LANES; ++l) {
         oc_plant_inputs pin;
         pin.params = p;
