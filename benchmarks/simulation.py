@@ -103,7 +103,7 @@ def main() -> None:
 
     rows = []
     ours = single()
-    base = python_loop_baseline()
+    base = max(python_loop_baseline() for _ in range(3))  # best of three: one 0.3 s window is easily disturbed
     rows.append({"row": "single vehicle, point-to-point closed loop, 20 s @ 1 kHz, 1 thread", "unit": "steps/s",
                  "ours": ours, "target": 3e6, "baseline": base,
                  "baseline_name": "our plant from a Python RK4 loop (open loop)"})
