@@ -150,6 +150,17 @@ static void lane_state(int l, double x[OC_NX_SIM], oc_actuator_cmd *cmd)
     for (i = 0; i < 3; ++i) cmd->fan_angle_rad[i] = PI / 2;
 }
 
+/* Inputs of the scalar plant (oc_sim) for one vehicle without disturbance. */
+static void scalar_inputs(const oc_vehicle_params *p, const oc_vehicle_cache *c, const oc_actuator_cmd *cmd,
+                          oc_axes_memo *memo, oc_plant_inputs *in)
+{
+    in->params = p;
+    in->cache = c;
+    in->cmd = cmd;
+    in->disturbance = 0;
+    in->axes_memo = memo;
+}
+
 /* The SIMD plant of oc_lanes against the scalar model it re-writes: the same derivative in every lane
  * (1e-12 relative), and the same trajectory over 200 RK4 steps (1e-9 relative). */
 static void test_lanes_match_scalar_model(const oc_vehicle_params *p, const oc_vehicle_cache *c)
@@ -176,11 +187,7 @@ static void test_lanes_match_scalar_model(const oc_vehicle_params *p, const oc_v
     for (l = 0; l < OC_LANES; ++l) {
         double ref[OC_NX_SIM];
         oc_plant_inputs pin;
-        pin.params = p;
-        pin.cache = c;
-        pin.cmd = &cmd[l];
-        pin.disturbance = 0;
-        pin.axes_memo = &memo[l];
+        scalar_inputs(p, c, &cmd[l], &memo[l], &pin);
         oc_actuator_saturate(p, &cmd[l], &pin.saturated_cmd);
         for (i = 0; i < 6; ++i) pin.stage_disturbance[0][i] = in.dist[0][i][l];
         oc_sim_derivative(&pin, 0, 0.0, xs[l], ref);
@@ -193,11 +200,7 @@ static void test_lanes_match_scalar_model(const oc_vehicle_params *p, const oc_v
     for (step = 0; step < 200; ++step) oc_lanes_step(&lp, &w, &in, 0.001, x, OC_LANES);
     for (l = 0; l < OC_LANES; ++l) {
         oc_plant_inputs pin;
-        pin.params = p;
-        pin.cache = c;
-        pin.cmd = &cmd[l];
-        pin.disturbance = 0;
-        pin.axes_memo = &memo[l];
+        scalar_inputs(p, c, &cmd[l], &memo[l], &pin);
         for (step = 0; step < 200; ++step) oc_sim_step(&pin, 0.001 * step, 0.001, xs[l]);
         for (i = 0; i < OC_NX_SIM; ++i) OC_CHECK_NEAR(x[i][l], xs[l][i], 1e-9 * (1.0 + fabs(xs[l][i])));
     }
