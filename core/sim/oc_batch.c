@@ -14,7 +14,7 @@ int oc_batch_max_threads(void)
 
 /* Runs [first, first + count), count <= OC_LANES, as one block. The block lives on this thread's stack
  * while it flies: neighbouring outputs share cache lines, and writing them every step is false sharing. */
-static void run_block(const oc_run_config *cfg, const oc_batch *b, long first, int count, double *x_out,
+static int run_block(const oc_run_config *cfg, const oc_batch *b, long first, int count, double *x_out,
                       oc_run_metrics *metrics, double *log, long log_rows)
 {
     oc_block blk;
@@ -40,8 +40,9 @@ static void run_block(const oc_run_config *cfg, const oc_batch *b, long first, i
             c.disturbance = &dist;   /* oc_block_add copies it */
         }
         c.reference = b->reference + i * b->reference_stride;
-        oc_block_add(&blk, b->vehicle + i * b->vehicle_stride, b->vehicle_cache + i * b->vehicle_stride,
-                     b->fc + i * b->fc_stride, b->fc_cache + i * b->fc_stride, &c, b->x0 + i * b->x0_stride);
+        if (oc_block_add(&blk, b->vehicle + i * b->vehicle_stride, b->vehicle_cache + i * b->vehicle_stride,
+                         b->fc + i * b->fc_stride, b->fc_cache + i * b->fc_stride, &c, b->x0 + i * b->x0_stride) != l)
+            return -2;
         logs[l] = log ? log + (long)l * log_rows * OC_LOG_NCOL : 0;
     }
     for (; l < OC_LANES; ++l) logs[l] = 0;
@@ -53,6 +54,7 @@ static void run_block(const oc_run_config *cfg, const oc_batch *b, long first, i
         oc_closed_loop_metrics(&blk.cfg[l], &blk.st[l], metrics + l);
         oc_block_state(&blk, l, x_out + (long)l * OC_NX_SIM);
     }
+    return 0;
 }
 
 int oc_batch_run(const oc_run_config *cfg, const oc_batch *b, long first, long count, double *x_final,
@@ -71,8 +73,13 @@ int oc_batch_run(const oc_run_config *cfg, const oc_batch *b, long first, long c
     for (j = 0; j < n_blocks; ++j) {
         const long o = j * OC_LANES;
         const int m = count - o < OC_LANES ? (int)(count - o) : OC_LANES;
-        run_block(cfg, b, first + o, m, x_final + o * OC_NX_SIM, metrics + o,
-                  log ? log + o * log_rows * OC_LOG_NCOL : 0, log_rows);
+        if (run_block(cfg, b, first + o, m, x_final + o * OC_NX_SIM, metrics + o,
+                      log ? log + o * log_rows * OC_LOG_NCOL : 0, log_rows) != 0) {
+#ifdef _OPENMP
+#pragma omp atomic write
+#endif
+            status = -2;
+        }
     }
     return status;
 }

@@ -32,8 +32,9 @@ typedef struct {
 /*
  * Runs vehicles [first, first + count) of the batch to the end with n_threads threads (<= 0: all).
  * x_final: count x OC_NX_SIM. metrics: count. log: NULL, or count x log_rows x OC_LOG_NCOL with
- * log_rows = cfg->n_steps / cfg->log_every + 1. Returns 0, or -1 if OpenMP is absent and n_threads > 1 was
- * asked for (the batch then runs on one thread, with the same results).
+ * log_rows = cfg->n_steps / cfg->log_every + 1. Returns 0; -1 if OpenMP is absent and n_threads > 1 was
+ * asked for (the batch then runs on one thread, with the same results); -2 if a block refused a run (its
+ * outputs are then not written; cannot happen while all runs share cfg's timing, as here).
  */
 int oc_batch_run(const oc_run_config *cfg, const oc_batch *b, long first, long count, double *x_final,
                  oc_run_metrics *metrics, double *log, int n_threads);

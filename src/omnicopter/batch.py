@@ -267,9 +267,12 @@ def simulate_batch(vehicle: Vehicle | str, scenario: Scenario | str, n: int = No
             count = last - first
             out_log = ffi.from_buffer("double[]", log[first:last]) if first < n_logged else ffi.NULL
             t0 = time.perf_counter()
-            lib.oc_batch_run(cfg, b, first, count, ffi.from_buffer("double[]", final[first:last]),
-                             metrics + first, out_log, n_threads)
+            status = lib.oc_batch_run(cfg, b, first, count, ffi.from_buffer("double[]", final[first:last]),
+                                      metrics + first, out_log, n_threads)
             c_seconds += time.perf_counter() - t0
+            if status == -2:  # a block refused a run: the runs' timings differ (a bug here, not bad input)
+                raise RuntimeError(f"oc_batch_run refused runs {first}..{last - 1}")
+            # status -1 (built without OpenMP: one thread) gives the same results, only slower
             bar.update(last)
     del keep, params, caches
     factors = {name: drawn["table"][:, col] for name, col in PERTURBABLE.items()}
