@@ -6,7 +6,7 @@
  *
  * The physics is that of oc_sim_derivative (oc_wrench, oc_rigid_body, oc_ground, oc_actuators), written once
  * more here branch-free over lanes: the ground contact becomes a select, the effectiveness a dense 6 x 5
- * product per lane. tests/test_lanes.py holds the two to the same derivative (1e-12 relative), and the
+ * product per lane. core/tests/test_model.c holds the two to the same derivative (1e-12 relative), and the
  * closed loop and batches step only through this code, a single run being a block with one lane in use.
  *
  * Parameters (oc_lanes_params, set per lane from oc_vehicle_params) are separate from working state
@@ -65,7 +65,7 @@ typedef struct {
 /*
  * The periodic disturbances (oc_disturbance.h) of every lane: twelve sine terms a sin(w t + phi) per lane
  * (two per channel), carried from step to step by angle addition and evaluated exactly every
- * OC_LANES_REANCHOR steps (the rounding that builds up in between stays below 1e-14 of the amplitude).
+ * OC_LANES_REANCHOR steps (the rounding that builds up in between: 1.1e-13 of the amplitude, tests/test_lanes.py).
  */
 #define OC_LANES_REANCHOR 1024
 
