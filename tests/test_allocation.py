@@ -89,3 +89,28 @@ def test_zero_thrust_gives_stopped_rotors(fc):
     a = fc.allocate([0.0, 0.0, 0.0, 0.0])
     np.testing.assert_allclose(a.rotor_speeds_rad_s, 0.0, atol=1e-3)
     assert a.saturation == 0
+
+
+def test_thrust_saturation_matches_a_linear_program(fc, vehicle, rng):
+    """Attitude before thrust, against an independent oracle: with U2..U4 held, the thrust the allocation
+    delivers is the demand clamped to [min, max] of E_1 x over all squared speeds x within the rotor limits
+    with E_2..4 x = U2..U4 (two linear programs, scipy's HiGHS)."""
+    from scipy.optimize import linprog
+    E = design.allocation_effectiveness(vehicle)
+    box = list(zip(np.array(vehicle.rotor_speed_min_rad_s) ** 2, np.array(vehicle.rotor_speed_max_rad_s) ** 2))
+    W, checked, clamped = vehicle.weight_n, 0, 0
+    for _ in range(400):
+        U = np.array([rng.uniform(-0.5, 4.5) * W, rng.normal(0, 0.6), rng.normal(0, 0.6), rng.normal(0, 0.08)])
+        lo = linprog(E[0], A_eq=E[1:], b_eq=U[1:], bounds=box, method="highs")
+        hi = linprog(-E[0], A_eq=E[1:], b_eq=U[1:], bounds=box, method="highs")
+        if not (lo.success and hi.success):
+            continue  # the attitude demand alone is infeasible: the scaling case, tested above
+        expected = np.clip(U[0], lo.fun, -hi.fun)
+        a = fc.allocate(U)
+        if expected != U[0]:
+            assert a.saturation & SAT_THRUST and not a.saturation & SAT_ATTITUDE
+            clamped += 1
+        assert a.U_achieved[0] == pytest.approx(expected, abs=2e-4 * W)
+        np.testing.assert_allclose(a.U_achieved[1:], U[1:], atol=2e-4 * W)
+        checked += 1
+    assert checked > 150 and clamped > 50  # both sides of the range are reached

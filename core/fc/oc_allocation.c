@@ -6,6 +6,8 @@
 /* Magnitudes below this (in normalised units) are treated as exact zeros. */
 #define OC_ALLOC_TINY OC_R(1e-6)
 
+static int thrust_range(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_lo, oc_real *u_hi);
+
 /* Inverts a 4 x 4 matrix by Gauss-Jordan with partial pivoting; returns -1 if singular. */
 static int invert4(oc_real a[4][4], oc_real inv[4][4])
 {
@@ -48,6 +50,7 @@ int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
         c->w_max[j] = p->speed_max_rad_s[j] * p->speed_max_rad_s[j];
         c->lo[j] = (p->speed_min_rad_s[j] * p->speed_min_rad_s[j]) / c->w_max[j];
         c->mid[j] = OC_R(0.5) * (OC_R(1.0) + c->lo[j]);
+        c->lo_tol[j] = c->lo[j] - OC_ALLOC_EPS;
         c->inv_range2[j] = OC_R(1.0) / ((OC_R(1.0) - c->lo[j]) * (OC_R(1.0) - c->lo[j]));
         for (i = 0; i < 4; ++i) ED[i][j] = p->E[i][j] * c->w_max[j];
     }
@@ -87,49 +90,74 @@ int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
     }
     c->n_weight = OC_R(1.0) / c->n_weight;
     for (j = 0; j < 5; ++j) c->pref_coeff[j] = c->n[j] * c->inv_range2[j] * c->n_weight;
-    c->p_nz = 0;
+    c->pa_nz = 0;
     for (j = 0; j < 5; ++j)
-        for (k = 0; k < 4; ++k)
+        for (k = 1; k < 4; ++k)
             if (c->P[j][k] != OC_R(0.0)) {
-                c->p_row[c->p_nz] = (unsigned char)j;
-                c->p_col[c->p_nz] = (unsigned char)k;
-                c->p_val[c->p_nz++] = c->P[j][k];
+                c->pa_row[c->pa_nz] = (unsigned char)j;
+                c->pa_col[c->pa_nz] = (unsigned char)k;
+                c->pa_val[c->pa_nz++] = c->P[j][k];
             }
+    c->pref_mid = c->pref_col = OC_R(0.0);
     for (j = 0; j < 5; ++j) {
         c->col[j] = c->P[j][0];
         c->inv_n[j] = OC_FABS(c->n[j]) < OC_ALLOC_TINY ? OC_R(0.0) : OC_R(1.0) / c->n[j];
         c->inv_col[j] = OC_FABS(c->col[j]) < OC_ALLOC_TINY ? OC_R(0.0) : OC_R(1.0) / c->col[j];
-    }
-    /* Constraint m = 2 j (upper limit of rotor j) and 2 j + 1 (lower limit): alpha U1 + beta s + gamma <= 0
-     * with beta = +n_j and -n_j. A pair bounds U1 when one constraint caps s and the other floors it. */
-    c->n_pairs = 0;
-    for (i = 0; i < 10; ++i) {
-        const oc_real bi = (i & 1) ? -c->n[i >> 1] : c->n[i >> 1];
-        if (bi < OC_ALLOC_TINY) continue;
-        for (k = 0; k < 10; ++k) {
-            const oc_real bk = (k & 1) ? -c->n[k >> 1] : c->n[k >> 1];
-            oc_real ca;
-            if (bk > -OC_ALLOC_TINY || (k >> 1) == (i >> 1)) continue;
-            /* alpha / beta is col_j / n_j for both limits of rotor j */
-            ca = c->col[i >> 1] * c->inv_n[i >> 1] - c->col[k >> 1] * c->inv_n[k >> 1];
-            if (c->n_pairs == OC_ALLOC_MAX_PAIRS) continue;
-            c->pair_upper[c->n_pairs] = (unsigned char)i;
-            c->pair_lower[c->n_pairs] = (unsigned char)k;
-            /* 0 marks parallel constraints (rotors moving alike, e.g. two fans): feasible iff cg <= 0 */
-            c->pair_inv_ca[c->n_pairs++] = OC_FABS(ca) < OC_ALLOC_TINY ? OC_R(0.0) : OC_R(1.0) / ca;
+        c->pref_mid += c->pref_coeff[j] * c->mid[j];
+        c->pref_col += c->pref_coeff[j] * c->col[j];
+        /* s bounds of rotor j: (lo_j - w_j) / n_j and (1 - w_j) / n_j, ordered by the sign of n_j */
+        if (c->n[j] > OC_R(0.0)) {
+            c->c_lo[j] = c->lo[j] * c->inv_n[j];
+            c->c_hi[j] = c->inv_n[j];
+        } else {
+            c->c_lo[j] = c->inv_n[j];
+            c->c_hi[j] = c->lo[j] * c->inv_n[j];
         }
+    }
+    /* Groups of rotors with parallel limits in the (U1, s) plane (the same col_j / n_j). */
+    c->n_groups = 0;
+    for (j = 0; j < 5; ++j) {
+        oc_real rho;
+        int g;
+        c->group[j] = 255;
+        if (c->inv_n[j] == OC_R(0.0)) continue;
+        rho = c->col[j] * c->inv_n[j];
+        for (g = 0; g < c->n_groups; ++g)
+            if (OC_FABS(rho - c->group_rho[g]) < OC_ALLOC_TINY) break;
+        if (g == c->n_groups) {
+            c->group_rho[g] = rho;
+            c->group_c_lo[g] = c->c_lo[j];
+            c->group_c_hi[g] = c->c_hi[j];
+            ++c->n_groups;
+        }
+        if (c->c_lo[j] > c->group_c_lo[g]) c->group_c_lo[g] = c->c_lo[j];
+        if (c->c_hi[j] < c->group_c_hi[g]) c->group_c_hi[g] = c->c_hi[j];
+        c->group[j] = (unsigned char)g;
+    }
+    c->n_pairs = 0;
+    for (i = 0; i < c->n_groups; ++i)
+        for (k = 0; k < c->n_groups; ++k) {
+            const oc_real ca = c->group_rho[i] - c->group_rho[k];
+            c->pair_cap[c->n_pairs] = (unsigned char)i;
+            c->pair_floor[c->n_pairs] = (unsigned char)k;
+            /* 0 marks parallel limits (the same group): feasible iff the cap is above the floor */
+            c->pair_inv_ca[c->n_pairs++] = (i == k || OC_FABS(ca) < OC_ALLOC_TINY) ? OC_R(0.0) : OC_R(1.0) / ca;
+        }
+    {
+        const oc_real zero[5] = {OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0)};
+        c->zero_ok = thrust_range(c, zero, &c->zero_u_lo, &c->zero_u_hi);
     }
     return 0;
 }
 
-/* w = P U (normalised). P is sparse for the Omnicopter (a fan takes no part in yaw): only its nonzero
- * entries, listed at init, are multiplied (a soft-float multiply-add costs ~250 cycles on the AVR, and so
- * would a float comparison to skip one at run time). */
-static void particular(const oc_alloc_cache *c, const oc_real U[4], oc_real w[5])
+/* a = P (0, U2, U3, U4): the attitude part of the normalised squared speeds. P is sparse for the Omnicopter
+ * (a fan takes no part in yaw): only its nonzero entries, listed at init, are multiplied (a soft-float
+ * multiply-add costs ~250 cycles on the AVR, and so would a float comparison to skip one at run time). */
+static void attitude_part(const oc_alloc_cache *c, const oc_real U[4], oc_real a[5])
 {
     int j, q;
-    for (j = 0; j < 5; ++j) w[j] = OC_R(0.0);
-    for (q = 0; q < c->p_nz; ++q) w[c->p_row[q]] += c->p_val[q] * U[c->p_col[q]];
+    for (j = 0; j < 5; ++j) a[j] = OC_R(0.0);
+    for (q = 0; q < c->pa_nz; ++q) a[c->pa_row[q]] += c->pa_val[q] * U[c->pa_col[q]];
 }
 
 /* Interval of s keeping lo <= w + s n <= 1; returns 0 if empty. */
@@ -140,12 +168,11 @@ static int s_interval(const oc_alloc_cache *c, const oc_real w[5], oc_real *s_lo
     *s_hi = OC_R(1e30);
     for (j = 0; j < 5; ++j) {
         if (c->inv_n[j] == OC_R(0.0)) {
-            if (w[j] < c->lo[j] - OC_ALLOC_EPS || w[j] > OC_R(1.0) + OC_ALLOC_EPS) return 0;
+            if (w[j] < c->lo_tol[j] || w[j] > OC_R(1.0) + OC_ALLOC_EPS) return 0;
             continue;
         }
         {
-            oc_real a = (c->lo[j] - w[j]) * c->inv_n[j], b = (OC_R(1.0) - w[j]) * c->inv_n[j];
-            if (a > b) { const oc_real t = a; a = b; b = t; }
+            const oc_real t = w[j] * c->inv_n[j], a = c->c_lo[j] - t, b = c->c_hi[j] - t;
             if (a > *s_lo) *s_lo = a;
             if (b < *s_hi) *s_hi = b;
         }
@@ -155,40 +182,45 @@ static int s_interval(const oc_alloc_cache *c, const oc_real w[5], oc_real *s_lo
 
 /*
  * With w = a + U1 col + s n, the range [u_lo, u_hi] of U1 for which some s keeps every rotor in limits.
- * gamma / beta of each constraint: upper (a_j - 1) / n_j, lower (a_j - lo_j) / n_j.
+ * Rotor j allows s in [c_lo_j - t_j - U1 rho_j, c_hi_j - t_j - U1 rho_j] (t_j = a_j / n_j, rho_j = col_j / n_j);
+ * a cap of one group and a floor of another cross where (rho_cap - rho_floor) U1 = cap - floor.
  */
 static int thrust_range(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_lo, oc_real *u_hi)
 {
-    oc_real g[10];
+    oc_real cap[5], floor_[5];
     int j, q;
     *u_lo = -OC_R(1e30);
     *u_hi = OC_R(1e30);
+    for (q = 0; q < c->n_groups; ++q) {
+        cap[q] = OC_R(1e30);
+        floor_[q] = -OC_R(1e30);
+    }
     for (j = 0; j < 5; ++j) {
         if (c->inv_n[j] == OC_R(0.0)) {
             /* lo - a_j <= U1 col_j <= 1 - a_j */
             oc_real x = (OC_R(1.0) - a[j]) * c->inv_col[j], y = (c->lo[j] - a[j]) * c->inv_col[j];
             if (c->inv_col[j] == OC_R(0.0)) {
-                if (a[j] > OC_R(1.0) + OC_ALLOC_EPS || a[j] < c->lo[j] - OC_ALLOC_EPS) return 0;
-                g[2 * j] = g[2 * j + 1] = OC_R(0.0);
+                if (a[j] > OC_R(1.0) + OC_ALLOC_EPS || a[j] < c->lo_tol[j]) return 0;
                 continue;
             }
             if (x < y) { const oc_real t = x; x = y; y = t; }
             if (x < *u_hi) *u_hi = x;
             if (y > *u_lo) *u_lo = y;
-            g[2 * j] = g[2 * j + 1] = OC_R(0.0);
             continue;
         }
-        g[2 * j] = (a[j] - OC_R(1.0)) * c->inv_n[j];
-        g[2 * j + 1] = (a[j] - c->lo[j]) * c->inv_n[j];
+        {
+            const oc_real t = a[j] * c->inv_n[j], h = c->c_hi[j] - t, l = c->c_lo[j] - t;
+            const int g = c->group[j];
+            if (h < cap[g]) cap[g] = h;
+            if (l > floor_[g]) floor_[g] = l;
+        }
     }
     for (q = 0; q < c->n_pairs; ++q) {
-        /* s <= -(alpha_i U1 + gamma_i)/beta_i and s >= -(alpha_k U1 + gamma_k)/beta_k:
-         * feasible iff ca U1 + cg <= 0, ca = alpha_i/beta_i - alpha_k/beta_k, cg = gamma_i/beta_i - gamma_k/beta_k */
         const oc_real inv_ca = c->pair_inv_ca[q];
-        const oc_real cg = g[c->pair_upper[q]] - g[c->pair_lower[q]];
-        const oc_real bound = -cg * inv_ca;
+        const oc_real room = cap[c->pair_cap[q]] - floor_[c->pair_floor[q]];
+        const oc_real bound = room * inv_ca;
         if (inv_ca == OC_R(0.0)) {
-            if (cg > OC_ALLOC_EPS) return 0;
+            if (room < -OC_ALLOC_EPS) return 0;
         } else if (inv_ca > OC_R(0.0)) {
             if (bound < *u_hi) *u_hi = bound;
         } else if (bound > *u_lo) {
@@ -198,55 +230,76 @@ static int thrust_range(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_
     return *u_lo <= *u_hi;
 }
 
-
 /* The least-squares s: rotors nearest the middle of their normalised ranges. */
 static oc_real preferred_s(const oc_alloc_cache *c, const oc_real w[5])
 {
-    oc_real s = OC_R(0.0);
+    oc_real s = c->pref_mid;
     int j;
-    for (j = 0; j < 5; ++j) s -= c->pref_coeff[j] * (w[j] - c->mid[j]);
+    for (j = 0; j < 5; ++j) s -= c->pref_coeff[j] * w[j];
     return s;
+}
+
+/* Attitude demand a scaled by the largest lam in [0, 1] that fits with thrust U1 and s at their values for zero
+ * attitude demand (one division per rotor: cheap enough for the 8-bit flight computer, never infeasible). */
+static oc_real attitude_scale(const oc_alloc_cache *c, const oc_real a[5], oc_real U1)
+{
+    oc_real s_lo = -OC_R(1e30), s_hi = OC_R(1e30), s, lam = OC_R(1.0);
+    int g, j;
+    /* the s interval of w = U1 col, group by group (U1 is within the zero-demand range: rotors with n_j = 0 fit) */
+    for (g = 0; g < c->n_groups; ++g) {
+        const oc_real shift = U1 * c->group_rho[g], a_lo = c->group_c_lo[g] - shift, b_hi = c->group_c_hi[g] - shift;
+        if (a_lo > s_lo) s_lo = a_lo;
+        if (b_hi < s_hi) s_hi = b_hi;
+    }
+    if (s_lo > s_hi + OC_ALLOC_EPS) return OC_R(0.0);
+    s = oc_clamp_r(c->pref_mid - U1 * c->pref_col, s_lo, s_hi);
+    for (j = 0; j < 5; ++j) {
+        const oc_real bj = U1 * c->col[j] + s * c->n[j];
+        oc_real lj = lam;
+        if (a[j] > OC_ALLOC_TINY) lj = (OC_R(1.0) - bj) / a[j];
+        else if (a[j] < -OC_ALLOC_TINY) lj = (c->lo[j] - bj) / a[j];
+        if (lj < lam) lam = lj;
+    }
+    return lam < OC_R(0.0) ? OC_R(0.0) : lam;
 }
 
 void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_real U[4], oc_alloc_result *out)
 {
-    oc_real Uc[4], w[5], s_lo, s_hi, s;
-    int i, j;
-    for (i = 0; i < 4; ++i) Uc[i] = U[i];
+    oc_real a[5], w[5], U1 = U[0], s_lo, s_hi, s;
+    int j;
     out->saturation = OC_SAT_NONE;
+    attitude_part(c, U, a);
+    for (j = 0; j < 5; ++j) w[j] = a[j] + U1 * c->col[j];
 
-    particular(c, Uc, w);
+    /* Usual case: the least-squares s keeps every rotor within its limits; nothing to clamp or check. */
+    {
+        oc_real wf[5];
+        int inside = 1;
+        s = preferred_s(c, w);
+        for (j = 0; j < 5; ++j) {
+            wf[j] = w[j] + s * c->n[j];
+            inside &= (wf[j] >= c->lo[j]) & (wf[j] <= OC_R(1.0));
+        }
+        if (inside) {
+            for (j = 0; j < 5; ++j) out->rotor_speed_rad_s[j] = p->speed_max_rad_s[j] * OC_SQRT(wf[j]);
+            return;
+        }
+    }
+
     if (!s_interval(c, w, &s_lo, &s_hi)) {
-        oc_real a[5], u_lo, u_hi, Ua[4];
-        Ua[0] = OC_R(0.0);
-        for (i = 1; i < 4; ++i) Ua[i] = Uc[i];
-        particular(c, Ua, a);
+        oc_real u_lo, u_hi;
         if (thrust_range(c, a, &u_lo, &u_hi)) {
-            Uc[0] = oc_clamp_r(Uc[0], u_lo, u_hi);
+            U1 = oc_clamp_r(U1, u_lo, u_hi);
             out->saturation |= OC_SAT_THRUST;
         } else {
             /* Scale the attitude demand: U1 and s as for zero attitude, then the largest factor that fits. */
-            const oc_real zero[5] = {OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0)};
-            oc_real lam = OC_R(1.0), b[5];
-            if (thrust_range(c, zero, &u_lo, &u_hi)) Uc[0] = oc_clamp_r(Uc[0], u_lo, u_hi);
-            for (j = 0; j < 5; ++j) b[j] = Uc[0] * c->col[j];
-            if (s_interval(c, b, &s_lo, &s_hi)) {
-                s = oc_clamp_r(preferred_s(c, b), s_lo, s_hi);
-                for (j = 0; j < 5; ++j) {
-                    const oc_real bj = b[j] + s * c->n[j];
-                    oc_real lj = lam;
-                    if (a[j] > OC_ALLOC_TINY) lj = (OC_R(1.0) - bj) / a[j];
-                    else if (a[j] < -OC_ALLOC_TINY) lj = (c->lo[j] - bj) / a[j];
-                    if (lj < lam) lam = lj;
-                }
-                if (lam < OC_R(0.0)) lam = OC_R(0.0);
-            } else {
-                lam = OC_R(0.0);
-            }
-            for (i = 1; i < 4; ++i) Uc[i] *= lam;
+            oc_real lam;
+            if (c->zero_ok) U1 = oc_clamp_r(U1, c->zero_u_lo, c->zero_u_hi);
+            lam = attitude_scale(c, a, U1);
+            for (j = 0; j < 5; ++j) a[j] *= lam;
             out->saturation |= OC_SAT_ATTITUDE | OC_SAT_THRUST;
         }
-        particular(c, Uc, w);
+        for (j = 0; j < 5; ++j) w[j] = a[j] + U1 * c->col[j];
         if (!s_interval(c, w, &s_lo, &s_hi)) {
             /* Rounding only: take the middle of the (nearly empty) interval, then clip. */
             const oc_real mid = OC_R(0.5) * (s_lo + s_hi);
@@ -257,7 +310,7 @@ void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_
 
     for (j = 0; j < 5; ++j) {
         oc_real wj = w[j] + s * c->n[j];
-        if (wj < c->lo[j] - OC_ALLOC_EPS || wj > OC_R(1.0) + OC_ALLOC_EPS) out->saturation |= OC_SAT_CLIPPED;
+        if (wj < c->lo_tol[j] || wj > OC_R(1.0) + OC_ALLOC_EPS) out->saturation |= OC_SAT_CLIPPED;
         wj = oc_clamp_r(wj, c->lo[j], OC_R(1.0));
         out->rotor_speed_rad_s[j] = p->speed_max_rad_s[j] * OC_SQRT(wj);
     }

@@ -9,11 +9,12 @@
  *
  * Rule for s: the least-squares choice that keeps every rotor nearest the middle of its normalised range
  * (so no rotor, and in particular no fan, sits near a limit while another has margin), clamped to the
- * interval of s where all five rotors are within limits.
+ * interval of s where all five rotors are within limits. The least-squares s is tried first: when every
+ * rotor is within limits there (unsaturated flight), nothing else is computed.
  *
  * Saturation, attitude before thrust: when no s fits, U1 is moved to the nearest value for which one does
- * (Fourier-Motzkin elimination of s over the ten limit constraints, its pairwise coefficients precomputed so
- * that a call costs multiplications only); when no U1 fits either, the attitude controls U2..U4 are scaled
+ * (Fourier-Motzkin elimination of s over the ten limit constraints; rotors with parallel limits in the
+ * (U1, s) plane are grouped at init, so a call takes one bound per pair of groups, multiplications only); when no U1 fits either, the attitude controls U2..U4 are scaled
  * down together, keeping their direction, by the largest factor that fits with U1 and s at their values for
  * zero attitude demand (one division per rotor: cheap enough for the 8-bit flight computer, and never
  * infeasible); as a last resort the speeds are clipped. Each case sets a flag.
@@ -41,21 +42,34 @@ typedef struct {
 
 typedef struct {
     oc_real P[5][4];             /* pinv(E D) */
-    int p_nz;                    /* P's nonzero entries, row by row: P[p_row[q]][p_col[q]] = p_val[q] */
-    unsigned char p_row[20], p_col[20];
-    oc_real p_val[20];
+    int pa_nz;                   /* P's nonzero entries outside its U1 column: P[pa_row[q]][pa_col[q]] = pa_val[q] */
+    unsigned char pa_row[15], pa_col[15];
+    oc_real pa_val[15];
     oc_real n[5];                /* unit null vector of E D */
     oc_real inv_n[5];            /* 1 / n_j, 0 where n_j is 0 */
     oc_real col[5];              /* P e1: how normalised squared speeds move with U1 */
     oc_real inv_col[5];          /* 1 / col_j, 0 where col_j is 0 */
-    int n_pairs;                 /* Fourier-Motzkin pairs (upper bound on s, lower bound on s) */
-    unsigned char pair_upper[OC_ALLOC_MAX_PAIRS], pair_lower[OC_ALLOC_MAX_PAIRS];  /* constraint indices */
-    oc_real pair_inv_ca[OC_ALLOC_MAX_PAIRS];  /* 1 / (alpha_i/beta_i - alpha_j/beta_j); 0: parallel */
+    /* Rotor j keeps lo_j <= w_j + s n_j <= 1 for s in [c_lo_j - w_j/n_j, c_hi_j - w_j/n_j]. */
+    oc_real c_lo[5], c_hi[5];
+    /* Rotors whose limits bound s along the same direction in the (U1, s) plane (equal col_j / n_j: the three
+     * fans, the two central rotors) form a group; only each group's tightest bound can be active, so the
+     * U1 range needs one bound per pair of groups instead of one per pair of rotors. */
+    int n_groups;
+    unsigned char group[5];      /* rotor -> group; 255 for rotors with n_j = 0 */
+    oc_real group_rho[5];        /* col_j / n_j of the group */
+    oc_real group_c_lo[5], group_c_hi[5];  /* the tightest c_lo (largest) and c_hi (smallest) of each group */
+    int n_pairs;                 /* (capping group, flooring group) pairs */
+    unsigned char pair_cap[OC_ALLOC_MAX_PAIRS], pair_floor[OC_ALLOC_MAX_PAIRS];
+    oc_real pair_inv_ca[OC_ALLOC_MAX_PAIRS];  /* 1 / (rho_cap - rho_floor); 0: parallel */
+    int zero_ok;                 /* the U1 range with no attitude demand is not empty: */
+    oc_real zero_u_lo, zero_u_hi;
     oc_real w_max[5];            /* squared speed limits */
     oc_real lo[5];               /* normalised lower limits w_min / w_max */
+    oc_real lo_tol[5];           /* lo - the tolerance: below it a rotor counts as clipped */
     oc_real mid[5], inv_range2[5];
     oc_real n_weight;            /* 1 / sum(n_i^2 inv_range2_i) */
-    oc_real pref_coeff[5];       /* n_j inv_range2_j n_weight: the least-squares s is -sum pref_coeff (w - mid) */
+    /* The least-squares s is pref_mid - sum pref_coeff_j w_j, pref_coeff_j = n_j inv_range2_j n_weight. */
+    oc_real pref_coeff[5], pref_mid, pref_col;  /* pref_col = sum pref_coeff_j col_j */
 } oc_alloc_cache;
 
 typedef struct {
