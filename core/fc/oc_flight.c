@@ -19,8 +19,10 @@ void oc_flight_reset(oc_flight_state *s)
 void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
                     const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out)
 {
+    /* An overrun (missed ticks) lengthens the interval the estimator integrates over. */
+    const oc_real dt = in->periods > 1 ? p->dt_s * (oc_real)in->periods : p->dt_s;
     int k;
-    oc_est_update(&p->est, &s->est, in->gyro_B, in->accel_B, in->heading_rad, in->heading_valid, p->dt_s);
+    oc_est_update(&p->est, &s->est, in->gyro_B, in->accel_B, in->heading_rad, in->heading_valid, dt);
     oc_est_euler(&s->est, s->meas.euler_rad, &s->meas.tilt_cos);
     oc_est_rates(&s->est, in->gyro_B, s->meas.omega_B);
     if (s->tick % p->position_every == 0) {

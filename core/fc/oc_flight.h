@@ -40,6 +40,8 @@ typedef struct {
     oc_real p_N[3];             /* position and velocity (motion capture, GPS) */
     oc_real v_N[3];
     oc_real battery_v;
+    int32_t periods;            /* attitude periods since the previous step: 1, or more after an overrun (the
+                                   estimator then integrates the gyro over all of them) */
 } oc_flight_sensors;
 
 typedef struct {

@@ -159,6 +159,7 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, co
     sensors.heading_rad = (oc_real)imu.heading_rad;
     sensors.heading_valid = 1;
     sensors.battery_v = (oc_real)st->battery_v;
+    sensors.periods = 1;    /* the simulated loop never overruns */
     st->flight.fc = st->fc;
     oc_flight_step(fp, fcache, &st->flight, &sensors, &st->ref, &out);
     if (st->record && st->record_count < st->record_capacity) {

@@ -78,6 +78,39 @@ static void test_motor_commands(const oc_flight_params *p)
     OC_CHECK_NEAR(pwm[4], 2000, 0);  /* clamped */
 }
 
+/* After an overrun the step covers the missed periods: one step of two periods turns the estimate as far as
+ * two steps of one (to the integration's second order), gyro alone (accelerometer rejected, no heading). */
+static void test_overrun_integrates_missed_periods(const oc_flight_params *p, const oc_flight_cache *c)
+{
+    oc_flight_state a, b;
+    oc_flight_sensors in;
+    oc_fc_reference ref;
+    oc_flight_output out;
+    int k;
+    for (k = 0; k < 3; ++k) {
+        in.gyro_B[k] = in.p_N[k] = in.v_N[k] = ref.p_N[k] = ref.v_N[k] = ref.a_N[k] = 0.0f;
+        in.accel_B[k] = 0.0f;
+    }
+    in.accel_B[2] = -9.81f;
+    in.heading_rad = 0.0f;
+    in.heading_valid = 0;
+    in.battery_v = 11.1f;
+    in.periods = 1;
+    ref.yaw_rad = 0.0f;
+    oc_flight_reset(&a);
+    oc_flight_reset(&b);
+    oc_flight_step(p, c, &a, &in, &ref, &out);   /* alignment */
+    oc_flight_step(p, c, &b, &in, &ref, &out);
+    in.gyro_B[0] = 0.5f;                          /* 0.5 rad/s of roll */
+    in.accel_B[2] = -30.0f;                       /* far from g: rejected, the gyro alone moves the estimate */
+    oc_flight_step(p, c, &a, &in, &ref, &out);
+    oc_flight_step(p, c, &a, &in, &ref, &out);
+    in.periods = 2;
+    oc_flight_step(p, c, &b, &in, &ref, &out);
+    OC_CHECK_NEAR(a.meas.euler_rad[0], 2.0f * 0.5f * p->dt_s, 1e-6);
+    OC_CHECK_NEAR(b.meas.euler_rad[0], a.meas.euler_rad[0], 1e-6);
+}
+
 int main(void)
 {
     oc_flight_params p;
@@ -87,5 +120,6 @@ int main(void)
     test_allocation_round_trip(&p, &c);
     test_estimator_at_rest(&p);
     test_motor_commands(&p);
+    test_overrun_integrates_missed_periods(&p, &c);
     return OC_TEST_RESULT();
 }

@@ -32,7 +32,8 @@ int main(void)
     }
     ref.yaw_rad = 0.0f;
     for (;;) {
-        board_wait_tick();
+        /* A step that overran the period makes the next one cover the ticks it missed. */
+        sensors.periods = 1 + board_wait_tick();
         board_read_sensors(&sensors);
         oc_flight_step(p, &cache, &state, &sensors, &ref, &out);
         board_write_pwm(out.pwm_us);

@@ -29,6 +29,7 @@ int main(void)
         s.heading_rad = 0.0f;
         s.heading_valid = 0;
         s.battery_v = 11.1f + sensor_source[6];
+        s.periods = 1;
         oc_flight_step(&OC_FLIGHT_PARAMS, &cache, &state, &s, &ref, &out);
         for (k = 0; k < 5; ++k) pwm_sink[k] = out.pwm_us[k];
     }
