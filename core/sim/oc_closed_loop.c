@@ -275,7 +275,9 @@ static oc_due due_at(const oc_run_config *cfg, long k)
     d.disarmed = cfg->disarm_step >= 0 && k >= cfg->disarm_step;
     d.attitude = !d.disarmed && k % cfg->attitude_every == 0;
     d.logging = k % cfg->log_every == 0;
-    d.any = d.position || d.attitude || d.logging || d.disarmed || cfg->actuators == OC_ACTUATORS_IDEAL;
+    /* Ideal actuators need nothing between ticks either: once put at their commands, the rotors' and fans'
+     * derivatives are exactly zero, so the plant step leaves them there bit for bit. */
+    d.any = d.position || d.attitude || d.logging || d.disarmed;
     return d;
 }
 
@@ -391,6 +393,7 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
             oc_run_state *st = &b->st[l];
             double xl[OC_NX_SIM];
             if (st->summary.diverged || st->final_sampled) continue;
+            st->battery_v = b->battery.voltage_v[l];
             get_lane((const double (*)[OC_LANES])b->x, l, xl);
             {
                 double *row = log && log[l] ? log[l] + OC_LOG_NCOL * (rows ? rows[l] : 0) : 0;
