@@ -1,5 +1,6 @@
 #include "oc_rng.h"
 #include <math.h>
+#include "oc_ziggurat_table.h"
 
 static uint64_t splitmix64(uint64_t *x)
 {
@@ -18,8 +19,6 @@ void oc_rng_seed(oc_rng *r, uint64_t seed)
 {
     int i;
     for (i = 0; i < 4; ++i) r->s[i] = splitmix64(&seed);
-    r->has_spare = 0;
-    r->spare = 0.0;
 }
 
 uint64_t oc_rng_next(oc_rng *r)
@@ -42,22 +41,32 @@ double oc_rng_uniform(oc_rng *r)
     return ((double)(oc_rng_next(r) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
 }
 
+/* Beyond the base strip's edge R (5.7e-4 of the draws): Marsaglia's exponential rejection. */
+static double normal_tail(oc_rng *r, int negative)
+{
+    double x, y;
+    do {
+        x = log(oc_rng_uniform(r)) / OC_ZIG_R;
+        y = log(oc_rng_uniform(r));
+    } while (-2.0 * y < x * x);
+    return negative ? x - OC_ZIG_R : OC_ZIG_R - x;
+}
+
 double oc_rng_normal(oc_rng *r)
 {
-    /* Marsaglia's polar method: exact normals from pairs of uniforms on (-1, 1) inside the unit circle,
-     * with one log and one square root per pair and no trigonometry (faster than Box-Muller here). */
-    double u, v, s, f;
-    if (r->has_spare) {
-        r->has_spare = 0;
-        return r->spare;
+    /* The ziggurat: one 64-bit draw gives a layer (low 7 bits) and a signed position in it (top 53 bits);
+     * 97.2 % of draws fall inside the layer's rectangle and cost a multiplication, no log or exp. */
+    for (;;) {
+        const uint64_t bits = oc_rng_next(r);
+        const int i = (int)(bits & (OC_ZIG_LAYERS - 1));
+        const double u = ((double)(bits >> 11) + 0.5) * (2.0 / 9007199254740992.0) - 1.0;  /* (-1, 1) */
+        double x, f0, f1;
+        if (fabs(u) < OC_ZIG_RATIO[i]) return u * OC_ZIG_X[i];
+        if (i == 0) return normal_tail(r, u < 0.0);
+        /* In the layer's wedge: accept under the density, between the layer's two heights. */
+        x = u * OC_ZIG_X[i];
+        f0 = exp(-0.5 * (OC_ZIG_X[i] * OC_ZIG_X[i] - x * x));
+        f1 = exp(-0.5 * (OC_ZIG_X[i + 1] * OC_ZIG_X[i + 1] - x * x));
+        if (f1 + oc_rng_uniform(r) * (f0 - f1) < 1.0) return x;
     }
-    do {
-        u = 2.0 * oc_rng_uniform(r) - 1.0;
-        v = 2.0 * oc_rng_uniform(r) - 1.0;
-        s = u * u + v * v;
-    } while (s >= 1.0 || s == 0.0);
-    f = sqrt(-2.0 * log(s) / s);
-    r->spare = v * f;
-    r->has_spare = 1;
-    return u * f;
 }
