@@ -305,6 +305,22 @@ void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturba
         ld->active[j] = 0;
         for (m = 0; m < L; ++m) ld->active[j] |= ld->amp[j][m] != 0.0;
     }
+    /* A term takes its sine from an earlier one with the same frequency and phase in every lane it acts in. */
+    for (j = 0; j < 12; ++j) {
+        int k, m;
+        ld->source[j] = j;
+        if (!ld->active[j]) continue;
+        for (k = 0; k < j; ++k) {
+            int same = ld->active[k] && ld->source[k] == k;
+            for (m = 0; m < L && same; ++m)
+                if (ld->amp[j][m] != 0.0 && (ld->omega[k][m] != ld->omega[j][m] || ld->phase[k][m] != ld->phase[j][m]))
+                    same = 0;
+            if (same) {
+                ld->source[j] = k;
+                break;
+            }
+        }
+    }
     ld->h = 0.0;
     ld->next_step = -1;
 }
@@ -312,6 +328,7 @@ void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturba
 OC_INLINE void disturbance_lanes(oc_lanes_disturbance *restrict ld, long k, double h,
                                  double dist[restrict 3][6][OC_LANES], const int n)
 {
+    double sv[13][3][L];
     int j, l, s, c;
     if (ld->h != h) {
         for (j = 0; j < 12; ++j)
@@ -325,7 +342,7 @@ OC_INLINE void disturbance_lanes(oc_lanes_disturbance *restrict ld, long k, doub
     if (k != ld->next_step || k % OC_LANES_REANCHOR == 0) {
         const double t = (double)k * h;
         for (j = 0; j < 12; ++j) {
-            if (!ld->active[j]) continue;
+            if (!ld->active[j] || ld->source[j] != j) continue;
             for (l = 0; l < n; ++l) {
                 const double a = ld->omega[j][l] * t + ld->phase[j][l];
                 ld->sin_now[j][l] = sin(a);
@@ -333,24 +350,29 @@ OC_INLINE void disturbance_lanes(oc_lanes_disturbance *restrict ld, long k, doub
             }
         }
     }
-    for (s = 0; s < 3; ++s)
-        for (c = 0; c < 6; ++c)
-            for (l = 0; l < n; ++l) dist[s][c][l] = 0.0;
+    /* Each distinct sine once (the paper's six channels share two), then the channels' sums. */
     for (j = 0; j < 12; ++j) {
-        double (*d0)[L] = dist[0], (*d1)[L] = dist[1], (*d2)[L] = dist[2];
-        const int ch = j / 2;
-        if (!ld->active[j]) continue;
+        if (!ld->active[j] || ld->source[j] != j) continue;
         for (l = 0; l < n; ++l) {
             const double s0 = ld->sin_now[j][l], c0 = ld->cos_now[j][l];
-            const double chh = ld->cos_half[j][l], shh = ld->sin_half[j][l], a = ld->amp[j][l];
+            const double chh = ld->cos_half[j][l], shh = ld->sin_half[j][l];
             const double s1 = s0 * chh + c0 * shh, c1 = c0 * chh - s0 * shh;
             const double s2 = s1 * chh + c1 * shh, c2 = c1 * chh - s1 * shh;
-            d0[ch][l] += a * s0;
-            d1[ch][l] += a * s1;
-            d2[ch][l] += a * s2;
+            sv[j][0][l] = s0;
+            sv[j][1][l] = s1;
+            sv[j][2][l] = s2;
             ld->sin_now[j][l] = s2;
             ld->cos_now[j][l] = c2;
         }
+    }
+    /* Row 12 is zero: an inactive term (zero amplitude in every lane) reads it, so no branch is needed. */
+    for (s = 0; s < 3; ++s)
+        for (l = 0; l < n; ++l) sv[12][s][l] = 0.0;
+    for (c = 0; c < 6; ++c) {
+        const int j0 = 2 * c, j1 = 2 * c + 1;
+        const int s0 = ld->active[j0] ? ld->source[j0] : 12, s1 = ld->active[j1] ? ld->source[j1] : 12;
+        for (s = 0; s < 3; ++s)
+            for (l = 0; l < n; ++l) dist[s][c][l] = ld->amp[j0][l] * sv[s0][s][l] + ld->amp[j1][l] * sv[s1][s][l];
     }
     ld->next_step = k + 1;
 }

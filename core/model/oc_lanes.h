@@ -74,6 +74,7 @@ typedef struct {
     double cos_half[12][OC_LANES], sin_half[12][OC_LANES];
     double sin_now[12][OC_LANES], cos_now[12][OC_LANES];
     int active[12];                           /* some lane has this term */
+    int source[12];                           /* the term whose sine this one uses (the same w and phi) */
     double h;                                 /* step of cos_half, sin_half (0: none yet) */
     long next_step;                           /* the step the sines are at (-1: none yet) */
 } oc_lanes_disturbance;
