@@ -70,14 +70,16 @@ static void log_row(double *row, double t, const double x[OC_NX_SIM], const doub
     row[OC_LOG_SAT] = (double)s->saturation;
 }
 
-/* One sample: metrics always, a log row when a log is kept. */
+/* One sample: metrics always, a log row (with the Euler angles) when a log is kept. */
 static void sample(oc_run_state *st, const oc_run_config *cfg, double t, const double x[OC_NX_SIM], double *row)
 {
     const double *ref = cfg->reference + OC_REF_NCOL * st->ref_row;
-    double e[3];
-    oc_euler_from_quat(x + OC_X_QUAT, e);
-    oc_metrics_sample(&st->metrics, x + OC_X_POS, ref, e, st->fc.U);
-    if (row) log_row(row, t, x, e, st, ref);
+    oc_metrics_sample(&st->metrics, x + OC_X_POS, ref, x + OC_X_QUAT, st->fc.U);
+    if (row) {
+        double e[3];
+        oc_euler_from_quat(x + OC_X_QUAT, e);
+        log_row(row, t, x, e, st, ref);
+    }
 }
 
 void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out)

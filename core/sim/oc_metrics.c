@@ -30,10 +30,12 @@ void oc_metrics_begin(oc_metrics_acc *m, const double *reference, long n_ref, co
     m->last_outside = -1;
     m->sum_err2 = m->max_err = m->last_err = m->max_overshoot_m = 0.0;
     m->peak_roll_rad = m->peak_pitch_rad = 0.0;
+    m->peak_roll_cos = 1.0;
+    m->peak_roll_sin = m->peak_pitch_sin = 0.0;
     m->sum_U1 = m->sum_U2sq = m->sum_U3sq = m->sum_U4sq = 0.0;
 }
 
-void oc_metrics_sample(oc_metrics_acc *m, const double p_N[3], const double ref_N[3], const double euler_rad[3],
+void oc_metrics_sample(oc_metrics_acc *m, const double p_N[3], const double ref_N[3], const double q[4],
                        const float U[4])
 {
     double e2 = 0.0, d2 = 0.0, along = 0.0, err;
@@ -50,8 +52,26 @@ void oc_metrics_sample(oc_metrics_acc *m, const double p_N[3], const double ref_
     m->last_err = err;
     if (sqrt(d2) > m->band_m) m->last_outside = m->samples;
     if (along > m->max_overshoot_m) m->max_overshoot_m = along;
-    if (fabs(euler_rad[0]) > m->peak_roll_rad) m->peak_roll_rad = fabs(euler_rad[0]);
-    if (fabs(euler_rad[1]) > m->peak_pitch_rad) m->peak_pitch_rad = fabs(euler_rad[1]);
+    {
+        /* |roll| = atan2(|a|, b) and |pitch| = asin(|s|) (oc_euler_from_quat's terms); a sample beats the
+         * peak when its direction (b, |a|) is past the peak's, or |s| is above sin(peak): the inverse
+         * trigonometric functions run only on new peaks (the samples are every log_every steps of every run). */
+        const double w = q[0], x = q[1], y = q[2], z = q[3];
+        const double a = fabs(2.0 * (w * x + y * z)), b = 1.0 - 2.0 * (x * x + y * y);
+        double sp = fabs(2.0 * (w * y - x * z));
+        if (a * m->peak_roll_cos - b * m->peak_roll_sin > 0.0) {
+            const double roll = atan2(a, b), r = sqrt(a * a + b * b);
+            if (roll > m->peak_roll_rad) m->peak_roll_rad = roll;
+            m->peak_roll_cos = b / r;
+            m->peak_roll_sin = a / r;
+        }
+        if (sp > 1.0) sp = 1.0;
+        if (sp > m->peak_pitch_sin) {
+            const double pitch = asin(sp);
+            if (pitch > m->peak_pitch_rad) m->peak_pitch_rad = pitch;
+            m->peak_pitch_sin = sp;
+        }
+    }
     {
         const double u1 = (double)U[0], u2 = (double)U[1], u3 = (double)U[2], u4 = (double)U[3];
         m->sum_U1 += u1;

@@ -20,6 +20,8 @@ typedef struct {
     long last_outside;               /* index of the last sample outside the band, -1 if none */
     double sum_err2, max_err, last_err, max_overshoot_m;
     double peak_roll_rad, peak_pitch_rad;
+    double peak_roll_cos, peak_roll_sin;  /* direction of the peak roll: a new peak is tested without atan2 */
+    double peak_pitch_sin;
     double sum_U1, sum_U2sq, sum_U3sq, sum_U4sq;
 } oc_metrics_acc;
 
@@ -45,7 +47,8 @@ typedef struct {
 /* reference: n_ref rows of 10 (p, v, a, yaw); start_N: the initial position. */
 void oc_metrics_begin(oc_metrics_acc *m, const double *reference, long n_ref, const double start_N[3],
                       double sample_dt_s);
-void oc_metrics_sample(oc_metrics_acc *m, const double p_N[3], const double ref_N[3], const double euler_rad[3],
+/* q: the attitude quaternion (w, x, y, z); roll and pitch are as oc_euler_from_quat gives them. */
+void oc_metrics_sample(oc_metrics_acc *m, const double p_N[3], const double ref_N[3], const double q[4],
                        const float U[4]);
 void oc_metrics_finish(const oc_metrics_acc *m, double saturated_fraction, double duration_s, long steps_done,
                        int diverged, oc_run_metrics *out);
