@@ -24,12 +24,16 @@ def test_batch_of_one_is_the_single_run_bit_for_bit():
         assert (a == b) or (np.isnan(a) and np.isnan(b)), name
 
 
-def test_a_run_does_not_depend_on_its_lane_or_block():
+@pytest.mark.parametrize("variant", ["paper sensors, motor lags", "IMU and estimator, ESC commands"])
+def test_a_run_does_not_depend_on_its_lane_or_block(variant):
     # Eleven runs of one seed fill lanes 0-7 of one SIMD block and 0-2 of the next: all alike, bit for bit,
     # and the same as the run flown alone. Two other seeds in between change nothing for their neighbours.
+    sc = load_scenario("hover")
+    if variant.startswith("IMU"):
+        sc = sc.replace(sensors={"attitude": "imu"}, actuators={"model": "esc"}, duration_s=5.0)
     seeds = [3] * 5 + [4, 5] + [3] * 6
-    batch = simulate_batch("stevens2012", "hover", seeds=seeds, threads=2)
-    alone = simulate_batch("stevens2012", "hover", seeds=[3])
+    batch = simulate_batch("stevens2012", sc, seeds=seeds, threads=2)
+    alone = simulate_batch("stevens2012", sc, seeds=[3])
     same = [i for i, s in enumerate(seeds) if s == 3]
     for i in same:
         assert np.array_equal(batch.final_state[i], alone.final_state[0]), i
