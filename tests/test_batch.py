@@ -142,3 +142,30 @@ def test_montecarlo_cli_bad_input_exits_2(tmp_path):
                           str(tmp_path / "o")], capture_output=True, text=True)
     assert res.returncode == 2 and len(res.stderr.strip().splitlines()) == 1 and "-n" in res.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_a_diverging_run_stops_alone():
+    # Lane 1 starts 2,000 km away (the divergence test trips after its first step); lane 0 flies on, as alone.
+    from omnicopter import load_vehicle
+    from omnicopter._core import ffi, lib
+    from omnicopter.simulate import initial_state, run_config
+    v, sc = load_vehicle("stevens2012"), load_scenario("hover")
+    fc = sc.flight_controller(v, "pd")
+    cfg, keep = run_config(sc, 3)
+    x, far = initial_state(v, sc), initial_state(v, sc)
+    far[2] = 2e6
+    blk = ffi.new("oc_block *")
+    lib.oc_block_init(blk)
+    for x0 in (x, far):
+        assert lib.oc_block_add(blk, v.c_params, v.c_cache, fc.c_params, fc.c_cache, cfg,
+                                ffi.from_buffer("double[]", x0)) >= 0
+    lib.oc_block_advance(blk, cfg.n_steps, ffi.NULL, ffi.NULL)
+    assert blk.st[1].summary.diverged == 1 and blk.st[1].summary.steps_done == 1
+    assert blk.st[0].summary.diverged == 0 and blk.st[0].k == cfg.n_steps
+    end0, end1 = np.zeros(lib.OC_NX_SIM), np.zeros(lib.OC_NX_SIM)
+    lib.oc_block_state(blk, 0, ffi.from_buffer("double[]", end0))
+    lib.oc_block_state(blk, 1, ffi.from_buffer("double[]", end1))
+    assert end1[2] > 1e6  # the state it diverged at, kept
+    alone = simulate_batch(v, sc, seeds=[3])
+    assert np.array_equal(end0, alone.final_state[0])
+    del keep
