@@ -102,7 +102,6 @@ static void run_start(const oc_vehicle_params *vp, const oc_run_config *cfg, con
     for (i = 0; i < 3; ++i) st->ref.p_N[i] = st->ref.v_N[i] = st->ref.a_N[i] = 0.0f;
     st->ref.yaw_rad = 0.0f;
     st->axes.valid = 0;
-    if (cfg->disturbance) oc_disturbance_plan_init(cfg->disturbance, &st->disturbance_plan);
     st->k = 0;
     st->ref_index = 0;
     st->ref_row = 0;
@@ -112,8 +111,10 @@ static void run_start(const oc_vehicle_params *vp, const oc_run_config *cfg, con
     st->summary.diverged = 0;
     oc_flight_reset(&st->flight);
     oc_imu_reset(vp, &st->imu);
-    st->battery.charge_used_c = 0.0;
-    oc_battery_output(vp, &st->battery, x + OC_X_ROTOR, &st->battery_v, &current);
+    {
+        const oc_battery_state full = {0.0};
+        oc_battery_output(vp, &full, x + OC_X_ROTOR, &st->battery_v, &current);
+    }
     for (i = 0; i < 5; ++i) st->pwm_us[i] = 0;
     for (i = 0; i < 4; ++i) st->U_achieved[i] = OC_R(0.0);
     st->record = 0;
@@ -143,7 +144,7 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, co
     in.cmd = &st->cmd;
     in.disturbance = cfg->disturbance;
     in.axes_memo = &st->axes;
-    in.disturbance_plan = &st->disturbance_plan;
+    in.disturbance_plan = 0;            /* only oc_sim_step needs it; the disturbance is given exactly below */
     oc_actuator_saturate(vp, &st->cmd, &in.saturated_cmd);
     if (cfg->disturbance) oc_disturbance_eval(cfg->disturbance, t, d1, d2);
     for (k = 0; k < 3; ++k) {
@@ -209,7 +210,7 @@ static void fill_lane(oc_block *b, int l)
     for (j = l; j < last; ++j) {
         oc_lanes_set_vehicle(&b->lanes, &b->work, j, b->vp[l], b->vc[l]);
         put_lane(b->x, j, b->x0[l]);
-        b->battery.charge_used_c[j] = b->st[l].battery.charge_used_c;
+        b->battery.charge_used_c[j] = 0.0;
         b->battery.voltage_v[j] = b->st[l].battery_v;
         oc_lanes_disturbance_set(&b->disturbances, j, b->cfg[l].disturbance);
         for (s = 0; s < 3; ++s)

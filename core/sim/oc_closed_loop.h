@@ -102,8 +102,7 @@ typedef struct {
     oc_fc_measurement meas;
     oc_fc_reference ref;
     oc_actuator_cmd cmd;
-    oc_axes_memo axes;              /* rotor axes reused while the fan angles stay the same */
-    oc_disturbance_plan disturbance_plan;
+    oc_axes_memo axes;              /* IMU mode: rotor axes for the scalar derivative (the lanes keep their own) */
     long k;                         /* physics steps done */
     long ref_index;
     long ref_row;                   /* reference row in use */
@@ -111,8 +110,7 @@ typedef struct {
     oc_metrics_acc metrics;
     oc_flight_state flight;         /* IMU mode: estimator and the flight code's own state */
     oc_imu_state imu;
-    oc_battery_state battery;
-    double battery_v;
+    double battery_v;               /* battery terminal voltage (the block's lanes integrate the charge) */
     uint16_t pwm_us[5];
     oc_real U_achieved[4];          /* E Omega^2 of the commanded speeds (reporting) */
     oc_flight_record *record;       /* IMU mode: the first record_capacity ticks are kept here (NULL: none) */
