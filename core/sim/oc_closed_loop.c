@@ -26,17 +26,6 @@ static void measure(const double x[OC_NX_SIM], const oc_run_config *cfg, oc_rng 
     }
 }
 
-/* Ideal actuators: the plant's rotor and fan states take their saturated commands at once. */
-
-static void apply_ideal(const oc_vehicle_params *vp, const oc_actuator_cmd *cmd, double x[OC_NX_SIM])
-{
-    int i;
-    for (i = 0; i < 5; ++i)
-        x[OC_X_ROTOR + i] = oc_clamp(cmd->rotor_speed_rad_s[i], vp->rotor_speed_min_rad_s[i], vp->rotor_speed_max_rad_s[i]);
-    for (i = 0; i < 3; ++i)
-        x[OC_X_FAN + i] = oc_clamp(cmd->fan_angle_rad[i], vp->fan_angle_min_rad, vp->fan_angle_max_rad);
-}
-
 static void log_row(double *row, double t, const double x[OC_NX_SIM], const double e[3], const oc_run_state *st,
                     const double *ref)
 {
@@ -333,9 +322,9 @@ static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *con
         hold_commands(b, l);
     }
     if (cfg->actuators == OC_ACTUATORS_IDEAL) {
-        apply_ideal(vp, &st->cmd, xl);
-        for (i = 0; i < 5; ++i) b->x[OC_X_ROTOR + i][l] = xl[OC_X_ROTOR + i];
-        for (i = 0; i < 3; ++i) b->x[OC_X_FAN + i][l] = xl[OC_X_FAN + i];
+        /* Ideal actuators: rotors and fans take the held (saturated) commands at once (the command slots are
+         * in state order: OC_X_FAN = OC_X_ROTOR + 5). */
+        for (i = 0; i < OC_LANE_NCMD; ++i) b->x[OC_X_ROTOR + i][l] = xl[OC_X_ROTOR + i] = b->in.cmd[i][l];
     }
     if (logging) {
         double *row = log && log[l] ? log[l] + OC_LOG_NCOL * (rows ? rows[l] : 0) : 0;
