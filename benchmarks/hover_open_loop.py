@@ -61,7 +61,7 @@ def main() -> None:
         return
     print(f"open-loop hover, {DURATION_S:g} s at {1 / DT:g} Hz RK4, stevens2012, {platform.processor() or platform.machine()}")
     print(f"{'implementation':<44}{'steps/s':>14}{'ratio':>9}")
-    print(f"{'C core (oc_sim_run_open_loop), one thread':<44}{ours:>14,.0f}{ours / base:>9.1f}")
+    print(f"{'C core (oc_plant_run_open_loop), one thread':<44}{ours:>14,.0f}{ours / base:>9.1f}")
     print(f"{'baseline: Python RK4 loop over C derivative':<44}{base:>14,.0f}{1.0:>9.1f}")
 
 

@@ -162,7 +162,7 @@ def test_a_diverging_run_stops_alone():
     lib.oc_block_advance(blk, cfg.n_steps, ffi.NULL, ffi.NULL)
     assert blk.st[1].summary.diverged == 1 and blk.st[1].summary.steps_done == 1
     assert blk.st[0].summary.diverged == 0 and blk.st[0].k == cfg.n_steps
-    end0, end1 = np.zeros(lib.OC_NX_SIM), np.zeros(lib.OC_NX_SIM)
+    end0, end1 = np.zeros(lib.OC_NX_PLANT), np.zeros(lib.OC_NX_PLANT)
     lib.oc_block_state(blk, 0, ffi.from_buffer("double[]", end0))
     lib.oc_block_state(blk, 1, ffi.from_buffer("double[]", end1))
     assert end1[2] > 1e6  # the state it diverged at, kept

@@ -9,11 +9,11 @@ from omnicopter.controllers import FlightController
 
 def test_accelerometer_reads_specific_force_at_rest(vehicle):
     """Hovering (v' = 0) level: f_B = R^T (0 - g e3) = (0, 0, -g), plus the vehicle file's bias."""
-    x = np.zeros(model.NX_SIM)
+    x = np.zeros(model.NX_PLANT)
     x[:13] = model.body_state((0, 0, -1))
     x[model.X_ROTOR:model.X_ROTOR + 5] = model.hover_rotor_speeds(vehicle)
     x[model.X_FAN:] = np.pi / 2
-    xdot = np.zeros(model.NX_SIM)
+    xdot = np.zeros(model.NX_PLANT)
     xdot[:13] = model.state_derivative(vehicle, x[:13], x[model.X_ROTOR:model.X_ROTOR + 5])
     p = ffi.new("oc_vehicle_params *", vehicle.c_params[0])
     p.imu_gyro_noise_rad_s_rthz = p.imu_accel_noise_m_s2_rthz = p.imu_heading_noise_rad = 0.0
@@ -33,9 +33,9 @@ def test_imu_noise_has_the_datasheet_density(vehicle):
     s, rng, out = ffi.new("oc_imu_state *"), ffi.new("oc_rng *"), ffi.new("oc_imu_sample *")
     lib.oc_imu_reset(p, s)
     lib.oc_rng_seed(rng, 3)
-    x = np.zeros(model.NX_SIM)
+    x = np.zeros(model.NX_PLANT)
     x[6] = 1.0
-    xdot = np.zeros(model.NX_SIM)
+    xdot = np.zeros(model.NX_PLANT)
     xb, xdb = ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", xdot)
     g = []
     for _ in range(20000):

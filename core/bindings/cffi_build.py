@@ -19,7 +19,7 @@ HEADERS = [
     "model/oc_ground.h",
     "model/oc_actuators.h",
     "model/oc_disturbance.h",
-    "model/oc_sim.h",
+    "model/oc_plant.h",
     "model/oc_lanes.h",
     "model/oc_power.h",
     "fc/oc_allocation.h",
@@ -30,7 +30,7 @@ HEADERS = [
     "sim/oc_rng.h",
     "sim/oc_imu.h",
     "sim/oc_metrics.h",
-    "sim/oc_closed_loop.h",
+    "sim/oc_block.h",
     "sim/oc_batch.h",
 ]
 SOURCES = sorted(str(p.relative_to(CORE.parent)) for d in ("model", "fc", "sim") for p in (CORE / d).glob("*.c"))

@@ -22,7 +22,7 @@ void oc_fc_reset(oc_fc_state *s)
     for (i = 0; i < 4; ++i) s->U[i] = OC_R(0.0);
     for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = OC_R(0.0);
     s->saturation = OC_SAT_NONE;
-    s->yaw_memo_valid = 0;
+    s->yaw_cache_valid = 0;
 }
 
 void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, const oc_fc_measurement *m,
@@ -32,11 +32,11 @@ void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, co
     oc_real a1, a2, thrust, cy, sy;
     int i;
     /* The reference yaw seldom changes: its sine and cosine are kept (trigonometry is dear on the AVR). */
-    if (!s->yaw_memo_valid || s->yaw_ref_memo != ref->yaw_rad) {
-        s->yaw_ref_memo = ref->yaw_rad;
+    if (!s->yaw_cache_valid || s->yaw_ref_cached != ref->yaw_rad) {
+        s->yaw_ref_cached = ref->yaw_rad;
         s->cos_yaw_ref = OC_COS(ref->yaw_rad);
         s->sin_yaw_ref = OC_SIN(ref->yaw_rad);
-        s->yaw_memo_valid = 1;
+        s->yaw_cache_valid = 1;
     }
     cy = s->cos_yaw_ref;
     sy = s->sin_yaw_ref;

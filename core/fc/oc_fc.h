@@ -69,8 +69,8 @@ typedef struct {
     oc_real U[4];
     oc_real rotor_speed_rad_s[5];
     int saturation;             /* OC_SAT_* of the last allocation */
-    oc_real yaw_ref_memo, sin_yaw_ref, cos_yaw_ref;  /* trigonometry of the last reference yaw */
-    int yaw_memo_valid;
+    oc_real yaw_ref_cached, sin_yaw_ref, cos_yaw_ref;  /* trigonometry of the last reference yaw */
+    int yaw_cache_valid;
 } oc_fc_state;
 
 /* Computes the cache; 0 on success, -1 if the allocation's effectiveness matrix is rank deficient. */

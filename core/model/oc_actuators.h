@@ -4,6 +4,7 @@
  * and each fan tilt servo follows its saturated command with a first-order lag whose rate is limited,
  *   a' = clamp((sat(a_cmd) - a) / tau_s, -rate_max, rate_max).
  * At a fixed commanded angle equal to the current one both derivatives vanish.
+ * Lanes twin: the same lags and servo model for every lane at once: oc_lanes.c.
  */
 #ifndef OC_ACTUATORS_H
 #define OC_ACTUATORS_H

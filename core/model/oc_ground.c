@@ -3,9 +3,6 @@
 #include "oc_state.h"
 #include <math.h>
 
-/* Sliding speed below which friction is made proportional to speed, avoiding a discontinuity at rest. */
-#define OC_FRICTION_REG_SPEED_M_S 0.01
-
 void oc_ground_contact(const oc_vehicle_params *p, const double x[13], double f_N[3], double tau_B[3])
 {
     const double z = x[OC_X_POS + 2];
@@ -21,7 +18,7 @@ void oc_ground_contact(const oc_vehicle_params *p, const double x[13], double f_
     if (normal <= 0.0) return;
 
     f_N[2] = -normal;
-    vh = sqrt(v[0] * v[0] + v[1] * v[1] + OC_FRICTION_REG_SPEED_M_S * OC_FRICTION_REG_SPEED_M_S);
+    vh = sqrt(v[0] * v[0] + v[1] * v[1] + OC_GROUND_FRICTION_REG_M_S * OC_GROUND_FRICTION_REG_M_S);
     scale = p->gear_friction_coeff * normal / vh;
     f_N[0] = -scale * v[0];
     f_N[1] = -scale * v[1];

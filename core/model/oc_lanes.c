@@ -1,8 +1,6 @@
 #include "oc_lanes.h"
+#include "oc_ground.h"
 #include <math.h>
-
-/* Friction regularisation speed: the same as oc_ground.c's (m/s). */
-#define OC_LANES_FRICTION_REG_M_S 0.01
 
 /* On x86-64 Linux the kernels are compiled for AVX-512, AVX2 and the baseline and the loader picks the best
  * the CPU has. The extension is built with -std=c99, so there is no FMA contraction and every variant gives
@@ -23,9 +21,9 @@
 
 #define L OC_LANES
 
-static void scatter_memo(oc_lanes_work *w, int l)
+static void scatter_axes(oc_lanes_work *w, int l)
 {
-    const oc_axes_memo *m = &w->memo[l];
+    const oc_axes_cache *m = &w->axes[l];
     int i, k;
     for (k = 0; k < 6; ++k)
         for (i = 0; i < 5; ++i) w->E[k][i][l] = m->E[k][i];
@@ -63,17 +61,17 @@ void oc_lanes_set_vehicle(oc_lanes_params *lp, oc_lanes_work *w, int l, const oc
     lp->drive_efficiency[l] = p->drive_efficiency;
     w->vehicle[l] = p;
     w->cache[l] = c;
-    w->memo[l].valid = 0;
+    w->axes[l].valid = 0;
     {
         const double zero[3] = {0.0, 0.0, 0.0};
-        oc_axes_memo_update(p, c, zero, &w->memo[l]);
+        oc_axes_cache_update(p, c, zero, &w->axes[l]);
     }
-    scatter_memo(w, l);
+    scatter_axes(w, l);
 }
 
 /* Whether any lane's fans will move over the next step: they stay exactly where they are (zero rate at every
- * RK4 stage) when each angle equals its saturated command and its memo's angle. */
-OC_INLINE int fans_moving(const oc_lanes_work *w, const oc_lanes_inputs *in, const double x[OC_NX_SIM][L],
+ * RK4 stage) when each angle equals its saturated command and its cached angle. */
+OC_INLINE int fans_moving(const oc_lanes_work *w, const oc_lanes_inputs *in, const double x[OC_NX_PLANT][L],
                           const int n)
 {
     int l, i, moving = 0;
@@ -81,23 +79,23 @@ OC_INLINE int fans_moving(const oc_lanes_work *w, const oc_lanes_inputs *in, con
         for (l = 0; l < n; ++l) moving |= x[OC_X_FAN + i][l] != in->cmd[5 + i][l];
     if (moving) return 1;
     for (l = 0; l < n; ++l)
-        for (i = 0; i < 3; ++i) moving |= x[OC_X_FAN + i][l] != w->memo[l].fan_angle_rad[i];
+        for (i = 0; i < 3; ++i) moving |= x[OC_X_FAN + i][l] != w->axes[l].fan_angle_rad[i];
     return moving;
 }
 
 /* Brings each lane's effectiveness up to date with its fan angles (a no-op while the fans stay put). */
-static void update_geometry(oc_lanes_work *w, const double x[OC_NX_SIM][L], int n)
+static void update_geometry(oc_lanes_work *w, const double x[OC_NX_PLANT][L], int n)
 {
     int l;
     for (l = 0; l < n; ++l) {
-        oc_axes_memo *m = &w->memo[l];
+        oc_axes_cache *m = &w->axes[l];
         const double a0 = x[OC_X_FAN][l], a1 = x[OC_X_FAN + 1][l], a2 = x[OC_X_FAN + 2][l];
         if (m->fan_angle_rad[0] == a0 && m->fan_angle_rad[1] == a1 && m->fan_angle_rad[2] == a2) continue;
         {
             const double a[3] = {a0, a1, a2};
-            oc_axes_memo_update(w->vehicle[l], w->cache[l], a, m);
+            oc_axes_cache_update(w->vehicle[l], w->cache[l], a, m);
         }
-        scatter_memo(w, l);
+        scatter_axes(w, l);
     }
 }
 
@@ -145,7 +143,7 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
         /* Ground contact (oc_ground.c), as a select: contact is the normal force, 0 off the ground. */
         normal = lp->gear_k[l] * z + lp->gear_c[l] * vz;
         contact = ((z > 0.0) & (normal > 0.0)) ? normal : 0.0;
-        vh = sqrt(vx * vx + vy * vy + OC_LANES_FRICTION_REG_M_S * OC_LANES_FRICTION_REG_M_S);
+        vh = sqrt(vx * vx + vy * vy + OC_GROUND_FRICTION_REG_M_S * OC_GROUND_FRICTION_REG_M_S);
         scale = lp->gear_mu[l] * contact / vh;
         load = contact * lp->inv_weight[l];
         load = load > 1.0 ? 1.0 : load;
@@ -203,7 +201,7 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
 }
 
 void oc_lanes_derivative(const oc_lanes_params *lp, oc_lanes_work *w, const oc_lanes_inputs *in, int stage,
-                         const double x[OC_NX_SIM][OC_LANES], double xdot[OC_NX_SIM][OC_LANES])
+                         const double x[OC_NX_PLANT][OC_LANES], double xdot[OC_NX_PLANT][OC_LANES])
 {
     update_geometry(w, x, L);
     derivative_kernel(lp, w, in, stage, L, x, xdot);
@@ -214,12 +212,12 @@ OC_INLINE void stage_state(const double (*restrict x)[L], const double (*restric
                            double (*restrict xs)[L], const int n)
 {
     int i, l;
-    for (i = 0; i < OC_NX_SIM; ++i)
+    for (i = 0; i < OC_NX_PLANT; ++i)
         for (l = 0; l < n; ++l) xs[i][l] = x[i][l] + h * k[i][l];
 }
 
 OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
-                          const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_SIM][OC_LANES],
+                          const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_PLANT][OC_LANES],
                           const int n)
 {
     const double h2 = 0.5 * dt, h6 = dt / 6.0;
@@ -238,7 +236,7 @@ OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *res
     stage_state((const double (*)[L])x, (const double (*)[L])k3, dt, xs, n);
     if (moving) update_geometry(w, (const double (*)[L])xs, n);
     derivative_kernel(lp, w, in, 2, n, (const double (*)[L])xs, k4);
-    for (i = 0; i < OC_NX_SIM; ++i)
+    for (i = 0; i < OC_NX_PLANT; ++i)
         for (l = 0; l < n; ++l) x[i][l] += h6 * (k1[i][l] + 2.0 * (k2[i][l] + k3[i][l]) + k4[i][l]);
     for (l = 0; l < n; ++l) {
         const double q0 = x[OC_X_QUAT][l], q1 = x[OC_X_QUAT + 1][l], q2 = x[OC_X_QUAT + 2][l],
@@ -253,13 +251,13 @@ OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *res
 
 OC_SIMD_CLONES
 void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
-                   const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_SIM][OC_LANES], int n)
+                   const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_PLANT][OC_LANES], int n)
 {
     if (n == 1) step_lanes(lp, w, in, dt, x, 1);
     else step_lanes(lp, w, in, dt, x, L);
 }
 
-OC_INLINE void battery_lanes(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_SIM][OC_LANES],
+OC_INLINE void battery_lanes(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_PLANT][OC_LANES],
                              double dt, oc_lanes_battery *restrict b, const int n)
 {
     int l;
@@ -280,7 +278,7 @@ OC_INLINE void battery_lanes(const oc_lanes_params *restrict lp, const double x[
 }
 
 OC_SIMD_CLONES
-void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_SIM][OC_LANES],
+void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_PLANT][OC_LANES],
                            double dt, oc_lanes_battery *restrict b, int n)
 {
     if (n == 1) battery_lanes(lp, x, dt, b, 1);

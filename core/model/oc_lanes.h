@@ -4,13 +4,13 @@
  * arrays that the compiler turns into SIMD instructions (eight doubles per AVX-512 instruction). Each lane is
  * one vehicle with its own parameters, commands and disturbance values; lanes never mix.
  *
- * The physics is that of oc_sim_derivative (oc_wrench, oc_rigid_body, oc_ground, oc_actuators), written once
+ * The physics is that of oc_plant_derivative (oc_wrench, oc_rigid_body, oc_ground, oc_actuators), written once
  * more here branch-free over lanes: the ground contact becomes a select, the effectiveness a dense 6 x 5
  * product per lane. core/tests/test_model.c holds the two to the same derivative (1e-12 relative), and the
  * closed loop and batches step only through this code, a single run being a block with one lane in use.
  *
  * Parameters (oc_lanes_params, set per lane from oc_vehicle_params) are separate from working state
- * (oc_lanes_work: the per-lane rotor geometry memo and the RK4 stages).
+ * (oc_lanes_work: the per-lane rotor geometry cache and the RK4 stages).
  */
 #ifndef OC_LANES_H
 #define OC_LANES_H
@@ -49,11 +49,11 @@ typedef struct {
 typedef struct {
     double E[6][5][OC_LANES];               /* effectiveness for the lane's current fan angles */
     double h[5][3][OC_LANES];               /* s_i J_i d_i: rotor angular momentum per rad/s */
-    oc_axes_memo memo[OC_LANES];
+    oc_axes_cache axes[OC_LANES];
     const oc_vehicle_params *vehicle[OC_LANES];
     const oc_vehicle_cache *cache[OC_LANES];
-    double k[4][OC_NX_SIM][OC_LANES];      /* RK4 stages */
-    double xs[OC_NX_SIM][OC_LANES];
+    double k[4][OC_NX_PLANT][OC_LANES];      /* RK4 stages */
+    double xs[OC_NX_PLANT][OC_LANES];
 } oc_lanes_work;
 
 /* Inputs held over one step. */
@@ -91,19 +91,19 @@ void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double
 void oc_lanes_set_vehicle(oc_lanes_params *lp, oc_lanes_work *w, int l, const oc_vehicle_params *p,
                           const oc_vehicle_cache *c);
 
-/* xdot = f(x) for all lanes (x, xdot: [OC_NX_SIM][OC_LANES]); stage selects the disturbance time (0: t,
- * 1: t + h/2, 2: t + h). Updates the lanes' geometry memos when their fan angles have moved. */
+/* xdot = f(x) for all lanes (x, xdot: [OC_NX_PLANT][OC_LANES]); stage selects the disturbance time (0: t,
+ * 1: t + h/2, 2: t + h). Updates the lanes' geometry caches when their fan angles have moved. */
 void oc_lanes_derivative(const oc_lanes_params *lp, oc_lanes_work *w, const oc_lanes_inputs *in, int stage,
-                         const double x[OC_NX_SIM][OC_LANES], double xdot[OC_NX_SIM][OC_LANES]);
+                         const double x[OC_NX_PLANT][OC_LANES], double xdot[OC_NX_PLANT][OC_LANES]);
 
 /* The battery's terminal voltage for the rotor speeds in x, then the charge drawn over dt at that current:
  * oc_battery_output for every lane. */
-void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_SIM][OC_LANES],
+void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_PLANT][OC_LANES],
                            double dt, oc_lanes_battery *restrict b, int n);
 
 /* One RK4 step of dt, then the quaternions renormalised. The step functions take n, the lanes to compute:
  * 1 (lane 0 alone: a single run, scalar code) or OC_LANES (every lane, SIMD); a lane's result is the same. */
 void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
-                   const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_SIM][OC_LANES], int n);
+                   const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_PLANT][OC_LANES], int n);
 
 #endif

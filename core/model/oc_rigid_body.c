@@ -37,19 +37,19 @@ void oc_state_derivative(const oc_vehicle_params *p, const oc_vehicle_cache *c, 
                          const double rotor_speed_rad_s[5], const double fan_angle_rad[3],
                          const double d1_N[3], const double d2_B[3], double xdot[13])
 {
-    oc_axes_memo memo;
-    memo.valid = 0;
-    oc_axes_memo_update(p, c, fan_angle_rad, &memo);
-    oc_state_derivative_memo(p, c, x, rotor_speed_rad_s, &memo, d1_N, d2_B, xdot);
+    oc_axes_cache axes;
+    axes.valid = 0;
+    oc_axes_cache_update(p, c, fan_angle_rad, &axes);
+    oc_state_derivative_cached(p, c, x, rotor_speed_rad_s, &axes, d1_N, d2_B, xdot);
 }
 
-void oc_state_derivative_memo(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double x[13],
-                              const double rotor_speed_rad_s[5], const oc_axes_memo *memo,
+void oc_state_derivative_cached(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double x[13],
+                              const double rotor_speed_rad_s[5], const oc_axes_cache *axes,
                               const double d1_N[3], const double d2_B[3], double xdot[13])
 {
     double f_B[3], tau_B[3], f_ext_N[3], tau_ext_B[3];
     int k;
-    oc_body_wrench_memo(p, memo, rotor_speed_rad_s, x + OC_X_RATE, f_B, tau_B);
+    oc_body_wrench_cached(p, axes, rotor_speed_rad_s, x + OC_X_RATE, f_B, tau_B);
     oc_ground_contact(p, x, f_ext_N, tau_ext_B);
     for (k = 0; k < 3; ++k) {
         f_ext_N[k] += d1_N[k];

@@ -11,6 +11,6 @@
 /* Simulator state: rigid body, then rotor speeds (rad/s, 5), then fan tilt angles (rad, 3). */
 #define OC_X_ROTOR 13
 #define OC_X_FAN 18
-#define OC_NX_SIM 21
+#define OC_NX_PLANT 21
 
 #endif

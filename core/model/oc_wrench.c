@@ -42,50 +42,50 @@ void oc_body_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c,
                     const double rotor_speed_rad_s[5], const double fan_angle_rad[3],
                     const double omega_B_rad_s[3], double f_B[3], double tau_B[3])
 {
-    oc_axes_memo memo;
-    memo.valid = 0;
-    oc_axes_memo_update(p, c, fan_angle_rad, &memo);
-    oc_body_wrench_memo(p, &memo, rotor_speed_rad_s, omega_B_rad_s, f_B, tau_B);
+    oc_axes_cache axes;
+    axes.valid = 0;
+    oc_axes_cache_update(p, c, fan_angle_rad, &axes);
+    oc_body_wrench_cached(p, &axes, rotor_speed_rad_s, omega_B_rad_s, f_B, tau_B);
 }
 
-void oc_axes_memo_update(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double fan_angle_rad[3],
-                         oc_axes_memo *memo)
+void oc_axes_cache_update(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double fan_angle_rad[3],
+                         oc_axes_cache *axes)
 {
     int i, k;
-    if (memo->valid && memo->fan_angle_rad[0] == fan_angle_rad[0] && memo->fan_angle_rad[1] == fan_angle_rad[1] &&
-        memo->fan_angle_rad[2] == fan_angle_rad[2])
+    if (axes->valid && axes->fan_angle_rad[0] == fan_angle_rad[0] && axes->fan_angle_rad[1] == fan_angle_rad[1] &&
+        axes->fan_angle_rad[2] == fan_angle_rad[2])
         return;
-    oc_rotor_axes(c, fan_angle_rad, memo->axis_B);
+    oc_rotor_axes(c, fan_angle_rad, axes->axis_B);
     for (i = 0; i < OC_N_ROTORS; ++i) {
         double f[3], tau[3];
-        unit_wrench(p, c, i, memo->axis_B[i], f, tau);
+        unit_wrench(p, c, i, axes->axis_B[i], f, tau);
         for (k = 0; k < 3; ++k) {
-            memo->E[k][i] = f[k];
-            memo->E[3 + k][i] = tau[k];
+            axes->E[k][i] = f[k];
+            axes->E[3 + k][i] = tau[k];
         }
     }
-    memo->nz = 0;
+    axes->nz = 0;
     for (k = 0; k < 6; ++k) {
-        memo->row_start[k] = memo->nz;
+        axes->row_start[k] = axes->nz;
         for (i = 0; i < OC_N_ROTORS; ++i)
-            if (memo->E[k][i] != 0.0) {
-                memo->nz_col[memo->nz] = (unsigned char)i;
-                memo->nz_val[memo->nz++] = memo->E[k][i];
+            if (axes->E[k][i] != 0.0) {
+                axes->nz_col[axes->nz] = (unsigned char)i;
+                axes->nz_val[axes->nz++] = axes->E[k][i];
             }
     }
-    memo->row_start[6] = memo->nz;
-    memo->n_h = 0;
+    axes->row_start[6] = axes->nz;
+    axes->n_h = 0;
     for (i = 0; i < OC_N_ROTORS; ++i) {
         const double sj = p->rotor_spin[i] * p->rotor_inertia_kg_m2[i];
         if (sj == 0.0) continue;
-        for (k = 0; k < 3; ++k) memo->h_coeff[memo->n_h][k] = sj * memo->axis_B[i][k];
-        memo->h_rotor[memo->n_h++] = i;
+        for (k = 0; k < 3; ++k) axes->h_coeff[axes->n_h][k] = sj * axes->axis_B[i][k];
+        axes->h_rotor[axes->n_h++] = i;
     }
-    for (k = 0; k < 3; ++k) memo->fan_angle_rad[k] = fan_angle_rad[k];
-    memo->valid = 1;
+    for (k = 0; k < 3; ++k) axes->fan_angle_rad[k] = fan_angle_rad[k];
+    axes->valid = 1;
 }
 
-void oc_body_wrench_memo(const oc_vehicle_params *p, const oc_axes_memo *memo, const double rotor_speed_rad_s[5],
+void oc_body_wrench_cached(const oc_vehicle_params *p, const oc_axes_cache *axes, const double rotor_speed_rad_s[5],
                          const double omega_B_rad_s[3], double f_B[3], double tau_B[3])
 {
     double w[5], out[6];
@@ -96,11 +96,11 @@ void oc_body_wrench_memo(const oc_vehicle_params *p, const oc_axes_memo *memo, c
     for (i = 0; i < OC_N_ROTORS; ++i) w[i] = rotor_speed_rad_s[i] * rotor_speed_rad_s[i];
     {
         double hx = 0.0, hy = 0.0, hz = 0.0;  /* in registers: the array version stalled on store-to-load */
-        for (i = 0; i < memo->n_h; ++i) {
-            const double om = rotor_speed_rad_s[memo->h_rotor[i]];
-            hx += memo->h_coeff[i][0] * om;
-            hy += memo->h_coeff[i][1] * om;
-            hz += memo->h_coeff[i][2] * om;
+        for (i = 0; i < axes->n_h; ++i) {
+            const double om = rotor_speed_rad_s[axes->h_rotor[i]];
+            hx += axes->h_coeff[i][0] * om;
+            hy += axes->h_coeff[i][1] * om;
+            hz += axes->h_coeff[i][2] * om;
         }
         h_B[0] = hx;
         h_B[1] = hy;
@@ -108,7 +108,7 @@ void oc_body_wrench_memo(const oc_vehicle_params *p, const oc_axes_memo *memo, c
     }
     for (k = 0; k < 6; ++k) {
         double acc = 0.0;
-        for (i = memo->row_start[k]; i < memo->row_start[k + 1]; ++i) acc += memo->nz_val[i] * w[memo->nz_col[i]];
+        for (i = axes->row_start[k]; i < axes->row_start[k + 1]; ++i) acc += axes->nz_val[i] * w[axes->nz_col[i]];
         out[k] = acc;
     }
     /* A spinning rotor carried by a rotating body exerts -omega x h on it. */
@@ -122,10 +122,10 @@ void oc_body_wrench_memo(const oc_vehicle_params *p, const oc_axes_memo *memo, c
 void oc_wrench_effectiveness(const oc_vehicle_params *p, const oc_vehicle_cache *c,
                              const double fan_angle_rad[3], double E[6][5])
 {
-    oc_axes_memo memo;
+    oc_axes_cache axes;
     int i, k;
-    memo.valid = 0;
-    oc_axes_memo_update(p, c, fan_angle_rad, &memo);
+    axes.valid = 0;
+    oc_axes_cache_update(p, c, fan_angle_rad, &axes);
     for (k = 0; k < 6; ++k)
-        for (i = 0; i < OC_N_ROTORS; ++i) E[k][i] = memo.E[k][i];
+        for (i = 0; i < OC_N_ROTORS; ++i) E[k][i] = axes.E[k][i];
 }

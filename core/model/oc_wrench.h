@@ -4,6 +4,7 @@
  *   tau_B = sum_i [ r_i x (kF_i Omega_i^2 d_i) - s_i kM_i Omega_i^2 d_i ] - omega_B x sum_i s_i J_i Omega_i d_i
  * where d_i is rotor i's unit thrust axis (body), r_i its position and s_i its spin sign.
  * A fan at tilt angle a has d = cos(a) * inward + sin(a) * (-z_B): at a = 90 deg it thrusts straight up.
+ * Lanes twin: the wrench, for every lane at once: oc_lanes.c (dense per-lane effectiveness, same terms).
  */
 #ifndef OC_WRENCH_H
 #define OC_WRENCH_H
@@ -30,14 +31,14 @@ typedef struct {
     double h_coeff[5][3];
     int h_rotor[5], n_h;
     int valid;
-} oc_axes_memo;
+} oc_axes_cache;
 
-/* Brings the memo up to date for these fan angles. */
-void oc_axes_memo_update(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double fan_angle_rad[3],
-                         oc_axes_memo *memo);
+/* Brings the axes up to date for these fan angles. */
+void oc_axes_cache_update(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double fan_angle_rad[3],
+                         oc_axes_cache *axes);
 
-/* Force and torque from a current memo: [f_B; tau_B] = E Omega^2 - [0; omega_B x h]. */
-void oc_body_wrench_memo(const oc_vehicle_params *p, const oc_axes_memo *memo, const double rotor_speed_rad_s[5],
+/* Force and torque from a current axes: [f_B; tau_B] = E Omega^2 - [0; omega_B x h]. */
+void oc_body_wrench_cached(const oc_vehicle_params *p, const oc_axes_cache *axes, const double rotor_speed_rad_s[5],
                          const double omega_B_rad_s[3], double f_B[3], double tau_B[3]);
 
 /* Force (N) and torque (N m) on the body, body frame. */

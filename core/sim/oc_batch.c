@@ -51,8 +51,8 @@ static int run_block(const oc_run_config *cfg, const oc_batch *b, long first, in
         oc_block_advance(&blk, cfg->n_steps, logs, rows);
     }
     for (l = 0; l < count; ++l) {
-        oc_closed_loop_metrics(&blk.cfg[l], &blk.st[l], metrics + l);
-        oc_block_state(&blk, l, x_out + (long)l * OC_NX_SIM);
+        oc_block_metrics(&blk.cfg[l], &blk.st[l], metrics + l);
+        oc_block_state(&blk, l, x_out + (long)l * OC_NX_PLANT);
     }
     return 0;
 }
@@ -73,7 +73,7 @@ int oc_batch_run(const oc_run_config *cfg, const oc_batch *b, long first, long c
     for (j = 0; j < n_blocks; ++j) {
         const long o = j * OC_LANES;
         const int m = count - o < OC_LANES ? (int)(count - o) : OC_LANES;
-        if (run_block(cfg, b, first + o, m, x_final + o * OC_NX_SIM, metrics + o,
+        if (run_block(cfg, b, first + o, m, x_final + o * OC_NX_PLANT, metrics + o,
                       log ? log + o * log_rows * OC_LOG_NCOL : 0, log_rows) != 0) {
 #ifdef _OPENMP
 #pragma omp atomic write

@@ -10,7 +10,7 @@
 #define OC_BATCH_H
 
 #include <stdint.h>
-#include "oc_closed_loop.h"
+#include "oc_block.h"
 
 typedef struct {
     long n;
@@ -25,13 +25,13 @@ typedef struct {
     const double *disturbance_phase_rad;    /* n phase offsets of every disturbance sine, or NULL for 0 */
     const double *reference;                /* reference + i * reference_stride (doubles); stride 0: shared */
     long reference_stride;
-    const double *x0;                       /* x0 + i * x0_stride (doubles), OC_NX_SIM each */
+    const double *x0;                       /* x0 + i * x0_stride (doubles), OC_NX_PLANT each */
     long x0_stride;
 } oc_batch;
 
 /*
  * Runs vehicles [first, first + count) of the batch to the end with n_threads threads (<= 0: all).
- * x_final: count x OC_NX_SIM. metrics: count. log: NULL, or count x log_rows x OC_LOG_NCOL with
+ * x_final: count x OC_NX_PLANT. metrics: count. log: NULL, or count x log_rows x OC_LOG_NCOL with
  * log_rows = cfg->n_steps / cfg->log_every + 1. Returns 0; -1 if OpenMP is absent and n_threads > 1 was
  * asked for (the batch then runs on one thread, with the same results); -2 if a block refused a run (its
  * outputs are then not written; cannot happen while all runs share cfg's timing, as here).

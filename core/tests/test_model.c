@@ -2,7 +2,8 @@
 #include "oc_lanes.h"
 #include "oc_rigid_body.h"
 #include "oc_rotation.h"
-#include "oc_sim.h"
+#include "oc_plant.h"
+#include "oc_power.h"
 #include "oc_state.h"
 #include "oc_test.h"
 #include "oc_vehicle.h"
@@ -42,6 +43,12 @@ static void make_vehicle(oc_vehicle_params *p, oc_vehicle_cache *c)
     p->gear_friction_coeff = 0.5;
     p->gear_tilt_stiffness_nm_rad = 20.0;
     p->gear_tilt_damping_nm_s_rad = 2.0;
+    p->battery_cells = 3.0;
+    p->battery_cell_full_v = 4.2;
+    p->battery_cell_empty_v = 3.3;
+    p->battery_capacity_c = 2200.0 * 3.6;
+    p->battery_resistance_ohm = 0.02;
+    p->drive_efficiency = 0.6;
     oc_vehicle_cache_init(p, c);
 }
 
@@ -112,25 +119,25 @@ static void test_free_fall(const oc_vehicle_params *p, const oc_vehicle_cache *c
     double body[13] = {0, 0, -100, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0};
     const double zero5[5] = {0, 0, 0, 0, 0};
     const double angles[3] = {PI / 2, PI / 2, PI / 2};
-    double x[OC_NX_SIM];
+    double x[OC_NX_PLANT];
     oc_actuator_cmd cmd = {{0, 0, 0, 0, 0}, {PI / 2, PI / 2, PI / 2}};
     oc_plant_inputs in;
-    oc_axes_memo memo;
-    memo.valid = 0;
+    oc_axes_cache axes;
+    axes.valid = 0;
     in.params = p;
     in.cache = c;
     in.cmd = &cmd;
     in.disturbance = 0;
-    in.axes_memo = &memo;
-    oc_sim_state_init(body, zero5, angles, x);
-    oc_sim_run_open_loop(&in, 0.0, 0.001, 2000, x);
+    in.axes_cache = &axes;
+    oc_plant_state_init(body, zero5, angles, x);
+    oc_plant_run_open_loop(&in, 0.0, 0.001, 2000, x);
     OC_CHECK_NEAR(x[OC_X_POS + 2], -100.0 + 0.5 * 9.81 * 4.0, 1e-9);
     OC_CHECK_NEAR(x[OC_X_VEL + 2], 9.81 * 2.0, 1e-9);
 }
 
 /* Lane l's test state: varied attitude, rates, rotor speeds and fan angles; even lanes on the ground (gear
  * compressed, sliding), lanes 3 and 5 with fans away from their commands (moving). */
-static void lane_state(int l, double x[OC_NX_SIM], oc_actuator_cmd *cmd)
+static void lane_state(int l, double x[OC_NX_PLANT], oc_actuator_cmd *cmd)
 {
     const double roll = 0.1 * l - 0.3, pitch = 0.05 * l - 0.2, yaw = 0.7 * l;
     const double body[13] = {0.1 * l, -0.2 * l, (l % 2 == 0) ? 0.004 + 0.001 * l : -1.0 - l,
@@ -144,21 +151,21 @@ static void lane_state(int l, double x[OC_NX_SIM], oc_actuator_cmd *cmd)
         fans[1] = 1.9;
         fans[2] = 1.4 + 0.1 * l;
     }
-    oc_sim_state_init(body, rotors, fans, x);
+    oc_plant_state_init(body, rotors, fans, x);
     oc_quat_from_euler(roll, pitch, yaw, x + OC_X_QUAT);
     for (i = 0; i < 5; ++i) cmd->rotor_speed_rad_s[i] = rotors[i] * (1.0 + 0.01 * (i - 2));
     for (i = 0; i < 3; ++i) cmd->fan_angle_rad[i] = PI / 2;
 }
 
-/* Inputs of the scalar plant (oc_sim) for one vehicle without disturbance. */
+/* Inputs of the scalar plant (oc_plant) for one vehicle without disturbance. */
 static void scalar_inputs(const oc_vehicle_params *p, const oc_vehicle_cache *c, const oc_actuator_cmd *cmd,
-                          oc_axes_memo *memo, oc_plant_inputs *in)
+                          oc_axes_cache *axes, oc_plant_inputs *in)
 {
     in->params = p;
     in->cache = c;
     in->cmd = cmd;
     in->disturbance = 0;
-    in->axes_memo = memo;
+    in->axes_cache = axes;
 }
 
 /* The SIMD plant of oc_lanes against the scalar model it re-writes: the same derivative in every lane
@@ -168,30 +175,30 @@ static void test_lanes_match_scalar_model(const oc_vehicle_params *p, const oc_v
     static oc_lanes_params lp;
     static oc_lanes_work w;
     static oc_lanes_inputs in;
-    static double x[OC_NX_SIM][OC_LANES], xdot[OC_NX_SIM][OC_LANES];
-    double xs[OC_LANES][OC_NX_SIM];
+    static double x[OC_NX_PLANT][OC_LANES], xdot[OC_NX_PLANT][OC_LANES];
+    double xs[OC_LANES][OC_NX_PLANT];
     oc_actuator_cmd cmd[OC_LANES];
-    oc_axes_memo memo[OC_LANES];
+    oc_axes_cache axes[OC_LANES];
     int l, i, s, step;
     for (l = 0; l < OC_LANES; ++l) {
         lane_state(l, xs[l], &cmd[l]);
         oc_lanes_set_vehicle(&lp, &w, l, p, c);
-        for (i = 0; i < OC_NX_SIM; ++i) x[i][l] = xs[l][i];
+        for (i = 0; i < OC_NX_PLANT; ++i) x[i][l] = xs[l][i];
         for (i = 0; i < 5; ++i) in.cmd[i][l] = cmd[l].rotor_speed_rad_s[i];
         for (i = 0; i < 3; ++i) in.cmd[5 + i][l] = cmd[l].fan_angle_rad[i];
         for (s = 0; s < 3; ++s)
             for (i = 0; i < 6; ++i) in.dist[s][i][l] = 0.01 * (i + 1) * (l - 3.5);
-        memo[l].valid = 0;
+        axes[l].valid = 0;
     }
     oc_lanes_derivative(&lp, &w, &in, 0, (const double (*)[OC_LANES])x, xdot);
     for (l = 0; l < OC_LANES; ++l) {
-        double ref[OC_NX_SIM];
+        double ref[OC_NX_PLANT];
         oc_plant_inputs pin;
-        scalar_inputs(p, c, &cmd[l], &memo[l], &pin);
+        scalar_inputs(p, c, &cmd[l], &axes[l], &pin);
         oc_actuator_saturate(p, &cmd[l], &pin.saturated_cmd);
         for (i = 0; i < 6; ++i) pin.stage_disturbance[0][i] = in.dist[0][i][l];
-        oc_sim_derivative(&pin, 0, 0.0, xs[l], ref);
-        for (i = 0; i < OC_NX_SIM; ++i) OC_CHECK_NEAR(xdot[i][l], ref[i], 1e-12 * (1.0 + fabs(ref[i])));
+        oc_plant_derivative(&pin, 0, 0.0, xs[l], ref);
+        for (i = 0; i < OC_NX_PLANT; ++i) OC_CHECK_NEAR(xdot[i][l], ref[i], 1e-12 * (1.0 + fabs(ref[i])));
     }
     /* Trajectories, no disturbance (the scalar step evaluates its own), ground and moving fans included. */
     for (l = 0; l < OC_LANES; ++l)
@@ -200,9 +207,40 @@ static void test_lanes_match_scalar_model(const oc_vehicle_params *p, const oc_v
     for (step = 0; step < 200; ++step) oc_lanes_step(&lp, &w, &in, 0.001, x, OC_LANES);
     for (l = 0; l < OC_LANES; ++l) {
         oc_plant_inputs pin;
-        scalar_inputs(p, c, &cmd[l], &memo[l], &pin);
-        for (step = 0; step < 200; ++step) oc_sim_step(&pin, 0.001 * step, 0.001, xs[l]);
-        for (i = 0; i < OC_NX_SIM; ++i) OC_CHECK_NEAR(x[i][l], xs[l][i], 1e-9 * (1.0 + fabs(xs[l][i])));
+        scalar_inputs(p, c, &cmd[l], &axes[l], &pin);
+        for (step = 0; step < 200; ++step) oc_plant_step(&pin, 0.001 * step, 0.001, xs[l]);
+        for (i = 0; i < OC_NX_PLANT; ++i) OC_CHECK_NEAR(x[i][l], xs[l][i], 1e-9 * (1.0 + fabs(xs[l][i])));
+    }
+}
+
+/* The lanes' battery (oc_lanes_battery_step) against the scalar oc_battery_output: the same terminal voltage
+ * and current in every lane, for different rotor speeds and charge states, over 500 steps. */
+static void test_lanes_battery_matches_scalar(const oc_vehicle_params *p, const oc_vehicle_cache *c)
+{
+    static oc_lanes_params lp;
+    static oc_lanes_work w;
+    static oc_lanes_battery b;
+    static double x[OC_NX_PLANT][OC_LANES];
+    oc_battery_state ref[OC_LANES];
+    const double dt = 0.01;
+    int l, i, step;
+    for (l = 0; l < OC_LANES; ++l) {
+        oc_lanes_set_vehicle(&lp, &w, l, p, c);
+        for (i = 0; i < 5; ++i) x[OC_X_ROTOR + i][l] = (i < 2 ? 300.0 : 1500.0) * (0.5 + 0.1 * l) + 7.0 * i;
+        /* lane 7 starts nearly empty: the open-circuit voltage's clamp at a full discharge is reached */
+        ref[l].charge_used_c = l == 7 ? 0.999 * p->battery_capacity_c : 100.0 * l;
+        b.charge_used_c[l] = ref[l].charge_used_c;
+    }
+    for (step = 0; step < 500; ++step) {
+        oc_lanes_battery_step(&lp, (const double (*)[OC_LANES])x, dt, &b, OC_LANES);
+        for (l = 0; l < OC_LANES; ++l) {
+            double v, cur, speeds[5];
+            for (i = 0; i < 5; ++i) speeds[i] = x[OC_X_ROTOR + i][l];
+            oc_battery_output(p, &ref[l], speeds, &v, &cur);
+            ref[l].charge_used_c += cur * dt;
+            OC_CHECK_NEAR(b.voltage_v[l], v, 1e-12 * fabs(v));
+            OC_CHECK_NEAR(b.charge_used_c[l], ref[l].charge_used_c, 1e-12 * ref[l].charge_used_c);
+        }
     }
 }
 
@@ -217,5 +255,6 @@ int main(void)
     test_rotation();
     test_free_fall(&p, &c);
     test_lanes_match_scalar_model(&p, &c);
+    test_lanes_battery_matches_scalar(&p, &c);
     return OC_TEST_RESULT();
 }

@@ -252,7 +252,7 @@ def simulate_batch(vehicle: Vehicle | str, scenario: Scenario | str, n: int = No
     b.x0, b.x0_stride = ffi.from_buffer("double[]", x0), 0
 
     n_threads = int(threads) if threads else (os.cpu_count() or 1)
-    final = np.zeros((n, lib.OC_NX_SIM))
+    final = np.zeros((n, lib.OC_NX_PLANT))
     metrics = ffi.new("oc_run_metrics[]", n)
     rows = cfg.n_steps // cfg.log_every + 1
     n_logged = 0 if log_every is None else (n if log_runs is None else max(0, min(int(log_runs), n)))

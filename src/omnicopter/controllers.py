@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import design
-from ._memo import CoreStructs
+from ._cstructs import CoreStructs
 from ._core import ffi, lib
 from .errors import UnknownNameError
 from .params import Vehicle, load_vehicle

@@ -12,7 +12,7 @@ from ._core import ffi, lib
 from .params import Vehicle, load_vehicle
 
 NX_BODY = lib.OC_NX_BODY
-NX_SIM = lib.OC_NX_SIM
+NX_PLANT = lib.OC_NX_PLANT
 X_POS, X_VEL, X_QUAT, X_RATE = lib.OC_X_POS, lib.OC_X_VEL, lib.OC_X_QUAT, lib.OC_X_RATE
 X_ROTOR, X_FAN = lib.OC_X_ROTOR, lib.OC_X_FAN
 FANS_VERTICAL_RAD = (np.pi / 2,) * 3
@@ -128,7 +128,7 @@ class Plant:
 
     def __init__(self, vehicle: Vehicle | str, body=None, rotor_speeds=None, fan_angles=FANS_VERTICAL_RAD):
         self.vehicle = load_vehicle(vehicle)
-        self.state = np.zeros(NX_SIM)
+        self.state = np.zeros(NX_PLANT)
         self.state[:NX_BODY] = body_state() if body is None else _vec(body, NX_BODY, "body")
         self.state[X_ROTOR:X_ROTOR + 5] = np.zeros(5) if rotor_speeds is None else _vec(rotor_speeds, 5, "rotor_speeds")
         self.state[X_FAN:X_FAN + 3] = _vec(fan_angles, 3, "fan_angles")
@@ -139,10 +139,8 @@ class Plant:
         self._inputs.cache = self.vehicle.c_cache
         self._inputs.cmd = self._cmd
         self._inputs.disturbance = ffi.NULL
-        self._axes = ffi.new("oc_axes_memo *")
-        self._inputs.axes_memo = self._axes
-        self._plan = ffi.new("oc_disturbance_plan *")
-        self._inputs.disturbance_plan = self._plan
+        self._axes = ffi.new("oc_axes_cache *")
+        self._inputs.axes_cache = self._axes
         self.command(self.state[X_ROTOR:X_ROTOR + 5], self.state[X_FAN:X_FAN + 3])
 
     def command(self, rotor_speeds, fan_angles=FANS_VERTICAL_RAD) -> None:
@@ -158,12 +156,11 @@ class Plant:
         self._dist.amplitude = amp.tolist()
         self._dist.omega_rad_s = om.tolist()
         self._dist.phase_rad = ph.tolist()
-        lib.oc_disturbance_plan_init(self._dist, self._plan)
         self._inputs.disturbance = self._dist
 
     def run(self, dt: float, n_steps: int, t0: float = 0.0) -> np.ndarray:
         """Advance ``n_steps`` RK4 steps of ``dt`` seconds in C; returns (a view of) the new state."""
-        lib.oc_sim_run_open_loop(self._inputs, float(t0), float(dt), int(n_steps), _dbl(self.state))
+        lib.oc_plant_run_open_loop(self._inputs, float(t0), float(dt), int(n_steps), _dbl(self.state))
         return self.state
 
     @property

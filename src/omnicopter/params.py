@@ -12,7 +12,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from ._memo import CoreStructs
+from ._cstructs import CoreStructs
 from ._schema import Field, load_named, validate
 from .errors import InputFileError, UnknownNameError
 

@@ -2,7 +2,7 @@
 
 :func:`simulate` samples the scenario's reference at the position-loop rate, fills the C run
 configuration (noise, disturbances, rates, seed) and flies it as a block of one lane
-(``oc_block_advance``, core/sim/oc_closed_loop.h); Python does no per-step work. The result is a :class:`~omnicopter.results.SimResult`.
+(``oc_block_advance``, core/sim/oc_block.h); Python does no per-step work. The result is a :class:`~omnicopter.results.SimResult`.
 """
 from __future__ import annotations
 
@@ -163,7 +163,7 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
     lib.oc_block_state(blk, 0, ffi.from_buffer("double[]", x))
     rows = int(rows[0])
     metrics = ffi.new("oc_run_metrics *")
-    lib.oc_closed_loop_metrics(ffi.addressof(blk.cfg[0]), ffi.addressof(blk.st[0]), metrics)
+    lib.oc_block_metrics(ffi.addressof(blk.cfg[0]), ffi.addressof(blk.st[0]), metrics)
     flags = {"noise": bool(cfg.noise_std_pos_m or cfg.noise_std_att_rad), "disturbance": keep[0] != ffi.NULL}
     result = SimResult.from_log(log[:rows], vehicle=v, scenario=sc, controller=fc, seed=seed, **flags,
                                 metrics=metrics_dict(metrics[0]))

@@ -12,8 +12,8 @@
  * state at t), then one RK4 step with the rotor commands held. Sample r (a log row when a log is kept, and
  * an input to the metrics always) is the state at t = r log_every dt, taken before the step.
  */
-#ifndef OC_CLOSED_LOOP_H
-#define OC_CLOSED_LOOP_H
+#ifndef OC_BLOCK_H
+#define OC_BLOCK_H
 
 #include <stdint.h>
 #include "oc_actuators.h"
@@ -102,7 +102,7 @@ typedef struct {
     oc_fc_measurement meas;
     oc_fc_reference ref;
     oc_actuator_cmd cmd;
-    oc_axes_memo axes;              /* IMU mode: rotor axes for the scalar derivative (the lanes keep their own) */
+    oc_axes_cache axes;              /* IMU mode: rotor axes for the scalar derivative (the lanes keep their own) */
     long k;                         /* physics steps done */
     long ref_index;
     long ref_row;                   /* reference row in use */
@@ -129,14 +129,14 @@ typedef struct {
     const oc_flight_params *fp[OC_LANES];
     const oc_flight_cache *fcache[OC_LANES];
     oc_run_state st[OC_LANES];
-    double x0[OC_LANES][OC_NX_SIM];           /* initial states; a diverged lane is put back there, frozen */
-    double x_end[OC_LANES][OC_NX_SIM];        /* a diverged lane's last state */
+    double x0[OC_LANES][OC_NX_PLANT];           /* initial states; a diverged lane is put back there, frozen */
+    double x_end[OC_LANES][OC_NX_PLANT];        /* a diverged lane's last state */
     oc_lanes_params lanes;
     oc_lanes_work work;
     oc_lanes_inputs in;
     oc_lanes_battery battery;
     oc_lanes_disturbance disturbances;
-    double x[OC_NX_SIM][OC_LANES];            /* the plant states, structure of arrays */
+    double x[OC_NX_PLANT][OC_LANES];            /* the plant states, structure of arrays */
 } oc_block;
 
 void oc_block_init(oc_block *b);
@@ -149,7 +149,7 @@ void oc_block_init(oc_block *b);
  * record_capacity after this call.
  */
 int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
-                 const oc_flight_cache *fcache, const oc_run_config *cfg, const double x0[OC_NX_SIM]);
+                 const oc_flight_cache *fcache, const oc_run_config *cfg, const double x0[OC_NX_PLANT]);
 
 /*
  * Advances every run by up to n_steps physics steps (never past the configured n_steps), appending log rows
@@ -160,9 +160,9 @@ int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cach
 void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows);
 
 /* The plant state of a lane (for a diverged run, the state at which it diverged). */
-void oc_block_state(const oc_block *b, int lane, double x[OC_NX_SIM]);
+void oc_block_state(const oc_block *b, int lane, double x[OC_NX_PLANT]);
 
 /* The run's metrics so far (complete once st->k == cfg->n_steps or the run diverged). */
-void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out);
+void oc_block_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out);
 
 #endif

@@ -1,10 +1,10 @@
-#include "oc_closed_loop.h"
+#include "oc_block.h"
 #include "oc_rng.h"
 #include "oc_rotation.h"
-#include "oc_sim.h"
+#include "oc_plant.h"
 #include <math.h>
 
-static void measure(const double x[OC_NX_SIM], const oc_run_config *cfg, oc_rng *rng, int position,
+static void measure(const double x[OC_NX_PLANT], const oc_run_config *cfg, oc_rng *rng, int position,
                     oc_fc_measurement *m)
 {
     int k;
@@ -26,7 +26,7 @@ static void measure(const double x[OC_NX_SIM], const oc_run_config *cfg, oc_rng 
     }
 }
 
-static void log_row(double *row, double t, const double x[OC_NX_SIM], const double e[3], const oc_run_state *st,
+static void log_row(double *row, double t, const double x[OC_NX_PLANT], const double e[3], const oc_run_state *st,
                     const double *ref)
 {
     const oc_fc_state *s = &st->fc;
@@ -60,7 +60,7 @@ static void log_row(double *row, double t, const double x[OC_NX_SIM], const doub
 }
 
 /* One sample: metrics always, a log row (with the Euler angles) when a log is kept. */
-static void sample(oc_run_state *st, const oc_run_config *cfg, double t, const double x[OC_NX_SIM], double *row)
+static void sample(oc_run_state *st, const oc_run_config *cfg, double t, const double x[OC_NX_PLANT], double *row)
 {
     const double *ref = cfg->reference + OC_REF_NCOL * st->ref_row;
     oc_metrics_sample(&st->metrics, x + OC_X_POS, ref, x + OC_X_QUAT, st->fc.U);
@@ -71,7 +71,7 @@ static void sample(oc_run_state *st, const oc_run_config *cfg, double t, const d
     }
 }
 
-void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out)
+void oc_block_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out)
 {
     const double frac = st->summary.attitude_updates > 0
                             ? (double)st->summary.saturated_updates / (double)st->summary.attitude_updates : 0.0;
@@ -79,7 +79,7 @@ void oc_closed_loop_metrics(const oc_run_config *cfg, const oc_run_state *st, oc
                       st->summary.diverged, out);
 }
 
-static void run_start(const oc_vehicle_params *vp, const oc_run_config *cfg, const double x[OC_NX_SIM],
+static void run_start(const oc_vehicle_params *vp, const oc_run_config *cfg, const double x[OC_NX_PLANT],
                       oc_run_state *st)
 {
     double current;
@@ -117,12 +117,12 @@ static void run_start(const oc_vehicle_params *vp, const oc_run_config *cfg, con
 }
 
 /* IMU mode: one tick of the vehicle's own flight step on simulated IMU samples. The accelerometer needs
- * the state's derivative at t: the scalar plant model's (oc_sim_derivative), with the commands held. */
+ * the state's derivative at t: the scalar plant model's (oc_plant_derivative), with the commands held. */
 static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
-                     const oc_flight_cache *fcache, const oc_run_config *cfg, double t, const double x[OC_NX_SIM],
+                     const oc_flight_cache *fcache, const oc_run_config *cfg, double t, const double x[OC_NX_PLANT],
                      oc_run_state *st)
 {
-    double xdot[OC_NX_SIM], d1[3] = {0.0, 0.0, 0.0}, d2[3] = {0.0, 0.0, 0.0};
+    double xdot[OC_NX_PLANT], d1[3] = {0.0, 0.0, 0.0}, d2[3] = {0.0, 0.0, 0.0};
     oc_plant_inputs in;
     oc_imu_sample imu;
     oc_flight_sensors sensors;
@@ -132,15 +132,14 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, co
     in.cache = vc;
     in.cmd = &st->cmd;
     in.disturbance = cfg->disturbance;
-    in.axes_memo = &st->axes;
-    in.disturbance_plan = 0;            /* only oc_sim_step needs it; the disturbance is given exactly below */
+    in.axes_cache = &st->axes;
     oc_actuator_saturate(vp, &st->cmd, &in.saturated_cmd);
     if (cfg->disturbance) oc_disturbance_eval(cfg->disturbance, t, d1, d2);
     for (k = 0; k < 3; ++k) {
         in.stage_disturbance[0][k] = d1[k];
         in.stage_disturbance[0][3 + k] = d2[k];
     }
-    oc_sim_derivative(&in, 0, t, x, xdot);
+    oc_plant_derivative(&in, 0, t, x, xdot);
     oc_imu_sample_state(vp, &st->imu, &st->rng, x, xdot, cfg->dt_s * cfg->attitude_every, &imu);
     for (k = 0; k < 3; ++k) {
         sensors.gyro_B[k] = (oc_real)imu.gyro_B[k];
@@ -169,16 +168,16 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, co
     for (k = 0; k < 5; ++k) st->pwm_us[k] = out.pwm_us[k];
 }
 
-static void get_lane(const double x[OC_NX_SIM][OC_LANES], int l, double xl[OC_NX_SIM])
+static void get_lane(const double x[OC_NX_PLANT][OC_LANES], int l, double xl[OC_NX_PLANT])
 {
     int i;
-    for (i = 0; i < OC_NX_SIM; ++i) xl[i] = x[i][l];
+    for (i = 0; i < OC_NX_PLANT; ++i) xl[i] = x[i][l];
 }
 
-static void put_lane(double x[OC_NX_SIM][OC_LANES], int l, const double xl[OC_NX_SIM])
+static void put_lane(double x[OC_NX_PLANT][OC_LANES], int l, const double xl[OC_NX_PLANT])
 {
     int i;
-    for (i = 0; i < OC_NX_SIM; ++i) x[i][l] = xl[i];
+    for (i = 0; i < OC_NX_PLANT; ++i) x[i][l] = xl[i];
 }
 
 /* The commands the plant holds over the next steps: saturated once, when they change. */
@@ -223,7 +222,7 @@ static int same_timing(const oc_run_config *a, const oc_run_config *c)
 }
 
 int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
-                 const oc_flight_cache *fcache, const oc_run_config *cfg, const double x0[OC_NX_SIM])
+                 const oc_flight_cache *fcache, const oc_run_config *cfg, const double x0[OC_NX_PLANT])
 {
     const int l = b->n_lanes;
     int i;
@@ -237,7 +236,7 @@ int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cach
     b->vc[l] = vc;
     b->fp[l] = fp;
     b->fcache[l] = fcache;
-    for (i = 0; i < OC_NX_SIM; ++i) b->x0[l][i] = b->x_end[l][i] = x0[i];
+    for (i = 0; i < OC_NX_PLANT; ++i) b->x0[l][i] = b->x_end[l][i] = x0[i];
     run_start(vp, &b->cfg[l], x0, &b->st[l]);
     hold_commands(b, l);
     fill_lane(b, l);
@@ -245,11 +244,11 @@ int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cach
     return l;
 }
 
-void oc_block_state(const oc_block *b, int lane, double x[OC_NX_SIM])
+void oc_block_state(const oc_block *b, int lane, double x[OC_NX_PLANT])
 {
     int i;
     if (b->st[lane].summary.diverged) {
-        for (i = 0; i < OC_NX_SIM; ++i) x[i] = b->x_end[lane][i];
+        for (i = 0; i < OC_NX_PLANT; ++i) x[i] = b->x_end[lane][i];
     } else {
         get_lane(b->x, lane, x);
     }
@@ -282,7 +281,7 @@ static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *con
     const oc_flight_params *fp = b->fp[l];
     const double t = (double)k * cfg->dt_s;
     const int position = due.position, disarmed = due.disarmed, attitude = due.attitude, logging = due.logging;
-    double xl[OC_NX_SIM];
+    double xl[OC_NX_PLANT];
     int i;
     st->battery_v = b->battery.voltage_v[l];
     get_lane((const double (*)[OC_LANES])b->x, l, xl);
@@ -383,7 +382,7 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
     if (k == cfg0->n_steps && cfg0->n_steps % cfg0->log_every == 0) {
         for (l = 0; l < b->n_lanes; ++l) {
             oc_run_state *st = &b->st[l];
-            double xl[OC_NX_SIM];
+            double xl[OC_NX_PLANT];
             if (st->summary.diverged || st->final_sampled) continue;
             st->battery_v = b->battery.voltage_v[l];
             get_lane((const double (*)[OC_LANES])b->x, l, xl);
