@@ -1,5 +1,9 @@
 # The C core is compiled by cffi at install time (twice: the flight code in float, as flown, and in double,
-# for the precision tests); everything else is in pyproject.toml.
+# for the precision tests); everything else is in pyproject.toml. The extensions use only CPython's limited
+# API (cffi builds them with Py_LIMITED_API), so the wheel is tagged abi3: one wheel for every CPython >= 3.11.
 from setuptools import setup
 
-setup(cffi_modules=["core/bindings/cffi_build.py:ffibuilder", "core/bindings/cffi_build.py:ffibuilder_fc64"])
+setup(
+    cffi_modules=["core/bindings/cffi_build.py:ffibuilder", "core/bindings/cffi_build.py:ffibuilder_fc64"],
+    options={"bdist_wheel": {"py_limited_api": "cp311"}},
+)

@@ -20,6 +20,7 @@
    Exits 1 if the chain check fails, the AVR's commands differ from the simulator's by more than 1 us, or
    the slowest unsaturated step no longer fits the generated attitude-loop period (BOUND below).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,8 +36,8 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 F_CPU_HZ = 16_000_000
-AVR_CALIBRATION_CYCLES = 4001          # 1000-pass SBIW/BRNE loop with its two LDI (firmware/bench/avr/target.h)
-M4F_CALIBRATION_INSTRUCTIONS = 2001    # MOV + 1000 x (SUBS, BNE) (firmware/bench/m4f/target.h)
+AVR_CALIBRATION_CYCLES = 4001  # 1000-pass SBIW/BRNE loop with its two LDI (firmware/bench/avr/target.h)
+M4F_CALIBRATION_INSTRUCTIONS = 2001  # MOV + 1000 x (SUBS, BNE) (firmware/bench/m4f/target.h)
 PWM_TOLERANCE_US = 1
 
 
@@ -52,20 +53,26 @@ def record(ticks: int, gen: Path) -> dict:
     (gen / "oc_recorded_flight.h").write_text(recorded_flight_header(res.flight_record, res.flight_record_count, cmd))
     rec = res.flight_record
     n = res.flight_record_count
-    return {"pwm": np.array([[rec[i].out.pwm_us[k] for k in range(5)] for i in range(n)]),
-            "saturated": np.array([rec[i].out.saturation != 0 for i in range(n)]),
-            "attitude_hz": res.controller.attitude_hz}
+    return {
+        "pwm": np.array([[rec[i].out.pwm_us[k] for k in range(5)] for i in range(n)]),
+        "saturated": np.array([rec[i].out.saturation != 0 for i in range(n)]),
+        "attitude_hz": res.controller.attitude_hz,
+    }
 
 
 def build(build: Path, gen: Path) -> None:
-    subprocess.run(["make", "-s", "-C", str(ROOT / "firmware"), f"BUILD={build}", f"GEN={gen}", "images", "bench"],
-                   check=True)
+    subprocess.run(
+        ["make", "-s", "-C", str(ROOT / "firmware"), f"BUILD={build}", f"GEN={gen}", "images", "bench"], check=True
+    )
 
 
 def sizes_avr(elf: Path) -> dict:
     out = subprocess.run(["avr-size", "-A", str(elf)], capture_output=True, text=True, check=True).stdout
     sec = {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\.\w+)\s+(\d+)", out, re.M)}
-    return {"flash_bytes": sec.get(".text", 0) + sec.get(".data", 0), "ram_bytes": sec.get(".data", 0) + sec.get(".bss", 0)}
+    return {
+        "flash_bytes": sec.get(".text", 0) + sec.get(".data", 0),
+        "ram_bytes": sec.get(".data", 0) + sec.get(".bss", 0),
+    }
 
 
 def sizes_arm(elf: Path) -> dict:
@@ -75,8 +82,9 @@ def sizes_arm(elf: Path) -> dict:
 
 
 def run_avr(build: Path) -> dict:
-    out = subprocess.run([str(build / "host" / "simavr_cycles"), str(build / "avr" / "replay_avr.elf")],
-                         capture_output=True, text=True)
+    out = subprocess.run(
+        [str(build / "host" / "simavr_cycles"), str(build / "avr" / "replay_avr.elf")], capture_output=True, text=True
+    )
     line = [l for l in out.stdout.splitlines() if l.startswith("{")][-1]
     d = json.loads(line)
     raw = bytes.fromhex(d["uart_hex"])
@@ -88,9 +96,26 @@ def run_m4f(build: Path) -> dict:
     elf = build / "m4f" / "replay_m4f.elf"
     with tempfile.TemporaryDirectory() as tmp:
         trace = Path(tmp) / "trace.txt"
-        subprocess.run(["qemu-system-arm", "-M", "mps2-an386", "-nographic", "-semihosting-config",
-                        "enable=on,target=native", "-kernel", str(elf), "-singlestep", "-d", "exec,nochain",
-                        "-D", str(trace)], check=True, timeout=600, capture_output=True)
+        subprocess.run(
+            [
+                "qemu-system-arm",
+                "-M",
+                "mps2-an386",
+                "-nographic",
+                "-semihosting-config",
+                "enable=on,target=native",
+                "-kernel",
+                str(elf),
+                "-singlestep",
+                "-d",
+                "exec,nochain",
+                "-D",
+                str(trace),
+            ],
+            check=True,
+            timeout=600,
+            capture_output=True,
+        )
         counts, calib, current, inside = [], None, None, None
         with open(trace) as fh:
             for line in fh:
@@ -126,60 +151,81 @@ def main() -> int:
     avr = run_avr(build_dir)
     steps = np.array(avr["steps"])
     n = min(len(steps), len(rec["pwm"]), len(avr["pwm"]))
-    pwm_diff = int(np.abs(avr["pwm"][:n].astype(int) - rec["pwm"][:n].astype(int)).max()) if n else 10 ** 6
+    pwm_diff = int(np.abs(avr["pwm"][:n].astype(int) - rec["pwm"][:n].astype(int)).max()) if n else 10**6
     unsat = steps[:n][~rec["saturated"][:n]]
     sat = steps[:n][rec["saturated"][:n]]
     period_cycles = F_CPU_HZ / rec["attitude_hz"]
     host = subprocess.run([str(build_dir / "host" / "replay_host")], capture_output=True, text=True, check=True)
     host_pwm = np.array([[int(x) for x in line.split()] for line in host.stdout.splitlines()])
-    host_diff = int(np.abs(host_pwm - rec["pwm"]).max()) if host_pwm.shape == rec["pwm"].shape else 10 ** 6
+    host_diff = int(np.abs(host_pwm - rec["pwm"]).max()) if host_pwm.shape == rec["pwm"].shape else 10**6
     m4 = run_m4f(build_dir)
     overhead = m4["raw_calibration"] - M4F_CALIBRATION_INSTRUCTIONS if m4["raw_calibration"] is not None else 0
     instr = np.array(m4["raw_steps"]) - overhead
 
     result = {
-        "atmega2560": {"cycles_min": int(steps.min()), "cycles_max": int(steps.max()),
-                       "cycles_median": float(np.median(steps)),
-                       "cycles_max_unsaturated": int(unsat.max()) if unsat.size else None,
-                       "cycles_max_saturated": int(sat.max()) if sat.size else None,
-                       "us_max": float(steps.max() / F_CPU_HZ * 1e6),
-                       "loop_rate_max_hz": float(F_CPU_HZ / steps.max()),
-                       "loop_rate_max_unsaturated_hz": float(F_CPU_HZ / unsat.max()) if unsat.size else None,
-                       "calibration_cycles": avr["calibration"], "marker_overhead_cycles": avr["overhead"],
-                       "ticks": int(n), "pwm_max_difference_us": pwm_diff,
-                       **sizes_avr(build_dir / "avr" / "omnicopter_apm2.elf")},
-        "cortex_m4f": {"instructions_min": int(instr.min()), "instructions_max": int(instr.max()),
-                       "instructions_median": float(np.median(instr)),
-                       "calibration_instructions": int(m4["raw_calibration"] - overhead),
-                       "marker_overhead_instructions": int(overhead), "ticks": int(instr.size),
-                       **sizes_arm(build_dir / "m4f" / "omnicopter_m4f.elf")},
+        "atmega2560": {
+            "cycles_min": int(steps.min()),
+            "cycles_max": int(steps.max()),
+            "cycles_median": float(np.median(steps)),
+            "cycles_max_unsaturated": int(unsat.max()) if unsat.size else None,
+            "cycles_max_saturated": int(sat.max()) if sat.size else None,
+            "us_max": float(steps.max() / F_CPU_HZ * 1e6),
+            "loop_rate_max_hz": float(F_CPU_HZ / steps.max()),
+            "loop_rate_max_unsaturated_hz": float(F_CPU_HZ / unsat.max()) if unsat.size else None,
+            "calibration_cycles": avr["calibration"],
+            "marker_overhead_cycles": avr["overhead"],
+            "ticks": int(n),
+            "pwm_max_difference_us": pwm_diff,
+            **sizes_avr(build_dir / "avr" / "omnicopter_apm2.elf"),
+        },
+        "cortex_m4f": {
+            "instructions_min": int(instr.min()),
+            "instructions_max": int(instr.max()),
+            "instructions_median": float(np.median(instr)),
+            "calibration_instructions": int(m4["raw_calibration"] - overhead),
+            "marker_overhead_instructions": int(overhead),
+            "ticks": int(instr.size),
+            **sizes_arm(build_dir / "m4f" / "omnicopter_m4f.elf"),
+        },
         "host_build": {"ticks": int(len(host_pwm)), "pwm_max_difference_us": host_diff},
         "bound": {"attitude_hz": rec["attitude_hz"], "period_cycles": period_cycles},
     }
     failures = []
     if avr["calibration"] != AVR_CALIBRATION_CYCLES or avr["overhead"] != 2:
-        failures.append(f"AVR counting chain: loop {avr['calibration']} (expected {AVR_CALIBRATION_CYCLES}), overhead {avr['overhead']}")
+        failures.append(
+            f"AVR counting chain: loop {avr['calibration']} (expected {AVR_CALIBRATION_CYCLES}), "
+            f"overhead {avr['overhead']}"
+        )
     if pwm_diff > PWM_TOLERANCE_US or n != len(rec["pwm"]):
         failures.append(f"AVR commands differ from the simulator's by {pwm_diff} us over {n} ticks")
     if host_diff != 0:
         failures.append(f"host build of core/fc differs from the simulator's by {host_diff} us")
     if unsat.size and unsat.max() > period_cycles:
-        failures.append(f"slowest unsaturated AVR step {unsat.max()} cycles exceeds the {rec['attitude_hz']:g} Hz period ({period_cycles:.0f})")
+        failures.append(
+            f"slowest unsaturated AVR step {unsat.max()} cycles exceeds the {rec['attitude_hz']:g} Hz period "
+            f"({period_cycles:.0f})"
+        )
     result["failures"] = failures
     if args.json:
         print(json.dumps(result))
     else:
         a, m = result["atmega2560"], result["cortex_m4f"]
         print(f"{'target':<12}{'min':>10}{'median':>10}{'max':>10}{'flash B':>10}{'RAM B':>8}  notes")
-        print(f"{'ATmega2560':<12}{a['cycles_min']:>10}{a['cycles_median']:>10.0f}{a['cycles_max']:>10}"
-              f"{a['flash_bytes']:>10}{a['ram_bytes']:>8}  cycles @ 16 MHz: max {a['us_max']:.0f} us, loop <= "
-              f"{a['loop_rate_max_hz']:.0f} Hz (unsaturated: {a['loop_rate_max_unsaturated_hz']:.0f} Hz)")
-        print(f"{'Cortex-M4F':<12}{m['instructions_min']:>10}{m['instructions_median']:>10.0f}{m['instructions_max']:>10}"
-              f"{m['flash_bytes']:>10}{m['ram_bytes']:>8}  instructions (QEMU)")
-        print(f"chain: AVR loop {a['calibration_cycles']} cycles (4001 expected), marker overhead "
-              f"{a['marker_overhead_cycles']}; M4F loop {m['calibration_instructions']} instructions (2001); "
-              f"AVR vs simulator commands: max {a['pwm_max_difference_us']} us over {a['ticks']} ticks; host build vs "
-              f"simulator: max {result['host_build']['pwm_max_difference_us']} us")
+        print(
+            f"{'ATmega2560':<12}{a['cycles_min']:>10}{a['cycles_median']:>10.0f}{a['cycles_max']:>10}"
+            f"{a['flash_bytes']:>10}{a['ram_bytes']:>8}  cycles @ 16 MHz: max {a['us_max']:.0f} us, loop <= "
+            f"{a['loop_rate_max_hz']:.0f} Hz (unsaturated: {a['loop_rate_max_unsaturated_hz']:.0f} Hz)"
+        )
+        print(
+            f"{'Cortex-M4F':<12}{m['instructions_min']:>10}{m['instructions_median']:>10.0f}{m['instructions_max']:>10}"
+            f"{m['flash_bytes']:>10}{m['ram_bytes']:>8}  instructions (QEMU)"
+        )
+        print(
+            f"chain: AVR loop {a['calibration_cycles']} cycles (4001 expected), marker overhead "
+            f"{a['marker_overhead_cycles']}; M4F loop {m['calibration_instructions']} instructions (2001); "
+            f"AVR vs simulator commands: max {a['pwm_max_difference_us']} us over {a['ticks']} ticks; host build vs "
+            f"simulator: max {result['host_build']['pwm_max_difference_us']} us"
+        )
         for f in failures:
             print("FAIL:", f)
     return 1 if failures else 0

@@ -5,6 +5,7 @@ derivative each stage (what a user would get by driving the model from Python).
 
     python benchmarks/hover_open_loop.py [--repeat N] [--json]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -59,7 +60,10 @@ def main() -> None:
     if args.json:
         print(json.dumps({"c_core_steps_per_s": ours, "python_loop_steps_per_s": base, "ratio": ours / base}))
         return
-    print(f"open-loop hover, {DURATION_S:g} s at {1 / DT:g} Hz RK4, stevens2012, {platform.processor() or platform.machine()}")
+    print(
+        f"open-loop hover, {DURATION_S:g} s at {1 / DT:g} Hz RK4, stevens2012, "
+        f"{platform.processor() or platform.machine()}"
+    )
     print(f"{'implementation':<44}{'steps/s':>14}{'ratio':>9}")
     print(f"{'C core (oc_plant_run_open_loop), one thread':<44}{ours:>14,.0f}{ours / base:>9.1f}")
     print(f"{'baseline: Python RK4 loop over C derivative':<44}{base:>14,.0f}{1.0:>9.1f}")

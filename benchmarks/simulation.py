@@ -15,6 +15,7 @@ benchmarks/.peers-venv with PyPI's rotorpy and crazyflow):
 The peers' quadrotors are not our vehicle: a speed ratio compares simulators at the same step rate and
 duration, not the same physics.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -38,8 +39,9 @@ STEPS_20S = 20_000
 
 
 def single(threads: int = 1, repeat: int = 5) -> float:
-    best = min(simulate_batch("stevens2012", "point-to-point", seeds=[1], threads=threads).c_seconds
-               for _ in range(repeat))
+    best = min(
+        simulate_batch("stevens2012", "point-to-point", seeds=[1], threads=threads).c_seconds for _ in range(repeat)
+    )
     return STEPS_20S / best
 
 
@@ -73,8 +75,7 @@ def batched(n: int, threads: int | None) -> tuple[float, float]:
 def reproduce_wall() -> float:
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "omnicopter", "reproduce", "--out", tmp], check=True,
-                       capture_output=True)
+        subprocess.run([sys.executable, "-m", "omnicopter", "reproduce", "--out", tmp], check=True, capture_output=True)
         return time.perf_counter() - t0
 
 
@@ -104,14 +105,28 @@ def main() -> None:
     rows = []
     ours = single()
     base = max(python_loop_baseline() for _ in range(3))  # best of three: one 0.3 s window is easily disturbed
-    rows.append({"row": "single vehicle, point-to-point closed loop, 20 s @ 1 kHz, 1 thread", "unit": "steps/s",
-                 "ours": ours, "target": 3e6, "baseline": base,
-                 "baseline_name": "our plant from a Python RK4 loop (open loop)"})
+    rows.append(
+        {
+            "row": "single vehicle, point-to-point closed loop, 20 s @ 1 kHz, 1 thread",
+            "unit": "steps/s",
+            "ours": ours,
+            "target": 3e6,
+            "baseline": base,
+            "baseline_name": "our plant from a Python RK4 loop (open loop)",
+        }
+    )
     sizes = (1, 100, 1000) if args.quick else (1, 100, 10_000, 100_000)
     for n in sizes:
         speed, duration = batched(n, args.threads)
-        rows.append({"row": f"batched N = {n:,}, {duration:g} s runs, {args.threads} threads",
-                     "unit": "vehicle-steps/s", "ours": speed, "target": 25e6 if n >= 10_000 else None, "n": n})
+        rows.append(
+            {
+                "row": f"batched N = {n:,}, {duration:g} s runs, {args.threads} threads",
+                "unit": "vehicle-steps/s",
+                "ours": speed,
+                "target": 25e6 if n >= 10_000 else None,
+                "n": n,
+            }
+        )
     if not args.quick:
         rows.append({"row": "omnicopter reproduce, end to end", "unit": "s", "ours": reproduce_wall(), "target": 5.0})
     if args.peers and not args.quick:
@@ -123,14 +138,21 @@ def main() -> None:
             if r.get("n") in cf:
                 r["peer"], r["peer_name"] = cf[r["n"]]["vehicle_steps_per_s"], "crazyflow (quadrotor, JAX, CPU)"
 
-    machine = f"{platform.machine()}, {os.cpu_count()} cores, {platform.processor() or 'cpu'}, Python {platform.python_version()}"
+    machine = (
+        f"{platform.machine()}, {os.cpu_count()} cores, {platform.processor() or 'cpu'}, "
+        f"Python {platform.python_version()}"
+    )
     if args.json:
         print(json.dumps({"machine": machine, "rows": rows}))
         return
     print(f"omnicopter simulation speed on {machine}")
     print(f"{'row':<66}{'ours':>14}{'target':>10}{'ratio':>8}  vs (ratio = ours / theirs)")
     for r in rows:
-        target = "" if r.get("target") is None else (f"{r['target']:.0f} s" if r["unit"] == "s" else f"{r['target'] / 1e6:g}M")
+        target = (
+            ""
+            if r.get("target") is None
+            else (f"{r['target']:.0f} s" if r["unit"] == "s" else f"{r['target'] / 1e6:g}M")
+        )
         ours_s = f"{r['ours']:.2f} s" if r["unit"] == "s" else f"{r['ours']:,.0f}"
         ref = r.get("peer") or r.get("baseline")
         ratio = f"{r['ours'] / ref:.1f}" if ref else ""

@@ -1,21 +1,26 @@
 """Allocation U1..U4 -> rotor speeds: round trip, the null-space rule, saturation priorities."""
+
 import numpy as np
 import pytest
+from oracle import paper_controls
 
 from omnicopter import design
 from omnicopter.controllers import SAT_ATTITUDE, SAT_CLIPPED, SAT_THRUST, FlightController
-from oracle import paper_controls
 
 
 @pytest.fixture(scope="module")
 def fc():
     from omnicopter import load_vehicle
+
     return FlightController.create(load_vehicle("stevens2012"))
 
 
 def test_effectiveness_rows_are_section_VIB(vehicle):
-    k1, k2, km = (vehicle.central_thrust_coefficient_n_s2, vehicle.fan_thrust_coefficient_n_s2,
-                  vehicle.central_moment_coefficient_nm_s2)
+    k1, k2, km = (
+        vehicle.central_thrust_coefficient_n_s2,
+        vehicle.fan_thrust_coefficient_n_s2,
+        vehicle.central_moment_coefficient_nm_s2,
+    )
     expected = np.array([[k1, k1, k2, k2, k2], [0, 0, 0, -k2, k2], [0, 0, -k2, k2 / 2, k2 / 2], [km, -km, 0, 0, 0]])
     np.testing.assert_allclose(design.allocation_effectiveness(vehicle), expected, rtol=1e-12, atol=1e-20)
 
@@ -23,8 +28,9 @@ def test_effectiveness_rows_are_section_VIB(vehicle):
 def test_round_trip_U_to_speeds_to_U(fc, vehicle, rng):
     W = vehicle.weight_n
     for _ in range(300):
-        U = np.array([rng.uniform(0.6, 1.6) * W, rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3),
-                      rng.uniform(-0.1, 0.1)])
+        U = np.array(
+            [rng.uniform(0.6, 1.6) * W, rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.1, 0.1)]
+        )
         a = fc.allocate(U)
         assert a.saturation == 0
         back = paper_controls(vehicle, a.rotor_speeds_rad_s.astype(float))
@@ -41,7 +47,7 @@ def test_hover_uses_equal_fans_and_the_least_squares_centre(fc, vehicle):
     assert w[2] == pytest.approx(w[3], rel=1e-5) and w[3] == pytest.approx(w[4], rel=1e-5)
     assert w[0] == pytest.approx(w[1], rel=1e-5)
     k1, k2 = vehicle.central_thrust_coefficient_n_s2, vehicle.fan_thrust_coefficient_n_s2
-    wc_max, wf_max = vehicle.central_speed_max_rad_s ** 2, vehicle.fan_speed_max_rad_s ** 2
+    wc_max, wf_max = vehicle.central_speed_max_rad_s**2, vehicle.fan_speed_max_rad_s**2
     fan = np.linspace(0, wf_max, 200001)
     central = (vehicle.weight_n - 3 * k2 * fan) / (2 * k1)
     cost = 2 * (central / wc_max - 0.5) ** 2 + 3 * (fan / wf_max - 0.5) ** 2
@@ -96,8 +102,10 @@ def test_thrust_saturation_matches_a_linear_program(fc, vehicle, rng):
     delivers is the demand clamped to [min, max] of E_1 x over all squared speeds x within the rotor limits
     with E_2..4 x = U2..U4 (two linear programs, scipy's HiGHS)."""
     from scipy.optimize import linprog
+
     E = design.allocation_effectiveness(vehicle)
-    box = list(zip(np.array(vehicle.rotor_speed_min_rad_s) ** 2, np.array(vehicle.rotor_speed_max_rad_s) ** 2))
+    w_min, w_max = np.array(vehicle.rotor_speed_min_rad_s) ** 2, np.array(vehicle.rotor_speed_max_rad_s) ** 2
+    box = list(zip(w_min, w_max, strict=True))
     W, checked, clamped = vehicle.weight_n, 0, 0
     for _ in range(400):
         U = np.array([rng.uniform(-0.5, 4.5) * W, rng.normal(0, 0.6), rng.normal(0, 0.6), rng.normal(0, 0.08)])

@@ -1,5 +1,6 @@
 """Batched simulation: a batch of one is the single run, thread count changes nothing, perturbations are
 what was asked for and are applied, memory stays bounded without logs."""
+
 import json
 import subprocess
 import sys
@@ -59,8 +60,14 @@ def test_seeds_are_derived_deterministically():
 
 def test_perturbation_draws_have_the_requested_distributions():
     rng = np.random.Generator(np.random.PCG64(1))
-    p = Perturbation({"mass": ("normal", 0.05), "thrust_coefficient_fan": ("uniform", 0.1),
-                      "sensor_noise": ("uniform", 0.2), "disturbance_phase": ("uniform", None)})
+    p = Perturbation(
+        {
+            "mass": ("normal", 0.05),
+            "thrust_coefficient_fan": ("uniform", 0.1),
+            "sensor_noise": ("uniform", 0.2),
+            "disturbance_phase": ("uniform", None),
+        }
+    )
     d = p.draw(20000, rng)
     mass = d["table"][:, 0]
     assert mass.mean() == pytest.approx(1.0, abs=0.002) and mass.std() == pytest.approx(0.05, rel=0.03)
@@ -75,8 +82,9 @@ def test_perturbed_mass_is_flown(vehicle):
     """The controller keeps the nominal mass: in a noise-free hover with ideal actuators a run with mass
     factor f settles where m_nom (g - kp e) = f m_nom g, i.e. e = z_ref - z = (1 - f) g / kp."""
     sc = load_scenario("hover").replace(actuators={"model": "ideal"}, duration_s=12.0)
-    b = simulate_batch(vehicle, sc, n=16, seed=2, perturb={"mass": ("uniform", 0.1)}, noise=False,
-                       disturbance=False, log_every=1)
+    b = simulate_batch(
+        vehicle, sc, n=16, seed=2, perturb={"mass": ("uniform", 0.1)}, noise=False, disturbance=False, log_every=1
+    )
     f = b.factors["mass"]
     kp = b.metadata["gains"]["pos_kp"][2]
     z_err = -1.0 - b.final_state[:, 2]
@@ -87,10 +95,12 @@ def test_perturbation_file(tmp_path):
     good = tmp_path / "p.toml"
     good.write_text('[mass]\ndistribution = "normal"\nstd = 0.1\n[disturbance_phase]\ndistribution = "uniform"\n')
     assert Perturbation.from_file(good).spec == {"mass": ("normal", 0.1), "disturbance_phase": ("uniform", None)}
-    for text, field in (('[mas]\ndistribution = "normal"\n', "mas"),
-                        ('[mass]\ndistribution = "normal"\nstd = 0.9\n', "mass.std"),
-                        ('[mass]\ndistribution = "gauss"\n', "mass.distribution"),
-                        ('[mass]\ndistribution = "normal"\nhalf_range = 0.1\n', "mass.half_range")):
+    for text, field in (
+        ('[mas]\ndistribution = "normal"\n', "mas"),
+        ('[mass]\ndistribution = "normal"\nstd = 0.9\n', "mass.std"),
+        ('[mass]\ndistribution = "gauss"\n', "mass.distribution"),
+        ('[mass]\ndistribution = "normal"\nhalf_range = 0.1\n', "mass.half_range"),
+    ):
         bad = tmp_path / "bad.toml"
         bad.write_text(text)
         with pytest.raises(InputFileError) as info:
@@ -122,9 +132,27 @@ def test_montecarlo_cli_same_bytes_whatever_the_threads(tmp_path):
     outs = []
     for threads in (1, 2):
         out = tmp_path / f"t{threads}"
-        res = subprocess.run([sys.executable, "-m", "omnicopter", "montecarlo", "hover", "-n", "6", "--seed", "4",
-                              "--threads", str(threads), "--perturb", "examples/perturb.toml", "--out", str(out)],
-                             capture_output=True, text=True)
+        res = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "omnicopter",
+                "montecarlo",
+                "hover",
+                "-n",
+                "6",
+                "--seed",
+                "4",
+                "--threads",
+                str(threads),
+                "--perturb",
+                "examples/perturb.toml",
+                "--out",
+                str(out),
+            ],
+            capture_output=True,
+            text=True,
+        )
         assert res.returncode == 0, res.stderr
         outs.append(out)
     for name in ("runs.parquet", "summary.json"):
@@ -133,22 +161,28 @@ def test_montecarlo_cli_same_bytes_whatever_the_threads(tmp_path):
     assert summary["n"] == 6 and "p95" in summary["metrics"]["final_error_m"]
     assert (outs[0] / "envelope.png").stat().st_size > 0 and (outs[0] / "histograms.png").stat().st_size > 0
     import pyarrow.parquet as pq
+
     table = pq.read_table(outs[0] / "runs.parquet")
     assert table.num_rows == 6 and "factor_mass" in table.column_names and "seed" in table.column_names
 
 
 def test_montecarlo_cli_bad_input_exits_2(tmp_path):
-    res = subprocess.run([sys.executable, "-m", "omnicopter", "montecarlo", "hover", "-n", "0", "--out",
-                          str(tmp_path / "o")], capture_output=True, text=True)
+    res = subprocess.run(
+        [sys.executable, "-m", "omnicopter", "montecarlo", "hover", "-n", "0", "--out", str(tmp_path / "o")],
+        capture_output=True,
+        text=True,
+    )
     assert res.returncode == 2 and len(res.stderr.strip().splitlines()) == 1 and "-n" in res.stderr
     assert not (tmp_path / "o").exists()
 
 
 def test_a_diverging_run_stops_alone():
     # Lane 1 starts 2,000 km away (the divergence test trips after its first step); lane 0 flies on, as alone.
-    from omnicopter import load_vehicle
     from omnicopter._core import ffi, lib
+
+    from omnicopter import load_vehicle
     from omnicopter.simulate import initial_state, run_config
+
     v, sc = load_vehicle("stevens2012"), load_scenario("hover")
     fc = sc.flight_controller(v, "pd")
     cfg, keep = run_config(sc, 3)
@@ -157,8 +191,10 @@ def test_a_diverging_run_stops_alone():
     blk = ffi.new("oc_block *")
     lib.oc_block_init(blk)
     for x0 in (x, far):
-        assert lib.oc_block_add(blk, v.c_params, v.c_cache, fc.c_params, fc.c_cache, cfg,
-                                ffi.from_buffer("double[]", x0)) >= 0
+        assert (
+            lib.oc_block_add(blk, v.c_params, v.c_cache, fc.c_params, fc.c_cache, cfg, ffi.from_buffer("double[]", x0))
+            >= 0
+        )
     lib.oc_block_advance(blk, cfg.n_steps, ffi.NULL, ffi.NULL)
     assert blk.st[1].summary.diverged == 1 and blk.st[1].summary.steps_done == 1
     assert blk.st[0].summary.diverged == 0 and blk.st[0].k == cfg.n_steps

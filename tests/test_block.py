@@ -1,9 +1,10 @@
 """The paper's closed loop: targets reached, laws agree, tracking bounds, determinism, take-off and landing."""
+
 import numpy as np
 import pytest
+from omnicopter._core import ffi, lib
 
 from omnicopter import load_scenario
-from omnicopter._core import ffi, lib
 from omnicopter.simulate import simulate
 
 LAWS = ("pd", "lyapunov", "lqr")
@@ -72,7 +73,7 @@ def test_same_seed_same_bytes_different_seed_different(tmp_path):
 def test_takeoff_land_ends_at_rest_on_the_ground(vehicle):
     r = simulate(vehicle, "takeoff-land", "pd", seed=1)
     d = r.data
-    assert d["z"].min() < -0.7                      # it flew
+    assert d["z"].min() < -0.7  # it flew
     rest = vehicle.weight_n / vehicle.gear_stiffness_n_m
     assert d["z"][-1] == pytest.approx(rest, rel=1e-2)  # resting on the gear
     assert abs(d["vz"][-1]) < 1e-6 and np.hypot(d["vx"][-1], d["vy"][-1]) < 1e-6
@@ -101,9 +102,12 @@ def test_rng_normal_statistics():
 def test_measurement_noise_has_the_scenario_variance():
     """Motors stopped on the ground: the position loop still runs on noisy measurements, and with its
     damping gain zeroed its desired roll is -kp n_y / g (yaw 0), so std(roll_des) g / kp = sigma_position."""
-    sc = load_scenario("hover").replace(disturbance={"enabled": False}, initial={"rotors": "off", "position_m": [0, 0, 0]},
-                                        reference={"waypoints": [[0.0, 0.0, 0.0, 0.0, 0.0]], "disarm_at_s": 0.0},
-                                        rates={"log_hz": 50.0})
+    sc = load_scenario("hover").replace(
+        disturbance={"enabled": False},
+        initial={"rotors": "off", "position_m": [0, 0, 0]},
+        reference={"waypoints": [[0.0, 0.0, 0.0, 0.0, 0.0]], "disarm_at_s": 0.0},
+        rates={"log_hz": 50.0},
+    )
     r = simulate("stevens2012", sc, noise=True, pos_kd=(0.0, 0.0, 0.0))
     kp = r.metadata["gains"]["pos_kp"][1]
     sigma = np.std(r.data["roll_des"]) * 9.81 / kp

@@ -1,4 +1,5 @@
 """The command line: every command, and bad input exiting 2 with one line and no files written."""
+
 import json
 import os
 import subprocess
@@ -45,8 +46,33 @@ def test_run_writes_logs_metadata_and_plots(tmp_path):
     names = sorted(p.name for p in out.iterdir())
     assert names == ["attitude.png", "controls.png", "log.csv", "log.parquet", "path3d.png", "position.png", "run.json"]
     header = (out / "log.csv").read_text().splitlines()[0].split(",")
-    for col in ("t", "x", "y", "z", "vx", "vy", "vz", "roll", "pitch", "yaw", "p", "q", "r", "x_ref", "y_ref",
-                "z_ref", "U1", "U2", "U3", "U4", "omega1", "omega5", "alpha", "beta", "gamma"):
+    for col in (
+        "t",
+        "x",
+        "y",
+        "z",
+        "vx",
+        "vy",
+        "vz",
+        "roll",
+        "pitch",
+        "yaw",
+        "p",
+        "q",
+        "r",
+        "x_ref",
+        "y_ref",
+        "z_ref",
+        "U1",
+        "U2",
+        "U3",
+        "U4",
+        "omega1",
+        "omega5",
+        "alpha",
+        "beta",
+        "gamma",
+    ):
         assert col in header
     doc = json.loads((out / "run.json").read_text())
     assert doc["metadata"]["controller"] == "lqr" and doc["metadata"]["seed"] == 5
@@ -55,6 +81,7 @@ def test_run_writes_logs_metadata_and_plots(tmp_path):
     for key in ("final_error_m", "rms_tracking_error_m", "peak_roll_deg", "saturation_time_s"):
         assert key in doc["metrics"]
     import pyarrow.parquet as pq
+
     table = pq.read_table(out / "log.parquet")
     assert table.num_rows == len((out / "log.csv").read_text().splitlines()) - 1
     assert not [p for p in out.iterdir() if p.name.startswith(".")]  # no temporary files left
@@ -71,12 +98,20 @@ def _bad_scenario(tmp_path, old, new):
 BAD_SCENARIOS = [
     ("unknown key", "duration_s = 20.0", "duration_s = 20.0\nduraton = 3", "duraton"),
     ("negative duration", "duration_s = 20.0", "duration_s = -1.0", "duration_s"),
-    ("wrong type", "enabled = true\nposition", "enabled = \"yes\"\nposition", "noise.enabled"),
+    ("wrong type", "enabled = true\nposition", 'enabled = "yes"\nposition', "noise.enabled"),
     ("bad law", 'law = "pd"', 'law = "pid"', "controller.law"),
-    ("waypoint length", "waypoints = [[0.0, 0.5, 0.5, -0.8, 0.0]]", "waypoints = [[0.0, 0.5, 0.5]]",
-     "reference.waypoints[0]"),
-    ("waypoint under ground", "waypoints = [[0.0, 0.5, 0.5, -0.8, 0.0]]", "waypoints = [[0.0, 0.5, 0.5, 3.0, 0.0]]",
-     "reference.waypoints[0]"),
+    (
+        "waypoint length",
+        "waypoints = [[0.0, 0.5, 0.5, -0.8, 0.0]]",
+        "waypoints = [[0.0, 0.5, 0.5]]",
+        "reference.waypoints[0]",
+    ),
+    (
+        "waypoint under ground",
+        "waypoints = [[0.0, 0.5, 0.5, -0.8, 0.0]]",
+        "waypoints = [[0.0, 0.5, 0.5, 3.0, 0.0]]",
+        "reference.waypoints[0]",
+    ),
     ("NaN variance", "position_variance_m2 = 0.01", "position_variance_m2 = nan", "noise.position_variance_m2"),
     ("rate not dividing", "[noise]", "[rates]\nattitude_hz = 300.0\n\n[noise]", "rates.attitude_hz"),
 ]
@@ -95,15 +130,18 @@ def test_bad_scenario_file_exits_2_with_one_line_and_writes_nothing(tmp_path, ca
     assert not out.exists()
 
 
-@pytest.mark.parametrize("args, fragment", [
-    (["run", "no-such-scenario"], "unknown scenario"),
-    (["run", "hover", "--vehicle", "no-such-vehicle"], "unknown vehicle"),
-    (["run", "hover", "--vehicle", "missing.toml"], "file not found"),
-    (["run", "hover", "--seed", "-3"], "seed"),
-    (["run", "hover", "--controller", "pid"], "invalid choice"),
-    (["scenarios", "show", "nope"], "unknown scenario"),
-    (["gains", "lqr", "--vehicle", "nope"], "unknown vehicle"),
-])
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["run", "no-such-scenario"], "unknown scenario"),
+        (["run", "hover", "--vehicle", "no-such-vehicle"], "unknown vehicle"),
+        (["run", "hover", "--vehicle", "missing.toml"], "file not found"),
+        (["run", "hover", "--seed", "-3"], "seed"),
+        (["run", "hover", "--controller", "pid"], "invalid choice"),
+        (["scenarios", "show", "nope"], "unknown scenario"),
+        (["gains", "lqr", "--vehicle", "nope"], "unknown vehicle"),
+    ],
+)
 def test_bad_arguments_exit_2_with_one_line(tmp_path, args, fragment):
     res = run_cli(*args, cwd=tmp_path)
     assert res.returncode == 2
@@ -116,8 +154,15 @@ def test_reproduce_writes_report_and_figures(tmp_path):
     out = tmp_path / "rep"
     res = run_cli("reproduce", "--out", str(out))
     assert res.returncode == 0, res.stderr
-    for name in ("report.md", "metrics.json", "fig3_point_to_point.png", "fig4_position.png", "fig4_attitude.png",
-                 "fig5_controls.png", "fig6_path3d.png"):
+    for name in (
+        "report.md",
+        "metrics.json",
+        "fig3_point_to_point.png",
+        "fig4_position.png",
+        "fig4_attitude.png",
+        "fig5_controls.png",
+        "fig6_path3d.png",
+    ):
         assert (out / name).stat().st_size > 0, name
     report = (out / "report.md").read_text()
     assert "Agreement to 4 decimals: **yes**" in report

@@ -1,5 +1,6 @@
 """Controller design: the paper's K_c, LQR against closed forms, Bryson's rule, equivalent gains, and the
 linearised model (9) against a numerical linearisation of the nonlinear C model."""
+
 import math
 
 import numpy as np
@@ -56,7 +57,7 @@ def test_hover_model_matches_numerical_linearisation_of_the_c_model(vehicle):
     def accel(euler, U_delta):
         # speeds realising U = U_hover + delta exactly (least-norm squared-speed change)
         dw = np.linalg.lstsq(E_U, U_delta, rcond=None)[0]
-        W = np.sqrt(W0 ** 2 + dw)
+        W = np.sqrt(W0**2 + dw)
         x = model.body_state((0, 0, -5), (0, 0, 0), euler)
         xd = model.state_derivative(vehicle, x, W)
         return np.concatenate([xd[3:6], xd[10:13]])
@@ -90,16 +91,23 @@ def test_equivalent_gains_make_pd_and_lyapunov_identical(vehicle, rng):
         np.testing.assert_allclose(u_ly, u_pd, rtol=1e-5, atol=1e-6)
         # LQR: u = -K x with x from Euler angles and Euler-angle rates (section III's kinematics).
         phi, th = eul[0], eul[1]
-        T = np.array([[1, np.sin(phi) * np.tan(th), np.cos(phi) * np.tan(th)],
-                      [0, np.cos(phi), -np.sin(phi)],
-                      [0, np.sin(phi) / np.cos(th), np.cos(phi) / np.cos(th)]])
+        T = np.array(
+            [
+                [1, np.sin(phi) * np.tan(th), np.cos(phi) * np.tan(th)],
+                [0, np.cos(phi), -np.sin(phi)],
+                [0, np.sin(phi) / np.cos(th), np.cos(phi) / np.cos(th)],
+            ]
+        )
         rates = T @ w
         err = eul - des
         x = np.array([err[0], rates[0], err[1], rates[1], err[2], rates[2]])
         np.testing.assert_allclose(lq.attitude_law(des, eul, w), -np.array(g.lqr_K) @ x, rtol=1e-5, atol=1e-5)
     level = (0.0, 0.0, 0.0)
-    np.testing.assert_allclose(lq.attitude_law((0.1, -0.1, 0.2), level, (0.3, 0.2, 0.1)),
-                               pd.attitude_law((0.1, -0.1, 0.2), level, (0.3, 0.2, 0.1)), rtol=1e-6)
+    np.testing.assert_allclose(
+        lq.attitude_law((0.1, -0.1, 0.2), level, (0.3, 0.2, 0.1)),
+        pd.attitude_law((0.1, -0.1, 0.2), level, (0.3, 0.2, 0.1)),
+        rtol=1e-6,
+    )
 
 
 def test_attitude_laws_have_stabilising_signs(vehicle):
@@ -115,8 +123,8 @@ def test_attitude_laws_have_stabilising_signs(vehicle):
 def test_printed_altitude_laws_are_unstable_and_corrected_ones_stable():
     """Errata E3/E4: the printed laws put a pole in the right half plane; the implemented ones do not."""
     kp, kd = design.DEFAULT_POS_KP[2], design.DEFAULT_POS_KD[2]
-    printed = np.roots([1.0, -kd, -kp])        # e'' = kd e' + kp e  (eq. 8 as printed, e = z_d - z)
-    printed_lyap = np.roots([1.0, -kd, kp])    # x6' = -k3 x5 + k6 x6 (eq. 12 as printed)
+    printed = np.roots([1.0, -kd, -kp])  # e'' = kd e' + kp e  (eq. 8 as printed, e = z_d - z)
+    printed_lyap = np.roots([1.0, -kd, kp])  # x6' = -k3 x5 + k6 x6 (eq. 12 as printed)
     corrected = np.roots([1.0, kd, kp])
     assert printed.real.max() > 0 and printed_lyap.real.max() > 0
     assert corrected.real.max() < 0

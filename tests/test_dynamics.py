@@ -1,9 +1,10 @@
 """Rigid-body dynamics, integrator and ground: oracles, invariants and closed-form solutions."""
+
 import numpy as np
 import pytest
+from oracle import paper_force_B, paper_torque_B, r_rot
 
 from omnicopter import model
-from oracle import paper_force_B, paper_torque_B, r_rot
 
 AIRBORNE = (0.0, 0.0, -10.0)
 
@@ -77,6 +78,7 @@ def test_torque_free_body_conserves_momentum_and_energy(vehicle):
 def _axisymmetric_error(dt):
     """Torque-free axisymmetric body (Ixx = Iyy): omega_xy rotates at (Izz - Ixx)/Ixx * wz, exactly."""
     from omnicopter import load_vehicle
+
     v = load_vehicle("stevens2012").replace(inertia_kg_m2=(0.08, 0.08, 0.15))
     w0 = np.array([1.0, 0.0, 4.0])
     T = 2.0
@@ -110,24 +112,25 @@ def test_ground_catches_a_drop_and_the_vehicle_rests_level(vehicle):
     assert plant.body[2] > 0.0
     plant.run(1e-3, 4000)
     assert plant.body[2] == pytest.approx(vehicle.weight_n / vehicle.gear_stiffness_n_m, rel=1e-3)
-    np.testing.assert_allclose(plant.body[3:6], 0.0, atol=1e-6)   # friction stopped the slide
+    np.testing.assert_allclose(plant.body[3:6], 0.0, atol=1e-6)  # friction stopped the slide
     np.testing.assert_allclose(model.quat_to_euler(plant.body[6:10])[:2], 0.0, atol=1e-4)
 
 
 def test_take_off_from_the_ground(vehicle):
     W = model.hover_rotor_speeds(vehicle) * np.sqrt(1.2)
-    plant = model.Plant(vehicle, model.body_state((0.0, 0.0, vehicle.weight_n / vehicle.gear_stiffness_n_m)),
-                        rotor_speeds=W)
+    plant = model.Plant(
+        vehicle, model.body_state((0.0, 0.0, vehicle.weight_n / vehicle.gear_stiffness_n_m)), rotor_speeds=W
+    )
     plant.run(1e-3, 1000)
     assert plant.body[2] < -0.5 * 0.2 * 9.81 * 0.5  # climbing at about 0.2 g
 
 
 def test_rotor_lag_and_saturation(vehicle):
     plant = model.Plant(vehicle, model.body_state((0, 0, -100)))
-    plant.command([1e4, 300, 0, 0, 0])          # rotor 1 far above its limit
+    plant.command([1e4, 300, 0, 0, 0])  # rotor 1 far above its limit
     tau = vehicle.central_time_constant_s
     plant.run(1e-4, int(round(tau / 1e-4)))
-    omega = plant.state[model.X_ROTOR:model.X_ROTOR + 5]
+    omega = plant.state[model.X_ROTOR : model.X_ROTOR + 5]
     assert omega[0] == pytest.approx(vehicle.central_speed_max_rad_s * (1 - np.exp(-1)), rel=1e-6)
     assert omega[1] == pytest.approx(300 * (1 - np.exp(-1)), rel=1e-6)
 
@@ -135,7 +138,7 @@ def test_rotor_lag_and_saturation(vehicle):
 def test_servo_rate_limit_and_fixed_angle(vehicle):
     plant = model.Plant(vehicle, model.body_state((0, 0, -100)))
     plant.run(1e-3, 100)
-    np.testing.assert_array_equal(plant.state[model.X_FAN:], model.FANS_VERTICAL_RAD)
+    np.testing.assert_array_equal(plant.state[model.X_FAN :], model.FANS_VERTICAL_RAD)
     plant.command(np.zeros(5), [np.radians(30), np.pi / 2, np.pi / 2])
     plant.run(1e-3, 10)
     rate = np.radians(vehicle.servo_rate_max_deg_s)

@@ -1,5 +1,6 @@
 """Design -> firmware -> chip: the generated parameter block, float32 against float64 flight code, the host
 and AVR builds of core/fc against the simulator's, and the cycle budget on the ATmega2560."""
+
 import json
 import os
 import shutil
@@ -21,11 +22,14 @@ def test_committed_parameter_block_is_current(tmp_path, capsys):
     out = tmp_path / "p.h"
     assert main(["export-gains", "--out", str(out)]) == 0
     committed = (ROOT / "firmware" / "generated" / "oc_params_generated.h").read_text()
-    assert out.read_text() == committed, "regenerate: omnicopter export-gains --out firmware/generated/oc_params_generated.h"
+    assert out.read_text() == committed, (
+        "regenerate: omnicopter export-gains --out firmware/generated/oc_params_generated.h"
+    )
 
 
 def test_exported_header_holds_the_simulated_numbers(tmp_path):
     from omnicopter import load_scenario
+
     fc = load_scenario("hover").flight_controller("stevens2012", "lqr")
     out = tmp_path / "p.h"
     assert main(["export-gains", "--controller", "lqr", "--out", str(out)]) == 0
@@ -56,8 +60,12 @@ def firmware(tmp_path_factory):
             pytest.fail(f"CI must have the firmware toolchains (.ci/run installs them); missing: {missing}")
         pytest.skip(f"firmware toolchains not installed: {missing}")
     build = tmp_path_factory.mktemp("firmware")
-    res = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "firmware_cycles.py"), "--json", "--build",
-                          str(build)], capture_output=True, text=True, timeout=900)
+    res = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "firmware_cycles.py"), "--json", "--build", str(build)],
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
     assert res.stdout, res.stderr
     return json.loads(res.stdout.strip().splitlines()[-1]), res.returncode
 

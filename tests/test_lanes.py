@@ -1,11 +1,12 @@
 """The SIMD lanes' disturbance sines (carried by angle addition, re-anchored every OC_LANES_REANCHOR steps)
 against the exact sines of oc_disturbance_eval at every RK4 stage time."""
+
 import math
 
 import numpy as np
+from omnicopter._core import ffi, lib
 
 from omnicopter import load_scenario
-from omnicopter._core import ffi, lib
 from omnicopter.simulate import _disturbance
 
 
@@ -21,7 +22,7 @@ def test_lane_disturbances_follow_the_exact_sines():
                 c.phase_rad[ch][k] += 0.7 * lane
         shifted.append(c)
         lib.oc_lanes_disturbance_set(ld, lane, c)
-    dist = ffi.new("double[3][6][%d]" % lanes)
+    dist = ffi.new(f"double[3][6][{lanes}]")
     d1, d2 = ffi.new("double[3]"), ffi.new("double[3]")
     h, worst, amp = 1e-3, 0.0, max(abs(d.amplitude[ch][k]) for ch in range(6) for k in range(2))
     assert amp > 0
@@ -34,7 +35,7 @@ def test_lane_disturbances_follow_the_exact_sines():
                 lib.oc_disturbance_eval(shifted[lane], t, d1, d2)
                 exact = list(d1) + list(d2)
                 got = [dist[s][ch][lane] for ch in range(6)]
-                worst = max(worst, max(abs(a - b) for a, b in zip(got, exact)))
+                worst = max(worst, max(abs(a - b) for a, b in zip(got, exact, strict=True)))
     assert worst < 1e-12 * amp  # measured: 1.1e-13 of the amplitude over 5 s
     assert not math.isnan(worst)
 
@@ -45,8 +46,8 @@ def test_one_lane_gives_the_bits_of_eight():
     for lane in range(lib.OC_LANES):
         lib.oc_lanes_disturbance_set(one, lane, d)
         lib.oc_lanes_disturbance_set(eight, lane, d)
-    a = ffi.new("double[3][6][%d]" % lib.OC_LANES)
-    b = ffi.new("double[3][6][%d]" % lib.OC_LANES)
+    a = ffi.new(f"double[3][6][{lib.OC_LANES}]")
+    b = ffi.new(f"double[3][6][{lib.OC_LANES}]")
     for step in range(3000):
         lib.oc_lanes_disturbance_step(one, step, 1e-3, a, 1)
         lib.oc_lanes_disturbance_step(eight, step, 1e-3, b, lib.OC_LANES)

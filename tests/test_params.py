@@ -1,4 +1,5 @@
 """Vehicle files: the built-in prototype and every kind of bad file."""
+
 import math
 import tomllib
 from importlib import resources
@@ -24,7 +25,7 @@ def test_builtin_inertia_reproduces_paper_lqr_table(vehicle):
     l = vehicle.arm_length_m
     Ixx, Iyy, Izz = vehicle.inertia_kg_m2
     expected = [(10.0, 2.9846), (10.0, 3.1560), (10.0, 1.7550)]
-    for b, (kp, kd) in zip((l * math.cos(math.pi / 6) / Ixx, l / Iyy, 1 / Izz), expected):
+    for b, (kp, kd) in zip((l * math.cos(math.pi / 6) / Ixx, l / Iyy, 1 / Izz), expected, strict=True):
         A = np.array([[0.0, 1.0], [0.0, 0.0]])
         B = np.array([[0.0], [b]])
         P = scipy.linalg.solve_continuous_are(A, B, np.diag([1.0, 0.001]), np.array([[0.01]]))
@@ -58,31 +59,68 @@ def _edit(text, old, new):
 
 BAD = [
     ("missing field", lambda t: _edit(t, "mass_kg = 1.00641\n", ""), "body.mass_kg", "missing field"),
-    ("missing section", lambda t: t[:t.index("\n[landing_gear]")] + t[t.index("\n[sources]"):],
-     "landing_gear", "missing section"),
+    (
+        "missing section",
+        lambda t: t[: t.index("\n[landing_gear]")] + t[t.index("\n[sources]") :],
+        "landing_gear",
+        "missing section",
+    ),
     ("wrong type", lambda t: _edit(t, "mass_kg = 1.00641", 'mass_kg = "heavy"'), "body.mass_kg", "expected a number"),
-    ("bool for number", lambda t: _edit(t, "arm_length_m = 0.20", "arm_length_m = true"), "geometry.arm_length_m",
-     "expected a number"),
-    ("unknown key", lambda t: _edit(t, "mass_kg = 1.00641", "mass_kg = 1.00641\nmas_kg = 1.0"), "body.mas_kg",
-     "unknown key"),
+    (
+        "bool for number",
+        lambda t: _edit(t, "arm_length_m = 0.20", "arm_length_m = true"),
+        "geometry.arm_length_m",
+        "expected a number",
+    ),
+    (
+        "unknown key",
+        lambda t: _edit(t, "mass_kg = 1.00641", "mass_kg = 1.00641\nmas_kg = 1.0"),
+        "body.mas_kg",
+        "unknown key",
+    ),
     ("unknown section", lambda t: t + "\n[extras]\nx = 1\n", "extras", "unknown key"),
     ("zero mass", lambda t: _edit(t, "mass_kg = 1.00641", "mass_kg = 0.0"), "body.mass_kg", "> 0"),
     ("negative mass", lambda t: _edit(t, "mass_kg = 1.00641", "mass_kg = -1.0"), "body.mass_kg", "> 0"),
     ("NaN", lambda t: _edit(t, "mass_kg = 1.00641", "mass_kg = nan"), "body.mass_kg", "finite"),
     ("inf", lambda t: _edit(t, "arm_length_m = 0.20", "arm_length_m = inf"), "geometry.arm_length_m", "finite"),
-    ("non-positive inertia", lambda t: _edit(t, "[0.076278, 0.098603, 0.14900]", "[0.076278, -0.1, 0.14900]"),
-     "body.inertia_kg_m2[1]", "> 0"),
-    ("inertia triangle", lambda t: _edit(t, "[0.076278, 0.098603, 0.14900]", "[0.05, 0.06, 0.14900]"),
-     "body.inertia_kg_m2", "Ixx + Iyy >= Izz"),
-    ("inertia triangle permuted", lambda t: _edit(t, "[0.076278, 0.098603, 0.14900]", "[0.3, 0.098603, 0.14900]"),
-     "body.inertia_kg_m2", "Iyy + Izz >= Ixx"),
-    ("inertia wrong length", lambda t: _edit(t, "[0.076278, 0.098603, 0.14900]", "[0.076278, 0.098603]"),
-     "body.inertia_kg_m2", "list of 3"),
-    ("speed limits out of order", lambda t: _edit(t, "speed_min_rad_s = 0.0\nspeed_max_rad_s = 731.0",
-                                                  "speed_min_rad_s = 800.0\nspeed_max_rad_s = 731.0"),
-     "central_rotors.speed_min_rad_s", "not below"),
-    ("angle limits out of order", lambda t: _edit(t, "angle_min_deg = 30.0", "angle_min_deg = 160.0"),
-     "fan_servos.angle_min_deg", "not below"),
+    (
+        "non-positive inertia",
+        lambda t: _edit(t, "[0.076278, 0.098603, 0.14900]", "[0.076278, -0.1, 0.14900]"),
+        "body.inertia_kg_m2[1]",
+        "> 0",
+    ),
+    (
+        "inertia triangle",
+        lambda t: _edit(t, "[0.076278, 0.098603, 0.14900]", "[0.05, 0.06, 0.14900]"),
+        "body.inertia_kg_m2",
+        "Ixx + Iyy >= Izz",
+    ),
+    (
+        "inertia triangle permuted",
+        lambda t: _edit(t, "[0.076278, 0.098603, 0.14900]", "[0.3, 0.098603, 0.14900]"),
+        "body.inertia_kg_m2",
+        "Iyy + Izz >= Ixx",
+    ),
+    (
+        "inertia wrong length",
+        lambda t: _edit(t, "[0.076278, 0.098603, 0.14900]", "[0.076278, 0.098603]"),
+        "body.inertia_kg_m2",
+        "list of 3",
+    ),
+    (
+        "speed limits out of order",
+        lambda t: _edit(
+            t, "speed_min_rad_s = 0.0\nspeed_max_rad_s = 731.0", "speed_min_rad_s = 800.0\nspeed_max_rad_s = 731.0"
+        ),
+        "central_rotors.speed_min_rad_s",
+        "not below",
+    ),
+    (
+        "angle limits out of order",
+        lambda t: _edit(t, "angle_min_deg = 30.0", "angle_min_deg = 160.0"),
+        "fan_servos.angle_min_deg",
+        "not below",
+    ),
     ("spin not a sign", lambda t: _edit(t, "spin = [1, -1]", "spin = [1, 0]"), "central_rotors.spin[1]", "one of"),
     ("bad source key", lambda t: t + '"body.nothing" = "x"\n', "sources.body.nothing", "must name a field"),
     ("not TOML", lambda t: t + "\nthis is = = not toml\n", "", "not valid TOML"),

@@ -1,14 +1,14 @@
 """The simulator's normal generator (core/sim/oc_rng.c, 128-layer ziggurat): its committed table is what the
 generator script writes, and its draws are standard normal (Kolmogorov-Smirnov, the tail beyond the base
 strip's edge, moments), with one fixed seed so that the test is deterministic."""
+
 import math
 import sys
 from pathlib import Path
 
 import numpy as np
-from scipy import stats
-
 from omnicopter._core import ffi, lib
+from scipy import stats
 
 ROOT = Path(__file__).resolve().parent.parent
 

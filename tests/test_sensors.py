@@ -1,9 +1,10 @@
 """IMU model, attitude estimator, motor commands and the ESC/battery model."""
+
 import numpy as np
 import pytest
+from omnicopter._core import ffi, lib
 
 from omnicopter import load_scenario, model, simulate
-from omnicopter._core import ffi, lib
 from omnicopter.controllers import FlightController
 
 
@@ -11,10 +12,10 @@ def test_accelerometer_reads_specific_force_at_rest(vehicle):
     """Hovering (v' = 0) level: f_B = R^T (0 - g e3) = (0, 0, -g), plus the vehicle file's bias."""
     x = np.zeros(model.NX_PLANT)
     x[:13] = model.body_state((0, 0, -1))
-    x[model.X_ROTOR:model.X_ROTOR + 5] = model.hover_rotor_speeds(vehicle)
-    x[model.X_FAN:] = np.pi / 2
+    x[model.X_ROTOR : model.X_ROTOR + 5] = model.hover_rotor_speeds(vehicle)
+    x[model.X_FAN :] = np.pi / 2
     xdot = np.zeros(model.NX_PLANT)
-    xdot[:13] = model.state_derivative(vehicle, x[:13], x[model.X_ROTOR:model.X_ROTOR + 5])
+    xdot[:13] = model.state_derivative(vehicle, x[:13], x[model.X_ROTOR : model.X_ROTOR + 5])
     p = ffi.new("oc_vehicle_params *", vehicle.c_params[0])
     p.imu_gyro_noise_rad_s_rthz = p.imu_accel_noise_m_s2_rthz = p.imu_heading_noise_rad = 0.0
     p.imu_gyro_bias_walk_rad_s_rts = p.imu_accel_bias_walk_m_s2_rts = 0.0
@@ -22,8 +23,9 @@ def test_accelerometer_reads_specific_force_at_rest(vehicle):
     lib.oc_imu_reset(p, s)
     lib.oc_rng_seed(rng, 1)
     lib.oc_imu_sample_state(p, s, rng, ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", xdot), 0.004, out)
-    np.testing.assert_allclose(list(out.accel_B), np.array([0, 0, -vehicle.gravity_m_s2]) + vehicle.imu_accel_bias_m_s2,
-                               atol=1e-9)
+    np.testing.assert_allclose(
+        list(out.accel_B), np.array([0, 0, -vehicle.gravity_m_s2]) + vehicle.imu_accel_bias_m_s2, atol=1e-9
+    )
     np.testing.assert_allclose(list(out.gyro_B), vehicle.imu_gyro_bias_rad_s, atol=1e-12)
 
 
@@ -60,6 +62,7 @@ def test_estimator_tracks_the_attitude_in_flight():
 
 def test_estimator_learns_a_gyro_bias():
     from omnicopter import load_vehicle
+
     v = load_vehicle("stevens2012").replace(imu_gyro_bias_rad_s=(0.05, -0.04, 0.0))
     fc = FlightController.create(v)
     est = ffi.addressof(fc.c_params, "est")

@@ -6,6 +6,7 @@ commanded to hover (level, thrust = weight), 1 kHz dynamics. Its state (position
 with the jax/mujoco-mjx versions PyPI served here, so it is not used. The JIT compilation is excluded (a
 warm-up call first). Prints one JSON line per N.
 """
+
 import json
 import sys
 import time
@@ -35,5 +36,16 @@ for n in sizes:
     jax.block_until_ready(sim.data.states.pos)
     wall = time.perf_counter() - t0
     pos = np.asarray(sim.data.states.pos)[0, 0]
-    print(json.dumps({"peer": "crazyflow", "n": n, "steps": steps, "wall_s": wall,
-                      "vehicle_steps_per_s": n * steps / wall, "final_position": pos.tolist()}), flush=True)
+    print(
+        json.dumps(
+            {
+                "peer": "crazyflow",
+                "n": n,
+                "steps": steps,
+                "wall_s": wall,
+                "vehicle_steps_per_s": n * steps / wall,
+                "final_position": pos.tolist(),
+            }
+        ),
+        flush=True,
+    )

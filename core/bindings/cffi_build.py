@@ -4,6 +4,7 @@ The declarations handed to cffi are read from the core's own headers, so the ext
 disagree with the C sources about a struct layout or a signature: preprocessor lines are dropped except
 integer ``#define`` constants, which cffi exposes as module constants.
 """
+
 import pathlib
 import re
 
@@ -46,8 +47,6 @@ def _declarations(text: str) -> str:
             continue
         lines.append(line)
     return "\n".join(lines)
-
-
 
 
 def make_builder(module: str, real: str, defines: list[tuple[str, str | None]]) -> FFI:

@@ -2,9 +2,11 @@
 
 Frozen dataclasses hold them beside their fields in ``__dict__``, as ``functools.cached_property`` does.
 """
+
 from __future__ import annotations
 
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 
 def per_core(obj: Any, name: str, core, build: Callable[[], Any]) -> Any:
@@ -28,12 +30,14 @@ class CoreStructs:
     def c_params(self):
         """The parameter struct in the package's core (single-precision flight code)."""
         from . import _core
+
         return self.c_params_in(_core)
 
     @property
     def c_cache(self):
         """The cache computed from :attr:`c_params` by the core."""
         from . import _core
+
         return self.c_cache_in(_core)
 
     def c_params_in(self, core):
@@ -46,6 +50,7 @@ class CoreStructs:
             if getattr(core.lib, self._CACHE_INIT)(self.c_params_in(core), c) != 0:
                 raise self._cache_error()
             return c
+
         return per_core(self, "c_cache", core, build)
 
     def _build_c_params(self, ffi):  # pragma: no cover - abstract

@@ -5,6 +5,7 @@ Validation refuses unknown sections and keys, missing required fields, wrong typ
 and values outside each field's range, always with an :class:`~omnicopter.errors.InputFileError` naming
 the file, the dotted field and the allowed range.
 """
+
 from __future__ import annotations
 
 import math
@@ -23,14 +24,15 @@ class Field:
     """One field of an input file.
 
     ``kind`` is ``"float"``, ``"int"``, ``"bool"``, ``"str"``, ``"float[n]"`` or ``"int[n]"`` (a list
-    of exactly n values) or ``"float[]"`` (any non-empty length). Bounds apply to every element.
+    of exactly n values) or ``"float[]"`` (any non-empty length). A bound applies to every element, or, given
+    as a tuple of n bounds, element by element (``initial.position_m``: only z is bounded by the ground).
     """
 
     kind: str
     unit: str = ""
     doc: str = ""
-    min: float | None = None
-    max: float | None = None
+    min: float | tuple[float, ...] | None = None
+    max: float | tuple[float, ...] | None = None
     min_open: bool = False
     max_open: bool = False
     choices: tuple | None = None
@@ -40,17 +42,36 @@ class Field:
     def required(self) -> bool:
         return self.default is _MISSING
 
+    def element(self, i: int) -> Field:
+        """The field of element i of a list (its own bounds when they are given per element)."""
+        lo = self.min[i] if isinstance(self.min, tuple) else self.min
+        hi = self.max[i] if isinstance(self.max, tuple) else self.max
+        return Field(
+            self.kind.partition("[")[0], self.unit, self.doc, lo, hi, self.min_open, self.max_open, self.choices
+        )
+
     def allowed(self) -> str:
+        if isinstance(self.min, tuple) or isinstance(self.max, tuple):
+            n_elems = len(self.min) if isinstance(self.min, tuple) else len(self.max)  # type: ignore[arg-type]
+            parts = [self.element(i).allowed().removeprefix("a number ").split(" [")[0] for i in range(n_elems)]
+            return (
+                f"a list of {n_elems} numbers: "
+                + "; ".join(f"[{i}] {p}" for i, p in enumerate(parts))
+                + (f" [{self.unit}]" if self.unit else "")
+            )
         if self.choices is not None:
             return "one of " + ", ".join(repr(c) for c in self.choices)
+        if self.kind.startswith("float[]["):
+            row = self.kind[len("float[][") : -1]
+            return f"a list of rows of {row} numbers" + (f" [{self.unit}]" if self.unit else "")
         base, _, count = self.kind.partition("[")
         lo = "" if self.min is None else f"{'>' if self.min_open else '>='} {self.min:g}"
         hi = "" if self.max is None else f"{'<' if self.max_open else '<='} {self.max:g}"
         rng = " and ".join(s for s in (lo, hi) if s)
         what = {"float": "a number", "int": "an integer", "bool": "true or false", "str": "a string"}[base]
         if count:
-            n = count.rstrip("]")
-            what = f"a list of {n + ' ' if n else ''}{'numbers' if base == 'float' else base + 's'}"
+            size = count.rstrip("]")
+            what = f"a list of {size + ' ' if size else ''}{'numbers' if base == 'float' else base + 's'}"
         if rng:
             what += f" {rng}"
         return what + (f" [{self.unit}]" if self.unit else "")
@@ -75,9 +96,11 @@ def _check_scalar(value, f: Field, base: str, file: str, path: str):
         raise InputFileError(file, path, f"{value} is not a finite number", f.allowed())
     if f.choices is not None and value not in f.choices:
         raise InputFileError(file, path, f"{value!r} is not allowed", f.allowed())
-    if f.min is not None and (value < f.min or (f.min_open and value == f.min)):
+    lo, hi = f.min, f.max  # scalars here: a list's field passes each element's own (Field.element)
+    assert not isinstance(lo, tuple) and not isinstance(hi, tuple), "per-element bounds reach a scalar check"
+    if lo is not None and (value < lo or (f.min_open and value == lo)):
         raise InputFileError(file, path, f"{value!r} is out of range", f.allowed())
-    if f.max is not None and (value > f.max or (f.max_open and value == f.max)):
+    if hi is not None and (value > hi or (f.max_open and value == hi)):
         raise InputFileError(file, path, f"{value!r} is out of range", f.allowed())
     return float(value) if base == "float" else value
 
@@ -86,7 +109,7 @@ def check_value(value, f: Field, file: str, path: str):
     """Validate one value against its field; returns it normalised (floats as float, lists as tuples)."""
     if f.kind.startswith("float[]["):
         # A table: a list of rows, each a list of a fixed count of numbers.
-        row = Field(f.kind[len("float[]"):].join(("float", "")), f.unit, f.doc, f.min, f.max, f.min_open, f.max_open)
+        row = Field(f.kind[len("float[]") :].join(("float", "")), f.unit, f.doc, f.min, f.max, f.min_open, f.max_open)
         if not isinstance(value, list):
             raise InputFileError(file, path, f"expected a list of rows, got {value!r}", f.doc or row.allowed())
         return tuple(check_value(r, row, file, f"{path}[{i}]") for i, r in enumerate(value))
@@ -96,7 +119,7 @@ def check_value(value, f: Field, file: str, path: str):
     n = count.rstrip("]")
     if not isinstance(value, list) or (n and len(value) != int(n)) or not value:
         raise InputFileError(file, path, f"expected {f.allowed().split(' [')[0]}, got {value!r}", f.allowed())
-    return tuple(_check_scalar(v, f, base, file, f"{path}[{i}]") for i, v in enumerate(value))
+    return tuple(_check_scalar(v, f.element(i), base, file, f"{path}[{i}]") for i, v in enumerate(value))
 
 
 def load_toml(path: Path, display: str) -> dict:
@@ -112,8 +135,9 @@ def load_toml(path: Path, display: str) -> dict:
         raise InputFileError(display, "", f"is not valid TOML ({exc})") from None
 
 
-def validate(data: dict, schema: dict[str, dict[str, Field]], file: str,
-             free_sections: tuple[str, ...] = ()) -> dict[str, dict[str, Any]]:
+def validate(
+    data: dict, schema: dict[str, dict[str, Field]], file: str, free_sections: tuple[str, ...] = ()
+) -> dict[str, dict[str, Any]]:
     """Validate a parsed TOML document against ``schema``.
 
     Returns ``{section: {field: value}}`` with defaults filled in. Sections named in ``free_sections``
@@ -170,3 +194,53 @@ def load_named(name_or_path, kind: str, package: str, folder: str, builtins: lis
         with resources.as_file(resources.files(package).joinpath(folder, text + ".toml")) as builtin:
             return from_dict(load_toml(builtin, text), text)
     return from_dict(load_toml(path, text), text)
+
+
+def _toml_value(value) -> str:
+    """A validated value as TOML (strings, booleans, numbers, lists and lists of rows: all a schema holds)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def _comment(f: Field) -> str:
+    parts = [f.doc] if f.doc else []
+    parts.append(f.allowed())
+    if not f.required:
+        parts.append("default: " + ("none (see docs)" if f.default is None else _toml_value(f.default)))
+    return "; ".join(parts)
+
+
+def annotated_toml(values: dict[str, dict[str, Any]], schema: dict[str, dict[str, Field]], header: str = "") -> str:
+    """The TOML text of validated ``values`` with every field of ``schema``, each with its meaning, unit,
+    allowed range and default as a comment; fields without a value (``None``) are written commented out."""
+    lines = [f"# {line}" if line else "#" for line in header.splitlines()]
+    for section, fields in schema.items():
+        if section:
+            lines += ["", f"[{section}]"]
+        for key, f in fields.items():
+            value = values.get(section, {}).get(key)
+            lines.append(f"# {_comment(f)}")
+            lines.append(f"{key} = {_toml_value(value)}" if value is not None else f"# {key} = ...")
+    return "\n".join(lines).lstrip("\n") + "\n"
+
+
+def reference_markdown(schema: dict[str, dict[str, Field]], title: str, intro: str) -> str:
+    """A Markdown reference of a schema: one table per section, every field with its type, unit, range,
+    default and meaning (docs/scenario-file.md and docs/vehicle-file.md are generated by this)."""
+    out = [f"# {title}", "", intro, ""]
+    for section, fields in schema.items():
+        out += [f"## {'[' + section + ']' if section else 'Top level'}", ""]
+        out += ["| field | allowed | default | meaning |", "|---|---|---|---|"]
+        for key, f in fields.items():
+            default = "required" if f.required else ("—" if f.default is None else f"`{_toml_value(f.default)}`")
+            doc, allowed = f.doc.replace("|", r"\|"), f.allowed().replace("|", r"\|")
+            out.append(f"| `{key}` | {allowed} | {default} | {doc} |")
+        out.append("")
+    return "\n".join(out)

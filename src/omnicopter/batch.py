@@ -6,6 +6,7 @@ only when asked (``log_every``), so that 100,000 runs of 20 s fit in memory. Eac
 :func:`omnicopter.simulate` (a batch of one is the single run, bit for bit), and the results do not depend
 on the number of threads.
 """
+
 from __future__ import annotations
 
 import math
@@ -27,23 +28,30 @@ from .simulate import METRIC_NAMES, initial_state, run_config
 
 #: Perturbable quantities: name -> column of the C factor table (core/sim/oc_batch.h).
 PERTURBABLE = {
-    "mass": lib.OC_PERTURB_MASS, "inertia_xx": lib.OC_PERTURB_IXX, "inertia_yy": lib.OC_PERTURB_IYY,
-    "inertia_zz": lib.OC_PERTURB_IZZ, "thrust_coefficient_central": lib.OC_PERTURB_KF_CENTRAL,
-    "thrust_coefficient_fan": lib.OC_PERTURB_KF_FAN, "moment_coefficient_central": lib.OC_PERTURB_KM_CENTRAL,
+    "mass": lib.OC_PERTURB_MASS,
+    "inertia_xx": lib.OC_PERTURB_IXX,
+    "inertia_yy": lib.OC_PERTURB_IYY,
+    "inertia_zz": lib.OC_PERTURB_IZZ,
+    "thrust_coefficient_central": lib.OC_PERTURB_KF_CENTRAL,
+    "thrust_coefficient_fan": lib.OC_PERTURB_KF_FAN,
+    "moment_coefficient_central": lib.OC_PERTURB_KM_CENTRAL,
     "motor_time_constant": lib.OC_PERTURB_MOTOR_TAU,
 }
 #: Not vehicle parameters, but drawn the same way: the noise level and the disturbance phase.
 EXTRA = ("sensor_noise", "disturbance_phase")
 _DIST = Field("str", "", "distribution of the multiplicative factor", choices=("normal", "uniform"))
-PERTURB_SCHEMA = {name: {"distribution": _DIST,
-                         "std": Field("float", "", "normal: standard deviation of the factor around 1", min=0.0,
-                                      max=0.5, default=0.0),
-                         "half_range": Field("float", "", "uniform: factor in [1 - h, 1 + h]", min=0.0, max=0.9,
-                                             default=0.0)}
-                  for name in (*PERTURBABLE, "sensor_noise")}
+PERTURB_SCHEMA = {
+    name: {
+        "distribution": _DIST,
+        "std": Field("float", "", "normal: standard deviation of the factor around 1", min=0.0, max=0.5, default=0.0),
+        "half_range": Field("float", "", "uniform: factor in [1 - h, 1 + h]", min=0.0, max=0.9, default=0.0),
+    }
+    for name in (*PERTURBABLE, "sensor_noise")
+}
 PERTURB_SCHEMA["disturbance_phase"] = {
-    "distribution": Field("str", "", "phase offset of the disturbance sines, uniform in [0, 2 pi)",
-                          choices=("uniform",)),
+    "distribution": Field(
+        "str", "", "phase offset of the disturbance sines, uniform in [0, 2 pi)", choices=("uniform",)
+    ),
 }
 #: Normal draws are truncated at this many standard deviations, so no factor can reach zero.
 TRUNCATE_SIGMA = 4.0
@@ -60,14 +68,14 @@ class Perturbation:
     spec: dict[str, tuple[str, float | None]] = field(default_factory=dict)
 
     @classmethod
-    def from_file(cls, path) -> "Perturbation":
+    def from_file(cls, path) -> Perturbation:
         data = load_toml(Path(path), str(path))
         for name in data:
             if name not in PERTURB_SCHEMA:
                 raise InputFileError(str(path), name, "unknown quantity", ", ".join(PERTURB_SCHEMA))
         # Every section is optional: validate the ones given.
         v = validate(data, {"": {}, **{name: PERTURB_SCHEMA[name] for name in data}}, str(path))
-        spec = {}
+        spec: dict[str, tuple[str, float | None]] = {}
         for name in data:
             d = v[name]
             if name == "disturbance_phase":
@@ -76,8 +84,12 @@ class Perturbation:
             width = d["std"] if d["distribution"] == "normal" else d["half_range"]
             other = "half_range" if d["distribution"] == "normal" else "std"
             if name in data and other in data[name]:
-                raise InputFileError(str(path), f"{name}.{other}", f"does not apply to a {d['distribution']} factor",
-                                     "std with normal, half_range with uniform")
+                raise InputFileError(
+                    str(path),
+                    f"{name}.{other}",
+                    f"does not apply to a {d['distribution']} factor",
+                    "std with normal, half_range with uniform",
+                )
             spec[name] = (d["distribution"], width)
         return cls(spec)
 
@@ -91,6 +103,7 @@ class Perturbation:
             if name == "disturbance_phase":
                 phase = rng.uniform(0.0, 2 * math.pi, n)
                 continue
+            width = 0.0 if width is None else width
             if dist == "normal":
                 z = rng.standard_normal(n)
                 z = np.clip(z, -TRUNCATE_SIGMA, TRUNCATE_SIGMA)
@@ -143,10 +156,14 @@ class BatchResult:
 
 def _metrics_arrays(buf, n: int) -> dict[str, np.ndarray]:
     names = {name: (np.float64, ffi.offsetof("oc_run_metrics", name)) for name in METRIC_NAMES}
-    dtype = np.dtype({"names": [*names, "diverged"],
-                      "formats": [np.float64] * len(names) + [np.intc],
-                      "offsets": [o for _, o in names.values()] + [ffi.offsetof("oc_run_metrics", "diverged")],
-                      "itemsize": ffi.sizeof("oc_run_metrics")})
+    dtype = np.dtype(
+        {
+            "names": [*names, "diverged"],
+            "formats": [np.float64] * len(names) + [np.intc],
+            "offsets": [o for _, o in names.values()] + [ffi.offsetof("oc_run_metrics", "diverged")],
+            "itemsize": ffi.sizeof("oc_run_metrics"),
+        }
+    )
     arr = np.frombuffer(ffi.buffer(buf, n * ffi.sizeof("oc_run_metrics")), dtype=dtype)
     out = {name: np.array(arr[name]) for name in names}
     out["diverged"] = arr["diverged"].astype(bool)
@@ -157,7 +174,7 @@ def summarize(result: BatchResult, failure_error_m: float) -> dict:
     """Statistics of each metric over the runs that did not diverge (NaN values ignored) and the number of
     failures: runs that diverged or ended farther than ``failure_error_m`` from the reference."""
     ok = ~result.metrics["diverged"]
-    stats = {}
+    stats: dict[str, dict[str, float] | None] = {}
     for name in METRIC_NAMES:
         x = result.metrics[name][ok]
         x = x[np.isfinite(x)]
@@ -165,13 +182,27 @@ def summarize(result: BatchResult, failure_error_m: float) -> dict:
             stats[name] = None
             continue
         p = np.percentile(x, [5, 25, 50, 75, 95])
-        stats[name] = {"mean": float(x.mean()), "std": float(x.std()), "min": float(x.min()), "p5": float(p[0]),
-                       "p25": float(p[1]), "p50": float(p[2]), "p75": float(p[3]), "p95": float(p[4]),
-                       "max": float(x.max()), "count": int(x.size)}
+        stats[name] = {
+            "mean": float(x.mean()),
+            "std": float(x.std()),
+            "min": float(x.min()),
+            "p5": float(p[0]),
+            "p25": float(p[1]),
+            "p50": float(p[2]),
+            "p75": float(p[3]),
+            "p95": float(p[4]),
+            "max": float(x.max()),
+            "count": int(x.size),
+        }
     failed = result.metrics["diverged"] | ~(result.metrics["final_error_m"] <= failure_error_m)
-    return {"n": result.n, "failures": int(failed.sum()), "failure_rule": f"diverged or final_error_m > "
-            f"{failure_error_m:g}", "diverged": int(result.metrics["diverged"].sum()), "metrics": stats,
-            "metadata": result.metadata}
+    return {
+        "n": result.n,
+        "failures": int(failed.sum()),
+        "failure_rule": f"diverged or final_error_m > {failure_error_m:g}",
+        "diverged": int(result.metrics["diverged"].sum()),
+        "metrics": stats,
+        "metadata": result.metadata,
+    }
 
 
 def run_seeds(seed: int, n: int) -> np.ndarray:
@@ -179,11 +210,23 @@ def run_seeds(seed: int, n: int) -> np.ndarray:
     return np.random.SeedSequence(int(seed)).generate_state(n, dtype=np.uint64)
 
 
-def simulate_batch(vehicle: Vehicle | str, scenario: Scenario | str, n: int = None, seeds=None, seed: int = 0,
-                   perturb: Perturbation | dict | str | None = None, controller: str | None = None,
-                   log_every: int | None = None, threads: int | None = None, noise: bool | None = None,
-                   disturbance: bool | None = None, actuators: str | None = None, progress: bool = False,
-                   log_runs: int | None = None, chunk: int | None = None) -> BatchResult:
+def simulate_batch(
+    vehicle: Vehicle | str,
+    scenario: Scenario | str,
+    n: int | None = None,
+    seeds=None,
+    seed: int = 0,
+    perturb: Perturbation | dict | str | None = None,
+    controller: str | None = None,
+    log_every: int | None = None,
+    threads: int | None = None,
+    noise: bool | None = None,
+    disturbance: bool | None = None,
+    actuators: str | None = None,
+    progress: bool = False,
+    log_runs: int | None = None,
+    chunk: int | None = None,
+) -> BatchResult:
     """Fly ``n`` runs of ``scenario``.
 
     Parameters
@@ -265,10 +308,18 @@ def simulate_batch(vehicle: Vehicle | str, scenario: Scenario | str, n: int = No
     with Progress(n, f"{sc.name} x {n}", enabled=progress) as bar:
         for first, last in bounds:
             count = last - first
-            out_log = ffi.from_buffer("double[]", log[first:last]) if first < n_logged else ffi.NULL
+            out_log = ffi.from_buffer("double[]", log[first:last]) if log is not None and first < n_logged else ffi.NULL
             t0 = time.perf_counter()
-            status = lib.oc_batch_run(cfg, b, first, count, ffi.from_buffer("double[]", final[first:last]),
-                                      metrics + first, out_log, n_threads)
+            status = lib.oc_batch_run(
+                cfg,
+                b,
+                first,
+                count,
+                ffi.from_buffer("double[]", final[first:last]),
+                metrics + first,
+                out_log,
+                n_threads,
+            )
             c_seconds += time.perf_counter() - t0
             if status == -2:  # a block refused a run: the runs' timings differ (a bug here, not bad input)
                 raise RuntimeError(f"oc_batch_run refused runs {first}..{last - 1}")
@@ -278,9 +329,17 @@ def simulate_batch(vehicle: Vehicle | str, scenario: Scenario | str, n: int = No
     factors = {name: drawn["table"][:, col] for name, col in PERTURBABLE.items()}
     factors["sensor_noise"] = noise_scale
     factors["disturbance_phase"] = phase
-    meta = {"vehicle": v.name, "scenario": sc.name, "controller": fc.law, "n": n, "seed": int(seed),
-            "perturb": {k: list(val) for k, val in (perturb or Perturbation()).spec.items()},
-            "log_every": log_every, "duration_s": sc.duration_s, "gains": fc.gains.to_dict()}
+    meta = {
+        "vehicle": v.name,
+        "scenario": sc.name,
+        "controller": fc.law,
+        "n": n,
+        "seed": int(seed),
+        "perturb": {k: list(val) for k, val in (perturb or Perturbation()).spec.items()},
+        "log_every": log_every,
+        "duration_s": sc.duration_s,
+        "gains": fc.gains.to_dict(),
+    }
     return BatchResult(_metrics_arrays(metrics, n), seeds, factors, final, log, meta, c_seconds)
 
 

@@ -1,5 +1,6 @@
 """The ``omnicopter`` command line. Every command has ``--help``; bad input exits with status 2 and one line
 on standard error naming the file, the field and what is allowed."""
+
 from __future__ import annotations
 
 import argparse
@@ -21,13 +22,19 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
+def _show_name(args, kind: str, builtins: list[str]) -> str:
+    """The name given to ``show``, or a one-line error listing the built-ins."""
+    if not args.name:
+        raise OmnicopterError(f"omnicopter {args.command} show: give a {kind} name (built-ins: {', '.join(builtins)})")
+    return args.name
+
+
 def _cmd_scenarios(args) -> int:
     from .scenario import builtin_scenario_text, builtin_scenarios, load_scenario
 
     if args.action == "show":
-        if not args.name:
-            raise OmnicopterError("omnicopter scenarios show: give a scenario name (omnicopter scenarios lists them)")
-        sys.stdout.write(builtin_scenario_text(args.name))
+        name = _show_name(args, "scenario", builtin_scenarios())
+        sys.stdout.write(load_scenario(name).annotated_toml() if args.full else builtin_scenario_text(name))
         return 0
     for name in builtin_scenarios():
         print(f"{name:<16} {load_scenario(name).description}")
@@ -37,20 +44,27 @@ def _cmd_scenarios(args) -> int:
 def _cmd_vehicles(args) -> int:
     from importlib import resources
 
+    from .errors import UnknownNameError
     from .params import builtin_vehicles, load_vehicle
 
     if args.action == "show":
-        if args.name not in builtin_vehicles():
-            load_vehicle(args.name or "")  # raises the standard unknown-name error
-        sys.stdout.write(resources.files("omnicopter").joinpath("vehicles", args.name + ".toml").read_text())
+        name = _show_name(args, "vehicle", builtin_vehicles())
+        if name not in builtin_vehicles():
+            raise UnknownNameError("vehicle", name, builtin_vehicles())
+        sys.stdout.write(resources.files("omnicopter").joinpath("vehicles", name + ".toml").read_text())
         return 0
     for name in builtin_vehicles():
         print(f"{name:<16} {load_vehicle(name).description}")
     return 0
 
 
+def _say(args, text: str) -> None:
+    """A line on standard output unless --quiet."""
+    if not getattr(args, "quiet", False):
+        print(text)
+
+
 def _cmd_run(args) -> int:
-    from . import plots
     from .params import load_vehicle
     from .scenario import load_scenario
     from .simulate import simulate
@@ -59,14 +73,28 @@ def _cmd_run(args) -> int:
     scenario = load_scenario(args.scenario)
     law = args.controller or scenario.controller_law
     out = Path(args.out) if args.out else Path("results") / f"{scenario.name}-{law}"
-    result = simulate(vehicle, scenario, law, seed=args.seed, noise=False if args.no_noise else None,
-                      disturbance=False if args.no_disturbance else None, actuators=args.actuators, progress=True)
-    paths = result.save(out)
-    figures = plots.standard_set(result, out)
+    result = simulate(
+        vehicle,
+        scenario,
+        law,
+        seed=args.seed,
+        noise=False if args.no_noise else None,
+        disturbance=False if args.no_disturbance else None,
+        actuators=args.actuators,
+        progress=not args.quiet,
+    )
+    paths = list(result.save(out).values())
+    if not args.no_plots:
+        from . import plots
+
+        paths += plots.save_all(plots.standard_set(result), out, args.plot_format)
     m = result.metrics
-    print(f"{scenario.name} with {law}: final error {m['final_error_m']:.3f} m, RMS tracking error "
-          f"{m['rms_tracking_error_m']:.3f} m, saturated {m['saturation_time_s']:.2f} s")
-    print(f"wrote {', '.join(str(p) for p in [*paths.values(), *figures])}")
+    _say(
+        args,
+        f"{scenario.name} with {law}: final error {m['final_error_m']:.3f} m, RMS tracking error "
+        f"{m['rms_tracking_error_m']:.3f} m, saturated {m['saturation_time_s']:.2f} s",
+    )
+    _say(args, f"wrote {', '.join(str(p) for p in paths)}")
     return 0
 
 
@@ -74,7 +102,6 @@ def _cmd_montecarlo(args) -> int:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    from . import plots
     from .batch import simulate_batch, summarize
     from .params import load_vehicle
     from .results import atomic_write, json_safe, versions
@@ -88,13 +115,28 @@ def _cmd_montecarlo(args) -> int:
     scenario = load_scenario(args.scenario)
     if args.perturb:
         from .batch import Perturbation
+
         perturb = Perturbation.from_file(args.perturb)
     else:
         perturb = None
     law = args.controller or scenario.controller_law
     out = Path(args.out) if args.out else Path("results") / f"montecarlo-{scenario.name}-{law}"
-    res = simulate_batch(vehicle, scenario, n=args.n, seed=args.seed, perturb=perturb, controller=law,
-                         threads=args.threads, log_every=1, log_runs=min(args.n, ENVELOPE_RUNS), progress=True)
+    res = simulate_batch(
+        vehicle,
+        scenario,
+        n=args.n,
+        seed=args.seed,
+        perturb=perturb,
+        controller=law,
+        threads=args.threads,
+        noise=False if args.no_noise else None,
+        disturbance=False if args.no_disturbance else None,
+        actuators=args.actuators,
+        # time series only for the envelope plot
+        log_every=None if args.no_plots else 1,
+        log_runs=min(args.n, ENVELOPE_RUNS),
+        progress=not args.quiet,
+    )
     summary = summarize(res, args.failure_error)
     summary["metadata"]["versions"] = versions()
     out.mkdir(parents=True, exist_ok=True)
@@ -102,12 +144,24 @@ def _cmd_montecarlo(args) -> int:
     atomic_write(out / "runs.parquet", lambda tmp: pq.write_table(table, tmp))
     text = json.dumps(json_safe(summary), indent=2, sort_keys=True, allow_nan=False) + "\n"
     atomic_write(out / "summary.json", lambda tmp: tmp.write_text(text))
-    plots.envelope(res.log, out / "envelope.png", f"{scenario.name}, {law}: trajectory envelope")
-    plots.histograms(res.metrics, out / "histograms.png", title=f"{scenario.name}, {law}: {res.n} runs")
+    paths = [out / "runs.parquet", out / "summary.json"]
+    if not args.no_plots and res.log is not None:
+        from . import plots
+
+        figures = {
+            "envelope": plots.envelope(res.log, f"{scenario.name}, {law}: trajectory envelope"),
+            "histograms": plots.histograms(res.metrics, title=f"{scenario.name}, {law}: {res.n} runs"),
+        }
+        paths += plots.save_all(figures, out, args.plot_format)
     fe = summary["metrics"]["final_error_m"]
-    print(f"{res.n} runs of {scenario.name} with {law}: final error median {fe['p50']:.3f} m, p95 {fe['p95']:.3f} m;"
-          f" {summary['failures']} failures ({summary['failure_rule']})" if fe else f"{res.n} runs: all diverged")
-    print(f"wrote {out / 'runs.parquet'}, {out / 'summary.json'}, {out / 'envelope.png'}, {out / 'histograms.png'}")
+    _say(
+        args,
+        f"{res.n} runs of {scenario.name} with {law}: final error median {fe['p50']:.3f} m, p95 {fe['p95']:.3f} m;"
+        f" {summary['failures']} failures ({summary['failure_rule']})"
+        if fe
+        else f"{res.n} runs: all diverged",
+    )
+    _say(args, f"wrote {', '.join(str(p) for p in paths)}")
     return 0
 
 
@@ -122,8 +176,18 @@ def _cmd_gains(args) -> int:
     v = load_vehicle(args.vehicle)
     res = design.paper_lqr(v)
     if args.json:
-        print(json.dumps({"vehicle": v.name, "law": "lqr", "Q": design.PAPER_Q.tolist(), "R": design.PAPER_R.tolist(),
-                          "K": res.K.tolist(), "poles": [[p.real, p.imag] for p in res.poles]}))
+        print(
+            json.dumps(
+                {
+                    "vehicle": v.name,
+                    "law": "lqr",
+                    "Q": design.PAPER_Q.tolist(),
+                    "R": design.PAPER_R.tolist(),
+                    "K": res.K.tolist(),
+                    "poles": [[p.real, p.imag] for p in res.poles],
+                }
+            )
+        )
         return 0
     print(f"LQR on the attitude model (6) of {v.name}: Q = diag(1, 0.001, 1, 0.001, 1, 0.001), R = 0.01 I")
     print("K_c (u = -K x, x = [phi, phi', theta, theta', psi, psi']):")
@@ -142,8 +206,7 @@ def _cmd_export_gains(args) -> int:
     vehicle = load_vehicle(args.vehicle)
     scenario = load_scenario(args.scenario)
     fc = scenario.flight_controller(vehicle, args.controller)
-    command = (f"omnicopter export-gains --vehicle {args.vehicle} --scenario {args.scenario} "
-               f"--controller {fc.law}")
+    command = f"omnicopter export-gains --vehicle {args.vehicle} --scenario {args.scenario} --controller {fc.law}"
     text = flight_params_header(fc, command)
     if args.out:
         out = Path(args.out)
@@ -167,79 +230,141 @@ def _cmd_reproduce(args) -> int:
     return 0
 
 
+def _flight_options(s) -> None:
+    """What run and montecarlo both let the command line change in a scenario."""
+    from .scenario import SCENARIO_SCHEMA
+
+    s.add_argument("--no-noise", action="store_true", help="switch the measurement noise off")
+    s.add_argument("--no-disturbance", action="store_true", help="switch the periodic disturbances off")
+    s.add_argument(
+        "--actuators",
+        choices=SCENARIO_SCHEMA["actuators"]["model"].choices,
+        help="actuator model (default: the scenario's; docs/model.md)",
+    )
+
+
+def _output_options(s) -> None:
+    from .plots import FORMATS
+
+    s.add_argument(
+        "--no-plots", action="store_true", help="write the data files only (plotting is most of a run's time)"
+    )
+    s.add_argument("--plot-format", choices=FORMATS, default="png", help="figure format (default: %(default)s)")
+    s.add_argument(
+        "-q", "--quiet", action="store_true", help="no progress bar, no summary lines (errors still go to stderr)"
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
     from . import __version__
+    from .laws import LAWS
 
     p = _Parser(prog="omnicopter", description="Model, control and simulate the Omnicopter MAV (DETC2012-70486).")
     p.add_argument("--version", action="version", version=f"omnicopter {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    s = sub.add_parser("scenarios", help="list the built-in scenarios, or print one's TOML",
-                       description="List the built-in scenarios, or print one's TOML file (a starting point for "
-                                   "your own).")
+    s = sub.add_parser(
+        "scenarios",
+        help="list the built-in scenarios, or print one's TOML",
+        description="List the built-in scenarios, or print one's TOML file (a starting point for your own).",
+    )
     s.add_argument("action", nargs="?", choices=["list", "show"], default="list")
     s.add_argument("name", nargs="?", help="scenario name, with 'show'")
+    s.add_argument(
+        "--full",
+        action="store_true",
+        help="with 'show': every field the scenario runs with, defaults included, each with its unit, range and "
+        "default as a comment",
+    )
     s.set_defaults(func=_cmd_scenarios)
 
-    s = sub.add_parser("vehicles", help="list the built-in vehicles, or print one's TOML",
-                       description="List the built-in vehicles, or print one's TOML file.")
+    s = sub.add_parser(
+        "vehicles",
+        help="list the built-in vehicles, or print one's TOML",
+        description="List the built-in vehicles, or print one's TOML file.",
+    )
     s.add_argument("action", nargs="?", choices=["list", "show"], default="list")
     s.add_argument("name", nargs="?", help="vehicle name, with 'show'")
     s.set_defaults(func=_cmd_vehicles)
 
-    s = sub.add_parser("run", help="fly a scenario and write logs and plots",
-                       description="Fly a scenario; write DIR/log.csv, DIR/log.parquet, DIR/run.json (units, "
-                                   "metadata, metrics) and PNG plots of position, attitude, controls and the 3D path.")
+    s = sub.add_parser(
+        "run",
+        help="fly a scenario and write logs and plots",
+        description="Fly a scenario; write DIR/log.csv, DIR/log.parquet, DIR/run.json (units, "
+        "metadata, metrics) and PNG plots of position, attitude, controls and the 3D path.",
+    )
     s.add_argument("scenario", help="built-in scenario name or TOML file")
     s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
-    s.add_argument("--controller", choices=["pd", "lyapunov", "lqr"], help="attitude law (default: the scenario's)")
+    s.add_argument("--controller", choices=LAWS, help="attitude law (default: the scenario's)")
     s.add_argument("--seed", type=int, default=0, help="seed of the measurement noise (default: %(default)s)")
     s.add_argument("--out", help="output folder (default: results/SCENARIO-CONTROLLER)")
-    s.add_argument("--no-noise", action="store_true", help="switch the measurement noise off")
-    s.add_argument("--no-disturbance", action="store_true", help="switch the periodic disturbances off")
-    s.add_argument("--actuators", choices=["ideal", "lag"], help="actuator model (default: the scenario's)")
+    _flight_options(s)
+    _output_options(s)
     s.set_defaults(func=_cmd_run)
 
-    s = sub.add_parser("montecarlo", help="many runs of a scenario: statistics over seeds and perturbations",
-                       description="Fly a scenario N times (own noise seed each, optional parameter perturbations), "
-                                   "in C across threads; write DIR/runs.parquet (one row per run: seed, factors, "
-                                   "metrics), DIR/summary.json (mean, std, percentiles, failures) and plots (trajectory "
-                                   f"envelope of the first {ENVELOPE_RUNS} runs, metric histograms). The same seed "
-                                   "gives the same bytes whatever the thread count.")
+    s = sub.add_parser(
+        "montecarlo",
+        help="many runs of a scenario: statistics over seeds and perturbations",
+        description="Fly a scenario N times (own noise seed each, optional parameter perturbations), "
+        "in C across threads; write DIR/runs.parquet (one row per run: seed, factors, "
+        "metrics), DIR/summary.json (mean, std, percentiles, failures) and plots (trajectory "
+        f"envelope of the first {ENVELOPE_RUNS} runs, metric histograms). The same seed "
+        "gives the same bytes whatever the thread count.",
+    )
     s.add_argument("scenario", help="built-in scenario name or TOML file")
     s.add_argument("-n", type=int, required=True, help="number of runs")
     s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
-    s.add_argument("--controller", choices=["pd", "lyapunov", "lqr"], help="attitude law (default: the scenario's)")
-    s.add_argument("--seed", type=int, default=0, help="master seed of noise seeds and perturbations (default: %(default)s)")
+    s.add_argument("--controller", choices=LAWS, help="attitude law (default: the scenario's)")
+    s.add_argument(
+        "--seed", type=int, default=0, help="master seed of noise seeds and perturbations (default: %(default)s)"
+    )
     s.add_argument("--perturb", help="TOML file of per-run perturbations (docs/montecarlo.md)")
     s.add_argument("--threads", type=int, help="threads (default: all cores)")
-    s.add_argument("--failure-error", type=float, default=0.25,
-                   help="a run fails if it diverged or ended farther than this from the reference, m (default: %(default)s)")
+    s.add_argument(
+        "--failure-error",
+        type=float,
+        default=0.25,
+        help="a run fails if it diverged or ended farther than this from the reference, m (default: %(default)s)",
+    )
     s.add_argument("--out", help="output folder (default: results/montecarlo-SCENARIO-CONTROLLER)")
+    _flight_options(s)
+    _output_options(s)
     s.set_defaults(func=_cmd_montecarlo)
 
-    s = sub.add_parser("gains", help="print controller gains",
-                       description="Print the LQR gain table of the paper's design (section IV-C) for a vehicle.")
+    s = sub.add_parser(
+        "gains",
+        help="print controller gains",
+        description="Print the LQR gain table of the paper's design (section IV-C) for a vehicle.",
+    )
     s.add_argument("law", choices=["lqr"], help="which design")
     s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
     s.add_argument("--json", action="store_true", help="print one JSON object; its K is the 3 x 6 gain matrix")
     s.set_defaults(func=_cmd_gains)
 
-    s = sub.add_parser("export-gains", help="write the flight code's parameter block as a C header",
-                       description="Write the generated, labelled C header (oc_params_generated.h) with the "
-                                   "flight parameters the simulator flies: vehicle constants, control law and "
-                                   "gains, allocation, estimator, motor map, loop rates. The firmware builds "
-                                   "include it (firmware/Makefile).")
+    s = sub.add_parser(
+        "export-gains",
+        help="write the flight code's parameter block as a C header",
+        description="Write the generated, labelled C header (oc_params_generated.h) with the "
+        "flight parameters the simulator flies: vehicle constants, control law and "
+        "gains, allocation, estimator, motor map, loop rates. The firmware builds "
+        "include it (firmware/Makefile).",
+    )
     s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
-    s.add_argument("--scenario", default="hover",
-                   help="scenario whose rates, estimator and gain overrides to use (default: %(default)s)")
-    s.add_argument("--controller", choices=["pd", "lyapunov", "lqr"], help="attitude law (default: the scenario's)")
+    s.add_argument(
+        "--scenario",
+        default="hover",
+        help="scenario whose rates, estimator and gain overrides to use (default: %(default)s)",
+    )
+    s.add_argument("--controller", choices=LAWS, help="attitude law (default: the scenario's)")
     s.add_argument("--out", help="output file (default: standard output)")
     s.set_defaults(func=_cmd_export_gains)
 
-    s = sub.add_parser("reproduce", help="reproduce the paper's simulations and write report.md",
-                       description="Run the paper's simulations (K_c table, Fig. 3 with the three controllers, "
-                                   "Figs. 4-6) and write the figures and report.md.")
+    s = sub.add_parser(
+        "reproduce",
+        help="reproduce the paper's simulations and write report.md",
+        description="Run the paper's simulations (K_c table, Fig. 3 with the three controllers, "
+        "Figs. 4-6) and write the figures and report.md.",
+    )
     s.add_argument("--out", default="results/reproduce", help="output folder (default: %(default)s)")
     s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
     s.add_argument("--seed", type=int, default=2012, help="seed of the measurement noise (default: %(default)s)")

@@ -3,6 +3,7 @@
 :class:`FlightController` builds the C ``oc_fc_params`` (single precision, as the firmware holds them) and
 its cache (computed by ``oc_fc_init`` in C), and exposes the controller's own functions for tests.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -10,12 +11,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import design
-from ._cstructs import CoreStructs
 from ._core import ffi, lib
+from ._cstructs import CoreStructs
 from .errors import UnknownNameError
+from .laws import LAWS, c_constant
 from .params import Vehicle, load_vehicle
 
-LAW_CODES = {"pd": lib.OC_LAW_PD, "lyapunov": lib.OC_LAW_LYAPUNOV, "lqr": lib.OC_LAW_LQR}
+LAW_CODES = {law: getattr(lib, c_constant(law)) for law in LAWS}
 SAT_THRUST, SAT_ATTITUDE, SAT_CLIPPED = lib.OC_SAT_THRUST, lib.OC_SAT_ATTITUDE, lib.OC_SAT_CLIPPED
 
 
@@ -34,14 +36,21 @@ class FlightController(CoreStructs):
     vehicle: Vehicle
     law: str
     gains: design.Gains
-    estimator: "EstimatorGains"
+    estimator: EstimatorGains
     attitude_hz: float = 250.0
     position_hz: float = 50.0
 
     @classmethod
-    def create(cls, vehicle: Vehicle | str, law: str = "pd", gains: design.Gains | None = None,
-               estimator: "EstimatorGains | None" = None, attitude_hz: float = 250.0, position_hz: float = 50.0,
-               **overrides) -> "FlightController":
+    def create(
+        cls,
+        vehicle: Vehicle | str,
+        law: str = "pd",
+        gains: design.Gains | None = None,
+        estimator: EstimatorGains | None = None,
+        attitude_hz: float = 250.0,
+        position_hz: float = 50.0,
+        **overrides,
+    ) -> FlightController:
         v = load_vehicle(vehicle)
         if law not in LAW_CODES:
             raise UnknownNameError("controller", law, LAW_CODES)
@@ -62,7 +71,11 @@ class FlightController(CoreStructs):
         self._fill_fc(f.fc)
         e = self.estimator
         f.est.kp, f.est.ki, f.est.k_heading = e.kp, e.ki, e.heading_gain
-        f.est.accel_reject_m_s2, f.est.gravity_m_s2, f.est.bias_max_rad_s = e.accel_reject_m_s2, v.gravity_m_s2, e.bias_max_rad_s
+        f.est.accel_reject_m_s2, f.est.gravity_m_s2, f.est.bias_max_rad_s = (
+            e.accel_reject_m_s2,
+            v.gravity_m_s2,
+            e.bias_max_rad_s,
+        )
         f.motor.volt_per_speed_v_s_rad = [1.0 / k for k in v.speed_per_volt_rad_s_v]
         f.motor.pwm_min_us, f.motor.pwm_max_us = v.esc_pwm_min_us, v.esc_pwm_max_us
         f.motor.battery_min_v = v.battery_empty_v
@@ -98,11 +111,12 @@ class FlightController(CoreStructs):
     def attitude_law(self, euler_des, euler, omega_B) -> np.ndarray:
         """U2, U3, U4 from the attitude law alone (float32 in C)."""
         out = ffi.new("float[3]")
-        lib.oc_fc_attitude_law(self.c_fc_params, list(map(float, euler_des)), list(map(float, euler)),
-                               list(map(float, omega_B)), out)
+        lib.oc_fc_attitude_law(
+            self.c_fc_params, list(map(float, euler_des)), list(map(float, euler)), list(map(float, omega_B)), out
+        )
         return np.array(list(out), dtype=np.float32)
 
-    def allocate(self, U) -> "Allocation":
+    def allocate(self, U) -> Allocation:
         """Rotor speeds for controls U1..U4, with what was achieved and the saturation flags."""
         _ = self.c_cache
         r = ffi.new("oc_alloc_result *")
@@ -110,8 +124,11 @@ class FlightController(CoreStructs):
         lib.oc_alloc_solve(alloc, ffi.addressof(self.c_cache, "fc", "alloc"), list(map(float, U)), r)
         achieved = ffi.new("float[4]")
         lib.oc_alloc_achieved(alloc, r.rotor_speed_rad_s, achieved)
-        return Allocation(np.array(list(r.rotor_speed_rad_s), dtype=np.float32),
-                          np.array(list(achieved), dtype=np.float32), int(r.saturation))
+        return Allocation(
+            np.array(list(r.rotor_speed_rad_s), dtype=np.float32),
+            np.array(list(achieved), dtype=np.float32),
+            int(r.saturation),
+        )
 
     def null_vector(self) -> np.ndarray:
         """Unit null vector n of the normalised effectiveness, from the C cache."""
@@ -135,8 +152,13 @@ class EstimatorGains:
     bias_max_rad_s: float = 0.2
 
     def to_dict(self) -> dict:
-        return {"kp": self.kp, "ki": self.ki, "heading_gain": self.heading_gain,
-                "accel_reject_m_s2": self.accel_reject_m_s2, "bias_max_rad_s": self.bias_max_rad_s}
+        return {
+            "kp": self.kp,
+            "ki": self.ki,
+            "heading_gain": self.heading_gain,
+            "accel_reject_m_s2": self.accel_reject_m_s2,
+            "bias_max_rad_s": self.bias_max_rad_s,
+        }
 
 
 @dataclass(frozen=True)

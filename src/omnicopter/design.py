@@ -9,10 +9,12 @@ subsystem (6), to the same per-axis PD structure; :func:`equivalent_gains` gives
 
 with ``e_i`` the angle error. See docs/controllers.md.
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 import scipy.linalg
@@ -136,7 +138,7 @@ def bryson(x_max, u_max) -> tuple[np.ndarray, np.ndarray]:
     u = np.asarray(u_max, dtype=float)
     if np.any(~(x > 0)) or np.any(~(u > 0)):
         raise ValueError("bryson: every maximum acceptable value must be positive (inf allowed for states)")
-    return np.diag(1.0 / x ** 2), np.diag(1.0 / u ** 2)
+    return np.diag(1.0 / x**2), np.diag(1.0 / u**2)
 
 
 def paper_lqr(vehicle: Vehicle | str, Q=PAPER_Q, R=PAPER_R) -> LQRResult:
@@ -163,25 +165,33 @@ class Gains:
     ``lqr_K``: 3 x 6, eq. (15).
     """
 
-    pos_kp: tuple[float, float, float]
-    pos_kd: tuple[float, float, float]
-    pd_kp: tuple[float, float, float]
-    pd_kd: tuple[float, float, float]
-    lyap_k_angle: tuple[float, float, float]
-    lyap_k_rate: tuple[float, float, float]
+    pos_kp: tuple[float, ...]
+    pos_kd: tuple[float, ...]
+    pd_kp: tuple[float, ...]
+    pd_kd: tuple[float, ...]
+    lyap_k_angle: tuple[float, ...]
+    lyap_k_rate: tuple[float, ...]
     lqr_K: tuple[tuple[float, ...], ...]
     tilt_max_rad: float = math.radians(30.0)
     tilt_compensation: bool = True
 
     def to_dict(self) -> dict:
-        return {"pos_kp": list(self.pos_kp), "pos_kd": list(self.pos_kd), "pd_kp": list(self.pd_kp),
-                "pd_kd": list(self.pd_kd), "lyap_k_angle": list(self.lyap_k_angle),
-                "lyap_k_rate": list(self.lyap_k_rate), "lqr_K": [list(r) for r in self.lqr_K],
-                "tilt_max_rad": self.tilt_max_rad, "tilt_compensation": self.tilt_compensation}
+        return {
+            "pos_kp": list(self.pos_kp),
+            "pos_kd": list(self.pos_kd),
+            "pd_kp": list(self.pd_kp),
+            "pd_kd": list(self.pd_kd),
+            "lyap_k_angle": list(self.lyap_k_angle),
+            "lyap_k_rate": list(self.lyap_k_rate),
+            "lqr_K": [list(r) for r in self.lqr_K],
+            "tilt_max_rad": self.tilt_max_rad,
+            "tilt_compensation": self.tilt_compensation,
+        }
 
 
-def equivalent_gains(vehicle: Vehicle | str, lqr_result: LQRResult | None = None,
-                     pos_kp=DEFAULT_POS_KP, pos_kd=DEFAULT_POS_KD) -> Gains:
+def equivalent_gains(
+    vehicle: Vehicle | str, lqr_result: LQRResult | None = None, pos_kp=DEFAULT_POS_KP, pos_kd=DEFAULT_POS_KD
+) -> Gains:
     """Gains for the three laws that are equivalent on the linearised model (6): from the LQR gain
     (by default :func:`paper_lqr`), ``pd_kp = K[i, 2i]``, ``pd_kd = K[i, 2i+1]``, and the Lyapunov constants
     ``k_{7+i} = b_i pd_kp_i``, ``k_{10+i} = b_i pd_kd_i``."""
@@ -192,16 +202,23 @@ def equivalent_gains(vehicle: Vehicle | str, lqr_result: LQRResult | None = None
     b = attitude_gains_b(v)
     kp = np.array([K[i, 2 * i] for i in range(3)])
     kd = np.array([K[i, 2 * i + 1] for i in range(3)])
-    return Gains(pos_kp=tuple(map(float, pos_kp)), pos_kd=tuple(map(float, pos_kd)),
-                 pd_kp=tuple(map(float, kp)), pd_kd=tuple(map(float, kd)),
-                 lyap_k_angle=tuple(map(float, b * kp)), lyap_k_rate=tuple(map(float, b * kd)),
-                 lqr_K=tuple(tuple(map(float, row)) for row in K))
+    return Gains(
+        pos_kp=tuple(map(float, pos_kp)),
+        pos_kd=tuple(map(float, pos_kd)),
+        pd_kp=tuple(map(float, kp)),
+        pd_kd=tuple(map(float, kd)),
+        lyap_k_angle=tuple(map(float, b * kp)),
+        lyap_k_rate=tuple(map(float, b * kd)),
+        lqr_K=tuple(tuple(map(float, row)) for row in K),
+    )
 
 
 def with_overrides(gains: Gains, **overrides) -> Gains:
     """A copy of ``gains`` with some fields replaced (lists become tuples)."""
-    clean = {k: (tuple(map(tuple, v)) if k == "lqr_K" else tuple(v) if isinstance(v, (list, tuple)) else v)
-             for k, v in overrides.items()}
+    clean: dict[str, Any] = {
+        k: (tuple(map(tuple, v)) if k == "lqr_K" else tuple(v) if isinstance(v, (list, tuple)) else v)
+        for k, v in overrides.items()
+    }
     return replace(gains, **clean)
 
 

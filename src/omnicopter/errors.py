@@ -1,4 +1,5 @@
 """Typed errors for user input: each names the file, the field and what is allowed."""
+
 from __future__ import annotations
 
 
@@ -37,7 +38,13 @@ class UnknownNameError(OmnicopterError, ValueError):
     """A built-in name (vehicle, scenario, controller) that does not exist."""
 
     def __init__(self, kind: str, name: str, choices):
+        import difflib
+
         self.kind, self.name, self.choices = kind, name, tuple(choices)
+        close = difflib.get_close_matches(name, self.choices, n=1)
+        #: The closest built-in name, when one is close enough to be a misspelling (else None).
+        self.suggestion = close[0] if close else None
+        hint = f"; did you mean {self.suggestion!r}?" if self.suggestion else ""
         super().__init__(
-            f"unknown {kind} {name!r}: not a file, and not one of the built-ins ({', '.join(self.choices)})"
+            f"unknown {kind} {name!r}: not a file, and not one of the built-ins ({', '.join(self.choices)}){hint}"
         )

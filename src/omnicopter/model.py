@@ -4,6 +4,7 @@ Rotor speeds in rad/s in the paper's order (1, 2 central; 3, 4, 5 fans), fan til
 (alpha, beta, gamma) in rad (pi/2: thrust straight up), SI units, NED inertial frame, body frame x forward,
 y right, z down. The rigid-body state is ``[p_N (3), v_N (3), q (4: w, x, y, z, body->NED), omega_B (3)]``.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -62,8 +63,14 @@ def effectiveness(vehicle: Vehicle | str, fan_angles=FANS_VERTICAL_RAD) -> np.nd
     return E
 
 
-def state_derivative(vehicle: Vehicle | str, state, rotor_speeds, fan_angles=FANS_VERTICAL_RAD,
-                     force_disturbance=(0.0, 0.0, 0.0), torque_disturbance=(0.0, 0.0, 0.0)) -> np.ndarray:
+def state_derivative(
+    vehicle: Vehicle | str,
+    state,
+    rotor_speeds,
+    fan_angles=FANS_VERTICAL_RAD,
+    force_disturbance=(0.0, 0.0, 0.0),
+    torque_disturbance=(0.0, 0.0, 0.0),
+) -> np.ndarray:
     """Time derivative of the 13-element rigid-body state, eq. (16), ground contact included.
 
     ``force_disturbance`` is d1 (N, NED frame), ``torque_disturbance`` d2 (N m, body frame).
@@ -71,9 +78,16 @@ def state_derivative(vehicle: Vehicle | str, state, rotor_speeds, fan_angles=FAN
     v = load_vehicle(vehicle)
     x = _vec(state, NX_BODY, "state")
     out = np.empty(NX_BODY)
-    lib.oc_state_derivative(v.c_params, v.c_cache, _dbl(x), _dbl(_vec(rotor_speeds, 5, "rotor_speeds")),
-                            _dbl(_vec(fan_angles, 3, "fan_angles")), _dbl(_vec(force_disturbance, 3, "force_disturbance")),
-                            _dbl(_vec(torque_disturbance, 3, "torque_disturbance")), _dbl(out))
+    lib.oc_state_derivative(
+        v.c_params,
+        v.c_cache,
+        _dbl(x),
+        _dbl(_vec(rotor_speeds, 5, "rotor_speeds")),
+        _dbl(_vec(fan_angles, 3, "fan_angles")),
+        _dbl(_vec(force_disturbance, 3, "force_disturbance")),
+        _dbl(_vec(torque_disturbance, 3, "torque_disturbance")),
+        _dbl(out),
+    )
     return out
 
 
@@ -98,11 +112,18 @@ def rotation_matrix(q) -> np.ndarray:
     return R
 
 
-def body_state(position=(0.0, 0.0, 0.0), velocity=(0.0, 0.0, 0.0), euler=(0.0, 0.0, 0.0),
-               body_rates=(0.0, 0.0, 0.0)) -> np.ndarray:
+def body_state(
+    position=(0.0, 0.0, 0.0), velocity=(0.0, 0.0, 0.0), euler=(0.0, 0.0, 0.0), body_rates=(0.0, 0.0, 0.0)
+) -> np.ndarray:
     """Assemble a 13-element rigid-body state from position, velocity, ZYX Euler angles and body rates."""
-    return np.concatenate([_vec(position, 3, "position"), _vec(velocity, 3, "velocity"),
-                           euler_to_quat(*euler), _vec(body_rates, 3, "body_rates")])
+    return np.concatenate(
+        [
+            _vec(position, 3, "position"),
+            _vec(velocity, 3, "velocity"),
+            euler_to_quat(*euler),
+            _vec(body_rates, 3, "body_rates"),
+        ]
+    )
 
 
 def hover_rotor_speeds(vehicle: Vehicle | str, fan_share: float = 0.5) -> np.ndarray:
@@ -112,7 +133,7 @@ def hover_rotor_speeds(vehicle: Vehicle | str, fan_share: float = 0.5) -> np.nda
     squared speed as that fraction of their range (the zero-roll, zero-pitch condition forces equal fans).
     """
     v = load_vehicle(vehicle)
-    lo2, hi2 = v.fan_speed_min_rad_s ** 2, v.fan_speed_max_rad_s ** 2
+    lo2, hi2 = v.fan_speed_min_rad_s**2, v.fan_speed_max_rad_s**2
     w_fan = lo2 + fan_share * (hi2 - lo2)
     w_central = (v.weight_n - 3.0 * v.fan_thrust_coefficient_n_s2 * w_fan) / (2.0 * v.central_thrust_coefficient_n_s2)
     if w_central < 0:
@@ -130,8 +151,10 @@ class Plant:
         self.vehicle = load_vehicle(vehicle)
         self.state = np.zeros(NX_PLANT)
         self.state[:NX_BODY] = body_state() if body is None else _vec(body, NX_BODY, "body")
-        self.state[X_ROTOR:X_ROTOR + 5] = np.zeros(5) if rotor_speeds is None else _vec(rotor_speeds, 5, "rotor_speeds")
-        self.state[X_FAN:X_FAN + 3] = _vec(fan_angles, 3, "fan_angles")
+        self.state[X_ROTOR : X_ROTOR + 5] = (
+            np.zeros(5) if rotor_speeds is None else _vec(rotor_speeds, 5, "rotor_speeds")
+        )
+        self.state[X_FAN : X_FAN + 3] = _vec(fan_angles, 3, "fan_angles")
         self._cmd = ffi.new("oc_actuator_cmd *")
         self._dist = ffi.new("oc_disturbance *")
         self._inputs = ffi.new("oc_plant_inputs *")
@@ -141,7 +164,7 @@ class Plant:
         self._inputs.disturbance = ffi.NULL
         self._axes = ffi.new("oc_axes_cache *")
         self._inputs.axes_cache = self._axes
-        self.command(self.state[X_ROTOR:X_ROTOR + 5], self.state[X_FAN:X_FAN + 3])
+        self.command(self.state[X_ROTOR : X_ROTOR + 5], self.state[X_FAN : X_FAN + 3])
 
     def command(self, rotor_speeds, fan_angles=FANS_VERTICAL_RAD) -> None:
         """Hold these actuator commands until the next call."""

@@ -4,6 +4,7 @@ A vehicle file has the sections below; every number is in the unit its name ends
 live in ``omnicopter/vehicles/*.toml`` and carry a ``[sources]`` table saying where each number comes
 from. :func:`load_vehicle` accepts a built-in name or a path.
 """
+
 from __future__ import annotations
 
 import math
@@ -14,10 +15,10 @@ from typing import Any
 
 from ._cstructs import CoreStructs
 from ._schema import Field, load_named, validate
-from .errors import InputFileError, UnknownNameError
+from .errors import InputFileError
 
 F = Field
-_SPIN = dict(choices=(-1, 1))
+_SPIN = (-1, 1)
 
 #: The vehicle file schema: section -> field -> :class:`Field`. Attribute names on :class:`Vehicle`
 #: are the field names, prefixed for the rotor, servo and gear sections (see ``_ATTR_PREFIX``).
@@ -28,39 +29,45 @@ VEHICLE_SCHEMA: dict[str, dict[str, Field]] = {
     },
     "body": {
         "mass_kg": F("float", "kg", "total take-off mass", min=0.0, min_open=True, max=1000.0),
-        "inertia_kg_m2": F("float[3]", "kg m^2", "principal moments of inertia Ixx, Iyy, Izz",
-                           min=0.0, min_open=True, max=1000.0),
+        "inertia_kg_m2": F(
+            "float[3]", "kg m^2", "principal moments of inertia Ixx, Iyy, Izz", min=0.0, min_open=True, max=1000.0
+        ),
         "gravity_m_s2": F("float", "m/s^2", "gravitational acceleration", min=0.0, max=100.0, default=9.81),
     },
     "geometry": {
-        "arm_length_m": F("float", "m", "distance from the body z axis to each fan's thrust line",
-                          min=0.0, min_open=True, max=10.0),
-        "fan_azimuth_deg": F("float[3]", "deg", "azimuth of fans 3, 4, 5 from body x towards body y",
-                             min=-360.0, max=360.0),
+        "arm_length_m": F(
+            "float", "m", "distance from the body z axis to each fan's thrust line", min=0.0, min_open=True, max=10.0
+        ),
+        "fan_azimuth_deg": F(
+            "float[3]", "deg", "azimuth of fans 3, 4, 5 from body x towards body y", min=-360.0, max=360.0
+        ),
     },
     "central_rotors": {
-        "thrust_coefficient_n_s2": F("float", "N/(rad/s)^2", "kF1: thrust per squared speed",
-                                     min=0.0, min_open=True, max=1.0),
-        "moment_coefficient_nm_s2": F("float", "N m/(rad/s)^2", "kM: reaction torque per squared speed",
-                                      min=0.0, max=1.0),
+        "thrust_coefficient_n_s2": F(
+            "float", "N/(rad/s)^2", "kF1: thrust per squared speed", min=0.0, min_open=True, max=1.0
+        ),
+        "moment_coefficient_nm_s2": F(
+            "float", "N m/(rad/s)^2", "kM: reaction torque per squared speed", min=0.0, max=1.0
+        ),
         "rotor_inertia_kg_m2": F("float", "kg m^2", "Jp: spin-axis inertia of one rotor", min=0.0, max=1.0),
         "speed_min_rad_s": F("float", "rad/s", "lowest commanded speed", min=0.0, max=1e5),
         "speed_max_rad_s": F("float", "rad/s", "highest speed", min=0.0, min_open=True, max=1e5),
         "time_constant_s": F("float", "s", "first-order lag of rotor speed", min=0.0, min_open=True, max=10.0),
-        "spin": F("int[2]", "", "+1: spins about its thrust axis (up), -1: about the opposite axis", **_SPIN),
+        "spin": F("int[2]", "", "+1: spins about its thrust axis (up), -1: about the opposite axis", choices=_SPIN),
     },
     "fans": {
-        "thrust_coefficient_n_s2": F("float", "N/(rad/s)^2", "kF2: thrust per squared speed",
-                                     min=0.0, min_open=True, max=1.0),
-        "moment_coefficient_nm_s2": F("float", "N m/(rad/s)^2", "reaction torque per squared speed",
-                                      min=0.0, max=1.0),
-        "reaction_torque": F("bool", "", "apply the fans' reaction torques (the paper's eq. (2) does not)",
-                             default=False),
+        "thrust_coefficient_n_s2": F(
+            "float", "N/(rad/s)^2", "kF2: thrust per squared speed", min=0.0, min_open=True, max=1.0
+        ),
+        "moment_coefficient_nm_s2": F("float", "N m/(rad/s)^2", "reaction torque per squared speed", min=0.0, max=1.0),
+        "reaction_torque": F(
+            "bool", "", "apply the fans' reaction torques (the paper's eq. (2) does not)", default=False
+        ),
         "rotor_inertia_kg_m2": F("float", "kg m^2", "spin-axis inertia of one fan rotor", min=0.0, max=1.0),
         "speed_min_rad_s": F("float", "rad/s", "lowest commanded speed", min=0.0, max=1e5),
         "speed_max_rad_s": F("float", "rad/s", "highest speed", min=0.0, min_open=True, max=1e5),
         "time_constant_s": F("float", "s", "first-order lag of fan speed", min=0.0, min_open=True, max=10.0),
-        "spin": F("int[3]", "", "+1: spins about its thrust axis, -1: about the opposite axis", **_SPIN),
+        "spin": F("int[3]", "", "+1: spins about its thrust axis, -1: about the opposite axis", choices=_SPIN),
     },
     "fan_servos": {
         "time_constant_s": F("float", "s", "first-order lag of tilt angle", min=0.0, min_open=True, max=10.0),
@@ -78,10 +85,12 @@ VEHICLE_SCHEMA: dict[str, dict[str, Field]] = {
     "esc": {
         "pwm_min_us": F("float", "us", "pulse width for zero throttle", min=500.0, max=2500.0),
         "pwm_max_us": F("float", "us", "pulse width for full throttle", min=500.0, max=2500.0),
-        "central_speed_per_volt_rad_s_v": F("float", "rad/s/V", "central rotors: speed at full throttle per volt",
-                                            min=0.0, min_open=True, max=1e4),
-        "fan_speed_per_volt_rad_s_v": F("float", "rad/s/V", "fans: speed at full throttle per volt",
-                                        min=0.0, min_open=True, max=1e4),
+        "central_speed_per_volt_rad_s_v": F(
+            "float", "rad/s/V", "central rotors: speed at full throttle per volt", min=0.0, min_open=True, max=1e4
+        ),
+        "fan_speed_per_volt_rad_s_v": F(
+            "float", "rad/s/V", "fans: speed at full throttle per volt", min=0.0, min_open=True, max=1e4
+        ),
     },
     "battery": {
         "cells": F("int", "", "cells in series", min=1, max=14),
@@ -95,16 +104,27 @@ VEHICLE_SCHEMA: dict[str, dict[str, Field]] = {
         "gyro_noise_density_rad_s_rthz": F("float", "rad/s/sqrt(Hz)", "gyro white noise density", min=0.0, max=1.0),
         "gyro_bias_rad_s": F("float[3]", "rad/s", "gyro bias left after calibration", min=-1.0, max=1.0),
         "gyro_bias_walk_rad_s_rts": F("float", "rad/s/sqrt(s)", "gyro bias random walk", min=0.0, max=1.0),
-        "accel_noise_density_m_s2_rthz": F("float", "m/s^2/sqrt(Hz)", "accelerometer white noise density",
-                                           min=0.0, max=10.0),
+        "accel_noise_density_m_s2_rthz": F(
+            "float", "m/s^2/sqrt(Hz)", "accelerometer white noise density", min=0.0, max=10.0
+        ),
         "accel_bias_m_s2": F("float[3]", "m/s^2", "accelerometer bias left after calibration", min=-5.0, max=5.0),
         "accel_bias_walk_m_s2_rts": F("float", "m/s^2/sqrt(s)", "accelerometer bias random walk", min=0.0, max=1.0),
         "heading_noise_rad": F("float", "rad", "magnetometer heading noise per sample", min=0.0, max=1.0),
     },
 }
 
-_ATTR_PREFIX = {"": "", "body": "", "geometry": "", "central_rotors": "central_", "fans": "fan_",
-                "fan_servos": "servo_", "landing_gear": "gear_", "esc": "esc_", "battery": "battery_", "imu": "imu_"}
+_ATTR_PREFIX = {
+    "": "",
+    "body": "",
+    "geometry": "",
+    "central_rotors": "central_",
+    "fans": "fan_",
+    "fan_servos": "servo_",
+    "landing_gear": "gear_",
+    "esc": "esc_",
+    "battery": "battery_",
+    "imu": "imu_",
+}
 _BUILTIN_DIR = "vehicles"
 
 
@@ -204,7 +224,9 @@ class Vehicle(CoreStructs):
     _CACHE_INIT = "oc_vehicle_cache_init"
 
     def _cache_error(self) -> Exception:  # unreachable after validation
-        return InputFileError(self.source_file or self.name, "body", "mass, inertia and time constants must be positive")
+        return InputFileError(
+            self.source_file or self.name, "body", "mass, inertia and time constants must be positive"
+        )
 
     def _build_c_params(self, ffi):
         p = ffi.new("oc_vehicle_params *")
@@ -248,7 +270,7 @@ class Vehicle(CoreStructs):
         p.imu_heading_noise_rad = self.imu_heading_noise_rad
         return p
 
-    def replace(self, **changes: Any) -> "Vehicle":
+    def replace(self, **changes: Any) -> Vehicle:
         """A copy with some attributes changed, validated like a file (errors name ``<replace>``)."""
         data = self.to_dict()
         for attr, value in changes.items():
@@ -275,26 +297,38 @@ _ATTR_TO_FIELD = {_attr(s, k): (s, k) for s, fs in VEHICLE_SCHEMA.items() for k 
 
 def _check_physics(v: dict, file: str) -> None:
     ixx, iyy, izz = v["body"]["inertia_kg_m2"]
-    for a, b, c, name in ((ixx, iyy, izz, "Ixx + Iyy >= Izz"), (iyy, izz, ixx, "Iyy + Izz >= Ixx"),
-                          (izz, ixx, iyy, "Izz + Ixx >= Iyy")):
+    for a, b, c, name in (
+        (ixx, iyy, izz, "Ixx + Iyy >= Izz"),
+        (iyy, izz, ixx, "Iyy + Izz >= Ixx"),
+        (izz, ixx, iyy, "Izz + Ixx >= Iyy"),
+    ):
         if a + b < c:
-            raise InputFileError(file, "body.inertia_kg_m2",
-                                 f"[{ixx:g}, {iyy:g}, {izz:g}] breaks the triangle inequality {name}",
-                                 "principal moments with each no larger than the sum of the other two")
+            raise InputFileError(
+                file,
+                "body.inertia_kg_m2",
+                f"[{ixx:g}, {iyy:g}, {izz:g}] breaks the triangle inequality {name}",
+                "principal moments with each no larger than the sum of the other two",
+            )
     for section in ("central_rotors", "fans"):
         lo, hi = v[section]["speed_min_rad_s"], v[section]["speed_max_rad_s"]
         if not lo < hi:
-            raise InputFileError(file, f"{section}.speed_min_rad_s",
-                                 f"{lo:g} is not below speed_max_rad_s = {hi:g}", f"< {hi:g} [rad/s]")
-    for section, lo_key, hi_key, unit in (("esc", "pwm_min_us", "pwm_max_us", "us"),
-                                          ("battery", "cell_empty_v", "cell_full_v", "V")):
+            raise InputFileError(
+                file, f"{section}.speed_min_rad_s", f"{lo:g} is not below speed_max_rad_s = {hi:g}", f"< {hi:g} [rad/s]"
+            )
+    for section, lo_key, hi_key, unit in (
+        ("esc", "pwm_min_us", "pwm_max_us", "us"),
+        ("battery", "cell_empty_v", "cell_full_v", "V"),
+    ):
         lo, hi = v[section][lo_key], v[section][hi_key]
         if not lo < hi:
-            raise InputFileError(file, f"{section}.{lo_key}", f"{lo:g} is not below {hi_key} = {hi:g}", f"< {hi:g} [{unit}]")
+            raise InputFileError(
+                file, f"{section}.{lo_key}", f"{lo:g} is not below {hi_key} = {hi:g}", f"< {hi:g} [{unit}]"
+            )
     lo, hi = v["fan_servos"]["angle_min_deg"], v["fan_servos"]["angle_max_deg"]
     if not lo < hi:
-        raise InputFileError(file, "fan_servos.angle_min_deg", f"{lo:g} is not below angle_max_deg = {hi:g}",
-                             f"< {hi:g} [deg]")
+        raise InputFileError(
+            file, "fan_servos.angle_min_deg", f"{lo:g} is not below angle_max_deg = {hi:g}", f"< {hi:g} [deg]"
+        )
 
 
 def _from_dict(data: dict, file: str, sources: dict | None = None) -> Vehicle:
@@ -303,12 +337,16 @@ def _from_dict(data: dict, file: str, sources: dict | None = None) -> Vehicle:
     src = dict(sources or {})
     raw_sources = data.get("sources", {})
     if not isinstance(raw_sources, dict):
-        raise InputFileError(file, "sources", "expected a table of field = \"source\" strings")
+        raise InputFileError(file, "sources", 'expected a table of field = "source" strings')
     for key, text in raw_sources.items():
         section, _, name = key.rpartition(".")
         if section not in VEHICLE_SCHEMA or name not in VEHICLE_SCHEMA[section] or not isinstance(text, str):
-            raise InputFileError(file, f"sources.{key}", "must name a field of the file and give a string",
-                                 "'section.field' = \"where the number comes from\"")
+            raise InputFileError(
+                file,
+                f"sources.{key}",
+                "must name a field of the file and give a string",
+                "'section.field' = \"where the number comes from\"",
+            )
         src[key] = text
     kwargs = {_attr(s, k): val for s, fs in v.items() for k, val in fs.items()}
     return Vehicle(**kwargs, sources=src, source_file=file)
@@ -316,11 +354,12 @@ def _from_dict(data: dict, file: str, sources: dict | None = None) -> Vehicle:
 
 def builtin_vehicles() -> list[str]:
     """Names of the vehicles shipped with the package."""
-    return sorted(p.name[:-5] for p in resources.files(__package__).joinpath(_BUILTIN_DIR).iterdir()
-                  if p.name.endswith(".toml"))
+    return sorted(
+        p.name[:-5] for p in resources.files(__package__).joinpath(_BUILTIN_DIR).iterdir() if p.name.endswith(".toml")
+    )
 
 
-def load_vehicle(name_or_path: "str | Path | Vehicle") -> Vehicle:
+def load_vehicle(name_or_path: str | Path | Vehicle) -> Vehicle:
     """Load a vehicle by built-in name (e.g. ``"stevens2012"``) or from a TOML file path.
 
     Raises

@@ -1,30 +1,47 @@
-"""Figures of simulation results (matplotlib, Agg backend, PNG written atomically)."""
+"""Figures of simulation results.
+
+Every function returns a :class:`matplotlib.figure.Figure` built without pyplot, so importing this module
+neither switches the user's backend nor registers figures with pyplot's state; :func:`save` writes one
+atomically in the format its suffix names (``.png``, ``.pdf``, ``.svg``).
+"""
+
 from __future__ import annotations
 
 from pathlib import Path
-
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .results import SimResult, atomic_write
 
+if TYPE_CHECKING:  # matplotlib is imported when a figure is made, not when the command line is parsed
+    from matplotlib.figure import Figure
+
 _STYLES = ("-", "--", ":", "-.")
+#: Formats :func:`save` writes, by file suffix.
+FORMATS = ("png", "pdf", "svg")
 
 
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _save(fig, path: Path) -> Path:
+def save(fig: Figure, path) -> Path:
+    """Write ``fig`` to ``path`` (format from its suffix: png, pdf or svg), atomically; returns the path."""
     path = Path(path)
-    atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"))
-    _pyplot().close(fig)
+    fmt = path.suffix.lstrip(".").lower()
+    if fmt not in FORMATS:
+        raise ValueError(f"{path}: figure format {fmt!r} is not one of {', '.join(FORMATS)}")
+    atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=110, format=fmt))
     return path
+
+
+def _figure(figsize) -> Figure:
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=figsize)
+
+
+def _subplots(rows: int, cols: int = 1, figsize=(8, 7), sharex: bool = True):
+    fig = _figure(figsize)
+    axes = fig.subplots(rows, cols, sharex=sharex)
+    return fig, axes
 
 
 def _labelled(results) -> list[tuple[str, SimResult]]:
@@ -37,10 +54,9 @@ def _labelled(results) -> list[tuple[str, SimResult]]:
 
 def _overlay(results, keys, ref_suffix: str, ref_label: str, unit: str, scale, title: str):
     """Three stacked time plots of ``keys``, every result overlaid, with the first result's reference."""
-    plt = _pyplot()
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+    fig, axes = _subplots(3)
     items = _labelled(results)
-    for ax, key in zip(axes, keys):
+    for ax, key in zip(axes, keys, strict=True):
         for i, (label, r) in enumerate(items):
             ax.plot(r.t, scale(r.data[key]), _STYLES[i % 4], label=label, lw=1.3)
         ax.plot(items[0][1].t, scale(items[0][1].data[key + ref_suffix]), "k", lw=0.7, alpha=0.6, label=ref_label)
@@ -52,26 +68,25 @@ def _overlay(results, keys, ref_suffix: str, ref_label: str, unit: str, scale, t
     return fig, axes
 
 
-def position(results, path, title: str = "Position") -> Path:
+def position(results, title: str = "Position") -> Figure:
     """x, y, z (NED) against time with the reference; several results are overlaid."""
     fig, axes = _overlay(results, ("x", "y", "z"), "_ref", "reference", "m", lambda v: v, title)
     axes[2].invert_yaxis()
     axes[2].set_ylabel("z [m] (NED, up)")
     fig.tight_layout()
-    return _save(fig, path)
+    return fig
 
 
-def attitude(results, path, title: str = "Attitude") -> Path:
+def attitude(results, title: str = "Attitude") -> Figure:
     """Roll, pitch, yaw (deg) with the desired angles of the position loop."""
     fig, _ = _overlay(results, ("roll", "pitch", "yaw"), "_des", "desired", "deg", np.degrees, title)
     fig.tight_layout()
-    return _save(fig, path)
+    return fig
 
 
-def controls(result: SimResult, path, title: str = "Control inputs") -> Path:
+def controls(result: SimResult, title: str = "Control inputs") -> Figure:
     """U1..U4 and the five rotor speeds; saturated samples marked."""
-    plt = _pyplot()
-    fig, axes = plt.subplots(5, 1, figsize=(8, 9), sharex=True)
+    fig, axes = _subplots(5, figsize=(8, 9))
     t, d = result.t, result.data
     units = ("N", "N", "N", "N m")
     sat = d["saturation"] > 0
@@ -92,13 +107,12 @@ def controls(result: SimResult, path, title: str = "Control inputs") -> Path:
     axes[-1].set_xlabel("t [s]")
     fig.suptitle(title)
     fig.tight_layout()
-    return _save(fig, path)
+    return fig
 
 
-def path3d(results, path, title: str = "3D path") -> Path:
+def path3d(results, title: str = "3D path") -> Figure:
     """The flown path in 3D with the reference (height plotted up)."""
-    plt = _pyplot()
-    fig = plt.figure(figsize=(7, 6))
+    fig = _figure((7, 6))
     ax = fig.add_subplot(projection="3d")
     items = _labelled(results)
     for i, (label, r) in enumerate(items):
@@ -111,17 +125,16 @@ def path3d(results, path, title: str = "3D path") -> Path:
     ax.legend(loc="best", fontsize=8)
     ax.set_title(title)
     fig.tight_layout()
-    return _save(fig, path)
+    return fig
 
 
-def envelope(log: np.ndarray, path, title: str = "Trajectory envelope") -> Path:
+def envelope(log: np.ndarray, title: str = "Trajectory envelope") -> Figure:
     """x, y, z over time across runs: median, 5-95 % band and min-max, from logged runs (n, rows, ncol)."""
     from .results import COLUMNS
 
-    plt = _pyplot()
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+    fig, axes = _subplots(3)
     t = log[0, :, COLUMNS["t"][0]]
-    for ax, key in zip(axes, ("x", "y", "z")):
+    for ax, key in zip(axes, ("x", "y", "z"), strict=True):
         y = log[:, :, COLUMNS[key][0]]
         lo, p5, med, p95, hi = np.percentile(y, [0, 5, 50, 95, 100], axis=0)
         ax.fill_between(t, lo, hi, color="C0", alpha=0.15, lw=0, label="min-max")
@@ -135,15 +148,17 @@ def envelope(log: np.ndarray, path, title: str = "Trajectory envelope") -> Path:
     axes[0].legend(loc="best", fontsize=8)
     fig.suptitle(f"{title} ({log.shape[0]} runs)")
     fig.tight_layout()
-    return _save(fig, path)
+    return fig
 
 
-def histograms(metrics: dict, path, names=("final_error_m", "rms_tracking_error_m", "settling_time_s",
-                                           "peak_pitch_deg"), title: str = "Metrics over runs") -> Path:
+def histograms(
+    metrics: dict,
+    names=("final_error_m", "rms_tracking_error_m", "settling_time_s", "peak_pitch_deg"),
+    title: str = "Metrics over runs",
+) -> Figure:
     """One histogram per metric (finite values only)."""
-    plt = _pyplot()
-    fig, axes = plt.subplots(1, len(names), figsize=(3.2 * len(names), 3.2))
-    for ax, name in zip(np.atleast_1d(axes), names):
+    fig, axes = _subplots(1, len(names), figsize=(3.2 * len(names), 3.2), sharex=False)
+    for ax, name in zip(np.atleast_1d(axes), names, strict=True):
         x = np.asarray(metrics[name])
         x = x[np.isfinite(x)]
         if x.size:
@@ -152,17 +167,35 @@ def histograms(metrics: dict, path, names=("final_error_m", "rms_tracking_error_
         ax.grid(alpha=0.3)
     fig.suptitle(title)
     fig.tight_layout()
-    return _save(fig, path)
+    return fig
 
 
-def standard_set(result: SimResult, out_dir, prefix: str = "") -> list[Path]:
-    """The four figures of one run: position, attitude, controls, 3D path."""
-    out = Path(out_dir)
+def standard_set(result: SimResult) -> dict[str, Figure]:
+    """The four figures of one run by file stem: position, attitude, controls, 3D path."""
     name = result.metadata["scenario"]
-    return [position(result, out / f"{prefix}position.png", f"{name}: position"),
-            attitude(result, out / f"{prefix}attitude.png", f"{name}: attitude"),
-            controls(result, out / f"{prefix}controls.png", f"{name}: controls"),
-            path3d(result, out / f"{prefix}path3d.png", f"{name}: 3D path")]
+    return {
+        "position": position(result, f"{name}: position"),
+        "attitude": attitude(result, f"{name}: attitude"),
+        "controls": controls(result, f"{name}: controls"),
+        "path3d": path3d(result, f"{name}: 3D path"),
+    }
 
 
-__all__ = ["position", "attitude", "controls", "path3d", "envelope", "histograms", "standard_set"]
+def save_all(figures: dict[str, Figure], out_dir, fmt: str = "png") -> list[Path]:
+    """Write ``{stem: figure}`` as ``out_dir/stem.fmt``; returns the paths."""
+    out = Path(out_dir)
+    return [save(fig, out / f"{stem}.{fmt}") for stem, fig in figures.items()]
+
+
+__all__ = [
+    "position",
+    "attitude",
+    "controls",
+    "path3d",
+    "envelope",
+    "histograms",
+    "standard_set",
+    "save",
+    "save_all",
+    "FORMATS",
+]

@@ -3,14 +3,16 @@
 Files are written under temporary names and renamed into place, so an interrupted or failed write leaves
 no half-written file.
 """
+
 from __future__ import annotations
 
 import json
 import os
 import platform
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -53,7 +55,7 @@ for _names, _start, _unit in (
 assert len(COLUMNS) == _L.OC_LOG_NCOL
 
 
-def atomic_write(path: Path, write: Callable[[Path], None]) -> None:
+def atomic_write(path: Path, write: Callable[[Path], object]) -> None:
     """Call ``write(tmp)`` on a temporary path next to ``path``, then rename it into place."""
     path = Path(path)
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
@@ -81,8 +83,13 @@ def versions() -> dict[str, str]:
     import scipy
 
     from . import __version__
-    return {"omnicopter": __version__, "python": platform.python_version(), "numpy": numpy.__version__,
-            "scipy": scipy.__version__}
+
+    return {
+        "omnicopter": __version__,
+        "python": platform.python_version(),
+        "numpy": numpy.__version__,
+        "scipy": scipy.__version__,
+    }
 
 
 @dataclass
@@ -104,19 +111,34 @@ class SimResult:
     data: dict[str, np.ndarray]
     metadata: dict[str, Any]
     metrics: dict[str, float] = field(default_factory=dict)
+    #: IMU mode with ``simulate(..., record_ticks=N)``: the flight code's recorded ticks (cffi array), their
+    #: count and the controller that flew them, for replay on the firmware targets.
+    flight_record: Any = field(default=None, repr=False, compare=False)
+    flight_record_count: int = 0
+    controller: Any = field(default=None, repr=False, compare=False)
 
     @classmethod
-    def from_log(cls, log: np.ndarray, *, vehicle, scenario, controller, seed, noise, disturbance,
-                 metrics: dict) -> "SimResult":
+    def from_log(
+        cls, log: np.ndarray, *, vehicle, scenario, controller, seed, noise, disturbance, metrics: dict
+    ) -> SimResult:
         data = {name: np.ascontiguousarray(log[:, idx]) for name, (idx, _) in COLUMNS.items()}
         meta = {
-            "vehicle": vehicle.name, "vehicle_file": vehicle.source_file, "scenario": scenario.name,
-            "scenario_file": scenario.source_file, "controller": controller.law,
-            "gains": controller.gains.to_dict(), "estimator": controller.estimator.to_dict(),
-            "sensors": scenario["sensors"]["attitude"], "actuators": scenario["actuators"]["model"],
-            "seed": int(seed), "duration_s": scenario.duration_s,
-            "rates_hz": dict(scenario["rates"]), "noise": noise, "disturbance": disturbance,
-            "diverged": metrics["diverged"], "versions": versions(),
+            "vehicle": vehicle.name,
+            "vehicle_file": vehicle.source_file,
+            "scenario": scenario.name,
+            "scenario_file": scenario.source_file,
+            "controller": controller.law,
+            "gains": controller.gains.to_dict(),
+            "estimator": controller.estimator.to_dict(),
+            "sensors": scenario["sensors"]["attitude"],
+            "actuators": scenario["actuators"]["model"],
+            "seed": int(seed),
+            "duration_s": scenario.duration_s,
+            "rates_hz": dict(scenario["rates"]),
+            "noise": noise,
+            "disturbance": disturbance,
+            "diverged": metrics["diverged"],
+            "versions": versions(),
         }
         return cls(data, meta, {k: v for k, v in metrics.items() if k != "diverged"})
 
@@ -139,8 +161,10 @@ class SimResult:
 
     def to_csv(self, path) -> None:
         header = ",".join(COLUMNS)
-        atomic_write(Path(path), lambda tmp: np.savetxt(tmp, self._matrix(), delimiter=",", header=header,
-                                                        comments="", fmt="%.17g"))
+        atomic_write(
+            Path(path),
+            lambda tmp: np.savetxt(tmp, self._matrix(), delimiter=",", header=header, comments="", fmt="%.17g"),
+        )
 
     def to_parquet(self, path) -> None:
         import pyarrow as pa

@@ -4,6 +4,7 @@ A scenario sets the initial state, the reference, the loop rates, the measuremen
 and the controller (law and any gain overrides). ``omnicopter scenarios show NAME`` prints a built-in file:
 the starting point for a user's own.
 """
+
 from __future__ import annotations
 
 import math
@@ -14,10 +15,10 @@ from typing import Any
 
 from ._schema import Field, load_named, validate
 from .errors import InputFileError, UnknownNameError
+from .laws import LAWS
 from .trajectories import Helix, Waypoints
 
 F = Field
-LAWS = ("pd", "lyapunov", "lqr")
 _PI = math.pi
 
 SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
@@ -27,38 +28,58 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
         "duration_s": F("float", "s", "simulated time", min=0.0, min_open=True, max=1e5),
     },
     "initial": {
-        "position_m": F("float[3]", "m", "NED position (z = 0 is the ground, up is negative)", min=-1e4, max=0.0,
-                        default=(0.0, 0.0, 0.0)),
+        "position_m": F(
+            "float[3]",
+            "m",
+            "NED position (z = 0 is the ground, up is negative)",
+            min=(-1e4, -1e4, -1e4),
+            max=(1e4, 1e4, 0.0),
+            default=(0.0, 0.0, 0.0),
+        ),
         "velocity_m_s": F("float[3]", "m/s", "NED velocity", min=-100.0, max=100.0, default=(0.0, 0.0, 0.0)),
         "euler_deg": F("float[3]", "deg", "roll, pitch, yaw", min=-180.0, max=180.0, default=(0.0, 0.0, 0.0)),
-        "rotors": F("str", "", "initial rotor speeds: hover trim or stopped", choices=("hover", "off"),
-                    default="hover"),
+        "rotors": F(
+            "str", "", "initial rotor speeds: hover trim or stopped", choices=("hover", "off"), default="hover"
+        ),
     },
     "reference": {
         "kind": F("str", "", "reference trajectory", choices=("waypoints", "helix")),
-        "interpolation": F("str", "", "waypoints: step set-points or minimum-jerk moves",
-                           choices=("step", "min-jerk"), default="step"),
-        "waypoints": F("float[][5]", "", "waypoints: [[t_s, x_m, y_m, z_m, yaw_deg], ...]", min=-1e5, max=1e5,
-                       default=()),
+        "interpolation": F(
+            "str", "", "waypoints: step set-points or minimum-jerk moves", choices=("step", "min-jerk"), default="step"
+        ),
+        "waypoints": F(
+            "float[][5]", "", "waypoints: [[t_s, x_m, y_m, z_m, yaw_deg], ...]", min=-1e5, max=1e5, default=()
+        ),
         "center_m": F("float[3]", "m", "helix: centre (NED)", min=-1e4, max=1e4, default=(0.0, 0.0, -1.0)),
         "radius_m": F("float", "m", "helix: radius", min=0.0, max=1e3, default=0.5),
         "period_s": F("float", "s", "helix: time per turn", min=0.0, min_open=True, max=1e4, default=10.0),
         "climb_rate_m_s": F("float", "m/s", "helix: climb rate (positive up)", min=-10.0, max=10.0, default=0.0),
         "start_s": F("float", "s", "helix: when the circle starts", min=0.0, max=1e5, default=0.0),
         "ramp_s": F("float", "s", "helix: blend-in time", min=0.0, min_open=True, max=1e4, default=2.0),
-        "disarm_at_s": F("float", "s", "time at which the motors are stopped (-1: never)", min=-1.0, max=1e5,
-                         default=-1.0),
+        "disarm_at_s": F(
+            "float", "s", "time at which the motors are stopped (-1: never)", min=-1.0, max=1e5, default=-1.0
+        ),
     },
     "actuators": {
-        "model": F("str", "", "ideal: rotors and fans follow their commands at once, as in the paper's simulations;"
-                   " lag: first-order motor lags and the servo model of the vehicle file; esc: the flight code's"
-                   " pulse widths through the ESC and battery model, then the lags",
-                   choices=("ideal", "lag", "esc"), default="lag"),
+        "model": F(
+            "str",
+            "",
+            "ideal: rotors and fans follow their commands at once, as in the paper's simulations;"
+            " lag: first-order motor lags and the servo model of the vehicle file; esc: the flight code's"
+            " pulse widths through the ESC and battery model, then the lags",
+            choices=("ideal", "lag", "esc"),
+            default="lag",
+        ),
     },
     "sensors": {
-        "attitude": F("str", "", "paper: true attitude and rates plus white noise (section V); imu: gyro, "
-                      "accelerometer and magnetometer of the vehicle file through the flight code's estimator",
-                      choices=("paper", "imu"), default="paper"),
+        "attitude": F(
+            "str",
+            "",
+            "paper: true attitude and rates plus white noise (section V); imu: gyro, "
+            "accelerometer and magnetometer of the vehicle file through the flight code's estimator",
+            choices=("paper", "imu"),
+            default="paper",
+        ),
         "estimator_kp": F("float", "1/s", "Mahony proportional gain", min=0.0, max=100.0, default=1.0),
         "estimator_ki": F("float", "1/s^2", "Mahony integral (gyro bias) gain", min=0.0, max=100.0, default=0.05),
         "heading_gain": F("float", "", "weight of the magnetometer heading", min=0.0, max=100.0, default=0.5),
@@ -71,30 +92,42 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
     },
     "noise": {
         "enabled": F("bool", default=True),
-        "position_variance_m2": F("float", "m^2", "per sample, each axis (paper: 0.01)", min=0.0, max=100.0,
-                                  default=0.01),
-        "velocity_variance_m2_s2": F("float", "m^2/s^2", "per sample (paper: 0.01)", min=0.0, max=100.0,
-                                     default=0.01),
-        "attitude_variance_rad2": F("float", "rad^2", "per sample, Euler angles (paper: 0.0001)", min=0.0,
-                                    max=1.0, default=1e-4),
-        "rate_variance_rad2_s2": F("float", "rad^2/s^2", "per sample, body rates (paper: 0.0001)", min=0.0,
-                                   max=100.0, default=1e-4),
+        "position_variance_m2": F(
+            "float", "m^2", "per sample, each axis (paper: 0.01)", min=0.0, max=100.0, default=0.01
+        ),
+        "velocity_variance_m2_s2": F("float", "m^2/s^2", "per sample (paper: 0.01)", min=0.0, max=100.0, default=0.01),
+        "attitude_variance_rad2": F(
+            "float", "rad^2", "per sample, Euler angles (paper: 0.0001)", min=0.0, max=1.0, default=1e-4
+        ),
+        "rate_variance_rad2_s2": F(
+            "float", "rad^2/s^2", "per sample, body rates (paper: 0.0001)", min=0.0, max=100.0, default=1e-4
+        ),
     },
     "disturbance": {
         "enabled": F("bool", default=True),
-        "force_amplitude_n": F("float[2]", "N", "d1: amplitude of the two sine terms, every axis",
-                               min=0.0, max=1e3, default=(0.01, 0.01)),
-        "force_omega_rad_s": F("float[2]", "rad/s", "d1: angular frequencies", min=0.0, max=1e4,
-                               default=(_PI, _PI / 10)),
-        "torque_amplitude_nm": F("float[2]", "N m", "d2: amplitude of the two sine terms, every axis",
-                                 min=0.0, max=1e2, default=(0.001, 0.001)),
-        "torque_omega_rad_s": F("float[2]", "rad/s", "d2: angular frequencies", min=0.0, max=1e4,
-                                default=(_PI, _PI / 10)),
+        "force_amplitude_n": F(
+            "float[2]", "N", "d1: amplitude of the two sine terms, every axis", min=0.0, max=1e3, default=(0.01, 0.01)
+        ),
+        "force_omega_rad_s": F(
+            "float[2]", "rad/s", "d1: angular frequencies", min=0.0, max=1e4, default=(_PI, _PI / 10)
+        ),
+        "torque_amplitude_nm": F(
+            "float[2]",
+            "N m",
+            "d2: amplitude of the two sine terms, every axis",
+            min=0.0,
+            max=1e2,
+            default=(0.001, 0.001),
+        ),
+        "torque_omega_rad_s": F(
+            "float[2]", "rad/s", "d2: angular frequencies", min=0.0, max=1e4, default=(_PI, _PI / 10)
+        ),
     },
     "controller": {
         "law": F("str", "", "attitude control law", choices=LAWS, default="pd"),
-        "fan_angle_deg": F("float", "deg", "fixed fan tilt (90: vertical, the paper's configuration)",
-                           min=0.0, max=180.0, default=90.0),
+        "fan_angle_deg": F(
+            "float", "deg", "fixed fan tilt (90: vertical, the paper's configuration)", min=0.0, max=180.0, default=90.0
+        ),
         "tilt_max_deg": F("float", "deg", "limit on desired roll and pitch", min=1.0, max=80.0, default=30.0),
         "tilt_compensation": F("bool", "", "divide U1 by cos(roll) cos(pitch)", default=True),
         "pos_kp": F("float[3]", "1/s^2", "position loop stiffness, NED axes", min=0.0, max=1e4, default=None),
@@ -134,7 +167,7 @@ class Scenario:
         for k in GAIN_FIELDS:
             v = self.sections["controller"][k]
             if v is not None:
-                out[k] = tuple(tuple(v[6 * i:6 * i + 6]) for i in range(3)) if k == "lqr_K" else v
+                out[k] = tuple(tuple(v[6 * i : 6 * i + 6]) for i in range(3)) if k == "lqr_K" else v
         c = self.sections["controller"]
         out["tilt_max_rad"] = math.radians(c["tilt_max_deg"])
         out["tilt_compensation"] = c["tilt_compensation"]
@@ -147,10 +180,15 @@ class Scenario:
 
         s = self.sections["sensors"]
         est = EstimatorGains(kp=s["estimator_kp"], ki=s["estimator_ki"], heading_gain=s["heading_gain"])
-        return FlightController.create(vehicle, law or self.controller_law, gains, estimator=est,
-                                       attitude_hz=self.sections["rates"]["attitude_hz"],
-                                       position_hz=self.sections["rates"]["position_hz"],
-                                       **{**self.gain_overrides(), **gain_overrides})
+        return FlightController.create(
+            vehicle,
+            law or self.controller_law,
+            gains,
+            estimator=est,
+            attitude_hz=self.sections["rates"]["attitude_hz"],
+            position_hz=self.sections["rates"]["position_hz"],
+            **{**self.gain_overrides(), **gain_overrides},
+        )
 
     def reference(self):
         """The reference trajectory object (:mod:`omnicopter.trajectories`)."""
@@ -158,12 +196,13 @@ class Scenario:
         ini = self.sections["initial"]
         yaw0 = math.radians(ini["euler_deg"][2])
         if r["kind"] == "helix":
-            return Helix(tuple(r["center_m"]), r["radius_m"], r["period_s"], r["climb_rate_m_s"], r["start_s"],
-                         r["ramp_s"], yaw0)
+            return Helix(
+                tuple(r["center_m"]), r["radius_m"], r["period_s"], r["climb_rate_m_s"], r["start_s"], r["ramp_s"], yaw0
+            )
         pts = tuple((w[0], w[1], w[2], w[3], math.radians(w[4])) for w in r["waypoints"])
         return Waypoints((*ini["position_m"], yaw0), pts, r["interpolation"])
 
-    def replace(self, **updates) -> "Scenario":
+    def replace(self, **updates) -> Scenario:
         """A copy with fields changed, validated: a section takes a dict of its fields
         (``replace(noise={"enabled": False})``), a top-level field its value (``replace(duration_s=5.0)``)."""
         data = self.to_dict()
@@ -174,11 +213,29 @@ class Scenario:
                 data.setdefault(key, {}).update(value)
         return _from_dict(data, self.source_file or self.name)
 
+    def annotated_toml(self) -> str:
+        """This scenario as a TOML file with every field (defaults included), each with its meaning, unit,
+        allowed range and default as a comment (``omnicopter scenarios show NAME --full``)."""
+        from ._schema import annotated_toml
+
+        values = {
+            "": {"name": self.name, "description": self.description, "duration_s": self.duration_s},
+            **self.sections,
+        }
+        header = (
+            f"Scenario {self.name!r} with every field it runs with, defaults included.\n"
+            "Fields commented out take their value from the design (docs/controllers.md)."
+        )
+        return annotated_toml(values, SCENARIO_SCHEMA, header)
+
     def to_dict(self) -> dict:
         out: dict[str, Any] = {"name": self.name, "description": self.description, "duration_s": self.duration_s}
         for section, values in self.sections.items():
-            clean = {k: (list(map(list, v)) if k == "waypoints" else list(v) if isinstance(v, tuple) else v)
-                     for k, v in values.items() if v is not None}
+            clean = {
+                k: (list(map(list, v)) if k == "waypoints" else list(v) if isinstance(v, tuple) else v)
+                for k, v in values.items()
+                if v is not None
+            }
             out[section] = clean
         return out
 
@@ -188,31 +245,48 @@ def _from_dict(data: dict, file: str) -> Scenario:
     top = v.pop("")
     ref = v["reference"]
     if ref["kind"] == "waypoints" and not ref["waypoints"]:
-        raise InputFileError(file, "reference.waypoints", "at least one waypoint is needed for kind = \"waypoints\"",
-                             "[[t_s, x_m, y_m, z_m, yaw_deg], ...]")
+        raise InputFileError(
+            file,
+            "reference.waypoints",
+            'at least one waypoint is needed for kind = "waypoints"',
+            "[[t_s, x_m, y_m, z_m, yaw_deg], ...]",
+        )
     times = [w[0] for w in ref["waypoints"]]
     if any(t < 0 for t in times) or times != sorted(times):
         raise InputFileError(file, "reference.waypoints", f"times {times} must be >= 0 and non-decreasing")
     for i, w in enumerate(ref["waypoints"]):
         if w[3] > 0.5:
-            raise InputFileError(file, f"reference.waypoints[{i}]", f"z = {w[3]:g} m is below the ground",
-                                 "z <= 0.5 m (NED: up is negative)")
+            raise InputFileError(
+                file,
+                f"reference.waypoints[{i}]",
+                f"z = {w[3]:g} m is below the ground",
+                "z <= 0.5 m (NED: up is negative)",
+            )
     rates = v["rates"]
     for name in ("attitude_hz", "position_hz", "log_hz"):
         ratio = rates["physics_hz"] / rates[name]
         if rates[name] > rates["physics_hz"] or abs(ratio - round(ratio)) > 1e-9 * ratio:
-            raise InputFileError(file, f"rates.{name}", f"{rates[name]:g} Hz does not divide physics_hz = "
-                                 f"{rates['physics_hz']:g} Hz", "physics_hz / N for a whole N >= 1")
+            raise InputFileError(
+                file,
+                f"rates.{name}",
+                f"{rates[name]:g} Hz does not divide physics_hz = {rates['physics_hz']:g} Hz",
+                "physics_hz / N for a whole N >= 1",
+            )
     ratio = rates["attitude_hz"] / rates["position_hz"]
     if rates["position_hz"] > rates["attitude_hz"] or abs(ratio - round(ratio)) > 1e-9 * ratio:
-        raise InputFileError(file, "rates.position_hz", f"{rates['position_hz']:g} Hz does not divide attitude_hz = "
-                             f"{rates['attitude_hz']:g} Hz", "attitude_hz / N for a whole N >= 1")
+        raise InputFileError(
+            file,
+            "rates.position_hz",
+            f"{rates['position_hz']:g} Hz does not divide attitude_hz = {rates['attitude_hz']:g} Hz",
+            "attitude_hz / N for a whole N >= 1",
+        )
     return Scenario(top["name"], top["description"], top["duration_s"], v, file)
 
 
 def builtin_scenarios() -> list[str]:
-    return sorted(p.name[:-5] for p in resources.files(__package__).joinpath("scenarios").iterdir()
-                  if p.name.endswith(".toml"))
+    return sorted(
+        p.name[:-5] for p in resources.files(__package__).joinpath("scenarios").iterdir() if p.name.endswith(".toml")
+    )
 
 
 def builtin_scenario_text(name: str) -> str:
@@ -221,7 +295,7 @@ def builtin_scenario_text(name: str) -> str:
     return resources.files(__package__).joinpath("scenarios", name + ".toml").read_text()
 
 
-def load_scenario(name_or_path: "str | Path | Scenario") -> Scenario:
+def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:
     """Load a scenario by built-in name (``omnicopter scenarios`` lists them) or from a TOML file.
 
     Raises

@@ -2,27 +2,28 @@
 
 :func:`simulate` samples the scenario's reference at the position-loop rate, fills the C run
 configuration (noise, disturbances, rates, seed) and flies it as a block of one lane
-(``oc_block_advance``, core/sim/oc_block.h); Python does no per-step work. The result is a :class:`~omnicopter.results.SimResult`.
+(``oc_block_advance``, core/sim/oc_block.h); Python does no per-step work. The result is a
+:class:`~omnicopter.results.SimResult`.
 """
+
 from __future__ import annotations
 
+import importlib
 import math
 
 import numpy as np
 
-from . import model
-from . import _core
-from ._core import ffi, lib
+from . import _core, model
+from ._core import ffi
 from .design import Gains
-from .progress import Progress
 from .params import Vehicle, load_vehicle
+from .progress import Progress
 from .results import SimResult
 from .scenario import Scenario, load_scenario
 
 
 def _core_fc64():
-    from . import _core_fc64
-    return _core_fc64
+    return importlib.import_module("omnicopter._core_fc64")
 
 
 #: Builds of the core by the flight code's number type.
@@ -34,10 +35,12 @@ CHUNK_S = 2.0
 
 def _steps(scenario: Scenario) -> dict[str, int]:
     r = scenario["rates"]
-    return {"n_steps": int(round(scenario.duration_s * r["physics_hz"])),
-            "attitude_every": int(round(r["physics_hz"] / r["attitude_hz"])),
-            "position_every": int(round(r["physics_hz"] / r["position_hz"])),
-            "log_every": int(round(r["physics_hz"] / r["log_hz"]))}
+    return {
+        "n_steps": int(round(scenario.duration_s * r["physics_hz"])),
+        "attitude_every": int(round(r["physics_hz"] / r["attitude_hz"])),
+        "position_every": int(round(r["physics_hz"] / r["position_hz"])),
+        "log_every": int(round(r["physics_hz"] / r["log_hz"])),
+    }
 
 
 def initial_state(vehicle: Vehicle, scenario: Scenario) -> np.ndarray:
@@ -60,8 +63,7 @@ def _disturbance(scenario: Scenario, ffi=ffi):
     return c
 
 
-def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturbance: bool | None = None,
-               core=_core):
+def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturbance: bool | None = None, core=_core):
     """The C ``oc_run_config`` for a scenario, with the buffers it points to (keep them alive together).
 
     Returns ``(cfg, keepalive)``.
@@ -81,14 +83,15 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     cfg.noise_std_vel_m_s = math.sqrt(nz["velocity_variance_m2_s2"]) if noise_on else 0.0
     cfg.noise_std_att_rad = math.sqrt(nz["attitude_variance_rad2"]) if noise_on else 0.0
     cfg.noise_std_rate_rad_s = math.sqrt(nz["rate_variance_rad2_s2"]) if noise_on else 0.0
-    if not 0 <= int(seed) < 2 ** 64:
+    if not 0 <= int(seed) < 2**64:
         raise ValueError(f"seed must be an integer in [0, 2**64), got {seed}")
     cfg.seed = int(seed)
     cfg.fan_angle_cmd_rad = [math.radians(scenario["controller"]["fan_angle_deg"])] * 3
     disarm = scenario["reference"]["disarm_at_s"]
     cfg.disarm_step = int(round(disarm / dt)) if disarm >= 0 else -1
-    cfg.actuators = {"lag": lib.OC_ACTUATORS_LAG, "ideal": lib.OC_ACTUATORS_IDEAL,
-                     "esc": lib.OC_ACTUATORS_ESC}[scenario["actuators"]["model"]]
+    cfg.actuators = {"lag": lib.OC_ACTUATORS_LAG, "ideal": lib.OC_ACTUATORS_IDEAL, "esc": lib.OC_ACTUATORS_ESC}[
+        scenario["actuators"]["model"]
+    ]
     cfg.sensors = {"paper": lib.OC_SENSORS_PAPER, "imu": lib.OC_SENSORS_IMU}[scenario["sensors"]["attitude"]]
     dist_on = scenario["disturbance"]["enabled"] if disturbance is None else disturbance
     dist = _disturbance(scenario, ffi) if dist_on else ffi.NULL
@@ -98,10 +101,20 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     return cfg, (dist, ref_rows)
 
 
-def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str | None = None, seed: int = 0,
-             gains: Gains | None = None, noise: bool | None = None, disturbance: bool | None = None,
-             actuators: str | None = None, progress: bool = False, record_ticks: int = 0,
-             precision: str = "float32", **gain_overrides) -> SimResult:
+def simulate(
+    vehicle: Vehicle | str,
+    scenario: Scenario | str,
+    controller: str | None = None,
+    seed: int = 0,
+    gains: Gains | None = None,
+    noise: bool | None = None,
+    disturbance: bool | None = None,
+    actuators: str | None = None,
+    progress: bool = False,
+    record_ticks: int = 0,
+    precision: str = "float32",
+    **gain_overrides,
+) -> SimResult:
     """Fly ``scenario`` with ``vehicle`` and return the logged result.
 
     Parameters
@@ -143,14 +156,24 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
     # A single run is a block of one lane: the same SIMD plant step and flight code as every batch.
     blk = ffi.new("oc_block *")
     lib.oc_block_init(blk)
-    if lib.oc_block_add(blk, v.c_params_in(core), v.c_cache_in(core), fc.c_params_in(core), fc.c_cache_in(core),
-                        cfg, ffi.from_buffer("double[]", x)) != 0:
+    if (
+        lib.oc_block_add(
+            blk,
+            v.c_params_in(core),
+            v.c_cache_in(core),
+            fc.c_params_in(core),
+            fc.c_cache_in(core),
+            cfg,
+            ffi.from_buffer("double[]", x),
+        )
+        != 0
+    ):
         raise RuntimeError("oc_block_add refused the run")  # cannot happen for a block's first lane
     st = blk.st[0]
     record = ffi.new("oc_flight_record[]", record_ticks) if record_ticks else ffi.NULL
     if record_ticks:
         if sc["sensors"]["attitude"] != "imu":
-            raise ValueError("record_ticks needs a scenario with [sensors] attitude = \"imu\"")
+            raise ValueError('record_ticks needs a scenario with [sensors] attitude = "imu"')
         st.record, st.record_capacity = record, record_ticks
     logs = ffi.new("double *[]", lib.OC_LANES)
     logs[0] = ffi.from_buffer("double[]", log)
@@ -165,19 +188,32 @@ def simulate(vehicle: Vehicle | str, scenario: Scenario | str, controller: str |
     metrics = ffi.new("oc_run_metrics *")
     lib.oc_block_metrics(ffi.addressof(blk.cfg[0]), ffi.addressof(blk.st[0]), metrics)
     flags = {"noise": bool(cfg.noise_std_pos_m or cfg.noise_std_att_rad), "disturbance": keep[0] != ffi.NULL}
-    result = SimResult.from_log(log[:rows], vehicle=v, scenario=sc, controller=fc, seed=seed, **flags,
-                                metrics=metrics_dict(metrics[0]))
+    result = SimResult.from_log(
+        log[:rows], vehicle=v, scenario=sc, controller=fc, seed=seed, **flags, metrics=metrics_dict(metrics[0])
+    )
     if record_ticks:
-        result.flight_record = record          # cffi array; the first flight_record_count entries are filled
+        result.flight_record = record  # cffi array; the first flight_record_count entries are filled
         result.flight_record_count = int(st.record_count)
         result.controller = fc
     return result
 
 
 #: Metric names, in the order of the C struct oc_run_metrics.
-METRIC_NAMES = ("final_error_m", "rms_tracking_error_m", "max_tracking_error_m", "peak_roll_deg", "peak_pitch_deg",
-                "thrust_impulse_n_s", "rms_U2_n", "rms_U3_n", "rms_U4_nm", "saturation_time_s", "settling_time_s",
-                "overshoot_percent", "settling_band_m")
+METRIC_NAMES = (
+    "final_error_m",
+    "rms_tracking_error_m",
+    "max_tracking_error_m",
+    "peak_roll_deg",
+    "peak_pitch_deg",
+    "thrust_impulse_n_s",
+    "rms_U2_n",
+    "rms_U3_n",
+    "rms_U4_nm",
+    "saturation_time_s",
+    "settling_time_s",
+    "overshoot_percent",
+    "settling_band_m",
+)
 
 
 def metrics_dict(m) -> dict:

@@ -3,6 +3,7 @@
 Each reference is exact in its derivatives (no numerical differencing), so the feedforward terms of the
 position loop are consistent with the position they track.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -13,8 +14,8 @@ import numpy as np
 def _smoothstep(u):
     """Minimum-jerk blend S(u) = 10u^3 - 15u^4 + 6u^5 on [0, 1] with its first two derivatives (in u)."""
     u = np.clip(u, 0.0, 1.0)
-    s = u ** 3 * (10 - 15 * u + 6 * u ** 2)
-    ds = 30 * u ** 2 * (1 - u) ** 2
+    s = u**3 * (10 - 15 * u + 6 * u**2)
+    ds = 30 * u**2 * (1 - u) ** 2
     dds = 60 * u * (1 - u) * (1 - 2 * u)
     return s, ds, dds
 
@@ -58,8 +59,8 @@ class Waypoints:
         yaw = np.empty(t.size)
         p[:] = self.start[:3]
         yaw[:] = self.start[3]
-        for (t0, *q0), (t1, *q1) in zip(knots[:-1], knots[1:]):
-            q0, q1 = np.array(q0), np.array(q1)
+        for (t0, *k0), (t1, *k1) in zip(knots[:-1], knots[1:], strict=True):
+            q0, q1 = np.array(k0), np.array(k1)
             if self.interpolation == "step" or not np.isfinite(t0) or t1 <= t0:
                 mask = t >= t1
                 p[mask], yaw[mask] = q1[:3], q1[3]
@@ -70,7 +71,7 @@ class Waypoints:
             d = q1 - q0
             p[mask] = q0[:3] + np.outer(s, d[:3])
             v[mask] = np.outer(ds / T, d[:3])
-            a[mask] = np.outer(dds / T ** 2, d[:3])
+            a[mask] = np.outer(dds / T**2, d[:3])
             yaw[mask] = q0[3] + s * d[3]
         return ReferenceSamples(t, p, v, a, yaw)
 
@@ -101,15 +102,18 @@ class Helix:
         tau = np.maximum(t - self.start_s, 0.0)
         u = tau / self.ramp_s
         s, ds, dds = _smoothstep(u)
-        ds, dds = ds / self.ramp_s, dds / self.ramp_s ** 2
+        ds, dds = ds / self.ramp_s, dds / self.ramp_s**2
         gx, gy = self.radius_m * np.sin(w * tau), self.radius_m * (1 - np.cos(w * tau))
         dgx, dgy = self.radius_m * w * np.cos(w * tau), self.radius_m * w * np.sin(w * tau)
-        ddgx, ddgy = -self.radius_m * w ** 2 * np.sin(w * tau), self.radius_m * w ** 2 * np.cos(w * tau)
+        ddgx, ddgy = -self.radius_m * w**2 * np.sin(w * tau), self.radius_m * w**2 * np.cos(w * tau)
         uc = np.clip(u, 0.0, 1.0)
-        integral_s = np.where(u < 1.0, self.ramp_s * uc ** 4 * (2.5 - 3 * uc + uc ** 2), self.ramp_s * 0.5 + tau - self.ramp_s)
+        integral_s = np.where(
+            u < 1.0, self.ramp_s * uc**4 * (2.5 - 3 * uc + uc**2), self.ramp_s * 0.5 + tau - self.ramp_s
+        )
         cx, cy, cz = self.center_m
         p = np.column_stack([cx + s * gx, cy + s * gy, cz - self.climb_rate_m_s * integral_s])
         v = np.column_stack([ds * gx + s * dgx, ds * gy + s * dgy, -self.climb_rate_m_s * s])
-        a = np.column_stack([dds * gx + 2 * ds * dgx + s * ddgx, dds * gy + 2 * ds * dgy + s * ddgy,
-                             -self.climb_rate_m_s * ds])
+        a = np.column_stack(
+            [dds * gx + 2 * ds * dgx + s * ddgx, dds * gy + 2 * ds * dgy + s * ddgy, -self.climb_rate_m_s * ds]
+        )
         return ReferenceSamples(t, p, v, a, np.full(t.size, self.yaw_rad))
