@@ -139,6 +139,12 @@ def test_bad_scenario_file_exits_2_with_one_line_and_writes_nothing(tmp_path, ca
         (["run", "hover", "--seed", "-3"], "seed"),
         (["run", "hover", "--controller", "pid"], "invalid choice"),
         (["scenarios", "show", "nope"], "unknown scenario"),
+        (["scenarios", "show", "hovr"], "did you mean 'hover'?"),
+        (["scenarios", "show"], "give a scenario name (built-ins: hover"),
+        (["vehicles", "show"], "give a vehicle name (built-ins: stevens2012"),
+        (["vehicles", "show", "stevens2013"], "did you mean 'stevens2012'?"),
+        (["run", "hover", "--plot-format", "jpg"], "invalid choice"),
+        (["montecarlo", "hover", "-n", "2", "--actuators", "magic"], "invalid choice"),
         (["gains", "lqr", "--vehicle", "nope"], "unknown vehicle"),
     ],
 )
@@ -169,3 +175,62 @@ def test_reproduce_writes_report_and_figures(tmp_path):
     assert "![Fig. 3](fig3_point_to_point.png)" in report
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["kc"]["match_4_decimals"] is True
+
+
+def test_scenarios_show_full_lists_every_field_and_runs_the_same(capsys, tmp_path):
+    """--full writes every field with its default, unit and range; the file it prints is the same scenario."""
+    from omnicopter.scenario import SCENARIO_SCHEMA, load_scenario
+
+    assert main(["scenarios", "show", "hover", "--full"]) == 0
+    text = capsys.readouterr().out
+    for section, fields in SCENARIO_SCHEMA.items():
+        if section:
+            assert f"[{section}]" in text
+        for key in fields:
+            assert f"{key} = " in text, key
+    assert "tilt_max_deg = 30.0" in text and "time_constant" not in text.split("[actuators]")[0]
+    path = tmp_path / "full.toml"
+    path.write_text(text)
+    assert load_scenario(str(path)) == load_scenario("hover")
+
+
+def test_run_with_esc_actuators_no_plots_pdf_and_quiet(tmp_path):
+    out = tmp_path / "esc"
+    res = run_cli("run", "hover", "--actuators", "esc", "--no-plots", "--quiet", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    assert res.stdout == "" and res.stderr == ""
+    assert sorted(p.name for p in out.iterdir()) == ["log.csv", "log.parquet", "run.json"]
+    assert json.loads((out / "run.json").read_text())["metadata"]["actuators"] == "esc"
+    out = tmp_path / "pdf"
+    res = run_cli("run", "hover", "--no-noise", "--plot-format", "pdf", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    assert (out / "position.pdf").read_bytes()[:5] == b"%PDF-"
+
+
+def test_montecarlo_takes_the_run_options(tmp_path):
+    out = tmp_path / "mc"
+    res = run_cli("montecarlo", "hover", "-n", "3", "--no-noise", "--no-disturbance", "--actuators", "ideal",
+                  "--no-plots", "--quiet", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["runs.parquet", "summary.json"]
+    meta = json.loads((out / "summary.json").read_text())["metadata"]
+    assert (meta["noise"], meta["disturbance"], meta["actuators"]) == (False, False, "ideal")
+    # everything run.json records about how a run was flown, summary.json records too
+    run = tmp_path / "run"
+    assert run_cli("run", "hover", "--no-plots", "--quiet", "--out", str(run)).returncode == 0
+    run_meta = json.loads((run / "run.json").read_text())["metadata"]
+    assert set(run_meta) - {"seed", "diverged"} <= set(meta)
+    for key in ("sensors", "rates_hz", "scenario_file", "vehicle_file", "estimator", "gains"):
+        assert meta[key] == run_meta[key], key
+
+
+def test_a_scenario_may_start_north_and_east_of_the_origin(tmp_path):
+    text = builtin_scenario_text("hover").replace("position_m = [0.0, 0.0, -1.0]", "position_m = [0.3, -0.2, -1.2]")
+    path = tmp_path / "offset.toml"
+    path.write_text(text)
+    from omnicopter.scenario import load_scenario
+
+    assert load_scenario(str(path))["initial"]["position_m"] == (0.3, -0.2, -1.2)
+    path.write_text(text.replace("[0.3, -0.2, -1.2]", "[0.3, -0.2, 0.5]"))
+    res = run_cli("run", str(path), "--out", str(tmp_path / "o"))
+    assert res.returncode == 2 and "initial.position_m[2]" in res.stderr and "<= 0" in res.stderr

@@ -23,6 +23,7 @@ from ._schema import Field, load_toml, validate
 from .errors import InputFileError
 from .params import Vehicle, load_vehicle
 from .progress import Progress
+from .results import run_metadata
 from .scenario import Scenario, load_scenario
 from .simulate import METRIC_NAMES, initial_state, run_config
 
@@ -325,21 +326,19 @@ def simulate_batch(
                 raise RuntimeError(f"oc_batch_run refused runs {first}..{last - 1}")
             # status -1 (built without OpenMP: one thread) gives the same results, only slower
             bar.update(last)
+    disturbance_on = keep[0] != ffi.NULL
     del keep, params, caches
     factors = {name: drawn["table"][:, col] for name, col in PERTURBABLE.items()}
     factors["sensor_noise"] = noise_scale
     factors["disturbance_phase"] = phase
-    meta = {
-        "vehicle": v.name,
-        "scenario": sc.name,
-        "controller": fc.law,
-        "n": n,
-        "seed": int(seed),
-        "perturb": {k: list(val) for k, val in (perturb or Perturbation()).spec.items()},
-        "log_every": log_every,
-        "duration_s": sc.duration_s,
-        "gains": fc.gains.to_dict(),
-    }
+    noise_on = bool(cfg.noise_std_pos_m or cfg.noise_std_att_rad)
+    meta = run_metadata(v, sc, fc, noise_on, disturbance_on)
+    meta.update(
+        n=n,
+        seed=int(seed),
+        perturb={k: list(val) for k, val in (perturb or Perturbation()).spec.items()},
+        log_every=log_every,
+    )
     return BatchResult(_metrics_arrays(metrics, n), seeds, factors, final, log, meta, c_seconds)
 
 

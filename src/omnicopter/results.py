@@ -54,6 +54,46 @@ for _names, _start, _unit in (
         COLUMNS[_n] = (_i, _unit)
 assert len(COLUMNS) == _L.OC_LOG_NCOL
 
+#: Columns that hold the flight code's numbers (``oc_real``: float32 as flown, float64 in the precision-test
+#: build): written with 9 significant digits, which round-trip every float32, and stored as float32.
+FLIGHT_CODE_COLUMNS = frozenset(
+    ["roll_des", "pitch_des", "yaw_des", "roll_used", "pitch_used", "yaw_used"]
+    + [f"U{i}" for i in range(1, 5)]
+    + [f"U{i}_achieved" for i in range(1, 5)]
+)
+#: Integer columns and their types: saturation flags, pulse widths (whole microseconds, as the timers hold them).
+INTEGER_COLUMNS = {"saturation": np.int32, **{f"pwm{i}": np.uint16 for i in range(1, 6)}}
+
+
+def column_dtype(name: str, precision: str = "float32") -> np.dtype:
+    """The type a log column is held and stored in (``precision``: the flight code's number type)."""
+    if name in INTEGER_COLUMNS:
+        return np.dtype(INTEGER_COLUMNS[name])
+    if name in FLIGHT_CODE_COLUMNS and precision == "float32":
+        return np.dtype(np.float32)
+    return np.dtype(np.float64)
+
+
+def run_metadata(vehicle, scenario, controller, noise: bool, disturbance: bool, precision: str = "float32") -> dict:
+    """What a run was flown with, as ``run.json`` and a Monte Carlo's ``summary.json`` record it."""
+    return {
+        "vehicle": vehicle.name,
+        "vehicle_file": vehicle.source_file,
+        "scenario": scenario.name,
+        "scenario_file": scenario.source_file,
+        "controller": controller.law,
+        "gains": controller.gains.to_dict(),
+        "estimator": controller.estimator.to_dict(),
+        "sensors": scenario["sensors"]["attitude"],
+        "actuators": scenario["actuators"]["model"],
+        "duration_s": scenario.duration_s,
+        "rates_hz": dict(scenario["rates"]),
+        "noise": bool(noise),
+        "disturbance": bool(disturbance),
+        "flight_code_precision": precision,
+        "versions": versions(),
+    }
+
 
 def atomic_write(path: Path, write: Callable[[Path], object]) -> None:
     """Call ``write(tmp)`` on a temporary path next to ``path``, then rename it into place."""
@@ -119,28 +159,75 @@ class SimResult:
 
     @classmethod
     def from_log(
-        cls, log: np.ndarray, *, vehicle, scenario, controller, seed, noise, disturbance, metrics: dict
+        cls,
+        log: np.ndarray,
+        *,
+        vehicle,
+        scenario,
+        controller,
+        seed,
+        noise,
+        disturbance,
+        metrics: dict,
+        precision: str = "float32",
     ) -> SimResult:
-        data = {name: np.ascontiguousarray(log[:, idx]) for name, (idx, _) in COLUMNS.items()}
-        meta = {
-            "vehicle": vehicle.name,
-            "vehicle_file": vehicle.source_file,
-            "scenario": scenario.name,
-            "scenario_file": scenario.source_file,
-            "controller": controller.law,
-            "gains": controller.gains.to_dict(),
-            "estimator": controller.estimator.to_dict(),
-            "sensors": scenario["sensors"]["attitude"],
-            "actuators": scenario["actuators"]["model"],
-            "seed": int(seed),
-            "duration_s": scenario.duration_s,
-            "rates_hz": dict(scenario["rates"]),
-            "noise": noise,
-            "disturbance": disturbance,
-            "diverged": metrics["diverged"],
-            "versions": versions(),
+        data = {
+            name: np.ascontiguousarray(log[:, idx]).astype(column_dtype(name, precision), copy=False)
+            for name, (idx, _) in COLUMNS.items()
         }
+        meta = run_metadata(vehicle, scenario, controller, noise, disturbance, precision)
+        meta.update(seed=int(seed), diverged=metrics["diverged"])
         return cls(data, meta, {k: v for k, v in metrics.items() if k != "diverged"})
+
+    @classmethod
+    def load(cls, run_dir) -> SimResult:
+        """A result saved by :meth:`save` (or ``omnicopter run``): ``run.json`` and ``log.parquet`` (or, without
+        it, ``log.csv``), with the columns in the types they were written in.
+
+        Raises
+        ------
+        InputFileError
+            A file is missing, unreadable, or not a run's (names the file).
+        """
+        from .errors import InputFileError
+
+        d = Path(run_dir)
+        try:
+            info = json.loads((d / "run.json").read_text())
+            metadata, metrics = info["metadata"], info["metrics"]
+        except FileNotFoundError:
+            raise InputFileError(str(d / "run.json"), "", "file not found (not a run directory?)") from None
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            raise InputFileError(str(d / "run.json"), "", f"is not a run's metadata ({exc})") from None
+        precision = metadata.get("flight_code_precision", "float32")
+        if (d / "log.parquet").exists():
+            import pyarrow.parquet as pq
+
+            table = pq.read_table(d / "log.parquet")
+            data = {name: table.column(name).to_numpy() for name in table.column_names}
+        elif (d / "log.csv").exists():
+            raw = np.genfromtxt(d / "log.csv", delimiter=",", names=True)
+            names = raw.dtype.names or ()
+            data = {name: np.atleast_1d(raw[name]).astype(column_dtype(name, precision)) for name in names}
+        else:
+            raise InputFileError(str(d / "log.parquet"), "", "file not found (nor log.csv)")
+        missing = [name for name in COLUMNS if name not in data]
+        if missing:
+            raise InputFileError(str(d), "", f"log lacks columns {missing[:5]}")
+        metrics = {k: (float("nan") if v is None else v) for k, v in metrics.items()}
+        return cls({name: data[name] for name in COLUMNS}, metadata, metrics)
+
+    def to_pandas(self):
+        """The time series as a :class:`pandas.DataFrame` indexed by ``t`` (units and metadata in ``.attrs``).
+        Needs pandas (``pip install pandas``)."""
+        try:
+            import pandas as pd
+        except ImportError:
+            raise ImportError("SimResult.to_pandas needs pandas: pip install pandas") from None
+        df = pd.DataFrame({k: v for k, v in self.data.items() if k != "t"}, index=pd.Index(self.t, name="t"))
+        df.attrs["units"] = self.units()
+        df.attrs["metadata"] = self.metadata
+        return df
 
     @property
     def t(self) -> np.ndarray:
@@ -157,13 +244,23 @@ class SimResult:
         return {name: unit for name, (_, unit) in COLUMNS.items()}
 
     def _matrix(self) -> np.ndarray:
-        return np.column_stack([self.data[k] for k in COLUMNS])
+        return np.column_stack([self.data[k].astype(np.float64) for k in COLUMNS])
+
+    def _csv_formats(self) -> list[str]:
+        """Integers as integers, float32 with the 9 digits that round-trip it, float64 with 17."""
+
+        def fmt(name: str) -> str:
+            kind = self.data[name].dtype
+            return "%d" if kind.kind in "iu" else "%.9g" if kind == np.float32 else "%.17g"
+
+        return [fmt(name) for name in COLUMNS]
 
     def to_csv(self, path) -> None:
         header = ",".join(COLUMNS)
+        fmt = self._csv_formats()
         atomic_write(
             Path(path),
-            lambda tmp: np.savetxt(tmp, self._matrix(), delimiter=",", header=header, comments="", fmt="%.17g"),
+            lambda tmp: np.savetxt(tmp, self._matrix(), delimiter=",", header=header, comments="", fmt=fmt),
         )
 
     def to_parquet(self, path) -> None:

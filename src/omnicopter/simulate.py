@@ -189,7 +189,14 @@ def simulate(
     lib.oc_block_metrics(ffi.addressof(blk.cfg[0]), ffi.addressof(blk.st[0]), metrics)
     flags = {"noise": bool(cfg.noise_std_pos_m or cfg.noise_std_att_rad), "disturbance": keep[0] != ffi.NULL}
     result = SimResult.from_log(
-        log[:rows], vehicle=v, scenario=sc, controller=fc, seed=seed, **flags, metrics=metrics_dict(metrics[0])
+        log[:rows],
+        vehicle=v,
+        scenario=sc,
+        controller=fc,
+        seed=seed,
+        **flags,
+        metrics=metrics_dict(metrics[0]),
+        precision=precision,
     )
     if record_ticks:
         result.flight_record = record  # cffi array; the first flight_record_count entries are filled
