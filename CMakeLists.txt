@@ -10,6 +10,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wdouble-promotion -Werror=implicit-function-declaration)
+# No fused multiply-add contraction, said explicitly (as the Python build does, core/bindings/cffi_build.py):
+# results must not depend on the compiler's default or the CPU.
+add_compile_options(-ffp-contract=off)
+
+option(OC_WERROR "Treat warnings as errors (CI)" OFF)
+if(OC_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 option(OC_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 if(OC_SANITIZE)

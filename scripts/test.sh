@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# The project's test command (README, .ci/run): installs the package with its test extras, builds the C core
-# alone with sanitizers and runs its unit tests (ctest), then runs the Python tests.
+# The project's test command (README, .ci/run): installs the package with its test and lint extras; checks
+# lint, format and types (ruff, mypy); builds the C core alone with warnings as errors and sanitizers and runs
+# its unit tests (ctest); checks that the source distribution installs; then runs the Python tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Firmware toolchains for the AVR and Cortex-M4F tests (tests/test_firmware.py), from Debian's packages.
 need=()
-for tool in avr-gcc arm-none-eabi-gcc qemu-system-arm cmake make cc pkg-config; do
+for tool in avr-gcc arm-none-eabi-gcc qemu-system-arm cmake make cc pkg-config clang clang-format; do
   command -v "$tool" >/dev/null || need+=("$tool")
 done
 [ -f /usr/include/simavr/sim_avr.h ] || need+=(simavr)
@@ -14,13 +15,29 @@ if [ ${#need[@]} -gt 0 ]; then
     echo "installing toolchains for: ${need[*]}"
     apt-get update -qq
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq build-essential cmake pkg-config gcc-avr avr-libc \
-      binutils-avr simavr libsimavr-dev libelf-dev gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm >/dev/null
+      binutils-avr simavr libsimavr-dev libelf-dev gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm \
+      clang clang-format libomp-dev >/dev/null
   else
     echo "note: missing ${need[*]}; the firmware tests will be skipped (run as root with apt-get to install)"
   fi
 fi
-python3 -m pip install --quiet --disable-pip-version-check '.[test]'
-cmake -S . -B build/host-sanitize -DOC_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug >/dev/null
-cmake --build build/host-sanitize --parallel 2 >/dev/null
+python3 -m pip install --quiet --disable-pip-version-check '.[test,lint]'
+echo "== lint, format, types"
+python3 -m ruff check .
+python3 -m ruff format --check .
+python3 -m mypy
+if command -v clang-format >/dev/null; then bash scripts/c_format.sh --check; fi
+echo "== C core: -Wall -Wextra -Werror, address and undefined-behaviour sanitizers"
+cmake -S . -B build/host-sanitize -DOC_SANITIZE=ON -DOC_WERROR=ON -DCMAKE_BUILD_TYPE=Debug
+cmake --build build/host-sanitize --parallel 2
 ctest --test-dir build/host-sanitize --output-on-failure
+if command -v clang >/dev/null; then
+  echo "== C core with clang, -Werror"
+  CC=clang cmake -S . -B build/host-clang -DOC_WERROR=ON
+  cmake --build build/host-clang --parallel 2
+  ctest --test-dir build/host-clang --output-on-failure
+fi
+echo "== source distribution"
+bash scripts/check_sdist.sh
+echo "== Python tests"
 python3 -m pytest -q -p no:cacheprovider

@@ -209,8 +209,20 @@ def test_run_with_esc_actuators_no_plots_pdf_and_quiet(tmp_path):
 
 def test_montecarlo_takes_the_run_options(tmp_path):
     out = tmp_path / "mc"
-    res = run_cli("montecarlo", "hover", "-n", "3", "--no-noise", "--no-disturbance", "--actuators", "ideal",
-                  "--no-plots", "--quiet", "--out", str(out))
+    res = run_cli(
+        "montecarlo",
+        "hover",
+        "-n",
+        "3",
+        "--no-noise",
+        "--no-disturbance",
+        "--actuators",
+        "ideal",
+        "--no-plots",
+        "--quiet",
+        "--out",
+        str(out),
+    )
     assert res.returncode == 0, res.stderr
     assert sorted(p.name for p in out.iterdir()) == ["runs.parquet", "summary.json"]
     meta = json.loads((out / "summary.json").read_text())["metadata"]

@@ -35,6 +35,7 @@ def test_csv_holds_float32_with_9_digits_and_round_trips(result, tmp_path):
         np.testing.assert_array_equal(back.data[name], result.data[name], err_msg=name)
     lines = (tmp_path / "log.csv").read_text().splitlines()
     cells = dict(zip(lines[0].split(","), lines[500].split(","), strict=True))  # mid-move: nothing is zero
+
     def significant_digits(cell: str) -> int:
         return len(cell.split("e")[0].replace("-", "").replace(".", "").lstrip("0"))
 

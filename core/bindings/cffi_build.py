@@ -5,8 +5,13 @@ disagree with the C sources about a struct layout or a signature: preprocessor l
 integer ``#define`` constants, which cffi exposes as module constants.
 """
 
+import os
 import pathlib
 import re
+import shlex
+import subprocess
+import sysconfig
+import tempfile
 
 from cffi import FFI
 
@@ -49,7 +54,43 @@ def _declarations(text: str) -> str:
     return "\n".join(lines)
 
 
-def make_builder(module: str, real: str, defines: list[tuple[str, str | None]]) -> FFI:
+def _compiler() -> list[str]:
+    """The C compiler setuptools will use: $CC, else Python's configured one."""
+    cc = os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc"
+    return shlex.split(cc)
+
+
+def _supported(flags: list[str]) -> bool:
+    """Whether the compiler accepts ``flags`` (compiling and linking a trivial program with them)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        src = pathlib.Path(tmp) / "probe.c"
+        src.write_text("int main(void) { return 0; }\n")
+        try:
+            res = subprocess.run(
+                [*_compiler(), *flags, str(src), "-o", str(pathlib.Path(tmp) / "probe")],
+                capture_output=True,
+                check=False,
+            )
+        except OSError:
+            return False
+        return res.returncode == 0
+
+
+#: Always: C99, and no contraction of a * b + c into a fused multiply-add, stated explicitly rather than left
+#: to a compiler default (GCC contracts by default outside ISO modes; clang's default changed over versions):
+#: the bit-for-bit results across CPUs and builds rest on it. -fno-math-errno lets sqrt inline.
+BASE_FLAGS = ["-std=c99", "-O2", "-ffp-contract=off", "-fno-math-errno"]
+#: Where the compiler supports them: OpenMP (batches across threads; without it one thread, same results),
+#: LTO (the plant's small functions inline across files; measured faster than -O3 or -march builds here).
+OPTIONAL_FLAGS = [["-fopenmp"], ["-flto"], ["-fno-semantic-interposition"]]
+
+
+def compile_flags() -> list[str]:
+    """The flags the core is built with on this machine (each optional one probed)."""
+    return BASE_FLAGS + [f for opt in OPTIONAL_FLAGS if _supported(opt) for f in opt]
+
+
+def make_builder(module: str, real: str, defines: list[tuple[str, str | None]], flags: list[str]) -> FFI:
     """An FFI builder of the whole core as ``module``, with the flight code's number type ``real``."""
     ffi = FFI()
     ffi.cdef(f"typedef {real} oc_real;\n" + "\n".join(_declarations((CORE / h).read_text()) for h in HEADERS))
@@ -59,19 +100,18 @@ def make_builder(module: str, real: str, defines: list[tuple[str, str | None]]) 
         sources=SOURCES,
         include_dirs=[str((CORE / d).relative_to(CORE.parent)) for d in ("model", "fc", "sim")],
         define_macros=defines,
-        # -O2 measured faster than -O3 and -march builds here; LTO lets the plant's small functions inline
-        # across files. No -ffast-math and no FMA contraction (-std=c99 keeps it off): bit-reproducible.
-        extra_compile_args=["-std=c99", "-O2", "-fno-math-errno", "-flto", "-fopenmp", "-fno-semantic-interposition"],
-        extra_link_args=["-O2", "-flto", "-fopenmp", "-fno-semantic-interposition"],
+        extra_compile_args=flags,
+        extra_link_args=[f for f in flags if f != "-std=c99" and f != "-ffp-contract=off"],
         libraries=["m"],
     )
     return ffi
 
 
+_FLAGS = compile_flags()
 #: The package's core: the flight code in single precision, as on the vehicle (core/fc/oc_fc_real.h).
-ffibuilder = make_builder("omnicopter._core", "float", [])
+ffibuilder = make_builder("omnicopter._core", "float", [], _FLAGS)
 #: The same sources with the flight code in double precision, only to measure what float32 costs.
-ffibuilder_fc64 = make_builder("omnicopter._core_fc64", "double", [("OC_FC_DOUBLE", None)])
+ffibuilder_fc64 = make_builder("omnicopter._core_fc64", "double", [("OC_FC_DOUBLE", None)], _FLAGS)
 
 if __name__ == "__main__":
     ffibuilder.compile(verbose=True)

@@ -22,8 +22,12 @@ static int invert4(oc_real a[4][4], oc_real inv[4][4])
         if (best < OC_R(1e-12)) return -1;
         if (piv != k)
             for (j = 0; j < 4; ++j) {
-                oc_real t = a[k][j]; a[k][j] = a[piv][j]; a[piv][j] = t;
-                t = inv[k][j]; inv[k][j] = inv[piv][j]; inv[piv][j] = t;
+                oc_real t = a[k][j];
+                a[k][j] = a[piv][j];
+                a[piv][j] = t;
+                t = inv[k][j];
+                inv[k][j] = inv[piv][j];
+                inv[piv][j] = t;
             }
         {
             const oc_real d = OC_R(1.0) / a[k][k];
@@ -203,7 +207,11 @@ static int thrust_range(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_
                 if (a[j] > OC_R(1.0) + OC_ALLOC_EPS || a[j] < c->lo_tol[j]) return 0;
                 continue;
             }
-            if (x < y) { const oc_real t = x; x = y; y = t; }
+            if (x < y) {
+                const oc_real t = x;
+                x = y;
+                y = t;
+            }
             if (x < *u_hi) *u_hi = x;
             if (y > *u_lo) *u_lo = y;
             continue;

@@ -14,10 +14,10 @@
  *
  * Saturation, attitude before thrust: when no s fits, U1 is moved to the nearest value for which one does
  * (Fourier-Motzkin elimination of s over the ten limit constraints; rotors with parallel limits in the
- * (U1, s) plane are grouped at init, so a call takes one bound per pair of groups, multiplications only); when no U1 fits either, the attitude controls U2..U4 are scaled
- * down together, keeping their direction, by the largest factor that fits with U1 and s at their values for
- * zero attitude demand (one division per rotor: cheap enough for the 8-bit flight computer, and never
- * infeasible); as a last resort the speeds are clipped. Each case sets a flag.
+ * (U1, s) plane are grouped at init, so a call takes one bound per pair of groups, multiplications only); when no U1
+ * fits either, the attitude controls U2..U4 are scaled down together, keeping their direction, by the largest factor
+ * that fits with U1 and s at their values for zero attitude demand (one division per rotor: cheap enough for the 8-bit
+ * flight computer, and never infeasible); as a last resort the speeds are clipped. Each case sets a flag.
  */
 #ifndef OC_ALLOCATION_H
 #define OC_ALLOCATION_H
@@ -33,7 +33,7 @@
 #define OC_SAT_CLIPPED 4
 
 typedef struct {
-    oc_real E[4][5];             /* U = E w, w = Omega^2 ((rad/s)^2) */
+    oc_real E[4][5]; /* U = E w, w = Omega^2 ((rad/s)^2) */
     oc_real speed_min_rad_s[5];
     oc_real speed_max_rad_s[5];
 } oc_alloc_params;
@@ -41,40 +41,40 @@ typedef struct {
 #define OC_ALLOC_MAX_PAIRS 25
 
 typedef struct {
-    oc_real P[5][4];             /* pinv(E D) */
-    int pa_nz;                   /* P's nonzero entries outside its U1 column: P[pa_row[q]][pa_col[q]] = pa_val[q] */
+    oc_real P[5][4]; /* pinv(E D) */
+    int pa_nz;       /* P's nonzero entries outside its U1 column: P[pa_row[q]][pa_col[q]] = pa_val[q] */
     unsigned char pa_row[15], pa_col[15];
     oc_real pa_val[15];
-    oc_real n[5];                /* unit null vector of E D */
-    oc_real inv_n[5];            /* 1 / n_j, 0 where n_j is 0 */
-    oc_real col[5];              /* P e1: how normalised squared speeds move with U1 */
-    oc_real inv_col[5];          /* 1 / col_j, 0 where col_j is 0 */
+    oc_real n[5];       /* unit null vector of E D */
+    oc_real inv_n[5];   /* 1 / n_j, 0 where n_j is 0 */
+    oc_real col[5];     /* P e1: how normalised squared speeds move with U1 */
+    oc_real inv_col[5]; /* 1 / col_j, 0 where col_j is 0 */
     /* Rotor j keeps lo_j <= w_j + s n_j <= 1 for s in [c_lo_j - w_j/n_j, c_hi_j - w_j/n_j]. */
     oc_real c_lo[5], c_hi[5];
     /* Rotors whose limits bound s along the same direction in the (U1, s) plane (equal col_j / n_j: the three
      * fans, the two central rotors) form a group; only each group's tightest bound can be active, so the
      * U1 range needs one bound per pair of groups instead of one per pair of rotors. */
     int n_groups;
-    unsigned char group[5];      /* rotor -> group; 255 for rotors with n_j = 0 */
-    oc_real group_rho[5];        /* col_j / n_j of the group */
-    oc_real group_c_lo[5], group_c_hi[5];  /* the tightest c_lo (largest) and c_hi (smallest) of each group */
-    int n_pairs;                 /* (capping group, flooring group) pairs */
+    unsigned char group[5];               /* rotor -> group; 255 for rotors with n_j = 0 */
+    oc_real group_rho[5];                 /* col_j / n_j of the group */
+    oc_real group_c_lo[5], group_c_hi[5]; /* the tightest c_lo (largest) and c_hi (smallest) of each group */
+    int n_pairs;                          /* (capping group, flooring group) pairs */
     unsigned char pair_cap[OC_ALLOC_MAX_PAIRS], pair_floor[OC_ALLOC_MAX_PAIRS];
-    oc_real pair_inv_ca[OC_ALLOC_MAX_PAIRS];  /* 1 / (rho_cap - rho_floor); 0: parallel */
-    int zero_ok;                 /* the U1 range with no attitude demand is not empty: */
+    oc_real pair_inv_ca[OC_ALLOC_MAX_PAIRS]; /* 1 / (rho_cap - rho_floor); 0: parallel */
+    int zero_ok;                             /* the U1 range with no attitude demand is not empty: */
     oc_real zero_u_lo, zero_u_hi;
-    oc_real w_max[5];            /* squared speed limits */
-    oc_real lo[5];               /* normalised lower limits w_min / w_max */
-    oc_real lo_tol[5];           /* lo - the tolerance: below it a rotor counts as clipped */
+    oc_real w_max[5];  /* squared speed limits */
+    oc_real lo[5];     /* normalised lower limits w_min / w_max */
+    oc_real lo_tol[5]; /* lo - the tolerance: below it a rotor counts as clipped */
     oc_real mid[5], inv_range2[5];
-    oc_real n_weight;            /* 1 / sum(n_i^2 inv_range2_i) */
+    oc_real n_weight; /* 1 / sum(n_i^2 inv_range2_i) */
     /* The least-squares s is pref_mid - sum pref_coeff_j w_j, pref_coeff_j = n_j inv_range2_j n_weight. */
-    oc_real pref_coeff[5], pref_mid, pref_col;  /* pref_col = sum pref_coeff_j col_j */
+    oc_real pref_coeff[5], pref_mid, pref_col; /* pref_col = sum pref_coeff_j col_j */
 } oc_alloc_cache;
 
 typedef struct {
     oc_real rotor_speed_rad_s[5];
-    int saturation;            /* OC_SAT_* flags */
+    int saturation; /* OC_SAT_* flags */
 } oc_alloc_result;
 
 /* 0 on success; -1 if E D does not have full row rank (the vehicle cannot produce every U independently). */

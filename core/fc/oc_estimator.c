@@ -10,7 +10,6 @@ void oc_est_reset(oc_est_state *s)
     s->initialised = 0;
 }
 
-
 /* v = R(q)^T e3: NED down in the body frame (third row of R). */
 static void down_in_body(const oc_real q[4], oc_real v[3])
 {

@@ -15,18 +15,18 @@
 #include "oc_fc_real.h"
 
 typedef struct {
-    oc_real kp;                 /* 1/s */
-    oc_real ki;                 /* 1/s^2 */
-    oc_real k_heading;          /* weight of the heading error relative to gravity's */
+    oc_real kp;        /* 1/s */
+    oc_real ki;        /* 1/s^2 */
+    oc_real k_heading; /* weight of the heading error relative to gravity's */
     oc_real accel_reject_m_s2;
     oc_real gravity_m_s2;
     oc_real bias_max_rad_s;
 } oc_est_params;
 
 typedef struct {
-    oc_real q[4];               /* w, x, y, z */
+    oc_real q[4]; /* w, x, y, z */
     oc_real bias_rad_s[3];
-    oc_real yaw_rad;            /* yaw of q before the last update's correction (kept for the heading error) */
+    oc_real yaw_rad; /* yaw of q before the last update's correction (kept for the heading error) */
     int initialised;
 } oc_est_state;
 

@@ -1,14 +1,12 @@
 #include "oc_fc.h"
 #include <math.h>
 
-
 oc_real oc_fc_wrap_pi(oc_real a)
 {
     while (a >= OC_PI_R) a -= OC_R(2.0) * OC_PI_R;
     while (a < -OC_PI_R) a += OC_R(2.0) * OC_PI_R;
     return a;
 }
-
 
 int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c)
 {
@@ -41,8 +39,8 @@ void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, co
     cy = s->cos_yaw_ref;
     sy = s->sin_yaw_ref;
     for (i = 0; i < 3; ++i)
-        s->a_des_N[i] = ref->a_N[i] + p->pos_kd[i] * (ref->v_N[i] - m->v_N[i]) +
-                        p->pos_kp[i] * (ref->p_N[i] - m->p_N[i]);
+        s->a_des_N[i] =
+            ref->a_N[i] + p->pos_kd[i] * (ref->v_N[i] - m->v_N[i]) + p->pos_kp[i] * (ref->p_N[i] - m->p_N[i]);
     a1 = s->a_des_N[0];
     a2 = s->a_des_N[1];
     /* Small-angle inverse of eps1'' = -g (cos psi theta + sin psi phi), eps2'' = -g (sin psi theta - cos psi phi). */
@@ -99,8 +97,7 @@ void oc_fc_attitude_law(const oc_fc_params *p, const oc_real euler_des[3], const
     }
 }
 
-void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m,
-                           oc_fc_state *s)
+void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m, oc_fc_state *s)
 {
     oc_alloc_result r;
     int i;

@@ -21,22 +21,22 @@
 #define OC_LAW_LQR 2
 
 typedef struct {
-    int law;                    /* OC_LAW_* */
+    int law; /* OC_LAW_* */
     oc_real mass_kg;
     oc_real gravity_m_s2;
-    oc_real b[3];                 /* eq. (6): b1 = l cos30/Ixx, b2 = l/Iyy, b3 = 1/Izz */
+    oc_real b[3]; /* eq. (6): b1 = l cos30/Ixx, b2 = l/Iyy, b3 = 1/Izz */
     /* Position loop, shared by all laws (eqs. 8 and 12 are the same law; see docs/controllers.md):
      * a_des = a_ref + kd (v_ref - v) + kp (p_ref - p), per NED axis. */
-    oc_real pos_kp[3];            /* 1/s^2 */
-    oc_real pos_kd[3];            /* 1/s */
-    oc_real tilt_max_rad;         /* limit on |phi_des|, |theta_des| */
-    int tilt_compensation;      /* 1: U1 = m (g - a_des,z) / (cos phi cos theta); 0: the paper's linear U1 */
+    oc_real pos_kp[3];     /* 1/s^2 */
+    oc_real pos_kd[3];     /* 1/s */
+    oc_real tilt_max_rad;  /* limit on |phi_des|, |theta_des| */
+    int tilt_compensation; /* 1: U1 = m (g - a_des,z) / (cos phi cos theta); 0: the paper's linear U1 */
     /* PD, eq. (7): U_{i+1} = KP_i (des_i - angle_i) - KD_i omega_i */
-    oc_real pd_kp[3];             /* N/rad, N/rad, N m/rad */
-    oc_real pd_kd[3];             /* N s/rad, N s/rad, N m s/rad */
+    oc_real pd_kp[3]; /* N/rad, N/rad, N m/rad */
+    oc_real pd_kd[3]; /* N s/rad, N s/rad, N m s/rad */
     /* Lyapunov, eq. (14): U_{i+1} = (1/b_i) (-k_angle_i (angle_i - des_i) - k_rate_i omega_i) */
-    oc_real lyap_k_angle[3];      /* k7, k8, k9: 1/s^2 */
-    oc_real lyap_k_rate[3];       /* k10, k11, k12: 1/s */
+    oc_real lyap_k_angle[3]; /* k7, k8, k9: 1/s^2 */
+    oc_real lyap_k_rate[3];  /* k10, k11, k12: 1/s */
     /* LQR, eq. (15): u = -K x, x = [phi - phi_des, phi', theta - theta_des, theta', psi - psi_des, psi'] */
     oc_real lqr_K[3][6];
     oc_alloc_params alloc;
@@ -50,9 +50,9 @@ typedef struct {
 typedef struct {
     oc_real p_N[3];
     oc_real v_N[3];
-    oc_real euler_rad[3];         /* roll, pitch, yaw (ZYX) */
-    oc_real omega_B[3];           /* body rates p, q, r */
-    oc_real tilt_cos;             /* cos(roll) cos(pitch): R33, from the estimator's quaternion or the sensor */
+    oc_real euler_rad[3]; /* roll, pitch, yaw (ZYX) */
+    oc_real omega_B[3];   /* body rates p, q, r */
+    oc_real tilt_cos;     /* cos(roll) cos(pitch): R33, from the estimator's quaternion or the sensor */
 } oc_fc_measurement;
 
 typedef struct {
@@ -68,8 +68,8 @@ typedef struct {
     oc_real euler_des_rad[3];
     oc_real U[4];
     oc_real rotor_speed_rad_s[5];
-    int saturation;             /* OC_SAT_* of the last allocation */
-    oc_real yaw_ref_cached, sin_yaw_ref, cos_yaw_ref;  /* trigonometry of the last reference yaw */
+    int saturation;                                   /* OC_SAT_* of the last allocation */
+    oc_real yaw_ref_cached, sin_yaw_ref, cos_yaw_ref; /* trigonometry of the last reference yaw */
     int yaw_cache_valid;
 } oc_fc_state;
 
@@ -81,8 +81,7 @@ void oc_fc_reset(oc_fc_state *s);
 void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, const oc_fc_measurement *m,
                            oc_fc_state *s);
 /* Attitude loop and allocation: U2..U4, then rotor speeds from U1..U4. */
-void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m,
-                           oc_fc_state *s);
+void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m, oc_fc_state *s);
 /* The attitude law alone (U2..U4 from attitude error and rates), for tests and parity checks. */
 void oc_fc_attitude_law(const oc_fc_params *p, const oc_real euler_des[3], const oc_real euler[3],
                         const oc_real omega_B[3], oc_real U234[3]);

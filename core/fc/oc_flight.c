@@ -10,8 +10,7 @@ void oc_flight_reset(oc_flight_state *s)
     int k;
     oc_fc_reset(&s->fc);
     oc_est_reset(&s->est);
-    for (k = 0; k < 3; ++k)
-        s->meas.p_N[k] = s->meas.v_N[k] = s->meas.euler_rad[k] = s->meas.omega_B[k] = OC_R(0.0);
+    for (k = 0; k < 3; ++k) s->meas.p_N[k] = s->meas.v_N[k] = s->meas.euler_rad[k] = s->meas.omega_B[k] = OC_R(0.0);
     s->meas.tilt_cos = OC_R(1.0);
     s->tick = 0;
 }

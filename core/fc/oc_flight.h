@@ -17,8 +17,8 @@ typedef struct {
     oc_fc_params fc;
     oc_est_params est;
     oc_motor_params motor;
-    oc_real dt_s;               /* attitude-loop period */
-    int32_t position_every;     /* attitude ticks per position-loop update */
+    oc_real dt_s;           /* attitude-loop period */
+    int32_t position_every; /* attitude ticks per position-loop update */
 } oc_flight_params;
 
 typedef struct {
@@ -33,15 +33,15 @@ typedef struct {
 } oc_flight_state;
 
 typedef struct {
-    oc_real gyro_B[3];          /* rad/s */
-    oc_real accel_B[3];         /* specific force, m/s^2 */
+    oc_real gyro_B[3];  /* rad/s */
+    oc_real accel_B[3]; /* specific force, m/s^2 */
     oc_real heading_rad;
     int32_t heading_valid;
-    oc_real p_N[3];             /* position and velocity (motion capture, GPS) */
+    oc_real p_N[3]; /* position and velocity (motion capture, GPS) */
     oc_real v_N[3];
     oc_real battery_v;
-    int32_t periods;            /* attitude periods since the previous step: 1, or more after an overrun (the
-                                   estimator then integrates the gyro over all of them) */
+    int32_t periods; /* attitude periods since the previous step: 1, or more after an overrun (the
+                        estimator then integrates the gyro over all of them) */
 } oc_flight_sensors;
 
 typedef struct {

@@ -1,13 +1,12 @@
 #include "oc_motor.h"
 
-void oc_motor_commands(const oc_motor_params *p, const oc_real speed_rad_s[5], oc_real battery_v,
-                       uint16_t pwm_us[5])
+void oc_motor_commands(const oc_motor_params *p, const oc_real speed_rad_s[5], oc_real battery_v, uint16_t pwm_us[5])
 {
     const oc_real v = battery_v > p->battery_min_v ? battery_v : p->battery_min_v;
     /* pulse width above pwm_min = Omega / (k_v V) * span: the voltage and the span folded into one factor
      * per tick, so that a rotor costs two multiplications (soft float on the AVR) */
     const oc_real span = p->pwm_max_us - p->pwm_min_us, us_per_v = span / v;
-    const oc_real offset = p->pwm_min_us + OC_R(0.5);  /* + 0.5: round to the nearest microsecond */
+    const oc_real offset = p->pwm_min_us + OC_R(0.5); /* + 0.5: round to the nearest microsecond */
     int i;
     for (i = 0; i < 5; ++i) {
         oc_real x = speed_rad_s[i] * p->volt_per_speed_v_s_rad[i] * us_per_v;

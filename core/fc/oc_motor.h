@@ -12,14 +12,13 @@
 #include "oc_fc_real.h"
 
 typedef struct {
-    oc_real volt_per_speed_v_s_rad[5];  /* 1 / k_v of each ESC + motor + rotor (k_v: speed per volt at full
-                                           throttle), stored inverted so that no division is needed */
-    oc_real pwm_min_us;                 /* throttle 0 */
-    oc_real pwm_max_us;                 /* throttle 1 */
-    oc_real battery_min_v;              /* below this the measured voltage is not trusted */
+    oc_real volt_per_speed_v_s_rad[5]; /* 1 / k_v of each ESC + motor + rotor (k_v: speed per volt at full
+                                          throttle), stored inverted so that no division is needed */
+    oc_real pwm_min_us;                /* throttle 0 */
+    oc_real pwm_max_us;                /* throttle 1 */
+    oc_real battery_min_v;             /* below this the measured voltage is not trusted */
 } oc_motor_params;
 
-void oc_motor_commands(const oc_motor_params *p, const oc_real speed_rad_s[5], oc_real battery_v,
-                       uint16_t pwm_us[5]);
+void oc_motor_commands(const oc_motor_params *p, const oc_real speed_rad_s[5], oc_real battery_v, uint16_t pwm_us[5]);
 
 #endif

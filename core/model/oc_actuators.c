@@ -9,15 +9,15 @@ void oc_actuator_saturate(const oc_vehicle_params *p, const oc_actuator_cmd *cmd
 {
     int i;
     for (i = 0; i < OC_N_ROTORS; ++i)
-        out->rotor_speed_rad_s[i] = oc_clamp(cmd->rotor_speed_rad_s[i], p->rotor_speed_min_rad_s[i],
-                                             p->rotor_speed_max_rad_s[i]);
+        out->rotor_speed_rad_s[i] =
+            oc_clamp(cmd->rotor_speed_rad_s[i], p->rotor_speed_min_rad_s[i], p->rotor_speed_max_rad_s[i]);
     for (i = 0; i < OC_N_FANS; ++i)
         out->fan_angle_rad[i] = oc_clamp(cmd->fan_angle_rad[i], p->fan_angle_min_rad, p->fan_angle_max_rad);
 }
 
 void oc_actuator_derivative(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double rotor_speed_rad_s[5],
-                            const double fan_angle_rad[3], const oc_actuator_cmd *saturated_cmd,
-                            double rotor_accel[5], double fan_rate[3])
+                            const double fan_angle_rad[3], const oc_actuator_cmd *saturated_cmd, double rotor_accel[5],
+                            double fan_rate[3])
 {
     int i;
     for (i = 0; i < OC_N_ROTORS; ++i)

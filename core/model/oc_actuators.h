@@ -23,7 +23,7 @@ void oc_actuator_saturate(const oc_vehicle_params *p, const oc_actuator_cmd *cmd
 
 /* Derivatives for commands already saturated by oc_actuator_saturate. */
 void oc_actuator_derivative(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double rotor_speed_rad_s[5],
-                            const double fan_angle_rad[3], const oc_actuator_cmd *saturated_cmd,
-                            double rotor_accel[5], double fan_rate[3]);
+                            const double fan_angle_rad[3], const oc_actuator_cmd *saturated_cmd, double rotor_accel[5],
+                            double fan_rate[3]);
 
 #endif

@@ -101,14 +101,13 @@ static void update_geometry(oc_lanes_work *w, const double x[OC_NX_PLANT][L], in
 
 /* The per-lane physics, straight-line over lanes (the compiler vectorises the l loop). */
 OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_lanes_work *restrict w,
-                              const oc_lanes_inputs *restrict in, int stage, const int n,
-                              const double (*restrict x)[L], double (*restrict xdot)[L])
+                                 const oc_lanes_inputs *restrict in, int stage, const int n,
+                                 const double (*restrict x)[L], double (*restrict xdot)[L])
 {
-    const double (*d)[L] = in->dist[stage];
+    const double(*d)[L] = in->dist[stage];
     int l;
     for (l = 0; l < n; ++l) {
-        const double qw = x[OC_X_QUAT][l], qx = x[OC_X_QUAT + 1][l], qy = x[OC_X_QUAT + 2][l],
-                     qz = x[OC_X_QUAT + 3][l];
+        const double qw = x[OC_X_QUAT][l], qx = x[OC_X_QUAT + 1][l], qy = x[OC_X_QUAT + 2][l], qz = x[OC_X_QUAT + 3][l];
         const double wx = x[OC_X_RATE][l], wy = x[OC_X_RATE + 1][l], wz = x[OC_X_RATE + 2][l];
         const double vx = x[OC_X_VEL][l], vy = x[OC_X_VEL + 1][l], vz = x[OC_X_VEL + 2][l];
         const double z = x[OC_X_POS + 2][l];
@@ -120,7 +119,7 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
         double fB0, fB1, fB2, tB0, tB1, tB2, fN0, fN1, fN2;
         double normal, contact, vh, scale, load, g0, g1, g2;
         /* Rotor wrench, E Omega^2, and the rotors' angular momentum. */
-#define OC_WRENCH_ROW(k) \
+#define OC_WRENCH_ROW(k)                                                                                               \
     (w->E[k][0][l] * s0 + w->E[k][1][l] * s1 + w->E[k][2][l] * s2 + w->E[k][3][l] * s3 + w->E[k][4][l] * s4)
         wr[0] = OC_WRENCH_ROW(0);
         wr[1] = OC_WRENCH_ROW(1);
@@ -221,26 +220,25 @@ OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *res
                           const int n)
 {
     const double h2 = 0.5 * dt, h6 = dt / 6.0;
-    double (*k1)[L] = w->k[0], (*k2)[L] = w->k[1], (*k3)[L] = w->k[2], (*k4)[L] = w->k[3];
-    double (*xs)[L] = w->xs;
-    const int moving = fans_moving(w, in, (const double (*)[L])x, n);
+    double(*k1)[L] = w->k[0], (*k2)[L] = w->k[1], (*k3)[L] = w->k[2], (*k4)[L] = w->k[3];
+    double(*xs)[L] = w->xs;
+    const int moving = fans_moving(w, in, (const double(*)[L])x, n);
     int i, l;
-    if (moving) update_geometry(w, (const double (*)[L])x, n);
-    derivative_kernel(lp, w, in, 0, n, (const double (*)[L])x, k1);
-    stage_state((const double (*)[L])x, (const double (*)[L])k1, h2, xs, n);
-    if (moving) update_geometry(w, (const double (*)[L])xs, n);
-    derivative_kernel(lp, w, in, 1, n, (const double (*)[L])xs, k2);
-    stage_state((const double (*)[L])x, (const double (*)[L])k2, h2, xs, n);
-    if (moving) update_geometry(w, (const double (*)[L])xs, n);
-    derivative_kernel(lp, w, in, 1, n, (const double (*)[L])xs, k3);
-    stage_state((const double (*)[L])x, (const double (*)[L])k3, dt, xs, n);
-    if (moving) update_geometry(w, (const double (*)[L])xs, n);
-    derivative_kernel(lp, w, in, 2, n, (const double (*)[L])xs, k4);
+    if (moving) update_geometry(w, (const double(*)[L])x, n);
+    derivative_kernel(lp, w, in, 0, n, (const double(*)[L])x, k1);
+    stage_state((const double(*)[L])x, (const double(*)[L])k1, h2, xs, n);
+    if (moving) update_geometry(w, (const double(*)[L])xs, n);
+    derivative_kernel(lp, w, in, 1, n, (const double(*)[L])xs, k2);
+    stage_state((const double(*)[L])x, (const double(*)[L])k2, h2, xs, n);
+    if (moving) update_geometry(w, (const double(*)[L])xs, n);
+    derivative_kernel(lp, w, in, 1, n, (const double(*)[L])xs, k3);
+    stage_state((const double(*)[L])x, (const double(*)[L])k3, dt, xs, n);
+    if (moving) update_geometry(w, (const double(*)[L])xs, n);
+    derivative_kernel(lp, w, in, 2, n, (const double(*)[L])xs, k4);
     for (i = 0; i < OC_NX_PLANT; ++i)
         for (l = 0; l < n; ++l) x[i][l] += h6 * (k1[i][l] + 2.0 * (k2[i][l] + k3[i][l]) + k4[i][l]);
     for (l = 0; l < n; ++l) {
-        const double q0 = x[OC_X_QUAT][l], q1 = x[OC_X_QUAT + 1][l], q2 = x[OC_X_QUAT + 2][l],
-                     q3 = x[OC_X_QUAT + 3][l];
+        const double q0 = x[OC_X_QUAT][l], q1 = x[OC_X_QUAT + 1][l], q2 = x[OC_X_QUAT + 2][l], q3 = x[OC_X_QUAT + 3][l];
         const double inv = 1.0 / sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
         x[OC_X_QUAT][l] = q0 * inv;
         x[OC_X_QUAT + 1][l] = q1 * inv;
@@ -250,8 +248,8 @@ OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *res
 }
 
 OC_SIMD_CLONES
-void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
-                   const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_PLANT][OC_LANES], int n)
+void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w, const oc_lanes_inputs *restrict in,
+                   double dt, double x[restrict OC_NX_PLANT][OC_LANES], int n)
 {
     if (n == 1) step_lanes(lp, w, in, dt, x, 1);
     else step_lanes(lp, w, in, dt, x, L);

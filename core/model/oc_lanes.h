@@ -27,7 +27,7 @@
 typedef struct {
     double inv_mass[OC_LANES];
     double gravity[OC_LANES];
-    double inertia_diff[3][OC_LANES];      /* J_z - J_y, J_x - J_z, J_y - J_x */
+    double inertia_diff[3][OC_LANES]; /* J_z - J_y, J_x - J_z, J_y - J_x */
     double inv_inertia[3][OC_LANES];
     double inv_motor_tau[5][OC_LANES];
     double inv_servo_tau[OC_LANES];
@@ -47,19 +47,19 @@ typedef struct {
 } oc_lanes_battery;
 
 typedef struct {
-    double E[6][5][OC_LANES];               /* effectiveness for the lane's current fan angles */
-    double h[5][3][OC_LANES];               /* s_i J_i d_i: rotor angular momentum per rad/s */
+    double E[6][5][OC_LANES]; /* effectiveness for the lane's current fan angles */
+    double h[5][3][OC_LANES]; /* s_i J_i d_i: rotor angular momentum per rad/s */
     oc_axes_cache axes[OC_LANES];
     const oc_vehicle_params *vehicle[OC_LANES];
     const oc_vehicle_cache *cache[OC_LANES];
-    double k[4][OC_NX_PLANT][OC_LANES];      /* RK4 stages */
+    double k[4][OC_NX_PLANT][OC_LANES]; /* RK4 stages */
     double xs[OC_NX_PLANT][OC_LANES];
 } oc_lanes_work;
 
 /* Inputs held over one step. */
 typedef struct {
-    double cmd[OC_LANE_NCMD][OC_LANES];       /* saturated actuator commands */
-    double dist[3][6][OC_LANES];              /* d1_N, d2_B at t, t + h/2, t + h */
+    double cmd[OC_LANE_NCMD][OC_LANES]; /* saturated actuator commands */
+    double dist[3][6][OC_LANES];        /* d1_N, d2_B at t, t + h/2, t + h */
 } oc_lanes_inputs;
 
 /*
@@ -73,10 +73,10 @@ typedef struct {
     double amp[12][OC_LANES], omega[12][OC_LANES], phase[12][OC_LANES];
     double cos_half[12][OC_LANES], sin_half[12][OC_LANES];
     double sin_now[12][OC_LANES], cos_now[12][OC_LANES];
-    int active[12];                           /* some lane has this term */
-    int source[12];                           /* the term whose sine this one uses (the same w and phi) */
-    double h;                                 /* step of cos_half, sin_half (0: none yet) */
-    long next_step;                           /* the step the sines are at (-1: none yet) */
+    int active[12]; /* some lane has this term */
+    int source[12]; /* the term whose sine this one uses (the same w and phi) */
+    double h;       /* step of cos_half, sin_half (0: none yet) */
+    long next_step; /* the step the sines are at (-1: none yet) */
 } oc_lanes_disturbance;
 
 /* Lane l's disturbance (NULL: none). */
@@ -103,7 +103,7 @@ void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[re
 
 /* One RK4 step of dt, then the quaternions renormalised. The step functions take n, the lanes to compute:
  * 1 (lane 0 alone: a single run, scalar code) or OC_LANES (every lane, SIMD); a lane's result is the same. */
-void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
-                   const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_PLANT][OC_LANES], int n);
+void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w, const oc_lanes_inputs *restrict in,
+                   double dt, double x[restrict OC_NX_PLANT][OC_LANES], int n);
 
 #endif

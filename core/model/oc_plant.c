@@ -36,8 +36,8 @@ void oc_plant_step(oc_plant_inputs *in, double t, double dt, double x[OC_NX_PLAN
     oc_quat_normalize(x + OC_X_QUAT);
 }
 
-void oc_plant_state_init(const double body[13], const double rotor_speed_rad_s[5],
-                       const double fan_angle_rad[3], double x[OC_NX_PLANT])
+void oc_plant_state_init(const double body[13], const double rotor_speed_rad_s[5], const double fan_angle_rad[3],
+                         double x[OC_NX_PLANT])
 {
     int i;
     for (i = 0; i < OC_NX_BODY; ++i) x[i] = body[i];

@@ -2,7 +2,8 @@
  * One physics step of the plant: rigid body + rotor lags + fan servos, RK4 with the actuator commands
  * and disturbance model held over the step (the disturbance is evaluated at each stage's time), then
  * the quaternion renormalised. State layout in oc_state.h (OC_NX_PLANT doubles).
- * Lanes twin: the same plant for every lane at once: oc_lanes.h (every closed-loop run steps there; test_lanes_match_scalar_model).
+ * Lanes twin: the same plant for every lane at once: oc_lanes.h (every closed-loop run steps there;
+ * test_lanes_match_scalar_model).
  */
 #ifndef OC_PLANT_H
 #define OC_PLANT_H
@@ -27,8 +28,8 @@ void oc_plant_derivative(const void *plant_inputs, int stage, double t, const do
 void oc_plant_step(oc_plant_inputs *in, double t, double dt, double x[OC_NX_PLANT]);
 
 /* Puts the plant at rest: body state x13 copied in, rotors and fans at the given speeds and angles. */
-void oc_plant_state_init(const double body[13], const double rotor_speed_rad_s[5],
-                       const double fan_angle_rad[3], double x[OC_NX_PLANT]);
+void oc_plant_state_init(const double body[13], const double rotor_speed_rad_s[5], const double fan_angle_rad[3],
+                         double x[OC_NX_PLANT]);
 
 /*
  * Open-loop run with constant commands, n_steps of dt; used by the hover benchmark and tests.

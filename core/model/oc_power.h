@@ -4,7 +4,8 @@
  *   V = V_oc(charge) - R I,  I = P / V_oc,  P = sum_i kM_i Omega_i^3 / efficiency  (shaft power of the rotors)
  *   V_oc = cells (V_full - (V_full - V_empty) charge_used / capacity)
  * The rotor then follows that speed through its first-order lag (oc_actuators.h).
- * Lanes twin: the same battery for every lane at once: oc_lanes_battery_step (oc_lanes.c), tested against oc_battery_output.
+ * Lanes twin: the same battery for every lane at once: oc_lanes_battery_step (oc_lanes.c), tested against
+ * oc_battery_output.
  */
 #ifndef OC_POWER_H
 #define OC_POWER_H

@@ -4,9 +4,9 @@
 #include "oc_state.h"
 #include "oc_wrench.h"
 
-void oc_rigid_body_derivative(const oc_vehicle_params *p, const oc_vehicle_cache *c,
-                              const double x[13], const double f_B[3], const double tau_B[3],
-                              const double f_ext_N[3], const double tau_ext_B[3], double xdot[13])
+void oc_rigid_body_derivative(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double x[13],
+                              const double f_B[3], const double tau_B[3], const double f_ext_N[3],
+                              const double tau_ext_B[3], double xdot[13])
 {
     const double *q = x + OC_X_QUAT;
     const double *w = x + OC_X_RATE;
@@ -34,8 +34,8 @@ void oc_rigid_body_derivative(const oc_vehicle_params *p, const oc_vehicle_cache
 }
 
 void oc_state_derivative(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double x[13],
-                         const double rotor_speed_rad_s[5], const double fan_angle_rad[3],
-                         const double d1_N[3], const double d2_B[3], double xdot[13])
+                         const double rotor_speed_rad_s[5], const double fan_angle_rad[3], const double d1_N[3],
+                         const double d2_B[3], double xdot[13])
 {
     oc_axes_cache axes;
     axes.valid = 0;
@@ -44,8 +44,8 @@ void oc_state_derivative(const oc_vehicle_params *p, const oc_vehicle_cache *c, 
 }
 
 void oc_state_derivative_cached(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double x[13],
-                              const double rotor_speed_rad_s[5], const oc_axes_cache *axes,
-                              const double d1_N[3], const double d2_B[3], double xdot[13])
+                                const double rotor_speed_rad_s[5], const oc_axes_cache *axes, const double d1_N[3],
+                                const double d2_B[3], double xdot[13])
 {
     double f_B[3], tau_B[3], f_ext_N[3], tau_ext_B[3];
     int k;

@@ -23,5 +23,4 @@ static inline void oc_rk4_step(oc_deriv_fn f, const void *ctx, int n, double t, 
     for (i = 0; i < n; ++i) x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
 }
 
-
 #endif

@@ -31,8 +31,7 @@ int oc_vehicle_cache_init(const oc_vehicle_params *p, oc_vehicle_cache *c)
         c->fan_inward_B[i][0] = -ca;
         c->fan_inward_B[i][1] = -sa;
         c->fan_inward_B[i][2] = 0.0;
-        c->reaction_coeff[OC_N_CENTRAL + i] =
-            p->fan_reaction_torque ? p->moment_coeff_nm_s2[OC_N_CENTRAL + i] : 0.0;
+        c->reaction_coeff[OC_N_CENTRAL + i] = p->fan_reaction_torque ? p->moment_coeff_nm_s2[OC_N_CENTRAL + i] : 0.0;
     }
     return 0;
 }

@@ -15,27 +15,27 @@
 
 typedef struct {
     double mass_kg;
-    double inertia_kg_m2[3];          /* principal moments Ixx, Iyy, Izz about body axes */
+    double inertia_kg_m2[3]; /* principal moments Ixx, Iyy, Izz about body axes */
     double gravity_m_s2;
-    double arm_length_m;              /* distance of each fan's thrust line from the body z axis */
-    double fan_azimuth_rad[3];        /* fan position angle from body x towards body y */
-    double thrust_coeff_n_s2[5];      /* thrust = k * Omega^2, N/(rad/s)^2 */
-    double moment_coeff_nm_s2[5];     /* reaction torque = k * Omega^2, N m/(rad/s)^2 */
-    double rotor_inertia_kg_m2[5];    /* spin-axis inertia of each rotor (gyroscopic terms) */
-    double rotor_spin[5];             /* +1: rotor spins about +thrust axis, -1: about -thrust axis */
-    int fan_reaction_torque;          /* 0: fans' reaction torques ignored, as in the paper's eq. (2) */
+    double arm_length_m;           /* distance of each fan's thrust line from the body z axis */
+    double fan_azimuth_rad[3];     /* fan position angle from body x towards body y */
+    double thrust_coeff_n_s2[5];   /* thrust = k * Omega^2, N/(rad/s)^2 */
+    double moment_coeff_nm_s2[5];  /* reaction torque = k * Omega^2, N m/(rad/s)^2 */
+    double rotor_inertia_kg_m2[5]; /* spin-axis inertia of each rotor (gyroscopic terms) */
+    double rotor_spin[5];          /* +1: rotor spins about +thrust axis, -1: about -thrust axis */
+    int fan_reaction_torque;       /* 0: fans' reaction torques ignored, as in the paper's eq. (2) */
     double rotor_speed_min_rad_s[5];
     double rotor_speed_max_rad_s[5];
-    double motor_time_constant_s[5];  /* first-order lag of rotor speed */
-    double servo_time_constant_s;     /* first-order lag of fan tilt angle */
-    double servo_rate_max_rad_s;      /* tilt-rate saturation */
+    double motor_time_constant_s[5]; /* first-order lag of rotor speed */
+    double servo_time_constant_s;    /* first-order lag of fan tilt angle */
+    double servo_rate_max_rad_s;     /* tilt-rate saturation */
     double fan_angle_min_rad;
     double fan_angle_max_rad;
-    double gear_stiffness_n_m;        /* landing gear: normal spring */
-    double gear_damping_n_s_m;        /* landing gear: normal damper */
-    double gear_friction_coeff;       /* Coulomb friction coefficient, regularised */
-    double gear_tilt_stiffness_nm_rad;/* levelling torque of the legs, per rad of tilt */
-    double gear_tilt_damping_nm_s_rad;/* rotational damping while in contact */
+    double gear_stiffness_n_m;         /* landing gear: normal spring */
+    double gear_damping_n_s_m;         /* landing gear: normal damper */
+    double gear_friction_coeff;        /* Coulomb friction coefficient, regularised */
+    double gear_tilt_stiffness_nm_rad; /* levelling torque of the legs, per rad of tilt */
+    double gear_tilt_damping_nm_s_rad; /* rotational damping while in contact */
     /* Power: ESCs (Omega = k_v V u, u from the pulse width) and the battery */
     double esc_speed_per_volt_rad_s_v[5];
     double esc_pwm_min_us;
@@ -43,9 +43,9 @@ typedef struct {
     double battery_cells;
     double battery_cell_full_v;
     double battery_cell_empty_v;
-    double battery_capacity_c;        /* coulombs (mAh x 3.6) */
-    double battery_resistance_ohm;    /* internal resistance of the pack */
-    double drive_efficiency;          /* shaft power / electrical power */
+    double battery_capacity_c;     /* coulombs (mAh x 3.6) */
+    double battery_resistance_ohm; /* internal resistance of the pack */
+    double drive_efficiency;       /* shaft power / electrical power */
     /* IMU (MPU-6000 class): white noise densities, residual biases, bias random walks */
     double imu_gyro_noise_rad_s_rthz;
     double imu_gyro_bias_rad_s[3];
@@ -53,7 +53,7 @@ typedef struct {
     double imu_accel_noise_m_s2_rthz;
     double imu_accel_bias_m_s2[3];
     double imu_accel_bias_walk_m_s2_rts;
-    double imu_heading_noise_rad;     /* magnetometer heading, per sample */
+    double imu_heading_noise_rad; /* magnetometer heading, per sample */
 } oc_vehicle_params;
 
 typedef struct {
@@ -62,8 +62,8 @@ typedef struct {
     double inv_motor_time_constant[5];
     double inv_servo_time_constant;
     double rotor_pos_B_m[5][3];
-    double fan_inward_B[3][3];        /* unit vector from each fan towards the body z axis */
-    double reaction_coeff[5];         /* moment coefficient actually applied (0 where disabled) */
+    double fan_inward_B[3][3]; /* unit vector from each fan towards the body z axis */
+    double reaction_coeff[5];  /* moment coefficient actually applied (0 where disabled) */
 } oc_vehicle_cache;
 
 /* Returns 0, or -1 when a parameter makes the cache undefined (non-positive mass, inertia or time constant). */

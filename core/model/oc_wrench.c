@@ -27,8 +27,8 @@ static void cross(const double a[3], const double b[3], double out[3])
 }
 
 /* Wrench per unit squared speed of one rotor: force k d, torque r x (k d) - s kM d. */
-static void unit_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c, int i,
-                        const double d[3], double f[3], double tau[3])
+static void unit_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c, int i, const double d[3], double f[3],
+                        double tau[3])
 {
     const double kf = p->thrust_coeff_n_s2[i];
     const double km = p->rotor_spin[i] * c->reaction_coeff[i];
@@ -38,9 +38,8 @@ static void unit_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c, i
     for (k = 0; k < 3; ++k) tau[k] -= km * d[k];
 }
 
-void oc_body_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c,
-                    const double rotor_speed_rad_s[5], const double fan_angle_rad[3],
-                    const double omega_B_rad_s[3], double f_B[3], double tau_B[3])
+void oc_body_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double rotor_speed_rad_s[5],
+                    const double fan_angle_rad[3], const double omega_B_rad_s[3], double f_B[3], double tau_B[3])
 {
     oc_axes_cache axes;
     axes.valid = 0;
@@ -49,7 +48,7 @@ void oc_body_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c,
 }
 
 void oc_axes_cache_update(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double fan_angle_rad[3],
-                         oc_axes_cache *axes)
+                          oc_axes_cache *axes)
 {
     int i, k;
     if (axes->valid && axes->fan_angle_rad[0] == fan_angle_rad[0] && axes->fan_angle_rad[1] == fan_angle_rad[1] &&
@@ -86,7 +85,7 @@ void oc_axes_cache_update(const oc_vehicle_params *p, const oc_vehicle_cache *c,
 }
 
 void oc_body_wrench_cached(const oc_vehicle_params *p, const oc_axes_cache *axes, const double rotor_speed_rad_s[5],
-                         const double omega_B_rad_s[3], double f_B[3], double tau_B[3])
+                           const double omega_B_rad_s[3], double f_B[3], double tau_B[3])
 {
     double w[5], out[6];
     double h_B[3]; /* total rotor angular momentum, body frame */
@@ -95,7 +94,7 @@ void oc_body_wrench_cached(const oc_vehicle_params *p, const oc_axes_cache *axes
     (void)p;
     for (i = 0; i < OC_N_ROTORS; ++i) w[i] = rotor_speed_rad_s[i] * rotor_speed_rad_s[i];
     {
-        double hx = 0.0, hy = 0.0, hz = 0.0;  /* in registers: the array version stalled on store-to-load */
+        double hx = 0.0, hy = 0.0, hz = 0.0; /* in registers: the array version stalled on store-to-load */
         for (i = 0; i < axes->n_h; ++i) {
             const double om = rotor_speed_rad_s[axes->h_rotor[i]];
             hx += axes->h_coeff[i][0] * om;
@@ -119,8 +118,8 @@ void oc_body_wrench_cached(const oc_vehicle_params *p, const oc_axes_cache *axes
     }
 }
 
-void oc_wrench_effectiveness(const oc_vehicle_params *p, const oc_vehicle_cache *c,
-                             const double fan_angle_rad[3], double E[6][5])
+void oc_wrench_effectiveness(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double fan_angle_rad[3],
+                             double E[6][5])
 {
     oc_axes_cache axes;
     int i, k;

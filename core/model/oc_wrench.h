@@ -25,7 +25,7 @@ typedef struct {
      * momentum per rad/s, s_i J_i d_i (zero for rotors without inertia): the per-stage work is then only
      * what is not zero. */
     int nz;
-    int row_start[7];                  /* entries of row k: row_start[k] .. row_start[k + 1] - 1 */
+    int row_start[7]; /* entries of row k: row_start[k] .. row_start[k + 1] - 1 */
     unsigned char nz_col[30];
     double nz_val[30];
     double h_coeff[5][3];
@@ -35,22 +35,21 @@ typedef struct {
 
 /* Brings the axes up to date for these fan angles. */
 void oc_axes_cache_update(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double fan_angle_rad[3],
-                         oc_axes_cache *axes);
+                          oc_axes_cache *axes);
 
 /* Force and torque from a current axes: [f_B; tau_B] = E Omega^2 - [0; omega_B x h]. */
 void oc_body_wrench_cached(const oc_vehicle_params *p, const oc_axes_cache *axes, const double rotor_speed_rad_s[5],
-                         const double omega_B_rad_s[3], double f_B[3], double tau_B[3]);
+                           const double omega_B_rad_s[3], double f_B[3], double tau_B[3]);
 
 /* Force (N) and torque (N m) on the body, body frame. */
-void oc_body_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c,
-                    const double rotor_speed_rad_s[5], const double fan_angle_rad[3],
-                    const double omega_B_rad_s[3], double f_B[3], double tau_B[3]);
+void oc_body_wrench(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double rotor_speed_rad_s[5],
+                    const double fan_angle_rad[3], const double omega_B_rad_s[3], double f_B[3], double tau_B[3]);
 
 /*
  * Actuator effectiveness: column i is the wrench [f_B; tau_B] per unit squared speed of rotor i,
  * excluding gyroscopic terms. A pure function of geometry and coefficients. Row-major 6 x 5.
  */
-void oc_wrench_effectiveness(const oc_vehicle_params *p, const oc_vehicle_cache *c,
-                             const double fan_angle_rad[3], double E[6][5]);
+void oc_wrench_effectiveness(const oc_vehicle_params *p, const oc_vehicle_cache *c, const double fan_angle_rad[3],
+                             double E[6][5]);
 
 #endif

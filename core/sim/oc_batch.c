@@ -15,7 +15,7 @@ int oc_batch_max_threads(void)
 /* Runs [first, first + count), count <= OC_LANES, as one block. The block lives on this thread's stack
  * while it flies: neighbouring outputs share cache lines, and writing them every step is false sharing. */
 static int run_block(const oc_run_config *cfg, const oc_batch *b, long first, int count, double *x_out,
-                      oc_run_metrics *metrics, double *log, long log_rows)
+                     oc_run_metrics *metrics, double *log, long log_rows)
 {
     oc_block blk;
     double *logs[OC_LANES];
@@ -37,7 +37,7 @@ static int run_block(const oc_run_config *cfg, const oc_batch *b, long first, in
             dist = *cfg->disturbance;
             for (ch = 0; ch < 6; ++ch)
                 for (k = 0; k < 2; ++k) dist.phase_rad[ch][k] += b->disturbance_phase_rad[i];
-            c.disturbance = &dist;   /* oc_block_add copies it */
+            c.disturbance = &dist; /* oc_block_add copies it */
         }
         c.reference = b->reference + i * b->reference_stride;
         if (oc_block_add(&blk, b->vehicle + i * b->vehicle_stride, b->vehicle_cache + i * b->vehicle_stride,

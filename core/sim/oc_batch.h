@@ -14,18 +14,18 @@
 
 typedef struct {
     long n;
-    const oc_vehicle_params *vehicle;       /* vehicle[i * vehicle_stride]; stride 0: all share one */
+    const oc_vehicle_params *vehicle; /* vehicle[i * vehicle_stride]; stride 0: all share one */
     const oc_vehicle_cache *vehicle_cache;
     long vehicle_stride;
-    const oc_flight_params *fc;             /* fc[i * fc_stride] */
+    const oc_flight_params *fc; /* fc[i * fc_stride] */
     const oc_flight_cache *fc_cache;
     long fc_stride;
-    const uint64_t *seed;                   /* n noise seeds */
-    const double *noise_scale;              /* n multipliers of the configured noise, or NULL for 1 */
-    const double *disturbance_phase_rad;    /* n phase offsets of every disturbance sine, or NULL for 0 */
-    const double *reference;                /* reference + i * reference_stride (doubles); stride 0: shared */
+    const uint64_t *seed;                /* n noise seeds */
+    const double *noise_scale;           /* n multipliers of the configured noise, or NULL for 1 */
+    const double *disturbance_phase_rad; /* n phase offsets of every disturbance sine, or NULL for 0 */
+    const double *reference;             /* reference + i * reference_stride (doubles); stride 0: shared */
     long reference_stride;
-    const double *x0;                       /* x0 + i * x0_stride (doubles), OC_NX_PLANT each */
+    const double *x0; /* x0 + i * x0_stride (doubles), OC_NX_PLANT each */
     long x0_stride;
 } oc_batch;
 

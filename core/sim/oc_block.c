@@ -4,26 +4,28 @@
 #include "oc_plant.h"
 #include <math.h>
 
-static void measure(const double x[OC_NX_PLANT], const oc_run_config *cfg, oc_rng *rng, int position,
-                    oc_fc_measurement *m)
+/* The paper's position fix: true position and velocity plus white noise (section V). */
+static void measure_position(const double x[OC_NX_PLANT], const oc_run_config *cfg, oc_rng *rng, oc_fc_measurement *m)
 {
     int k;
-    if (position) {
-        for (k = 0; k < 3; ++k) {
-            m->p_N[k] = (oc_real)(x[OC_X_POS + k] + cfg->noise_std_pos_m * oc_rng_normal(rng));
-            m->v_N[k] = (oc_real)(x[OC_X_VEL + k] + cfg->noise_std_vel_m_s * oc_rng_normal(rng));
-        }
-    } else {
-        double e[3];
-        oc_euler_from_quat(x + OC_X_QUAT, e);
-        double em[3];
-        for (k = 0; k < 3; ++k) {
-            em[k] = e[k] + cfg->noise_std_att_rad * oc_rng_normal(rng);
-            m->euler_rad[k] = (oc_real)em[k];
-            m->omega_B[k] = (oc_real)(x[OC_X_RATE + k] + cfg->noise_std_rate_rad_s * oc_rng_normal(rng));
-        }
-        m->tilt_cos = (oc_real)(cos(em[0]) * cos(em[1]));
+    for (k = 0; k < 3; ++k) {
+        m->p_N[k] = (oc_real)(x[OC_X_POS + k] + cfg->noise_std_pos_m * oc_rng_normal(rng));
+        m->v_N[k] = (oc_real)(x[OC_X_VEL + k] + cfg->noise_std_vel_m_s * oc_rng_normal(rng));
     }
+}
+
+/* The paper's attitude sensor: true Euler angles and body rates plus white noise (section V). */
+static void measure_attitude(const double x[OC_NX_PLANT], const oc_run_config *cfg, oc_rng *rng, oc_fc_measurement *m)
+{
+    double e[3], em[3];
+    int k;
+    oc_euler_from_quat(x + OC_X_QUAT, e);
+    for (k = 0; k < 3; ++k) {
+        em[k] = e[k] + cfg->noise_std_att_rad * oc_rng_normal(rng);
+        m->euler_rad[k] = (oc_real)em[k];
+        m->omega_B[k] = (oc_real)(x[OC_X_RATE + k] + cfg->noise_std_rate_rad_s * oc_rng_normal(rng));
+    }
+    m->tilt_cos = (oc_real)(cos(em[0]) * cos(em[1]));
 }
 
 static void log_row(double *row, double t, const double x[OC_NX_PLANT], const double e[3], const oc_run_state *st,
@@ -33,7 +35,7 @@ static void log_row(double *row, double t, const double x[OC_NX_PLANT], const do
     const oc_actuator_cmd *cmd = &st->cmd;
     int k;
     row[OC_LOG_T] = t;
-    for (k = 0; k < 3; ++k) row[OC_LOG_EULER_USED + k] = st->meas.euler_rad[k];
+    for (k = 0; k < 3; ++k) row[OC_LOG_EULER_USED + k] = (double)st->meas.euler_rad[k];
     row[OC_LOG_BATTERY_V] = st->battery_v;
     for (k = 0; k < 5; ++k) row[OC_LOG_PWM + k] = st->pwm_us[k];
     for (k = 0; k < 3; ++k) {
@@ -43,13 +45,13 @@ static void log_row(double *row, double t, const double x[OC_NX_PLANT], const do
         row[OC_LOG_RATE + k] = x[OC_X_RATE + k];
         row[OC_LOG_REF_POS + k] = ref[k];
         row[OC_LOG_REF_VEL + k] = ref[3 + k];
-        row[OC_LOG_EULER_DES + k] = s->euler_des_rad[k];
+        row[OC_LOG_EULER_DES + k] = (double)s->euler_des_rad[k];
         row[OC_LOG_FAN + k] = x[OC_X_FAN + k];
     }
     row[OC_LOG_REF_YAW] = ref[9];
     for (k = 0; k < 4; ++k) {
-        row[OC_LOG_U + k] = s->U[k];
-        row[OC_LOG_U_ACHIEVED + k] = st->U_achieved[k];
+        row[OC_LOG_U + k] = (double)s->U[k];
+        row[OC_LOG_U_ACHIEVED + k] = (double)st->U_achieved[k];
         row[OC_LOG_QUAT + k] = x[OC_X_QUAT + k];
     }
     for (k = 0; k < 5; ++k) {
@@ -74,7 +76,8 @@ static void sample(oc_run_state *st, const oc_run_config *cfg, double t, const d
 void oc_block_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out)
 {
     const double frac = st->summary.attitude_updates > 0
-                            ? (double)st->summary.saturated_updates / (double)st->summary.attitude_updates : 0.0;
+                            ? (double)st->summary.saturated_updates / (double)st->summary.attitude_updates
+                            : 0.0;
     oc_metrics_finish(&st->metrics, frac, (double)cfg->n_steps * cfg->dt_s, st->summary.steps_done,
                       st->summary.diverged, out);
 }
@@ -110,10 +113,9 @@ static void run_start(const oc_vehicle_params *vp, const oc_run_config *cfg, con
     st->record_capacity = 0;
     st->record_count = 0;
     st->final_sampled = 0;
-    oc_metrics_begin(&st->metrics, cfg->reference, cfg->n_reference, x + OC_X_POS,
-                     (double)cfg->log_every * cfg->dt_s);
+    oc_metrics_begin(&st->metrics, cfg->reference, cfg->n_reference, x + OC_X_POS, (double)cfg->log_every * cfg->dt_s);
     /* The position loop's tilt compensation reads the attitude measurement: take one before it runs. */
-    measure(x, cfg, &st->rng, 0, &st->meas);
+    measure_attitude(x, cfg, &st->rng, &st->meas);
 }
 
 /* IMU mode: one tick of the vehicle's own flight step on simulated IMU samples. The accelerometer needs
@@ -144,13 +146,13 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, co
     for (k = 0; k < 3; ++k) {
         sensors.gyro_B[k] = (oc_real)imu.gyro_B[k];
         sensors.accel_B[k] = (oc_real)imu.accel_B[k];
-        sensors.p_N[k] = st->meas.p_N[k];   /* the latest position fix (taken at position ticks) */
+        sensors.p_N[k] = st->meas.p_N[k]; /* the latest position fix (taken at position ticks) */
         sensors.v_N[k] = st->meas.v_N[k];
     }
     sensors.heading_rad = (oc_real)imu.heading_rad;
     sensors.heading_valid = 1;
     sensors.battery_v = (oc_real)st->battery_v;
-    sensors.periods = 1;    /* the simulated loop never overruns */
+    sensors.periods = 1; /* the simulated loop never overruns */
     st->flight.fc = st->fc;
     oc_flight_step(fp, fcache, &st->flight, &sensors, &st->ref, &out);
     if (st->record && st->record_count < st->record_capacity) {
@@ -272,64 +274,83 @@ static oc_due due_at(const oc_run_config *cfg, long k)
     return d;
 }
 
-/* One run's part of physics step k before the plant moves: loops due at k, sensors, commands, a sample. */
-static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *const *log, long *rows)
+/* A sample of lane l at time t: metrics always, and the next log row when this lane keeps a log. */
+static void sample_lane(oc_block *b, int l, double t, const double xl[OC_NX_PLANT], double *const *log, long *rows)
+{
+    double *row = log && log[l] ? log[l] + OC_LOG_NCOL * (rows ? rows[l] : 0) : 0;
+    sample(&b->st[l], &b->cfg[l], t, xl, row);
+    if (row && rows) ++rows[l];
+}
+
+/* Position tick: the next reference row and a position fix; with the paper's sensors the position loop runs
+ * here (in IMU mode the flight step runs it at its own attitude tick). */
+static void position_tick(oc_block *b, int l, const double xl[OC_NX_PLANT])
 {
     const oc_run_config *cfg = &b->cfg[l];
     oc_run_state *st = &b->st[l];
-    const oc_vehicle_params *vp = b->vp[l];
+    const double *row;
+    int i;
+    st->ref_row = st->ref_index < cfg->n_reference ? st->ref_index : cfg->n_reference - 1;
+    ++st->ref_index;
+    row = cfg->reference + OC_REF_NCOL * st->ref_row;
+    for (i = 0; i < 3; ++i) {
+        st->ref.p_N[i] = (oc_real)row[i];
+        st->ref.v_N[i] = (oc_real)row[3 + i];
+        st->ref.a_N[i] = (oc_real)row[6 + i];
+    }
+    st->ref.yaw_rad = (oc_real)row[9];
+    measure_position(xl, cfg, &st->rng, &st->meas);
+    if (cfg->sensors == OC_SENSORS_PAPER) oc_fc_position_update(&b->fp[l]->fc, &st->ref, &st->meas, &st->fc);
+}
+
+/* Attitude tick: the flight code's attitude loop and allocation, then the rotor commands through the actuator
+ * model (ESC: the pulse widths the flight code sent; otherwise its speeds). */
+static void attitude_tick(oc_block *b, int l, double t, const double xl[OC_NX_PLANT])
+{
+    const oc_run_config *cfg = &b->cfg[l];
+    oc_run_state *st = &b->st[l];
     const oc_flight_params *fp = b->fp[l];
-    const double t = (double)k * cfg->dt_s;
-    const int position = due.position, disarmed = due.disarmed, attitude = due.attitude, logging = due.logging;
+    int i;
+    if (cfg->sensors == OC_SENSORS_IMU) {
+        imu_tick(b->vp[l], b->vc[l], fp, b->fcache[l], cfg, t, xl, st);
+    } else {
+        measure_attitude(xl, cfg, &st->rng, &st->meas);
+        oc_fc_attitude_update(&fp->fc, &b->fcache[l]->fc, &st->meas, &st->fc);
+        oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
+    }
+    if (cfg->actuators == OC_ACTUATORS_ESC) {
+        oc_esc_speeds(b->vp[l], st->pwm_us, st->battery_v, st->cmd.rotor_speed_rad_s);
+    } else {
+        for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = (double)st->fc.rotor_speed_rad_s[i];
+    }
+    oc_alloc_achieved(&fp->fc.alloc, st->fc.rotor_speed_rad_s, st->U_achieved);
+    ++st->summary.attitude_updates;
+    if (st->fc.saturation) ++st->summary.saturated_updates;
+    hold_commands(b, l);
+}
+
+/* One run's part of physics step k before the plant moves: loops due at k, sensors, commands, a sample. */
+static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *const *log, long *rows)
+{
+    oc_run_state *st = &b->st[l];
+    const double t = (double)k * b->cfg[l].dt_s;
     double xl[OC_NX_PLANT];
     int i;
     st->battery_v = b->battery.voltage_v[l];
-    get_lane((const double (*)[OC_LANES])b->x, l, xl);
-    if (position) {
-        const double *row;
-        st->ref_row = st->ref_index < cfg->n_reference ? st->ref_index : cfg->n_reference - 1;
-        ++st->ref_index;
-        row = cfg->reference + OC_REF_NCOL * st->ref_row;
-        for (i = 0; i < 3; ++i) {
-            st->ref.p_N[i] = (oc_real)row[i];
-            st->ref.v_N[i] = (oc_real)row[3 + i];
-            st->ref.a_N[i] = (oc_real)row[6 + i];
-        }
-        st->ref.yaw_rad = (oc_real)row[9];
-        measure(xl, cfg, &st->rng, 1, &st->meas);
-        if (cfg->sensors == OC_SENSORS_PAPER) oc_fc_position_update(&fp->fc, &st->ref, &st->meas, &st->fc);
-    }
-    if (disarmed) {
+    get_lane((const double(*)[OC_LANES])b->x, l, xl);
+    if (due.position) position_tick(b, l, xl);
+    if (due.disarmed) {
         for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = 0.0;
         hold_commands(b, l);
-    } else if (attitude) {
-        if (cfg->sensors == OC_SENSORS_IMU) {
-            imu_tick(vp, b->vc[l], fp, b->fcache[l], cfg, t, xl, st);
-        } else {
-            measure(xl, cfg, &st->rng, 0, &st->meas);
-            oc_fc_attitude_update(&fp->fc, &b->fcache[l]->fc, &st->meas, &st->fc);
-            oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
-        }
-        if (cfg->actuators == OC_ACTUATORS_ESC) {
-            oc_esc_speeds(vp, st->pwm_us, st->battery_v, st->cmd.rotor_speed_rad_s);
-        } else {
-            for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = (double)st->fc.rotor_speed_rad_s[i];
-        }
-        oc_alloc_achieved(&fp->fc.alloc, st->fc.rotor_speed_rad_s, st->U_achieved);
-        ++st->summary.attitude_updates;
-        if (st->fc.saturation) ++st->summary.saturated_updates;
-        hold_commands(b, l);
+    } else if (due.attitude) {
+        attitude_tick(b, l, t, xl);
     }
-    if (cfg->actuators == OC_ACTUATORS_IDEAL) {
+    if (b->cfg[l].actuators == OC_ACTUATORS_IDEAL) {
         /* Ideal actuators: rotors and fans take the held (saturated) commands at once (the command slots are
          * in state order: OC_X_FAN = OC_X_ROTOR + 5). */
         for (i = 0; i < OC_LANE_NCMD; ++i) b->x[OC_X_ROTOR + i][l] = xl[OC_X_ROTOR + i] = b->in.cmd[i][l];
     }
-    if (logging) {
-        double *row = log && log[l] ? log[l] + OC_LOG_NCOL * (rows ? rows[l] : 0) : 0;
-        sample(st, cfg, t, xl, row);
-        if (row && rows) ++rows[l];
-    }
+    if (due.logging) sample_lane(b, l, t, xl, log, rows);
 }
 
 /* After the plant moved at step k: a lane that diverged is frozen (its state kept) and put back at its start. */
@@ -346,7 +367,7 @@ static void check_lanes(oc_block *b, long k)
         if (st->summary.diverged || !bad[l]) continue;
         st->summary.diverged = 1;
         st->summary.steps_done = st->k = k + 1;
-        get_lane((const double (*)[OC_LANES])b->x, l, b->x_end[l]);
+        get_lane((const double(*)[OC_LANES])b->x, l, b->x_end[l]);
         put_lane(b->x, l, b->x0[l]);
     }
 }
@@ -374,7 +395,7 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
                 if (!b->st[l].summary.diverged) lane_before_step(b, l, k, due, log, rows);
         oc_lanes_disturbance_step(&b->disturbances, k, cfg0->dt_s, b->in.dist, width);
         oc_lanes_step(&b->lanes, &b->work, &b->in, cfg0->dt_s, b->x, width);
-        oc_lanes_battery_step(&b->lanes, (const double (*)[OC_LANES])b->x, cfg0->dt_s, &b->battery, width);
+        oc_lanes_battery_step(&b->lanes, (const double(*)[OC_LANES])b->x, cfg0->dt_s, &b->battery, width);
         check_lanes(b, k);
     }
     for (l = 0; l < b->n_lanes; ++l)
@@ -385,12 +406,8 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
             double xl[OC_NX_PLANT];
             if (st->summary.diverged || st->final_sampled) continue;
             st->battery_v = b->battery.voltage_v[l];
-            get_lane((const double (*)[OC_LANES])b->x, l, xl);
-            {
-                double *row = log && log[l] ? log[l] + OC_LOG_NCOL * (rows ? rows[l] : 0) : 0;
-                sample(st, &b->cfg[l], (double)cfg0->n_steps * cfg0->dt_s, xl, row);
-                if (row && rows) ++rows[l];
-            }
+            get_lane((const double(*)[OC_LANES])b->x, l, xl);
+            sample_lane(b, l, (double)cfg0->n_steps * cfg0->dt_s, xl, log, rows);
             st->final_sampled = 1;
         }
     }

@@ -48,44 +48,44 @@
 #define OC_LOG_FAN 41
 #define OC_LOG_SAT 44
 #define OC_LOG_QUAT 45
-#define OC_LOG_EULER_USED 49         /* the attitude the controller used: measured (paper) or estimated (IMU) */
+#define OC_LOG_EULER_USED 49 /* the attitude the controller used: measured (paper) or estimated (IMU) */
 #define OC_LOG_BATTERY_V 52
 #define OC_LOG_PWM 53
 #define OC_LOG_NCOL 58
 
 /* Where the attitude loop's attitude comes from. */
-#define OC_SENSORS_PAPER 0          /* true Euler angles and rates plus white noise (section V) */
-#define OC_SENSORS_IMU 1            /* gyro + accelerometer + heading -> oc_estimator, as on the vehicle */
+#define OC_SENSORS_PAPER 0 /* true Euler angles and rates plus white noise (section V) */
+#define OC_SENSORS_IMU 1   /* gyro + accelerometer + heading -> oc_estimator, as on the vehicle */
 /* What drives the rotors. */
-#define OC_ACTUATORS_LAG 0          /* speed commands, first-order motor lags */
-#define OC_ACTUATORS_IDEAL 1        /* speed commands reached at once (the paper's simulations) */
-#define OC_ACTUATORS_ESC 2          /* pulse widths -> ESC speed from battery voltage, then the lags */
+#define OC_ACTUATORS_LAG 0   /* speed commands, first-order motor lags */
+#define OC_ACTUATORS_IDEAL 1 /* speed commands reached at once (the paper's simulations) */
+#define OC_ACTUATORS_ESC 2   /* pulse widths -> ESC speed from battery voltage, then the lags */
 
 typedef struct {
     double dt_s;
     long n_steps;
     int attitude_every;
     int position_every;
-    int log_every;                  /* physics steps per sample (log rows and metrics), >= 1 */
-    double noise_std_pos_m;         /* per sample, each axis */
+    int log_every;          /* physics steps per sample (log rows and metrics), >= 1 */
+    double noise_std_pos_m; /* per sample, each axis */
     double noise_std_vel_m_s;
     double noise_std_att_rad;
     double noise_std_rate_rad_s;
     uint64_t seed;
     double fan_angle_cmd_rad[3];
-    long disarm_step;               /* from this step on the rotors are commanded to 0; < 0: never */
-    int actuators;                  /* OC_ACTUATORS_* */
-    int sensors;                    /* OC_SENSORS_* */
-    const oc_disturbance *disturbance;  /* NULL: none */
-    const double *reference;            /* n_reference rows of OC_REF_NCOL */
+    long disarm_step;                  /* from this step on the rotors are commanded to 0; < 0: never */
+    int actuators;                     /* OC_ACTUATORS_* */
+    int sensors;                       /* OC_SENSORS_* */
+    const oc_disturbance *disturbance; /* NULL: none */
+    const double *reference;           /* n_reference rows of OC_REF_NCOL */
     long n_reference;
 } oc_run_config;
 
 typedef struct {
     long steps_done;
     long attitude_updates;
-    long saturated_updates;         /* attitude updates whose allocation saturated */
-    int diverged;                   /* 1 if the state became non-finite (run stopped) */
+    long saturated_updates; /* attitude updates whose allocation saturated */
+    int diverged;           /* 1 if the state became non-finite (run stopped) */
 } oc_run_summary;
 
 /* One attitude tick of the flight code in IMU mode: what it was given and what it commanded. */
@@ -102,41 +102,41 @@ typedef struct {
     oc_fc_measurement meas;
     oc_fc_reference ref;
     oc_actuator_cmd cmd;
-    oc_axes_cache axes;              /* IMU mode: rotor axes for the scalar derivative (the lanes keep their own) */
-    long k;                         /* physics steps done */
+    oc_axes_cache axes; /* IMU mode: rotor axes for the scalar derivative (the lanes keep their own) */
+    long k;             /* physics steps done */
     long ref_index;
-    long ref_row;                   /* reference row in use */
+    long ref_row; /* reference row in use */
     oc_run_summary summary;
     oc_metrics_acc metrics;
-    oc_flight_state flight;         /* IMU mode: estimator and the flight code's own state */
+    oc_flight_state flight; /* IMU mode: estimator and the flight code's own state */
     oc_imu_state imu;
-    double battery_v;               /* battery terminal voltage (the block's lanes integrate the charge) */
+    double battery_v; /* battery terminal voltage (the block's lanes integrate the charge) */
     uint16_t pwm_us[5];
-    oc_real U_achieved[4];          /* E Omega^2 of the commanded speeds (reporting) */
-    oc_flight_record *record;       /* IMU mode: the first record_capacity ticks are kept here (NULL: none) */
+    oc_real U_achieved[4];    /* E Omega^2 of the commanded speeds (reporting) */
+    oc_flight_record *record; /* IMU mode: the first record_capacity ticks are kept here (NULL: none) */
     long record_capacity;
     long record_count;
-    int final_sampled;              /* the sample at t = n_steps dt has been taken */
+    int final_sampled; /* the sample at t = n_steps dt has been taken */
 } oc_run_state;
 
 /* A block of runs flown together. Lanes [0, n_lanes) are runs; the rest repeat lane 0 (never reported). */
 typedef struct {
     int n_lanes;
     oc_run_config cfg[OC_LANES];
-    oc_disturbance disturbance[OC_LANES];     /* each run's own copy (batches shift its phases) */
+    oc_disturbance disturbance[OC_LANES]; /* each run's own copy (batches shift its phases) */
     const oc_vehicle_params *vp[OC_LANES];
     const oc_vehicle_cache *vc[OC_LANES];
     const oc_flight_params *fp[OC_LANES];
     const oc_flight_cache *fcache[OC_LANES];
     oc_run_state st[OC_LANES];
-    double x0[OC_LANES][OC_NX_PLANT];           /* initial states; a diverged lane is put back there, frozen */
-    double x_end[OC_LANES][OC_NX_PLANT];        /* a diverged lane's last state */
+    double x0[OC_LANES][OC_NX_PLANT];    /* initial states; a diverged lane is put back there, frozen */
+    double x_end[OC_LANES][OC_NX_PLANT]; /* a diverged lane's last state */
     oc_lanes_params lanes;
     oc_lanes_work work;
     oc_lanes_inputs in;
     oc_lanes_battery battery;
     oc_lanes_disturbance disturbances;
-    double x[OC_NX_PLANT][OC_LANES];            /* the plant states, structure of arrays */
+    double x[OC_NX_PLANT][OC_LANES]; /* the plant states, structure of arrays */
 } oc_block;
 
 void oc_block_init(oc_block *b);

@@ -23,7 +23,7 @@ typedef struct {
 
 void oc_imu_reset(const oc_vehicle_params *p, oc_imu_state *s);
 /* x: simulator state; xdot: its derivative (for v'); dt_s: time since the last sample. */
-void oc_imu_sample_state(const oc_vehicle_params *p, oc_imu_state *s, oc_rng *rng, const double *x,
-                         const double *xdot, double dt_s, oc_imu_sample *out);
+void oc_imu_sample_state(const oc_vehicle_params *p, oc_imu_state *s, oc_rng *rng, const double *x, const double *xdot,
+                         double dt_s, oc_imu_sample *out);
 
 #endif

@@ -98,15 +98,16 @@ void oc_metrics_finish(const oc_metrics_acc *m, double saturated_fraction, doubl
     out->saturation_time_s = saturated_fraction * duration_s;
     if (m->fixed_final) {
         if (m->last_outside < 0) out->settling_time_s = 0.0;
-        else if (m->last_outside + 1 < m->samples) out->settling_time_s = (double)(m->last_outside + 1) * m->sample_dt_s;
-        else out->settling_time_s = NAN;
+        else if (m->last_outside + 1 < m->samples)
+            out->settling_time_s = (double)(m->last_outside + 1) * m->sample_dt_s;
+        else out->settling_time_s = (double)NAN;
         out->overshoot_percent = m->distance_m > 0.0 ? 100.0 * m->max_overshoot_m / m->distance_m : 0.0;
         out->settling_band_m = m->band_m;
     } else {
-        out->settling_time_s = out->overshoot_percent = out->settling_band_m = NAN;
+        out->settling_time_s = out->overshoot_percent = out->settling_band_m = (double)NAN;
     }
     out->samples = m->samples;
     out->steps_done = steps_done;
     out->diverged = diverged;
-    if (diverged) out->final_error_m = out->rms_tracking_error_m = INFINITY;
+    if (diverged) out->final_error_m = out->rms_tracking_error_m = (double)INFINITY;
 }

@@ -11,16 +11,16 @@
 
 typedef struct {
     double target_N[3];
-    double direction_N[3];           /* unit vector of the move */
+    double direction_N[3]; /* unit vector of the move */
     double distance_m;
     double band_m;
-    int fixed_final;                 /* 1 if the reference ends at a fixed point */
+    int fixed_final; /* 1 if the reference ends at a fixed point */
     double sample_dt_s;
     long samples;
-    long last_outside;               /* index of the last sample outside the band, -1 if none */
+    long last_outside; /* index of the last sample outside the band, -1 if none */
     double sum_err2, max_err, last_err, max_overshoot_m;
     double peak_roll_rad, peak_pitch_rad;
-    double peak_roll_cos, peak_roll_sin;  /* direction of the peak roll: a new peak is tested without atan2 */
+    double peak_roll_cos, peak_roll_sin; /* direction of the peak roll: a new peak is tested without atan2 */
     double peak_pitch_sin;
     double sum_U1, sum_U2sq, sum_U3sq, sum_U4sq;
 } oc_metrics_acc;
@@ -36,9 +36,9 @@ typedef struct {
     double rms_U3_n;
     double rms_U4_nm;
     double saturation_time_s;
-    double settling_time_s;          /* NaN: not settled by the end, or the reference does not end fixed */
-    double overshoot_percent;        /* NaN when the reference does not end fixed */
-    double settling_band_m;          /* NaN when the reference does not end fixed */
+    double settling_time_s;   /* NaN: not settled by the end, or the reference does not end fixed */
+    double overshoot_percent; /* NaN when the reference does not end fixed */
+    double settling_band_m;   /* NaN when the reference does not end fixed */
     long samples;
     long steps_done;
     int diverged;

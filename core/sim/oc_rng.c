@@ -59,7 +59,7 @@ double oc_rng_normal(oc_rng *r)
     for (;;) {
         const uint64_t bits = oc_rng_next(r);
         const int i = (int)(bits & (OC_ZIG_LAYERS - 1));
-        const double u = ((double)(bits >> 11) + 0.5) * (2.0 / 9007199254740992.0) - 1.0;  /* (-1, 1) */
+        const double u = ((double)(bits >> 11) + 0.5) * (2.0 / 9007199254740992.0) - 1.0; /* (-1, 1) */
         double x, f0, f1;
         if (fabs(u) < OC_ZIG_RATIO[i]) return u * OC_ZIG_X[i];
         if (i == 0) return normal_tail(r, u < 0.0);

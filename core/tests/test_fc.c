@@ -7,7 +7,8 @@ static void make_params(oc_flight_params *p)
 {
     const float k1 = 2e-5f, k2 = 1e-7f, km = 5e-7f;
     int i, j;
-    const float E[4][5] = {{k1, k1, k2, k2, k2}, {0, 0, 0, -k2, k2}, {0, 0, -k2, 0.5f * k2, 0.5f * k2}, {km, -km, 0, 0, 0}};
+    const float E[4][5] = {
+        {k1, k1, k2, k2, k2}, {0, 0, 0, -k2, k2}, {0, 0, -k2, 0.5f * k2, 0.5f * k2}, {km, -km, 0, 0, 0}};
     for (i = 0; i < 4; ++i)
         for (j = 0; j < 5; ++j) p->fc.alloc.E[i][j] = E[i][j];
     for (j = 0; j < 5; ++j) {
@@ -72,10 +73,10 @@ static void test_motor_commands(const oc_flight_params *p)
     uint16_t pwm[5];
     oc_motor_commands(&p->motor, speeds, 10.0f, pwm);
     OC_CHECK_NEAR(pwm[0], 1000, 0);
-    OC_CHECK_NEAR(pwm[1], 1500, 0);  /* 350 / (70 x 10) = 0.5 */
-    OC_CHECK_NEAR(pwm[2], 1500, 0);  /* 1425 / (285 x 10) = 0.5 */
+    OC_CHECK_NEAR(pwm[1], 1500, 0); /* 350 / (70 x 10) = 0.5 */
+    OC_CHECK_NEAR(pwm[2], 1500, 0); /* 1425 / (285 x 10) = 0.5 */
     OC_CHECK_NEAR(pwm[3], 2000, 0);
-    OC_CHECK_NEAR(pwm[4], 2000, 0);  /* clamped */
+    OC_CHECK_NEAR(pwm[4], 2000, 0); /* clamped */
 }
 
 /* After an overrun the step covers the missed periods: one step of two periods turns the estimate as far as
@@ -99,10 +100,10 @@ static void test_overrun_integrates_missed_periods(const oc_flight_params *p, co
     ref.yaw_rad = 0.0f;
     oc_flight_reset(&a);
     oc_flight_reset(&b);
-    oc_flight_step(p, c, &a, &in, &ref, &out);   /* alignment */
+    oc_flight_step(p, c, &a, &in, &ref, &out); /* alignment */
     oc_flight_step(p, c, &b, &in, &ref, &out);
-    in.gyro_B[0] = 0.5f;                          /* 0.5 rad/s of roll */
-    in.accel_B[2] = -30.0f;                       /* far from g: rejected, the gyro alone moves the estimate */
+    in.gyro_B[0] = 0.5f;    /* 0.5 rad/s of roll */
+    in.accel_B[2] = -30.0f; /* far from g: rejected, the gyro alone moves the estimate */
     oc_flight_step(p, c, &a, &in, &ref, &out);
     oc_flight_step(p, c, &a, &in, &ref, &out);
     in.periods = 2;

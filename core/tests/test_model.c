@@ -140,9 +140,19 @@ static void test_free_fall(const oc_vehicle_params *p, const oc_vehicle_cache *c
 static void lane_state(int l, double x[OC_NX_PLANT], oc_actuator_cmd *cmd)
 {
     const double roll = 0.1 * l - 0.3, pitch = 0.05 * l - 0.2, yaw = 0.7 * l;
-    const double body[13] = {0.1 * l, -0.2 * l, (l % 2 == 0) ? 0.004 + 0.001 * l : -1.0 - l,
-                             0.3 - 0.1 * l, 0.05 * l, (l % 2 == 0) ? -0.02 * l : 0.4,
-                             1, 0, 0, 0, 0.3 * (l - 4), -0.2 * l, 0.1 + 0.05 * l};
+    const double body[13] = {0.1 * l,
+                             -0.2 * l,
+                             (l % 2 == 0) ? 0.004 + 0.001 * l : -1.0 - l,
+                             0.3 - 0.1 * l,
+                             0.05 * l,
+                             (l % 2 == 0) ? -0.02 * l : 0.4,
+                             1,
+                             0,
+                             0,
+                             0,
+                             0.3 * (l - 4),
+                             -0.2 * l,
+                             0.1 + 0.05 * l};
     const double rotors[5] = {500.0 + 10 * l, 480.0 - 7 * l, 1800.0 + 20 * l, 1900.0 - 15 * l, 1700.0 + 5 * l};
     double fans[3] = {PI / 2, PI / 2, PI / 2};
     int i;
@@ -190,7 +200,7 @@ static void test_lanes_match_scalar_model(const oc_vehicle_params *p, const oc_v
             for (i = 0; i < 6; ++i) in.dist[s][i][l] = 0.01 * (i + 1) * (l - 3.5);
         axes[l].valid = 0;
     }
-    oc_lanes_derivative(&lp, &w, &in, 0, (const double (*)[OC_LANES])x, xdot);
+    oc_lanes_derivative(&lp, &w, &in, 0, (const double(*)[OC_LANES])x, xdot);
     for (l = 0; l < OC_LANES; ++l) {
         double ref[OC_NX_PLANT];
         oc_plant_inputs pin;
@@ -232,7 +242,7 @@ static void test_lanes_battery_matches_scalar(const oc_vehicle_params *p, const 
         b.charge_used_c[l] = ref[l].charge_used_c;
     }
     for (step = 0; step < 500; ++step) {
-        oc_lanes_battery_step(&lp, (const double (*)[OC_LANES])x, dt, &b, OC_LANES);
+        oc_lanes_battery_step(&lp, (const double(*)[OC_LANES])x, dt, &b, OC_LANES);
         for (l = 0; l < OC_LANES; ++l) {
             double v, cur, speeds[5];
             for (i = 0; i < 5; ++i) speeds[i] = x[OC_X_ROTOR + i][l];

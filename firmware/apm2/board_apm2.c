@@ -47,7 +47,7 @@ static uint8_t spi_transfer(uint8_t b)
 
 static void mpu_write(uint8_t reg, uint8_t value)
 {
-    MPU_CS_PORT &= (uint8_t)~(1 << MPU_CS_BIT);
+    MPU_CS_PORT &= (uint8_t) ~(1 << MPU_CS_BIT);
     spi_transfer(reg);
     spi_transfer(value);
     MPU_CS_PORT |= (1 << MPU_CS_BIT);
@@ -75,7 +75,7 @@ void board_init(uint16_t rate_hz)
     MPU_CS_PORT |= (1 << MPU_CS_BIT);
     DDRB |= (1 << PB1) | (1 << PB2);
     SPCR = (1 << SPE) | (1 << MSTR) | (1 << CPOL) | (1 << CPHA) | (1 << SPR0);
-    mpu_write(MPU_REG_PWR_MGMT_1, 0x03);          /* clock from the z gyro */
+    mpu_write(MPU_REG_PWR_MGMT_1, 0x03); /* clock from the z gyro */
     mpu_write(MPU_REG_GYRO_CONFIG, MPU_GYRO_2000DPS);
     mpu_write(MPU_REG_ACCEL_CONFIG, MPU_ACCEL_8G);
     /* ADC: AVcc reference, clk/128. */
@@ -114,9 +114,9 @@ void board_read_sensors(oc_flight_sensors *s)
 {
     int16_t raw[7];
     uint8_t i;
-    MPU_CS_PORT &= (uint8_t)~(1 << MPU_CS_BIT);
+    MPU_CS_PORT &= (uint8_t) ~(1 << MPU_CS_BIT);
     spi_transfer(MPU_REG_ACCEL_XOUT_H | 0x80);
-    for (i = 0; i < 7; ++i) raw[i] = read16();   /* accel x, y, z, temperature, gyro x, y, z */
+    for (i = 0; i < 7; ++i) raw[i] = read16(); /* accel x, y, z, temperature, gyro x, y, z */
     MPU_CS_PORT |= (1 << MPU_CS_BIT);
     for (i = 0; i < 3; ++i) {
         /* An accelerometer measures specific force: +1 g along its up axis at rest, i.e. -g on body z. */

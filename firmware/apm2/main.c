@@ -23,7 +23,7 @@ int main(void)
     board_init(OC_GEN_ATTITUDE_HZ);
     if (oc_flight_init(p, &cache) != 0) {
         for (;;) {
-        }  /* invalid parameter block: never arm */
+        } /* invalid parameter block: never arm */
     }
     oc_flight_reset(&state);
     for (k = 0; k < 3; ++k) {

@@ -27,14 +27,29 @@ static void marker(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param
     (void)addr;
     (void)param;
     switch (v) {
-    case 1: step_start = avr->cycle; break;
-    case 2: if (n_steps < MAX_STEPS) step_cycles[n_steps++] = (long)(avr->cycle - step_start); break;
-    case 3: calib_start = avr->cycle; break;
-    case 4: calib_cycles = (long)(avr->cycle - calib_start); break;
-    case 5: empty_start = avr->cycle; break;
-    case 6: overhead = (long)(avr->cycle - empty_start); break;
-    case 7: ended = 1; break;
-    default: break;
+    case 1:
+        step_start = avr->cycle;
+        break;
+    case 2:
+        if (n_steps < MAX_STEPS) step_cycles[n_steps++] = (long)(avr->cycle - step_start);
+        break;
+    case 3:
+        calib_start = avr->cycle;
+        break;
+    case 4:
+        calib_cycles = (long)(avr->cycle - calib_start);
+        break;
+    case 5:
+        empty_start = avr->cycle;
+        break;
+    case 6:
+        overhead = (long)(avr->cycle - empty_start);
+        break;
+    case 7:
+        ended = 1;
+        break;
+    default:
+        break;
     }
 }
 

@@ -12,8 +12,21 @@ void Default_Handler(void);
 void oc_semihost_exit(int code);
 
 __attribute__((section(".isr_vector"), used)) static void (*const vectors[16])(void) = {
-    (void (*)(void))(&_estack), Reset_Handler, Default_Handler, Default_Handler, Default_Handler,
-    Default_Handler, Default_Handler, 0, 0, 0, 0, Default_Handler, Default_Handler, 0, Default_Handler,
+    (void (*)(void))(&_estack),
+    Reset_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    0,
+    0,
+    0,
+    0,
+    Default_Handler,
+    Default_Handler,
+    0,
+    Default_Handler,
     Default_Handler,
 };
 
@@ -44,10 +57,22 @@ void oc_semihost_exit(int code)
 }
 
 /* Markers for instruction counting (firmware/bench/m4f/target.h): empty, never inlined. */
-__attribute__((noinline)) void oc_mark_start(void) { __asm__ __volatile__(""); }
-__attribute__((noinline)) void oc_mark_stop(void) { __asm__ __volatile__(""); }
-__attribute__((noinline)) void oc_mark_calib_start(void) { __asm__ __volatile__(""); }
-__attribute__((noinline)) void oc_mark_calib_stop(void) { __asm__ __volatile__(""); }
+__attribute__((noinline)) void oc_mark_start(void)
+{
+    __asm__ __volatile__("");
+}
+__attribute__((noinline)) void oc_mark_stop(void)
+{
+    __asm__ __volatile__("");
+}
+__attribute__((noinline)) void oc_mark_calib_start(void)
+{
+    __asm__ __volatile__("");
+}
+__attribute__((noinline)) void oc_mark_calib_stop(void)
+{
+    __asm__ __volatile__("");
+}
 
 /* newlib's nosys stubs want these; nothing here allocates. */
 void *_sbrk(int incr)

@@ -33,7 +33,7 @@ static void uart_byte(uint8_t b)
 {
     while (!(UCSR0A & (1 << UDRE0))) {
     }
-    UCSR0A |= (1 << TXC0);  /* writing one clears it: TXC0 then tells when this byte has gone */
+    UCSR0A |= (1 << TXC0); /* writing one clears it: TXC0 then tells when this byte has gone */
     UDR0 = b;
 }
 
