@@ -44,12 +44,10 @@ static int invert4(oc_real a[4][4], oc_real inv[4][4])
     return 0;
 }
 
-int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
+/* Normalised limits: w_hat = w / w_max in [lo, 1]; and E D, the effectiveness on normalised squared speeds. */
+static void normalised_limits(const oc_alloc_params *p, oc_alloc_cache *c, oc_real ED[4][5])
 {
-    oc_real ED[4][5], G[4][4], Ginv[4][4], proj[5][5];
-    oc_real best = -OC_R(1.0), norm;
-    int i, j, k, col = 0;
-
+    int i, j;
     for (j = 0; j < 5; ++j) {
         c->w_max[j] = p->speed_max_rad_s[j] * p->speed_max_rad_s[j];
         c->lo[j] = (p->speed_min_rad_s[j] * p->speed_min_rad_s[j]) / c->w_max[j];
@@ -58,6 +56,13 @@ int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
         c->inv_range2[j] = OC_R(1.0) / ((OC_R(1.0) - c->lo[j]) * (OC_R(1.0) - c->lo[j]));
         for (i = 0; i < 4; ++i) ED[i][j] = p->E[i][j] * c->w_max[j];
     }
+}
+
+/* P = pinv(E D) = (E D)^T ((E D)(E D)^T)^-1, round-off zeros made exact; -1 if E D lacks full row rank. */
+static int pseudo_inverse(const oc_real ED[4][5], oc_alloc_cache *c)
+{
+    oc_real G[4][4], Ginv[4][4];
+    int i, j, k;
     for (i = 0; i < 4; ++i)
         for (k = 0; k < 4; ++k) {
             oc_real s = OC_R(0.0);
@@ -71,6 +76,14 @@ int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
             for (i = 0; i < 4; ++i) s += ED[i][j] * Ginv[i][k];
             c->P[j][k] = OC_FABS(s) < OC_ALLOC_TINY ? OC_R(0.0) : s;
         }
+    return 0;
+}
+
+/* The unit null vector n of E D and the least-squares weights of s; -1 if the null space is degenerate. */
+static int null_vector(const oc_real ED[4][5], oc_alloc_cache *c)
+{
+    oc_real proj[5][5], best = -OC_R(1.0), norm;
+    int i, j, k, col = 0;
     /* Null space projector I - P (E D); its largest column is the best-conditioned null vector. */
     for (j = 0; j < 5; ++j)
         for (k = 0; k < 5; ++k) {
@@ -94,6 +107,13 @@ int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
     }
     c->n_weight = OC_R(1.0) / c->n_weight;
     for (j = 0; j < 5; ++j) c->pref_coeff[j] = c->n[j] * c->inv_range2[j] * c->n_weight;
+    return 0;
+}
+
+/* P's nonzero entries outside its U1 column, for the sparse attitude part. */
+static void sparse_attitude_columns(oc_alloc_cache *c)
+{
+    int j, k;
     c->pa_nz = 0;
     for (j = 0; j < 5; ++j)
         for (k = 1; k < 4; ++k)
@@ -102,6 +122,12 @@ int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
                 c->pa_col[c->pa_nz] = (unsigned char)k;
                 c->pa_val[c->pa_nz++] = c->P[j][k];
             }
+}
+
+/* Each rotor's bounds on s, and the U1 column with its reciprocals. */
+static void s_bounds(oc_alloc_cache *c)
+{
+    int j;
     c->pref_mid = c->pref_col = OC_R(0.0);
     for (j = 0; j < 5; ++j) {
         c->col[j] = c->P[j][0];
@@ -118,7 +144,13 @@ int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
             c->c_hi[j] = c->lo[j] * c->inv_n[j];
         }
     }
-    /* Groups of rotors with parallel limits in the (U1, s) plane (the same col_j / n_j). */
+}
+
+/* Groups of rotors with parallel limits in the (U1, s) plane (the same col_j / n_j), and the pairs of groups
+ * whose crossing bounds U1. */
+static void limit_groups(oc_alloc_cache *c)
+{
+    int i, j, k;
     c->n_groups = 0;
     for (j = 0; j < 5; ++j) {
         oc_real rho;
@@ -147,10 +179,19 @@ int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
             /* 0 marks parallel limits (the same group): feasible iff the cap is above the floor */
             c->pair_inv_ca[c->n_pairs++] = (i == k || OC_FABS(ca) < OC_ALLOC_TINY) ? OC_R(0.0) : OC_R(1.0) / ca;
         }
-    {
-        const oc_real zero[5] = {OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0)};
-        c->zero_ok = thrust_range(c, zero, &c->zero_u_lo, &c->zero_u_hi);
-    }
+}
+
+int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
+{
+    const oc_real zero[5] = {OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0)};
+    oc_real ED[4][5];
+    normalised_limits(p, c, ED);
+    if (pseudo_inverse((const oc_real(*)[5])ED, c) != 0) return -1;
+    if (null_vector((const oc_real(*)[5])ED, c) != 0) return -1;
+    sparse_attitude_columns(c);
+    s_bounds(c);
+    limit_groups(c);
+    c->zero_ok = thrust_range(c, zero, &c->zero_u_lo, &c->zero_u_hi);
     return 0;
 }
 

@@ -24,7 +24,7 @@ _PI = math.pi
 SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
     "": {
         "name": F("str", doc="short identifier"),
-        "description": F("str", default=""),
+        "description": F("str", doc="one line on what the scenario flies", default=""),
         "duration_s": F("float", "s", "simulated time", min=0.0, min_open=True, max=1e5),
     },
     "initial": {
