@@ -53,6 +53,7 @@ static void normalised_limits(const oc_alloc_params *p, oc_alloc_cache *c, oc_re
         c->lo[j] = (p->speed_min_rad_s[j] * p->speed_min_rad_s[j]) / c->w_max[j];
         c->mid[j] = OC_R(0.5) * (OC_R(1.0) + c->lo[j]);
         c->lo_tol[j] = c->lo[j] - OC_ALLOC_EPS;
+        c->hi[j] = OC_R(1.0);
         c->inv_range2[j] = OC_R(1.0) / ((OC_R(1.0) - c->lo[j]) * (OC_R(1.0) - c->lo[j]));
         for (i = 0; i < 4; ++i) ED[i][j] = p->E[i][j] * c->w_max[j];
     }
@@ -138,11 +139,27 @@ static void s_bounds(oc_alloc_cache *c)
         /* s bounds of rotor j: (lo_j - w_j) / n_j and (1 - w_j) / n_j, ordered by the sign of n_j */
         if (c->n[j] > OC_R(0.0)) {
             c->c_lo[j] = c->lo[j] * c->inv_n[j];
-            c->c_hi[j] = c->inv_n[j];
+            c->c_hi[j] = c->hi[j] * c->inv_n[j];
         } else {
-            c->c_lo[j] = c->inv_n[j];
+            c->c_lo[j] = c->hi[j] * c->inv_n[j];
             c->c_hi[j] = c->lo[j] * c->inv_n[j];
         }
+    }
+}
+
+/* The tightest s bounds of each group. */
+static void group_bounds(oc_alloc_cache *c)
+{
+    int g, j;
+    for (g = 0; g < c->n_groups; ++g) {
+        c->group_c_lo[g] = -OC_R(1e30);
+        c->group_c_hi[g] = OC_R(1e30);
+    }
+    for (j = 0; j < 5; ++j) {
+        if (c->group[j] == 255) continue;
+        g = c->group[j];
+        if (c->c_lo[j] > c->group_c_lo[g]) c->group_c_lo[g] = c->c_lo[j];
+        if (c->c_hi[j] < c->group_c_hi[g]) c->group_c_hi[g] = c->c_hi[j];
     }
 }
 
@@ -162,14 +179,11 @@ static void limit_groups(oc_alloc_cache *c)
             if (OC_FABS(rho - c->group_rho[g]) < OC_ALLOC_TINY) break;
         if (g == c->n_groups) {
             c->group_rho[g] = rho;
-            c->group_c_lo[g] = c->c_lo[j];
-            c->group_c_hi[g] = c->c_hi[j];
             ++c->n_groups;
         }
-        if (c->c_lo[j] > c->group_c_lo[g]) c->group_c_lo[g] = c->c_lo[j];
-        if (c->c_hi[j] < c->group_c_hi[g]) c->group_c_hi[g] = c->c_hi[j];
         c->group[j] = (unsigned char)g;
     }
+    group_bounds(c);
     c->n_pairs = 0;
     for (i = 0; i < c->n_groups; ++i)
         for (k = 0; k < c->n_groups; ++k) {
@@ -205,15 +219,15 @@ static void attitude_part(const oc_alloc_cache *c, const oc_real U[4], oc_real a
     for (q = 0; q < c->pa_nz; ++q) a[c->pa_row[q]] += c->pa_val[q] * U[c->pa_col[q]];
 }
 
-/* Interval of s keeping lo <= w + s n <= 1; returns 0 if empty. */
-static int s_interval(const oc_alloc_cache *c, const oc_real w[5], oc_real *s_lo, oc_real *s_hi)
+/* Interval of s keeping lo <= w + s n <= hi; returns 0 if empty. */
+int oc_alloc_s_interval(const oc_alloc_cache *c, const oc_real w[5], oc_real *s_lo, oc_real *s_hi)
 {
     int j;
     *s_lo = -OC_R(1e30);
     *s_hi = OC_R(1e30);
     for (j = 0; j < 5; ++j) {
         if (c->inv_n[j] == OC_R(0.0)) {
-            if (w[j] < c->lo_tol[j] || w[j] > OC_R(1.0) + OC_ALLOC_EPS) return 0;
+            if (w[j] < c->lo_tol[j] || w[j] > c->hi[j] + OC_ALLOC_EPS) return 0;
             continue;
         }
         {
@@ -243,9 +257,9 @@ static int thrust_range(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_
     for (j = 0; j < 5; ++j) {
         if (c->inv_n[j] == OC_R(0.0)) {
             /* lo - a_j <= U1 col_j <= 1 - a_j */
-            oc_real x = (OC_R(1.0) - a[j]) * c->inv_col[j], y = (c->lo[j] - a[j]) * c->inv_col[j];
+            oc_real x = (c->hi[j] - a[j]) * c->inv_col[j], y = (c->lo[j] - a[j]) * c->inv_col[j];
             if (c->inv_col[j] == OC_R(0.0)) {
-                if (a[j] > OC_R(1.0) + OC_ALLOC_EPS || a[j] < c->lo_tol[j]) return 0;
+                if (a[j] > c->hi[j] + OC_ALLOC_EPS || a[j] < c->lo_tol[j]) return 0;
                 continue;
             }
             if (x < y) {
@@ -305,16 +319,17 @@ static oc_real attitude_scale(const oc_alloc_cache *c, const oc_real a[5], oc_re
     for (j = 0; j < 5; ++j) {
         const oc_real bj = U1 * c->col[j] + s * c->n[j];
         oc_real lj = lam;
-        if (a[j] > OC_ALLOC_TINY) lj = (OC_R(1.0) - bj) / a[j];
+        if (a[j] > OC_ALLOC_TINY) lj = (c->hi[j] - bj) / a[j];
         else if (a[j] < -OC_ALLOC_TINY) lj = (c->lo[j] - bj) / a[j];
         if (lj < lam) lam = lj;
     }
     return lam < OC_R(0.0) ? OC_R(0.0) : lam;
 }
 
-void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_real U[4], oc_alloc_result *out)
+int oc_alloc_solve_normalised(const oc_alloc_cache *c, const oc_real U[4], oc_alloc_solution *out)
 {
-    oc_real a[5], w[5], U1 = U[0], s_lo, s_hi, s;
+    oc_real a[5], U1 = U[0], s_lo, s_hi, s;
+    oc_real *w = out->w_base;
     int j;
     out->saturation = OC_SAT_NONE;
     attitude_part(c, U, a);
@@ -322,20 +337,17 @@ void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_
 
     /* Usual case: the least-squares s keeps every rotor within its limits; nothing to clamp or check. */
     {
-        oc_real wf[5];
         int inside = 1;
         s = preferred_s(c, w);
         for (j = 0; j < 5; ++j) {
-            wf[j] = w[j] + s * c->n[j];
-            inside &= (wf[j] >= c->lo[j]) & (wf[j] <= OC_R(1.0));
+            out->w_hat[j] = w[j] + s * c->n[j];
+            inside &= (out->w_hat[j] >= c->lo[j]) & (out->w_hat[j] <= c->hi[j]);
         }
-        if (inside) {
-            for (j = 0; j < 5; ++j) out->rotor_speed_rad_s[j] = p->speed_max_rad_s[j] * OC_SQRT(wf[j]);
-            return;
-        }
+        out->s = s;
+        if (inside) return 1;
     }
 
-    if (!s_interval(c, w, &s_lo, &s_hi)) {
+    if (!oc_alloc_s_interval(c, w, &s_lo, &s_hi)) {
         oc_real u_lo, u_hi;
         if (thrust_range(c, a, &u_lo, &u_hi)) {
             U1 = oc_clamp_r(U1, u_lo, u_hi);
@@ -349,20 +361,45 @@ void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_
             out->saturation |= OC_SAT_ATTITUDE | OC_SAT_THRUST;
         }
         for (j = 0; j < 5; ++j) w[j] = a[j] + U1 * c->col[j];
-        if (!s_interval(c, w, &s_lo, &s_hi)) {
+        if (!oc_alloc_s_interval(c, w, &s_lo, &s_hi)) {
             /* Rounding only: take the middle of the (nearly empty) interval, then clip. */
             const oc_real mid = OC_R(0.5) * (s_lo + s_hi);
             s_lo = s_hi = mid;
         }
     }
     s = oc_clamp_r(preferred_s(c, w), s_lo, s_hi);
+    out->s = s;
 
     for (j = 0; j < 5; ++j) {
         oc_real wj = w[j] + s * c->n[j];
-        if (wj < c->lo_tol[j] || wj > OC_R(1.0) + OC_ALLOC_EPS) out->saturation |= OC_SAT_CLIPPED;
-        wj = oc_clamp_r(wj, c->lo[j], OC_R(1.0));
-        out->rotor_speed_rad_s[j] = p->speed_max_rad_s[j] * OC_SQRT(wj);
+        if (wj < c->lo_tol[j] || wj > c->hi[j] + OC_ALLOC_EPS) out->saturation |= OC_SAT_CLIPPED;
+        out->w_hat[j] = oc_clamp_r(wj, c->lo[j], c->hi[j]);
     }
+    return 0;
+}
+
+void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_real U[4], oc_alloc_result *out)
+{
+    oc_alloc_solution sol;
+    int j;
+    oc_alloc_solve_normalised(c, U, &sol);
+    for (j = 0; j < 5; ++j) out->rotor_speed_rad_s[j] = p->speed_max_rad_s[j] * OC_SQRT(sol.w_hat[j]);
+    out->saturation = sol.saturation;
+}
+
+void oc_alloc_cache_with_upper(const oc_alloc_cache *c, const oc_real hi[5], oc_alloc_cache *out)
+{
+    const oc_real zero[5] = {OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0)};
+    int j;
+    *out = *c;
+    for (j = 0; j < 5; ++j) {
+        out->hi[j] = hi[j];
+        if (out->inv_n[j] == OC_R(0.0)) continue;
+        if (out->n[j] > OC_R(0.0)) out->c_hi[j] = hi[j] * out->inv_n[j];
+        else out->c_lo[j] = hi[j] * out->inv_n[j];
+    }
+    group_bounds(out);
+    out->zero_ok = thrust_range(out, zero, &out->zero_u_lo, &out->zero_u_hi);
 }
 
 void oc_alloc_achieved(const oc_alloc_params *p, const oc_real rotor_speed_rad_s[5], oc_real U[4])

@@ -65,6 +65,7 @@ typedef struct {
     oc_real zero_u_lo, zero_u_hi;
     oc_real w_max[5];  /* squared speed limits */
     oc_real lo[5];     /* normalised lower limits w_min / w_max */
+    oc_real hi[5];     /* normalised upper limits: 1 (oc_alloc_cache_with_upper lowers them) */
     oc_real lo_tol[5]; /* lo - the tolerance: below it a rotor counts as clipped */
     oc_real mid[5], inv_range2[5];
     oc_real n_weight; /* 1 / sum(n_i^2 inv_range2_i) */
@@ -80,6 +81,23 @@ typedef struct {
 /* 0 on success; -1 if E D does not have full row rank (the vehicle cannot produce every U independently). */
 int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c);
 void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_real U[4], oc_alloc_result *out);
+/*
+ * The solve on normalised squared speeds, for callers that need more than the speeds (the tilt allocation,
+ * oc_tilt_allocation.h): w_hat = w_base + s n, clipped to [lo, hi], with the flags. Returns 1 when the
+ * least-squares s fitted at once (nothing saturated, no interval computed).
+ */
+typedef struct {
+    oc_real w_hat[5];  /* the normalised squared speeds chosen */
+    oc_real w_base[5]; /* P U (after any thrust or attitude reduction): w_hat = w_base + s n */
+    oc_real s;
+    int saturation;
+} oc_alloc_solution;
+int oc_alloc_solve_normalised(const oc_alloc_cache *c, const oc_real U[4], oc_alloc_solution *out);
+/* Interval of s keeping every rotor of w + s n within [lo, hi]; 0 if empty. */
+int oc_alloc_s_interval(const oc_alloc_cache *c, const oc_real w[5], oc_real *s_lo, oc_real *s_hi);
+/* A copy of c with the normalised upper limits hi (each <= 1): a fan whose tilt window keeps it off vertical
+ * can give at most sin(angle) of its thrust upwards. */
+void oc_alloc_cache_with_upper(const oc_alloc_cache *c, const oc_real hi[5], oc_alloc_cache *out);
 /* U = E Omega^2 of given speeds: what an allocation achieved (reporting; the flight step does not need it). */
 void oc_alloc_achieved(const oc_alloc_params *p, const oc_real rotor_speed_rad_s[5], oc_real U[4]);
 
