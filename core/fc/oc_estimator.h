@@ -36,6 +36,8 @@ void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B
                    oc_real heading_rad, int heading_valid, oc_real dt_s);
 /* Roll, pitch, yaw (ZYX) of the estimate and cos(roll) cos(pitch); the bias-corrected body rates. */
 void oc_est_euler(oc_est_state *s, oc_real euler_rad[3], oc_real *tilt_cos);
+/* R (body -> NED) of the estimate, from the quaternion (no trigonometry). */
+void oc_est_rotation(const oc_est_state *s, oc_real R[3][3]);
 void oc_est_rates(const oc_est_state *s, const oc_real gyro_B[3], oc_real omega_B[3]);
 
 #endif

@@ -10,10 +10,12 @@ oc_real oc_fc_wrap_pi(oc_real a)
 
 int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c)
 {
-    return oc_alloc_init(&p->alloc, &c->alloc);
+    if (oc_alloc_init(&p->alloc, &c->alloc) != 0) return -1;
+    if (p->mode == OC_MODE_M2 && oc_tilt_init(&p->tilt, &p->alloc, &c->tilt) != 0) return -2;
+    return 0;
 }
 
-void oc_fc_reset(oc_fc_state *s)
+void oc_fc_reset(const oc_fc_params *p, oc_fc_state *s)
 {
     int i;
     for (i = 0; i < 3; ++i) s->a_des_N[i] = s->euler_des_rad[i] = OC_R(0.0);
@@ -21,6 +23,48 @@ void oc_fc_reset(oc_fc_state *s)
     for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = OC_R(0.0);
     s->saturation = OC_SAT_NONE;
     s->yaw_cache_valid = 0;
+    for (i = 0; i < 3; ++i) s->force_N[i] = OC_R(0.0);
+    s->fan_force_N[0] = s->fan_force_N[1] = OC_R(0.0);
+    s->f_lat_B[0] = s->f_lat_B[1] = OC_R(0.0);
+    s->lateral_scale = OC_R(1.0);
+    for (i = 0; i < 3; ++i) s->fan_angle_rad[i] = p->mode == OC_MODE_M2 ? OC_PI_R / OC_R(2.0) : p->fan_angle_rad;
+    /* M2: the servos start vertical, and turn at most rate_max per tick from there */
+    oc_tilt_state_set(&s->tilt, 0);
+    s->tilt.limited = 1;
+}
+
+/*
+ * M2 position loop: the horizontal acceleration a_h is split into the fans' share, a_h capped at
+ * lateral_accel_max (direction kept), and the tilt's share, the rest plus what the fans did not give at the
+ * last tick ((1 - lateral_scale) of their share); the tilt's share sets the desired roll and pitch (the same
+ * small-angle inverse as M1) on top of the commanded attitude. The force demand m (a_des - g e3) goes to the
+ * attitude tick, which turns it into body axes with the attitude of that tick.
+ */
+static void m2_position(const oc_fc_params *p, oc_real a1, oc_real a2, oc_real cy, oc_real sy, oc_fc_state *s)
+{
+    const oc_real inv_g = OC_R(1.0) / p->gravity_m_s2, cap = p->lateral_accel_max_m_s2;
+    const oc_real h2 = a1 * a1 + a2 * a2;
+    oc_real f1 = a1, f2 = a2, t1, t2;
+    if (h2 > cap * cap) {
+        const oc_real k = cap / OC_SQRT(h2);
+        f1 *= k;
+        f2 *= k;
+    }
+    {
+        /* what the fans gave at the last tick (lam outside [0, 1] only when rate windows force a lateral force) */
+        const oc_real given = oc_clamp_r(s->lateral_scale, OC_R(0.0), OC_R(1.0));
+        t1 = a1 - given * f1;
+        t2 = a2 - given * f2;
+    }
+    s->euler_des_rad[0] =
+        oc_clamp_r(p->attitude_cmd_rad[0] + (-sy * t1 + cy * t2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
+    s->euler_des_rad[1] =
+        oc_clamp_r(p->attitude_cmd_rad[1] - (cy * t1 + sy * t2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
+    s->force_N[0] = p->mass_kg * s->a_des_N[0];
+    s->force_N[1] = p->mass_kg * s->a_des_N[1];
+    s->force_N[2] = p->mass_kg * (s->a_des_N[2] - p->gravity_m_s2);
+    s->fan_force_N[0] = p->mass_kg * f1;
+    s->fan_force_N[1] = p->mass_kg * f2;
 }
 
 void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, const oc_fc_measurement *m,
@@ -50,6 +94,10 @@ void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, co
         s->euler_des_rad[1] = oc_clamp_r(-(cy * a1 + sy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
     }
     s->euler_des_rad[2] = ref->yaw_rad;
+    if (p->mode == OC_MODE_M2) {
+        m2_position(p, a1, a2, cy, sy, s);
+        return;
+    }
     /* eps3'' = g - U1 cos(phi) cos(theta) / m  (NED: positive a_des,z is downwards). */
     thrust = p->mass_kg * (g - s->a_des_N[2]);
     if (p->tilt_compensation) {
@@ -97,11 +145,32 @@ void oc_fc_attitude_law(const oc_fc_params *p, const oc_real euler_des[3], const
     }
 }
 
+/* M2 attitude tick, with the attitude of this tick: the thrust U1 is the body z part of the whole force demand
+ * (R^T F_N, as M1's tilt compensation), the fans' lateral force the body x, y part of their share (R^T F_fan);
+ * the tilt supplies the rest. Then the tilt allocation of the whole wrench. */
+static void m2_attitude(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m, oc_fc_state *s)
+{
+    oc_tilt_result r;
+    const oc_real Fz_B = m->rot[0][2] * s->force_N[0] + m->rot[1][2] * s->force_N[1] + m->rot[2][2] * s->force_N[2];
+    int i;
+    s->U[0] = Fz_B < OC_R(0.0) ? -Fz_B : OC_R(0.0);
+    for (i = 0; i < 2; ++i) s->f_lat_B[i] = m->rot[0][i] * s->fan_force_N[0] + m->rot[1][i] * s->fan_force_N[1];
+    oc_tilt_solve(&p->tilt, &c->tilt, &p->alloc, &c->alloc, &s->tilt, s->U, s->f_lat_B, &r);
+    for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = r.rotor_speed_rad_s[i];
+    for (i = 0; i < 3; ++i) s->fan_angle_rad[i] = r.fan_angle_rad[i];
+    s->lateral_scale = r.lateral_scale;
+    s->saturation = r.saturation;
+}
+
 void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m, oc_fc_state *s)
 {
     oc_alloc_result r;
     int i;
     oc_fc_attitude_law(p, s->euler_des_rad, m->euler_rad, m->omega_B, s->U + 1);
+    if (p->mode == OC_MODE_M2) {
+        m2_attitude(p, c, m, s);
+        return;
+    }
     oc_alloc_solve(&p->alloc, &c->alloc, s->U, &r);
     for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = r.rotor_speed_rad_s[i];
     s->saturation = r.saturation;

@@ -15,10 +15,15 @@
 #define OC_FC_H
 
 #include "oc_allocation.h"
+#include "oc_tilt_allocation.h"
 
 #define OC_LAW_PD 0
 #define OC_LAW_LYAPUNOV 1
 #define OC_LAW_LQR 2
+
+/* How the vehicle moves sideways (the paper's section II). */
+#define OC_MODE_M1 0 /* fixed fan angles: the vehicle tilts to move (the paper's flights and simulations) */
+#define OC_MODE_M2 1 /* tilting fans: the fans push sideways at the commanded attitude; tilt only for the rest */
 
 typedef struct {
     int law; /* OC_LAW_* */
@@ -40,10 +45,19 @@ typedef struct {
     /* LQR, eq. (15): u = -K x, x = [phi - phi_des, phi', theta - theta_des, theta', psi - psi_des, psi'] */
     oc_real lqr_K[3][6];
     oc_alloc_params alloc;
+    /* M2 (docs/controllers.md "M2"): the fans' lateral share of the position loop's horizontal acceleration
+     * is capped at lateral_accel_max (a fraction of what the fans can hold at zero attitude, computed from the
+     * vehicle by omnicopter.design); the rest, and what the allocation could not give, is flown by tilting. */
+    int mode;                       /* OC_MODE_* */
+    oc_real fan_angle_rad;          /* M1: the fixed fan angle (what the servos are told to hold) */
+    oc_real lateral_accel_max_m_s2; /* M2 */
+    oc_real attitude_cmd_rad[2];    /* M2: roll and pitch held while the fans translate (0: level) */
+    oc_tilt_params tilt;            /* M2 allocation */
 } oc_fc_params;
 
 typedef struct {
     oc_alloc_cache alloc;
+    oc_tilt_cache tilt;
 } oc_fc_cache;
 
 /* Measured (or estimated) state handed to the controller. */
@@ -53,6 +67,7 @@ typedef struct {
     oc_real euler_rad[3]; /* roll, pitch, yaw (ZYX) */
     oc_real omega_B[3];   /* body rates p, q, r */
     oc_real tilt_cos;     /* cos(roll) cos(pitch): R33, from the estimator's quaternion or the sensor */
+    oc_real rot[3][3];    /* M2: R (body -> NED) of the same attitude (filled only in M2) */
 } oc_fc_measurement;
 
 typedef struct {
@@ -71,16 +86,25 @@ typedef struct {
     int saturation;                                   /* OC_SAT_* of the last allocation */
     oc_real yaw_ref_cached, sin_yaw_ref, cos_yaw_ref; /* trigonometry of the last reference yaw */
     int yaw_cache_valid;
+    /* M2 */
+    oc_real force_N[3];       /* the position loop's force demand m (a_des - g e3), NED */
+    oc_real fan_force_N[2];   /* the fans' share of its horizontal part, NED */
+    oc_real f_lat_B[2];       /* the lateral body force asked of the fans at the last attitude tick */
+    oc_real lateral_scale;    /* the share of it they gave (1: all) */
+    oc_real fan_angle_rad[3]; /* commanded fan angles (M1: the fixed angle) */
+    oc_tilt_state tilt;
 } oc_fc_state;
 
-/* Computes the cache; 0 on success, -1 if the allocation's effectiveness matrix is rank deficient. */
+/* Computes the cache; 0 on success, -1 if the allocation's effectiveness matrix is rank deficient, -2 (M2) if
+ * the tilt allocation does not apply (oc_tilt_init). */
 int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c);
-/* Zeroes the runtime state (before a flight). */
-void oc_fc_reset(oc_fc_state *s);
-/* Position loop: desired attitude and U1. */
+/* Zeroes the runtime state (before a flight); the fans start at p's fixed angle (M1) or vertical (M2). */
+void oc_fc_reset(const oc_fc_params *p, oc_fc_state *s);
+/* Position loop: desired attitude and U1 (M1), or desired attitude and the force demand (M2). */
 void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, const oc_fc_measurement *m,
                            oc_fc_state *s);
-/* Attitude loop and allocation: U2..U4, then rotor speeds from U1..U4. */
+/* Attitude loop and allocation: U2..U4, then rotor speeds from U1..U4 (M1), or rotor speeds and fan angles
+ * from U1..U4 and the lateral force (M2, needs m->rot). */
 void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m, oc_fc_state *s);
 /* The attitude law alone (U2..U4 from attitude error and rates), for tests and parity checks. */
 void oc_fc_attitude_law(const oc_fc_params *p, const oc_real euler_des[3], const oc_real euler[3],

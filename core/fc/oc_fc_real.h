@@ -1,7 +1,8 @@
 /*
  * The flight code's number type. Single precision by default, as on the vehicle (the ATmega2560 has only
  * software float; the Cortex-M4F a single-precision FPU). Defining OC_FC_DOUBLE builds the same sources in
- * double precision, used only to measure what single precision costs (tests/test_firmware.py::test_float32_flight_code_flies_like_float64).
+ * double precision, used only to measure what single precision costs
+ * (tests/test_firmware.py::test_float32_flight_code_flies_like_float64).
  */
 #ifndef OC_FC_REAL_H
 #define OC_FC_REAL_H

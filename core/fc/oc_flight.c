@@ -5,10 +5,10 @@ int oc_flight_init(const oc_flight_params *p, oc_flight_cache *c)
     return oc_fc_init(&p->fc, &c->fc);
 }
 
-void oc_flight_reset(oc_flight_state *s)
+void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s)
 {
     int k;
-    oc_fc_reset(&s->fc);
+    oc_fc_reset(&p->fc, &s->fc);
     oc_est_reset(&s->est);
     for (k = 0; k < 3; ++k) s->meas.p_N[k] = s->meas.v_N[k] = s->meas.euler_rad[k] = s->meas.omega_B[k] = OC_R(0.0);
     s->meas.tilt_cos = OC_R(1.0);
@@ -23,6 +23,7 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
     int k;
     oc_est_update(&p->est, &s->est, in->gyro_B, in->accel_B, in->heading_rad, in->heading_valid, dt);
     oc_est_euler(&s->est, s->meas.euler_rad, &s->meas.tilt_cos);
+    if (p->fc.mode == OC_MODE_M2) oc_est_rotation(&s->est, s->meas.rot);
     oc_est_rates(&s->est, in->gyro_B, s->meas.omega_B);
     if (s->tick % p->position_every == 0) {
         for (k = 0; k < 3; ++k) {
@@ -33,7 +34,9 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
     }
     oc_fc_attitude_update(&p->fc, &c->fc, &s->meas, &s->fc);
     oc_motor_commands(&p->motor, s->fc.rotor_speed_rad_s, in->battery_v, out->pwm_us);
+    oc_servo_commands(&p->motor, s->fc.fan_angle_rad, out->servo_us);
     for (k = 0; k < 5; ++k) out->rotor_speed_rad_s[k] = s->fc.rotor_speed_rad_s[k];
+    for (k = 0; k < 3; ++k) out->fan_angle_rad[k] = s->fc.fan_angle_rad[k];
     out->saturation = s->fc.saturation;
     ++s->tick;
 }

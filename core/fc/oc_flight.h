@@ -45,13 +45,15 @@ typedef struct {
 } oc_flight_sensors;
 
 typedef struct {
-    uint16_t pwm_us[5];
+    uint16_t pwm_us[5];   /* ESC pulses */
+    uint16_t servo_us[3]; /* tilt servo pulses */
     oc_real rotor_speed_rad_s[5];
+    oc_real fan_angle_rad[3];
     int32_t saturation;
 } oc_flight_output;
 
 int oc_flight_init(const oc_flight_params *p, oc_flight_cache *c);
-void oc_flight_reset(oc_flight_state *s);
+void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s);
 void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
                     const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out);
 

@@ -15,3 +15,13 @@ void oc_motor_commands(const oc_motor_params *p, const oc_real speed_rad_s[5], o
         pwm_us[i] = (uint16_t)(x + offset);
     }
 }
+
+void oc_servo_commands(const oc_motor_params *p, const oc_real angle_rad[3], uint16_t servo_us[3])
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        oc_real us = p->servo_pwm_min_us + (angle_rad[i] - p->servo_angle_min_rad) * p->servo_us_per_rad;
+        us = oc_clamp_r(us, p->servo_pwm_min_us, p->servo_pwm_max_us);
+        servo_us[i] = (uint16_t)(us + OC_R(0.5));
+    }
+}

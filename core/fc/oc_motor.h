@@ -17,8 +17,15 @@ typedef struct {
     oc_real pwm_min_us;                /* throttle 0 */
     oc_real pwm_max_us;                /* throttle 1 */
     oc_real battery_min_v;             /* below this the measured voltage is not trusted */
+    /* Tilt servos: pulse width linear in the angle, servo_pwm_min_us at servo_angle_min_rad */
+    oc_real servo_pwm_min_us, servo_pwm_max_us;
+    oc_real servo_angle_min_rad;
+    oc_real servo_us_per_rad; /* (pwm_max - pwm_min) / (angle_max - angle_min) */
 } oc_motor_params;
 
 void oc_motor_commands(const oc_motor_params *p, const oc_real speed_rad_s[5], oc_real battery_v, uint16_t pwm_us[5]);
+
+/* Fan angle -> tilt servo pulse width (standard servo pulses), rounded to whole microseconds. */
+void oc_servo_commands(const oc_motor_params *p, const oc_real angle_rad[3], uint16_t servo_us[3]);
 
 #endif

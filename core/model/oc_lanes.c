@@ -271,6 +271,7 @@ OC_INLINE void battery_lanes(const oc_lanes_params *restrict lp, const double x[
         v_oc = lp->battery_cells[l] * (lp->cell_full_v[l] - (lp->cell_full_v[l] - lp->cell_empty_v[l]) * frac);
         cur = power / (lp->drive_efficiency[l] * v_oc);
         b->voltage_v[l] = v_oc - lp->battery_resistance_ohm[l] * cur;
+        b->current_a[l] = cur;
         b->charge_used_c[l] += cur * dt;
     }
 }

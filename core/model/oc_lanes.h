@@ -44,6 +44,7 @@ typedef struct {
 typedef struct {
     double charge_used_c[OC_LANES];
     double voltage_v[OC_LANES];
+    double current_a[OC_LANES];
 } oc_lanes_battery;
 
 typedef struct {

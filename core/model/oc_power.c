@@ -27,3 +27,12 @@ void oc_esc_speeds(const oc_vehicle_params *p, const uint16_t pwm_us[5], double 
         speed_rad_s[i] = p->esc_speed_per_volt_rad_s_v[i] * voltage_v * u;
     }
 }
+
+void oc_servo_angles(const oc_vehicle_params *p, const uint16_t servo_us[3], double angle_rad[3])
+{
+    const double rad_per_us =
+        (p->fan_angle_max_rad - p->fan_angle_min_rad) / (p->servo_pwm_max_us - p->servo_pwm_min_us);
+    int i;
+    for (i = 0; i < 3; ++i)
+        angle_rad[i] = p->fan_angle_min_rad + ((double)servo_us[i] - p->servo_pwm_min_us) * rad_per_us;
+}

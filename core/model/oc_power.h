@@ -20,6 +20,8 @@ typedef struct {
 /* Terminal voltage and current for the rotors spinning at rotor_speed_rad_s. */
 void oc_battery_output(const oc_vehicle_params *p, const oc_battery_state *b, const double rotor_speed_rad_s[5],
                        double *voltage_v, double *current_a);
+/* Fan angles the tilt servos are told by these pulse widths (linear, as oc_servo_commands writes them). */
+void oc_servo_angles(const oc_vehicle_params *p, const uint16_t servo_us[3], double angle_rad[3]);
 /* Steady rotor speeds the ESCs drive for these pulse widths at this voltage. */
 void oc_esc_speeds(const oc_vehicle_params *p, const uint16_t pwm_us[5], double voltage_v, double speed_rad_s[5]);
 

@@ -31,6 +31,8 @@ typedef struct {
     double servo_rate_max_rad_s;     /* tilt-rate saturation */
     double fan_angle_min_rad;
     double fan_angle_max_rad;
+    double servo_pwm_min_us;           /* tilt servo pulse width at fan_angle_min_rad */
+    double servo_pwm_max_us;           /* and at fan_angle_max_rad */
     double gear_stiffness_n_m;         /* landing gear: normal spring */
     double gear_damping_n_s_m;         /* landing gear: normal damper */
     double gear_friction_coeff;        /* Coulomb friction coefficient, regularised */

@@ -14,8 +14,10 @@ static void measure_position(const double x[OC_NX_PLANT], const oc_run_config *c
     }
 }
 
-/* The paper's attitude sensor: true Euler angles and body rates plus white noise (section V). */
-static void measure_attitude(const double x[OC_NX_PLANT], const oc_run_config *cfg, oc_rng *rng, oc_fc_measurement *m)
+/* The paper's attitude sensor: true Euler angles and body rates plus white noise (section V); in M2 also the
+ * rotation of the measured angles, which the M2 attitude tick turns its force demand with. */
+static void measure_attitude(const double x[OC_NX_PLANT], const oc_run_config *cfg, oc_rng *rng, int mode,
+                             oc_fc_measurement *m)
 {
     double e[3], em[3];
     int k;
@@ -26,6 +28,14 @@ static void measure_attitude(const double x[OC_NX_PLANT], const oc_run_config *c
         m->omega_B[k] = (oc_real)(x[OC_X_RATE + k] + cfg->noise_std_rate_rad_s * oc_rng_normal(rng));
     }
     m->tilt_cos = (oc_real)(cos(em[0]) * cos(em[1]));
+    if (mode == OC_MODE_M2) {
+        double q[4], R[3][3];
+        int j;
+        oc_quat_from_euler(em[0], em[1], em[2], q);
+        oc_rotation_from_quat(q, R);
+        for (k = 0; k < 3; ++k)
+            for (j = 0; j < 3; ++j) m->rot[k][j] = (oc_real)R[k][j];
+    }
 }
 
 static void log_row(double *row, double t, const double x[OC_NX_PLANT], const double e[3], const oc_run_state *st,
@@ -38,6 +48,14 @@ static void log_row(double *row, double t, const double x[OC_NX_PLANT], const do
     for (k = 0; k < 3; ++k) row[OC_LOG_EULER_USED + k] = (double)st->meas.euler_rad[k];
     row[OC_LOG_BATTERY_V] = st->battery_v;
     for (k = 0; k < 5; ++k) row[OC_LOG_PWM + k] = st->pwm_us[k];
+    for (k = 0; k < 3; ++k) {
+        row[OC_LOG_FAN_CMD + k] = (double)s->fan_angle_rad[k];
+        row[OC_LOG_SERVO + k] = st->servo_us[k];
+    }
+    row[OC_LOG_F_LAT] = (double)s->f_lat_B[0];
+    row[OC_LOG_F_LAT + 1] = (double)s->f_lat_B[1];
+    row[OC_LOG_LATERAL_SCALE] = (double)s->lateral_scale;
+    row[OC_LOG_BATTERY_A] = st->battery_a;
     for (k = 0; k < 3; ++k) {
         row[OC_LOG_POS + k] = x[OC_X_POS + k];
         row[OC_LOG_VEL + k] = x[OC_X_VEL + k];
@@ -82,13 +100,12 @@ void oc_block_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_m
                       st->summary.diverged, out);
 }
 
-static void run_start(const oc_vehicle_params *vp, const oc_run_config *cfg, const double x[OC_NX_PLANT],
-                      oc_run_state *st)
+static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, const oc_run_config *cfg,
+                      const double x[OC_NX_PLANT], oc_run_state *st)
 {
-    double current;
     int i;
     oc_rng_seed(&st->rng, cfg->seed);
-    oc_fc_reset(&st->fc);
+    oc_fc_reset(&fp->fc, &st->fc);
     for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = x[OC_X_ROTOR + i];
     for (i = 0; i < 3; ++i) st->cmd.fan_angle_rad[i] = cfg->fan_angle_cmd_rad[i];
     for (i = 0; i < 3; ++i) st->ref.p_N[i] = st->ref.v_N[i] = st->ref.a_N[i] = 0.0f;
@@ -101,13 +118,22 @@ static void run_start(const oc_vehicle_params *vp, const oc_run_config *cfg, con
     st->summary.attitude_updates = 0;
     st->summary.saturated_updates = 0;
     st->summary.diverged = 0;
-    oc_flight_reset(&st->flight);
+    oc_flight_reset(fp, &st->flight);
+    if (fp->fc.mode == OC_MODE_M2) {
+        /* the servos start where the plant's fans are (the firmware: vertical, its reset) */
+        oc_real a[3];
+        for (i = 0; i < 3; ++i) a[i] = st->fc.fan_angle_rad[i] = (oc_real)x[OC_X_FAN + i];
+        oc_tilt_state_set(&st->fc.tilt, a);
+        st->flight.fc.tilt = st->fc.tilt;
+        for (i = 0; i < 3; ++i) st->flight.fc.fan_angle_rad[i] = st->fc.fan_angle_rad[i];
+    }
     oc_imu_reset(vp, &st->imu);
     {
         const oc_battery_state full = {0.0};
-        oc_battery_output(vp, &full, x + OC_X_ROTOR, &st->battery_v, &current);
+        oc_battery_output(vp, &full, x + OC_X_ROTOR, &st->battery_v, &st->battery_a);
     }
     for (i = 0; i < 5; ++i) st->pwm_us[i] = 0;
+    oc_servo_commands(&fp->motor, st->fc.fan_angle_rad, st->servo_us);
     for (i = 0; i < 4; ++i) st->U_achieved[i] = OC_R(0.0);
     st->record = 0;
     st->record_capacity = 0;
@@ -115,7 +141,7 @@ static void run_start(const oc_vehicle_params *vp, const oc_run_config *cfg, con
     st->final_sampled = 0;
     oc_metrics_begin(&st->metrics, cfg->reference, cfg->n_reference, x + OC_X_POS, (double)cfg->log_every * cfg->dt_s);
     /* The position loop's tilt compensation reads the attitude measurement: take one before it runs. */
-    measure_attitude(x, cfg, &st->rng, &st->meas);
+    measure_attitude(x, cfg, &st->rng, fp->fc.mode, &st->meas);
 }
 
 /* IMU mode: one tick of the vehicle's own flight step on simulated IMU samples. The accelerometer needs
@@ -168,6 +194,7 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, co
     }
     st->meas.tilt_cos = st->flight.meas.tilt_cos;
     for (k = 0; k < 5; ++k) st->pwm_us[k] = out.pwm_us[k];
+    for (k = 0; k < 3; ++k) st->servo_us[k] = out.servo_us[k];
 }
 
 static void get_lane(const double x[OC_NX_PLANT][OC_LANES], int l, double xl[OC_NX_PLANT])
@@ -202,6 +229,7 @@ static void fill_lane(oc_block *b, int l)
         put_lane(b->x, j, b->x0[l]);
         b->battery.charge_used_c[j] = 0.0;
         b->battery.voltage_v[j] = b->st[l].battery_v;
+        b->battery.current_a[j] = b->st[l].battery_a;
         oc_lanes_disturbance_set(&b->disturbances, j, b->cfg[l].disturbance);
         for (s = 0; s < 3; ++s)
             for (c = 0; c < 6; ++c) b->in.dist[s][c][j] = 0.0;
@@ -239,7 +267,7 @@ int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cach
     b->fp[l] = fp;
     b->fcache[l] = fcache;
     for (i = 0; i < OC_NX_PLANT; ++i) b->x0[l][i] = b->x_end[l][i] = x0[i];
-    run_start(vp, &b->cfg[l], x0, &b->st[l]);
+    run_start(vp, fp, &b->cfg[l], x0, &b->st[l]);
     hold_commands(b, l);
     fill_lane(b, l);
     b->n_lanes = l + 1;
@@ -314,14 +342,18 @@ static void attitude_tick(oc_block *b, int l, double t, const double xl[OC_NX_PL
     if (cfg->sensors == OC_SENSORS_IMU) {
         imu_tick(b->vp[l], b->vc[l], fp, b->fcache[l], cfg, t, xl, st);
     } else {
-        measure_attitude(xl, cfg, &st->rng, &st->meas);
+        measure_attitude(xl, cfg, &st->rng, fp->fc.mode, &st->meas);
         oc_fc_attitude_update(&fp->fc, &b->fcache[l]->fc, &st->meas, &st->fc);
         oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
+        oc_servo_commands(&fp->motor, st->fc.fan_angle_rad, st->servo_us);
     }
     if (cfg->actuators == OC_ACTUATORS_ESC) {
         oc_esc_speeds(b->vp[l], st->pwm_us, st->battery_v, st->cmd.rotor_speed_rad_s);
+        if (fp->fc.mode == OC_MODE_M2) oc_servo_angles(b->vp[l], st->servo_us, st->cmd.fan_angle_rad);
     } else {
         for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = (double)st->fc.rotor_speed_rad_s[i];
+        if (fp->fc.mode == OC_MODE_M2)
+            for (i = 0; i < 3; ++i) st->cmd.fan_angle_rad[i] = (double)st->fc.fan_angle_rad[i];
     }
     oc_alloc_achieved(&fp->fc.alloc, st->fc.rotor_speed_rad_s, st->U_achieved);
     ++st->summary.attitude_updates;
@@ -337,6 +369,7 @@ static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *con
     double xl[OC_NX_PLANT];
     int i;
     st->battery_v = b->battery.voltage_v[l];
+    st->battery_a = b->battery.current_a[l];
     get_lane((const double(*)[OC_LANES])b->x, l, xl);
     if (due.position) position_tick(b, l, xl);
     if (due.disarmed) {
@@ -406,6 +439,7 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
             double xl[OC_NX_PLANT];
             if (st->summary.diverged || st->final_sampled) continue;
             st->battery_v = b->battery.voltage_v[l];
+            st->battery_a = b->battery.current_a[l];
             get_lane((const double(*)[OC_LANES])b->x, l, xl);
             sample_lane(b, l, (double)cfg0->n_steps * cfg0->dt_s, xl, log, rows);
             st->final_sampled = 1;

@@ -51,7 +51,12 @@
 #define OC_LOG_EULER_USED 49 /* the attitude the controller used: measured (paper) or estimated (IMU) */
 #define OC_LOG_BATTERY_V 52
 #define OC_LOG_PWM 53
-#define OC_LOG_NCOL 58
+#define OC_LOG_FAN_CMD 58       /* fan angles the flight code commanded (M1: the fixed angle) */
+#define OC_LOG_SERVO 61         /* tilt servo pulses */
+#define OC_LOG_F_LAT 64         /* M2: lateral body force asked of the fans (x, y) */
+#define OC_LOG_LATERAL_SCALE 66 /* M2: the share of it the allocation gave */
+#define OC_LOG_BATTERY_A 67
+#define OC_LOG_NCOL 68
 
 /* Where the attitude loop's attitude comes from. */
 #define OC_SENSORS_PAPER 0 /* true Euler angles and rates plus white noise (section V) */
@@ -111,7 +116,9 @@ typedef struct {
     oc_flight_state flight; /* IMU mode: estimator and the flight code's own state */
     oc_imu_state imu;
     double battery_v; /* battery terminal voltage (the block's lanes integrate the charge) */
+    double battery_a; /* and its current */
     uint16_t pwm_us[5];
+    uint16_t servo_us[3];
     oc_real U_achieved[4];    /* E Omega^2 of the commanded speeds (reporting) */
     oc_flight_record *record; /* IMU mode: the first record_capacity ticks are kept here (NULL: none) */
     long record_capacity;

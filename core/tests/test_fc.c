@@ -28,6 +28,8 @@ static void make_params(oc_flight_params *p)
     }
     p->fc.tilt_max_rad = 0.5f;
     p->fc.tilt_compensation = 1;
+    p->fc.mode = OC_MODE_M1;
+    p->fc.fan_angle_rad = 1.5707963f;
     p->est.kp = 1.0f;
     p->est.ki = 0.05f;
     p->est.k_heading = 0.5f;
@@ -37,6 +39,10 @@ static void make_params(oc_flight_params *p)
     p->motor.pwm_min_us = 1000.0f;
     p->motor.pwm_max_us = 2000.0f;
     p->motor.battery_min_v = 9.0f;
+    p->motor.servo_pwm_min_us = 1000.0f;
+    p->motor.servo_pwm_max_us = 2000.0f;
+    p->motor.servo_angle_min_rad = 0.5235988f;
+    p->motor.servo_us_per_rad = 477.46483f;
     p->dt_s = 0.004f;
     p->position_every = 5;
 }
@@ -98,8 +104,8 @@ static void test_overrun_integrates_missed_periods(const oc_flight_params *p, co
     in.battery_v = 11.1f;
     in.periods = 1;
     ref.yaw_rad = 0.0f;
-    oc_flight_reset(&a);
-    oc_flight_reset(&b);
+    oc_flight_reset(p, &a);
+    oc_flight_reset(p, &b);
     oc_flight_step(p, c, &a, &in, &ref, &out); /* alignment */
     oc_flight_step(p, c, &b, &in, &ref, &out);
     in.gyro_B[0] = 0.5f;    /* 0.5 rad/s of roll */

@@ -249,6 +249,7 @@ static void test_lanes_battery_matches_scalar(const oc_vehicle_params *p, const 
             oc_battery_output(p, &ref[l], speeds, &v, &cur);
             ref[l].charge_used_c += cur * dt;
             OC_CHECK_NEAR(b.voltage_v[l], v, 1e-12 * fabs(v));
+            OC_CHECK_NEAR(b.current_a[l], cur, 1e-12 * fabs(cur));
             OC_CHECK_NEAR(b.charge_used_c[l], ref[l].charge_used_c, 1e-12 * ref[l].charge_used_c);
         }
     }

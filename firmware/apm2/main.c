@@ -25,7 +25,7 @@ int main(void)
         for (;;) {
         } /* invalid parameter block: never arm */
     }
-    oc_flight_reset(&state);
+    oc_flight_reset(&OC_FLIGHT_PARAMS, &state);
     for (k = 0; k < 3; ++k) {
         sensors.p_N[k] = sensors.v_N[k] = 0.0f;
         ref.p_N[k] = ref.v_N[k] = ref.a_N[k] = 0.0f;

@@ -18,7 +18,7 @@ int main(void)
     oc_flight_output out;
     int k, tick;
     if (oc_flight_init(&OC_FLIGHT_PARAMS, &cache) != 0) return 1;
-    oc_flight_reset(&state);
+    oc_flight_reset(&OC_FLIGHT_PARAMS, &state);
     for (k = 0; k < 3; ++k) s.p_N[k] = s.v_N[k] = ref.p_N[k] = ref.v_N[k] = ref.a_N[k] = 0.0f;
     ref.yaw_rad = 0.0f;
     for (tick = 0; tick < OC_GEN_ATTITUDE_HZ; ++tick) {

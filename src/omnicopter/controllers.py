@@ -6,6 +6,8 @@ its cache (computed by ``oc_fc_init`` in C), and exposes the controller's own fu
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -14,11 +16,13 @@ from . import design
 from ._core import ffi, lib
 from ._cstructs import CoreStructs
 from .errors import UnknownNameError
-from .laws import LAWS, c_constant
+from .laws import LAWS, MODES, c_constant
 from .params import Vehicle, load_vehicle
 
 LAW_CODES = {law: getattr(lib, c_constant(law)) for law in LAWS}
+MODE_CODES = {mode: getattr(lib, f"OC_MODE_{mode.upper()}") for mode in MODES}
 SAT_THRUST, SAT_ATTITUDE, SAT_CLIPPED = lib.OC_SAT_THRUST, lib.OC_SAT_ATTITUDE, lib.OC_SAT_CLIPPED
+SAT_LATERAL = lib.OC_SAT_LATERAL
 
 
 @dataclass(frozen=True)
@@ -30,7 +34,13 @@ class FlightController(CoreStructs):
     vehicle : Vehicle
     law : {"pd", "lyapunov", "lqr"}
     gains : design.Gains
-        By default :func:`omnicopter.design.equivalent_gains` (the paper's LQR design mapped onto all three).
+        By default :func:`omnicopter.design.equivalent_gains` (the paper's LQR design mapped onto all three);
+        in M2 :func:`omnicopter.design.m2_gains` (the position loop of the fully-actuated LQR).
+    mode : {"m1", "m2"}
+        M1: fixed fan angles, the vehicle tilts to move (the paper); M2: the fans tilt and push sideways while
+        the attitude is held (``attitude_deg``, level by default), the vehicle tilting only for what exceeds
+        ``lateral_accel_max_m_s2`` (by default :data:`omnicopter.design.M2_LATERAL_SHARE` of what the fans
+        can hold at zero attitude, :func:`lateral_capacity`).
     """
 
     vehicle: Vehicle
@@ -39,6 +49,10 @@ class FlightController(CoreStructs):
     estimator: EstimatorGains
     attitude_hz: float = 250.0
     position_hz: float = 50.0
+    mode: str = "m1"
+    fan_angle_deg: float = 90.0
+    lateral_accel_max_m_s2: float = 0.0
+    attitude_deg: tuple[float, float] = (0.0, 0.0)
 
     @classmethod
     def create(
@@ -49,21 +63,51 @@ class FlightController(CoreStructs):
         estimator: EstimatorGains | None = None,
         attitude_hz: float = 250.0,
         position_hz: float = 50.0,
+        mode: str = "m1",
+        fan_angle_deg: float = 90.0,
+        lateral_accel_max_m_s2: float | None = None,
+        attitude_deg=(0.0, 0.0),
         **overrides,
     ) -> FlightController:
         v = load_vehicle(vehicle)
         if law not in LAW_CODES:
             raise UnknownNameError("controller", law, LAW_CODES)
-        g = gains or design.equivalent_gains(v)
+        if mode not in MODE_CODES:
+            raise UnknownNameError("mode", mode, MODE_CODES)
+        g = gains or (design.m2_gains(v) if mode == "m2" else design.equivalent_gains(v))
         if overrides:
             g = design.with_overrides(g, **overrides)
-        return cls(v, law, g, estimator or EstimatorGains(), float(attitude_hz), float(position_hz))
+        fc = cls(
+            v,
+            law,
+            g,
+            estimator or EstimatorGains(),
+            float(attitude_hz),
+            float(position_hz),
+            mode,
+            float(fan_angle_deg),
+            0.0,
+            (float(attitude_deg[0]), float(attitude_deg[1])),
+        )
+        if mode == "m2":
+            if lateral_accel_max_m_s2 is None:
+                lateral_accel_max_m_s2 = design.M2_LATERAL_SHARE * float(np.min(lateral_capacity(fc)))
+            fc = dataclasses.replace(fc, lateral_accel_max_m_s2=float(lateral_accel_max_m_s2))
+        return fc
 
     _CACHE_TYPE = "oc_flight_cache"
     _CACHE_INIT = "oc_flight_init"
 
     def _cache_error(self) -> Exception:
-        return ValueError(f"vehicle {self.vehicle.name!r}: the allocation's effectiveness matrix is rank deficient")
+        return ValueError(
+            f"vehicle {self.vehicle.name!r}: the allocation's effectiveness matrix is rank deficient"
+            + (
+                ", or its fans' radial thrust makes torque (M2 needs fans in the plane of the centre of mass and"
+                " no fan reaction torque)"
+                if self.mode == "m2"
+                else ""
+            )
+        )
 
     def _build_c_params(self, ffi):
         v = self.vehicle
@@ -79,6 +123,11 @@ class FlightController(CoreStructs):
         f.motor.volt_per_speed_v_s_rad = [1.0 / k for k in v.speed_per_volt_rad_s_v]
         f.motor.pwm_min_us, f.motor.pwm_max_us = v.esc_pwm_min_us, v.esc_pwm_max_us
         f.motor.battery_min_v = v.battery_empty_v
+        f.motor.servo_pwm_min_us, f.motor.servo_pwm_max_us = v.servo_pwm_min_us, v.servo_pwm_max_us
+        f.motor.servo_angle_min_rad = math.radians(v.servo_angle_min_deg)
+        f.motor.servo_us_per_rad = (v.servo_pwm_max_us - v.servo_pwm_min_us) / math.radians(
+            v.servo_angle_max_deg - v.servo_angle_min_deg
+        )
         f.dt_s = 1.0 / self.attitude_hz
         f.position_every = int(round(self.attitude_hz / self.position_hz))
         return f
@@ -106,6 +155,16 @@ class FlightController(CoreStructs):
         p.alloc.E = design.allocation_effectiveness(v).tolist()
         p.alloc.speed_min_rad_s = list(v.rotor_speed_min_rad_s)
         p.alloc.speed_max_rad_s = list(v.rotor_speed_max_rad_s)
+        p.mode = MODE_CODES[self.mode]
+        p.fan_angle_rad = math.radians(self.fan_angle_deg)
+        p.lateral_accel_max_m_s2 = self.lateral_accel_max_m_s2
+        p.attitude_cmd_rad = [math.radians(a) for a in self.attitude_deg]
+        t = p.tilt
+        t.E = design.tilt_effectiveness(v).tolist()
+        t.arm_roll_m, t.arm_pitch_m = design.control_arms(v)
+        t.angle_min_rad, t.angle_max_rad = math.radians(v.servo_angle_min_deg), math.radians(v.servo_angle_max_deg)
+        t.rate_max_rad_s = math.radians(v.servo_rate_max_deg_s)
+        t.dt_s = 1.0 / self.attitude_hz
 
     # ---- the C flight code's functions, one call each ---------------------------------------------
     def attitude_law(self, euler_des, euler, omega_B) -> np.ndarray:
@@ -129,6 +188,12 @@ class FlightController(CoreStructs):
             np.array(list(achieved), dtype=np.float32),
             int(r.saturation),
         )
+
+    def allocate_wrench(self, wrench_B, fan_angles_rad=None) -> TiltAllocation:
+        """The M2 allocation of a body wrench ``(fx, fy, fz, tau_x, tau_y, tau_z)`` (N, N m), in C; with the fans'
+        present angles ``fan_angles_rad`` the servos' rate limit over one attitude tick applies, without it the
+        whole tilt range is open."""
+        return _tilt_allocate(self, wrench_B, fan_angles_rad)
 
     def null_vector(self) -> np.ndarray:
         """Unit null vector n of the normalised effectiveness, from the C cache."""
@@ -159,6 +224,115 @@ class EstimatorGains:
             "accel_reject_m_s2": self.accel_reject_m_s2,
             "bias_max_rad_s": self.bias_max_rad_s,
         }
+
+
+def _tilt_allocate(fc: FlightController, wrench_B, fan_angles_rad) -> TiltAllocation:
+    w = np.asarray(wrench_B, dtype=float).reshape(-1)
+    if w.shape != (6,) or not np.all(np.isfinite(w)):
+        raise ValueError(f"wrench_B must be 6 finite numbers (fx, fy, fz, tau_x, tau_y, tau_z), got {wrench_B!r}")
+    cache = fc.c_cache
+    tilt, alloc = ffi.addressof(fc.c_params, "fc", "tilt"), ffi.addressof(fc.c_params, "fc", "alloc")
+    st = ffi.new("oc_tilt_state *")
+    if fan_angles_rad is None:
+        lib.oc_tilt_state_set(st, ffi.NULL)
+    else:
+        a = np.asarray(fan_angles_rad, dtype=float).reshape(-1)
+        if a.shape != (3,) or not np.all(np.isfinite(a)):
+            raise ValueError(f"fan_angles_rad must be 3 finite angles (rad) or None, got {fan_angles_rad!r}")
+        lib.oc_tilt_state_set(st, a.tolist())
+    r = ffi.new("oc_tilt_result *")
+    lib.oc_tilt_solve_wrench(
+        tilt,
+        ffi.addressof(cache, "fc", "tilt"),
+        alloc,
+        ffi.addressof(cache, "fc", "alloc"),
+        st,
+        w.tolist(),
+        r,
+    )
+    achieved = ffi.new("float[6]")
+    lib.oc_tilt_achieved(tilt, r.rotor_speed_rad_s, r.fan_angle_rad, achieved)
+    return TiltAllocation(
+        np.array(list(r.rotor_speed_rad_s), dtype=np.float32),
+        np.array(list(r.fan_angle_rad), dtype=np.float32),
+        np.array(list(achieved), dtype=np.float32),
+        float(r.lateral_scale),
+        int(r.saturation),
+    )
+
+
+def allocate(vehicle: Vehicle | str, wrench_B, mode: str = "m2", fan_angles_rad=None):
+    """Allocate a body wrench ``(fx, fy, fz, tau_x, tau_y, tau_z)`` (N, N m) to the vehicle's actuators, in C.
+
+    Parameters
+    ----------
+    vehicle : name, path or Vehicle
+    wrench_B : array of 6
+    mode : {"m2", "m1"}
+        ``"m2"``: two central rotor speeds, three fan speeds and three fan angles
+        (core/fc/oc_tilt_allocation.h); ``"m1"``: the paper's allocation, fans fixed vertical (the lateral
+        force cannot be made and is ignored; U1 = -fz, U2 = tau_x / l_roll, U3 = tau_y / l_pitch, U4 = tau_z).
+    fan_angles_rad : array of 3, optional
+        M2: the fans' angles now, for the servos' rate limit over one attitude tick; None: no rate limit.
+
+    Returns
+    -------
+    TiltAllocation
+        ``rotor_speeds_rad_s`` (5), ``fan_angles_rad`` (3), ``wrench_achieved`` (6), ``lateral_scale``,
+        ``saturation`` flags and ``saturated``.
+    """
+    if mode not in MODE_CODES:
+        raise UnknownNameError("mode", mode, MODE_CODES)
+    fc = FlightController.create(vehicle, mode="m2", lateral_accel_max_m_s2=0.0)
+    if mode == "m2":
+        return _tilt_allocate(fc, wrench_B, fan_angles_rad)
+    w = np.asarray(wrench_B, dtype=float).reshape(-1)
+    arm_roll, arm_pitch = design.control_arms(fc.vehicle)
+    m1 = fc.allocate([-w[2], w[3] / arm_roll, w[4] / arm_pitch, w[5]])
+    angles = np.full(3, math.pi / 2, dtype=np.float32)
+    achieved = ffi.new("float[6]")
+    lib.oc_tilt_achieved(
+        ffi.addressof(fc.c_params, "fc", "tilt"), m1.rotor_speeds_rad_s.tolist(), angles.tolist(), achieved
+    )
+    lateral = 0.0 if np.hypot(w[0], w[1]) > 0 else 1.0
+    return TiltAllocation(
+        m1.rotor_speeds_rad_s,
+        angles,
+        np.array(list(achieved), dtype=np.float32),
+        lateral,
+        m1.saturation | (SAT_LATERAL if lateral < 1 else 0),
+    )
+
+
+def lateral_capacity(controller: FlightController, directions: int = 72) -> np.ndarray:
+    """The largest lateral acceleration (m/s^2) the fans can hold at zero attitude in hover, per direction
+    (``directions`` evenly spaced from body x towards body y), from the C allocation with no rate limit: the
+    achieved lateral force for a demand far beyond it, over the mass."""
+    v = controller.vehicle
+    weight = v.mass_kg * v.gravity_m_s2
+    big = 10.0 * weight
+    out = np.empty(directions)
+    for k, ang in enumerate(np.linspace(0.0, 2 * math.pi, directions, endpoint=False)):
+        r = _tilt_allocate(controller, [big * math.cos(ang), big * math.sin(ang), -weight, 0.0, 0.0, 0.0], None)
+        out[k] = r.lateral_scale * big / v.mass_kg
+    return out
+
+
+@dataclass(frozen=True)
+class TiltAllocation:
+    """Result of an M2 allocation: ``rotor_speeds_rad_s`` (5), ``fan_angles_rad`` (3), ``wrench_achieved`` (6,
+    body f and tau of those commands), ``lateral_scale`` (the share of the lateral demand given) and the
+    ``saturation`` flags (:data:`SAT_THRUST`, :data:`SAT_ATTITUDE`, :data:`SAT_CLIPPED`, :data:`SAT_LATERAL`)."""
+
+    rotor_speeds_rad_s: np.ndarray
+    fan_angles_rad: np.ndarray
+    wrench_achieved: np.ndarray
+    lateral_scale: float
+    saturation: int
+
+    @property
+    def saturated(self) -> bool:
+        return self.saturation != 0
 
 
 @dataclass(frozen=True)

@@ -235,3 +235,93 @@ def allocation_effectiveness(vehicle: Vehicle | str, fan_angles=None) -> np.ndar
     # cos(90 deg) and sin(180 deg) leave ~1e-17 relative round-off where the geometry has exact zeros
     E_U[np.abs(E_U) < ROUND_OFF * np.abs(E_U).max()] = 0.0
     return E_U
+
+
+# ---- M2: the fans tilting --------------------------------------------------------------------------------
+
+#: Bryson maxima of the M2 position design (per NED axis): position error (m), velocity error (m/s) and the
+#: acceleration the loop may ask for it (m/s^2, i.e. force per unit mass). Horizontal: 2 rad/s, damping 0.73,
+#: faster than M1's 1.2 rad/s since the fans push without the attitude loop's lag; vertical: M1's (4, 4).
+M2_POSITION_MAX_M = (0.1, 0.1, 0.1)
+M2_VELOCITY_MAX_M_S = (0.5, 0.5, 0.1 * math.sqrt(2.0))
+M2_ACCEL_MAX_M_S2 = (0.4, 0.4, 0.4)
+#: Share of the fans' zero-attitude lateral capacity the M2 position loop gives them (the rest is headroom for
+#: the servos' rate limit and the attitude loop's torques); beyond it the vehicle tilts.
+M2_LATERAL_SHARE = 0.8
+
+
+def m2_model(vehicle: Vehicle | str) -> tuple[np.ndarray, np.ndarray]:
+    """The linearised fully-actuated model of M2 about hover: states as :func:`hover_model`
+    (``[x, x', y, y', z, z', phi, phi', theta, theta', psi, psi']``), inputs
+    ``[F_x, F_y, F_z, U2, U3, U4]`` with ``F`` the NED force demand beyond the weight (N).
+
+    .. math::
+        \\ddot x = F_x/m,\\quad \\ddot y = F_y/m,\\quad \\ddot z = F_z/m,\\quad
+        \\ddot\\phi = b_1 U_2,\\ \\ddot\\theta = b_2 U_3,\\ \\ddot\\psi = b_3 U_4
+
+    Unlike model (9) the tilt does not enter the translation: the flight code turns its NED force demand into
+    body axes with the measured attitude (``R^T F``, core/fc/oc_fc.c), so the fans cancel the tilt's lateral
+    component; the model is six decoupled double integrators (docs/controllers.md "M2").
+    """
+    v = load_vehicle(vehicle)
+    A = np.zeros((12, 12))
+    B = np.zeros((12, 6))
+    for i in range(6):
+        A[2 * i, 2 * i + 1] = 1.0
+    for i in range(3):
+        B[2 * i + 1, i] = 1.0 / v.mass_kg
+    B[6:, 3:] = attitude_model(v)[1]
+    return A, B
+
+
+def m2_lqr(
+    vehicle: Vehicle | str,
+    position_max_m=M2_POSITION_MAX_M,
+    velocity_max_m_s=M2_VELOCITY_MAX_M_S,
+    accel_max_m_s2=M2_ACCEL_MAX_M_S2,
+) -> LQRResult:
+    """LQR on :func:`m2_model`: Bryson weights on the translation (``Q = diag(1/x_max^2, 1/v_max^2)`` per axis,
+    ``R = 1/(m a_max)^2``), the paper's Q and R on the attitude (section IV-C), so that M1 and M2 differ only in
+    how they translate."""
+    v = load_vehicle(vehicle)
+    A, B = m2_model(v)
+    xq = []
+    for p, vel in zip(position_max_m, velocity_max_m_s, strict=True):
+        xq += [p, vel]
+    Qt, Rt = bryson(xq, np.asarray(accel_max_m_s2, dtype=float) * v.mass_kg)
+    Q = scipy.linalg.block_diag(Qt, PAPER_Q)
+    R = scipy.linalg.block_diag(Rt, PAPER_R)
+    return lqr(A, B, Q, R)
+
+
+def m2_gains(vehicle: Vehicle | str, lqr_result: LQRResult | None = None) -> Gains:
+    """Gains flown in M2: the position loop from :func:`m2_lqr`'s translational block (``kp = K[F_i, x_i] / m``,
+    ``kd = K[F_i, x_i'] / m``), the attitude laws as in M1 (:func:`equivalent_gains` of the paper's design)."""
+    v = load_vehicle(vehicle)
+    K = (lqr_result or m2_lqr(v)).K
+    kp = tuple(float(K[i, 2 * i]) / v.mass_kg for i in range(3))
+    kd = tuple(float(K[i, 2 * i + 1]) / v.mass_kg for i in range(3))
+    return equivalent_gains(v, pos_kp=kp, pos_kd=kd)
+
+
+def tilt_effectiveness(vehicle: Vehicle | str) -> np.ndarray:
+    """The constant 6 x 8 effectiveness of M2 (core/fc/oc_tilt_allocation.h): body ``(f, tau)`` per
+    ``(Omega1^2, Omega2^2, x3, y3, x4, y4, x5, y5)`` with ``x = Omega^2 sin a`` (vertical) and
+    ``y = Omega^2 cos a`` (radial, inward) of each fan. From the plant's wrench effectiveness (evaluated in C),
+    which is linear in the fan's thrust axis ``d = cos(a) inward + sin(a) (-z_B)``: a fan's x column is its
+    column at 90 deg, its y column its column at 0 deg."""
+    from . import model
+
+    v = load_vehicle(vehicle)
+    vertical = model.effectiveness(v, (math.pi / 2,) * 3)
+    radial = model.effectiveness(v, (0.0, 0.0, 0.0))
+    E = np.zeros((6, 8))
+    E[:, 0:2] = vertical[:, 0:2]
+    for i in range(3):
+        E[:, 2 + 2 * i] = vertical[:, 2 + i]
+        E[:, 3 + 2 * i] = radial[:, 2 + i]
+    # cos(90 deg) leaves ~1e-17 relative round-off where the geometry has exact zeros
+    for col in range(8):
+        scale = np.abs(E[:, col]).max()
+        E[np.abs(E[:, col]) < ROUND_OFF * scale, col] = 0.0
+    return E

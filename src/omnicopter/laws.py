@@ -9,6 +9,8 @@ from __future__ import annotations
 
 #: Attitude laws: PD (eq. 7), Lyapunov-based (eq. 14), LQR (eq. 15).
 LAWS: tuple[str, ...] = ("pd", "lyapunov", "lqr")
+#: How the vehicle moves sideways: M1 fixed fans (the vehicle tilts), M2 tilting fans (C: ``OC_MODE_M1/M2``).
+MODES: tuple[str, ...] = ("m1", "m2")
 #: Report labels.
 TITLES: dict[str, str] = {"pd": "PD (7)", "lyapunov": "Lyapunov (14)", "lqr": "LQR (15)"}
 

@@ -74,6 +74,8 @@ VEHICLE_SCHEMA: dict[str, dict[str, Field]] = {
         "rate_max_deg_s": F("float", "deg/s", "tilt-rate limit", min=0.0, min_open=True, max=1e5),
         "angle_min_deg": F("float", "deg", "lowest tilt (0: thrust towards the centre)", min=0.0, max=180.0),
         "angle_max_deg": F("float", "deg", "highest tilt (90: thrust straight up)", min=0.0, max=180.0),
+        "pwm_min_us": F("float", "us", "servo pulse width at angle_min_deg", min=500.0, max=2500.0, default=1000.0),
+        "pwm_max_us": F("float", "us", "servo pulse width at angle_max_deg", min=500.0, max=2500.0, default=2000.0),
     },
     "landing_gear": {
         "stiffness_n_m": F("float", "N/m", "normal stiffness", min=0.0, min_open=True, max=1e7),
@@ -171,6 +173,8 @@ class Vehicle(CoreStructs):
     servo_rate_max_deg_s: float
     servo_angle_min_deg: float
     servo_angle_max_deg: float
+    servo_pwm_min_us: float
+    servo_pwm_max_us: float
     gear_stiffness_n_m: float
     gear_damping_n_s_m: float
     gear_friction_coefficient: float
@@ -247,6 +251,8 @@ class Vehicle(CoreStructs):
         p.servo_rate_max_rad_s = math.radians(self.servo_rate_max_deg_s)
         p.fan_angle_min_rad = math.radians(self.servo_angle_min_deg)
         p.fan_angle_max_rad = math.radians(self.servo_angle_max_deg)
+        p.servo_pwm_min_us = self.servo_pwm_min_us
+        p.servo_pwm_max_us = self.servo_pwm_max_us
         p.gear_stiffness_n_m = self.gear_stiffness_n_m
         p.gear_damping_n_s_m = self.gear_damping_n_s_m
         p.gear_friction_coeff = self.gear_friction_coefficient

@@ -44,11 +44,16 @@ for _names, _start, _unit in (
     ([f"omega{i}" for i in range(1, 6)], _L.OC_LOG_ROTOR, "rad/s"),
     ([f"omega{i}_cmd" for i in range(1, 6)], _L.OC_LOG_ROTOR_CMD, "rad/s"),
     (["alpha", "beta", "gamma"], _L.OC_LOG_FAN, "rad"),
-    (["saturation"], _L.OC_LOG_SAT, "flags (1 thrust, 2 attitude, 4 clipped)"),
+    (["saturation"], _L.OC_LOG_SAT, "flags (1 thrust, 2 attitude, 4 clipped, 8 lateral)"),
     (["qw", "qx", "qy", "qz"], _L.OC_LOG_QUAT, "1"),
     (["roll_used", "pitch_used", "yaw_used"], _L.OC_LOG_EULER_USED, "rad (the attitude the controller used)"),
     (["battery_v"], _L.OC_LOG_BATTERY_V, "V"),
     ([f"pwm{i}" for i in range(1, 6)], _L.OC_LOG_PWM, "us"),
+    (["alpha_cmd", "beta_cmd", "gamma_cmd"], _L.OC_LOG_FAN_CMD, "rad (fan angles commanded)"),
+    (["servo3", "servo4", "servo5"], _L.OC_LOG_SERVO, "us (tilt servo pulses)"),
+    (["f_lat_x", "f_lat_y"], _L.OC_LOG_F_LAT, "N (M2: lateral body force asked of the fans)"),
+    (["lateral_scale"], _L.OC_LOG_LATERAL_SCALE, "1 (M2: the share of it the allocation gave)"),
+    (["battery_a"], _L.OC_LOG_BATTERY_A, "A"),
 ):
     for _n, _i in _cols(_names, _start).items():
         COLUMNS[_n] = (_i, _unit)
@@ -60,9 +65,14 @@ FLIGHT_CODE_COLUMNS = frozenset(
     ["roll_des", "pitch_des", "yaw_des", "roll_used", "pitch_used", "yaw_used"]
     + [f"U{i}" for i in range(1, 5)]
     + [f"U{i}_achieved" for i in range(1, 5)]
+    + ["alpha_cmd", "beta_cmd", "gamma_cmd", "f_lat_x", "f_lat_y", "lateral_scale"]
 )
 #: Integer columns and their types: saturation flags, pulse widths (whole microseconds, as the timers hold them).
-INTEGER_COLUMNS = {"saturation": np.int32, **{f"pwm{i}": np.uint16 for i in range(1, 6)}}
+INTEGER_COLUMNS = {
+    "saturation": np.int32,
+    **{f"pwm{i}": np.uint16 for i in range(1, 6)},
+    **{f"servo{i}": np.uint16 for i in range(3, 6)},
+}
 
 
 def column_dtype(name: str, precision: str = "float32") -> np.dtype:
@@ -82,6 +92,7 @@ def run_metadata(vehicle, scenario, controller, noise: bool, disturbance: bool, 
         "scenario": scenario.name,
         "scenario_file": scenario.source_file,
         "controller": controller.law,
+        "mode": controller.mode,
         "gains": controller.gains.to_dict(),
         "estimator": controller.estimator.to_dict(),
         "sensors": scenario["sensors"]["attitude"],

@@ -15,7 +15,7 @@ from typing import Any
 
 from ._schema import Field, load_named, validate
 from .errors import InputFileError, UnknownNameError
-from .laws import LAWS
+from .laws import LAWS, MODES
 from .trajectories import Helix, Waypoints
 
 F = Field
@@ -125,6 +125,25 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
     },
     "controller": {
         "law": F("str", "", "attitude control law", choices=LAWS, default="pd"),
+        "mode": F(
+            "str",
+            "",
+            "m1: fixed fan angles, the vehicle tilts to move (the paper); m2: the fans tilt and push sideways "
+            "at the held attitude, the vehicle tilting only for the rest (docs/controllers.md)",
+            choices=MODES,
+            default="m1",
+        ),
+        "attitude_deg": F(
+            "float[2]", "deg", "m2: roll and pitch held while translating", min=-30.0, max=30.0, default=(0.0, 0.0)
+        ),
+        "lateral_accel_max_m_s2": F(
+            "float",
+            "m/s^2",
+            "m2: the fans' share of the horizontal acceleration (default: 0.8 of what they hold at zero attitude)",
+            min=0.0,
+            max=100.0,
+            default=None,
+        ),
         "fan_angle_deg": F(
             "float", "deg", "fixed fan tilt (90: vertical, the paper's configuration)", min=0.0, max=180.0, default=90.0
         ),
@@ -161,6 +180,10 @@ class Scenario:
     def controller_law(self) -> str:
         return self.sections["controller"]["law"]
 
+    @property
+    def mode(self) -> str:
+        return self.sections["controller"]["mode"]
+
     def gain_overrides(self) -> dict[str, Any]:
         """Gains given in the file (``None`` ones omitted), ``lqr_K`` as 3 x 6."""
         out = {}
@@ -173,12 +196,12 @@ class Scenario:
         out["tilt_compensation"] = c["tilt_compensation"]
         return out
 
-    def flight_controller(self, vehicle, law: str | None = None, gains=None, **gain_overrides):
+    def flight_controller(self, vehicle, law: str | None = None, gains=None, mode: str | None = None, **gain_overrides):
         """The :class:`~omnicopter.controllers.FlightController` this scenario flies: its law (or ``law``), its
-        gain overrides, loop rates and estimator gains."""
+        mode (or ``mode``), gain overrides, loop rates and estimator gains."""
         from .controllers import EstimatorGains, FlightController
 
-        s = self.sections["sensors"]
+        s, c = self.sections["sensors"], self.sections["controller"]
         est = EstimatorGains(kp=s["estimator_kp"], ki=s["estimator_ki"], heading_gain=s["heading_gain"])
         return FlightController.create(
             vehicle,
@@ -187,6 +210,10 @@ class Scenario:
             estimator=est,
             attitude_hz=self.sections["rates"]["attitude_hz"],
             position_hz=self.sections["rates"]["position_hz"],
+            mode=mode or self.mode,
+            fan_angle_deg=c["fan_angle_deg"],
+            lateral_accel_max_m_s2=c["lateral_accel_max_m_s2"],
+            attitude_deg=c["attitude_deg"],
             **{**self.gain_overrides(), **gain_overrides},
         )
 

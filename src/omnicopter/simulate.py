@@ -113,6 +113,7 @@ def simulate(
     progress: bool = False,
     record_ticks: int = 0,
     precision: str = "float32",
+    mode: str | None = None,
     **gain_overrides,
 ) -> SimResult:
     """Fly ``scenario`` with ``vehicle`` and return the logged result.
@@ -136,6 +137,8 @@ def simulate(
     record_ticks : int
         IMU mode: keep the flight code's inputs and outputs of its first ``record_ticks`` attitude ticks in
         ``result.flight_record`` (a cffi array of ``oc_flight_record``), for replay on the firmware targets.
+    mode : {"m1", "m2"}, optional
+        M1 (fixed fans, the paper) or M2 (tilting fans); by default the scenario's ``controller.mode``.
     precision : {"float32", "float64"}
         The flight code's number type: float32 as on the vehicle (default), or the same sources built in double
         (``omnicopter._core_fc64``) to measure what single precision costs. The plant is double either way.
@@ -145,7 +148,7 @@ def simulate(
     if actuators is not None:
         sc = sc.replace(actuators={"model": actuators})
     law = controller or sc.controller_law
-    fc = sc.flight_controller(v, law, gains, **gain_overrides)
+    fc = sc.flight_controller(v, law, gains, mode=mode, **gain_overrides)
     if precision not in CORES:
         raise ValueError(f"precision must be one of {sorted(CORES)}, got {precision!r}")
     core = CORES[precision]()

@@ -1,0 +1,245 @@
+#include "oc_tilt_allocation.h"
+#include <math.h>
+
+/* Tolerance on normalised components (1 = the fan's largest squared speed). */
+#define OC_TILT_EPS OC_R(1e-6)
+/* Entries of the effectiveness below this fraction of their column's largest are exact zeros (geometry). */
+#define OC_TILT_ZERO OC_R(1e-6)
+
+/* Column of the vertical (x) or radial (y) component of fan i in E. */
+#define X_COL(i) (2 + 2 * (i))
+#define Y_COL(i) (3 + 2 * (i))
+
+static oc_real column_max(const oc_real E[6][8], int col)
+{
+    oc_real m = OC_R(0.0);
+    int r;
+    for (r = 0; r < 6; ++r)
+        if (OC_FABS(E[r][col]) > m) m = OC_FABS(E[r][col]);
+    return m;
+}
+
+int oc_tilt_init(const oc_tilt_params *p, const oc_alloc_params *vp, oc_tilt_cache *c)
+{
+    oc_real G[2][2], det, norm;
+    int i, r, col;
+    /* The parts separate: radial columns make only (fx, fy), all others no (fx, fy). */
+    for (col = 0; col < 8; ++col) {
+        const int radial = col >= 3 && (col - 3) % 2 == 0;
+        const oc_real tol = OC_TILT_ZERO * column_max(p->E, col);
+        for (r = 0; r < 6; ++r)
+            if ((radial ? r >= 2 : r < 2) && OC_FABS(p->E[r][col]) > tol) return -2;
+    }
+    for (i = 0; i < 3; ++i) {
+        const oc_real w_max = vp->speed_max_rad_s[2 + i] * vp->speed_max_rad_s[2 + i];
+        for (r = 0; r < 2; ++r) c->L[r][i] = p->E[r][Y_COL(i)] * w_max;
+    }
+    for (r = 0; r < 2; ++r)
+        for (col = 0; col < 2; ++col)
+            G[r][col] = c->L[r][0] * c->L[col][0] + c->L[r][1] * c->L[col][1] + c->L[r][2] * c->L[col][2];
+    det = G[0][0] * G[1][1] - G[0][1] * G[1][0];
+    if (!(OC_FABS(det) > OC_R(1e-12) * (G[0][0] * G[1][1] + OC_R(1e-30)))) return -1;
+    for (i = 0; i < 3; ++i) {
+        /* P = L^T (L L^T)^-1 */
+        c->P[i][0] = (c->L[0][i] * G[1][1] - c->L[1][i] * G[1][0]) / det;
+        c->P[i][1] = (c->L[1][i] * G[0][0] - c->L[0][i] * G[0][1]) / det;
+    }
+    /* The null vector of a 2 x 3 matrix: the cross product of its rows; signed so that it squeezes inwards. */
+    c->n[0] = c->L[0][1] * c->L[1][2] - c->L[0][2] * c->L[1][1];
+    c->n[1] = c->L[0][2] * c->L[1][0] - c->L[0][0] * c->L[1][2];
+    c->n[2] = c->L[0][0] * c->L[1][1] - c->L[0][1] * c->L[1][0];
+    norm = OC_SQRT(c->n[0] * c->n[0] + c->n[1] * c->n[1] + c->n[2] * c->n[2]);
+    if (c->n[0] + c->n[1] + c->n[2] < OC_R(0.0)) norm = -norm;
+    for (i = 0; i < 3; ++i) {
+        c->n[i] /= norm;
+        c->inv_n[i] = OC_FABS(c->n[i]) < OC_TILT_EPS ? OC_R(0.0) : OC_R(1.0) / c->n[i];
+    }
+    c->cos_step = OC_COS(p->rate_max_rad_s * p->dt_s);
+    c->sin_step = OC_SIN(p->rate_max_rad_s * p->dt_s);
+    c->cos_min = OC_COS(p->angle_min_rad);
+    c->sin_min = OC_SIN(p->angle_min_rad);
+    c->cos_max = OC_COS(p->angle_max_rad);
+    c->sin_max = OC_SIN(p->angle_max_rad);
+    return 0;
+}
+
+void oc_tilt_state_set(oc_tilt_state *s, const oc_real angles_rad[3])
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        s->cos_a[i] = angles_rad ? OC_COS(angles_rad[i]) : OC_R(0.0);
+        s->sin_a[i] = angles_rad ? OC_SIN(angles_rad[i]) : OC_R(1.0);
+    }
+    s->limited = angles_rad != 0;
+}
+
+/* Fan i's window as bounds on y / x (cot of its edge angles) and the largest sin a in it. */
+typedef struct {
+    oc_real cot_lo[3], cot_hi[3]; /* y in [x cot_hi, x cot_lo] */
+    oc_real sin_top[3];
+} oc_tilt_windows;
+
+static void windows(const oc_tilt_cache *c, const oc_tilt_state *st, oc_tilt_windows *w)
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        oc_real cl = c->cos_min, sl = c->sin_min, ch = c->cos_max, sh = c->sin_max;
+        if (st->limited) {
+            const oc_real ca = st->cos_a[i], sa = st->sin_a[i];
+            /* the angle one step lower and one step higher, unless the range ends first (cos falls with a) */
+            const oc_real c_down = ca * c->cos_step + sa * c->sin_step, c_up = ca * c->cos_step - sa * c->sin_step;
+            if (c_down < c->cos_min) cl = c_down, sl = sa * c->cos_step - ca * c->sin_step;
+            if (c_up > c->cos_max) ch = c_up, sh = sa * c->cos_step + ca * c->sin_step;
+        }
+        w->cot_lo[i] = cl / sl;
+        w->cot_hi[i] = ch / sh;
+        w->sin_top[i] = (cl >= OC_R(0.0) && ch <= OC_R(0.0)) ? OC_R(1.0) : (sl > sh ? sl : sh);
+    }
+}
+
+/* The lateral stage for fans' vertical components x: lam nearest 1 and t nearest 0 with every fan in its
+ * interval; feasible = 0 when no (lam, t) fits (then t is the middle of the nearest miss and the fans clip). */
+typedef struct {
+    oc_real lam, t;
+    int feasible;
+} oc_lateral;
+
+static void lateral(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_real x[3], const oc_real a[3],
+                    oc_lateral *out)
+{
+    oc_real alpha[3], beta[3], rho[3], lam_lo = -OC_R(1e30), lam_hi = OC_R(1e30), t_lo, t_hi, violation = OC_R(0.0);
+    int i, j;
+    for (i = 0; i < 3; ++i) {
+        oc_real lo = x[i] * w->cot_hi[i], hi = x[i] * w->cot_lo[i];
+        const oc_real r2 = OC_R(1.0) - x[i] * x[i];
+        if (hi * hi > r2 || lo * lo > r2) { /* the speed limit cuts the wedge (rare: sqrt only then) */
+            const oc_real root = r2 > OC_R(0.0) ? OC_SQRT(r2) : OC_R(0.0);
+            if (hi > root) hi = root;
+            if (lo < -root) lo = -root;
+        }
+        if (lo > hi + OC_TILT_EPS) violation += lo - hi;
+        /* fan i bounds t to [alpha_i - lam rho_i, beta_i - lam rho_i] (n_i != 0; the Omnicopter's are equal) */
+        if (c->inv_n[i] == OC_R(0.0)) { /* then lam a_i itself must lie in [lo, hi] */
+            alpha[i] = -OC_R(1e30), beta[i] = OC_R(1e30), rho[i] = OC_R(0.0);
+            if (a[i] > OC_TILT_EPS) {
+                if (lo / a[i] > lam_lo) lam_lo = lo / a[i];
+                if (hi / a[i] < lam_hi) lam_hi = hi / a[i];
+            } else if (a[i] < -OC_TILT_EPS) {
+                if (hi / a[i] > lam_lo) lam_lo = hi / a[i];
+                if (lo / a[i] < lam_hi) lam_hi = lo / a[i];
+            } else if (lo > OC_TILT_EPS || hi < -OC_TILT_EPS) {
+                violation += lo > OC_R(0.0) ? lo : -hi;
+            }
+            continue;
+        }
+        rho[i] = a[i] * c->inv_n[i];
+        alpha[i] = (c->n[i] > OC_R(0.0) ? lo : hi) * c->inv_n[i];
+        beta[i] = (c->n[i] > OC_R(0.0) ? hi : lo) * c->inv_n[i];
+    }
+    /* Usual case: lam = 1 fits (no division). */
+    t_lo = -OC_R(1e30), t_hi = OC_R(1e30);
+    for (i = 0; i < 3; ++i) {
+        if (alpha[i] - rho[i] > t_lo) t_lo = alpha[i] - rho[i];
+        if (beta[i] - rho[i] < t_hi) t_hi = beta[i] - rho[i];
+    }
+    if (violation == OC_R(0.0) && t_lo <= t_hi + OC_TILT_EPS && lam_lo <= OC_R(1.0) && lam_hi >= OC_R(1.0)) {
+        out->lam = OC_R(1.0);
+    } else {
+        /* Fourier-Motzkin: a floor of fan i under a cap of fan j, lam (rho_j - rho_i) <= beta_j - alpha_i. */
+        for (i = 0; i < 3; ++i)
+            for (j = 0; j < 3; ++j) {
+                const oc_real d = rho[j] - rho[i], room = beta[j] - alpha[i];
+                if (c->inv_n[i] == OC_R(0.0) || c->inv_n[j] == OC_R(0.0)) continue;
+                if (d > OC_TILT_EPS) {
+                    if (room / d < lam_hi) lam_hi = room / d;
+                } else if (d < -OC_TILT_EPS) {
+                    if (room / d > lam_lo) lam_lo = room / d;
+                } else if (room < -OC_TILT_EPS) {
+                    violation -= room;
+                }
+            }
+        if (lam_lo > lam_hi + OC_TILT_EPS) violation += lam_lo - lam_hi;
+        out->lam = oc_clamp_r(OC_R(1.0), lam_lo, lam_hi);
+        t_lo = -OC_R(1e30), t_hi = OC_R(1e30);
+        for (i = 0; i < 3; ++i) {
+            if (alpha[i] - out->lam * rho[i] > t_lo) t_lo = alpha[i] - out->lam * rho[i];
+            if (beta[i] - out->lam * rho[i] < t_hi) t_hi = beta[i] - out->lam * rho[i];
+        }
+    }
+    out->feasible = violation == OC_R(0.0);
+    if (t_lo > t_hi) t_lo = t_hi = OC_R(0.5) * (t_lo + t_hi); /* rounding, or infeasible: clipped below */
+    out->t = oc_clamp_r(OC_R(0.0), t_lo, t_hi);
+}
+
+void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp, const oc_alloc_cache *vc,
+                   oc_tilt_state *st, const oc_real U[4], const oc_real f_lat[2], oc_tilt_result *out)
+{
+    oc_tilt_windows w;
+    oc_alloc_cache bounded;
+    const oc_alloc_cache *cv = vc;
+    oc_alloc_solution sol;
+    oc_lateral lat;
+    oc_real a[3], x[3], w_hat[5];
+    int i;
+
+    windows(c, st, &w);
+    if (w.sin_top[0] < OC_R(1.0) || w.sin_top[1] < OC_R(1.0) || w.sin_top[2] < OC_R(1.0)) {
+        const oc_real hi[5] = {OC_R(1.0), OC_R(1.0), w.sin_top[0], w.sin_top[1], w.sin_top[2]};
+        oc_alloc_cache_with_upper(vc, hi, &bounded);
+        cv = &bounded;
+    }
+    oc_alloc_solve_normalised(cv, U, &sol);
+    for (i = 0; i < 5; ++i) w_hat[i] = sol.w_hat[i];
+    out->saturation = sol.saturation;
+
+    for (i = 0; i < 3; ++i) {
+        a[i] = c->P[i][0] * f_lat[0] + c->P[i][1] * f_lat[1];
+        x[i] = w_hat[2 + i];
+    }
+    lateral(c, &w, x, a, &lat);
+    if (lat.lam < OC_R(1.0) - OC_R(1e-4) || !lat.feasible) out->saturation |= OC_SAT_LATERAL;
+    out->lateral_scale = lat.lam;
+    for (i = 0; i < 2; ++i) out->rotor_speed_rad_s[i] = vp->speed_max_rad_s[i] * OC_SQRT(w_hat[i]);
+    for (i = 0; i < 3; ++i) {
+        const oc_real y = lat.lam * a[i] + lat.t * c->n[i];
+        oc_real r = OC_SQRT(x[i] * x[i] + y * y), ang;
+        if (r > OC_R(1.0) + OC_TILT_EPS) out->saturation |= OC_SAT_CLIPPED;
+        if (r > OC_TILT_EPS) {
+            const oc_real inv_r = OC_R(1.0) / r;
+            ang = OC_ATAN2(x[i], y);
+            st->cos_a[i] = y * inv_r;
+            st->sin_a[i] = x[i] * inv_r;
+        } else { /* a stopped fan keeps its angle */
+            ang = OC_ATAN2(st->sin_a[i], st->cos_a[i]);
+        }
+        if (r > OC_R(1.0)) r = OC_R(1.0);
+        out->fan_angle_rad[i] = oc_clamp_r(ang, p->angle_min_rad, p->angle_max_rad);
+        out->rotor_speed_rad_s[2 + i] = vp->speed_max_rad_s[2 + i] * OC_SQRT(r);
+    }
+    st->limited = 1;
+}
+
+void oc_tilt_solve_wrench(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp,
+                          const oc_alloc_cache *vc, oc_tilt_state *st, const oc_real wrench_B[6], oc_tilt_result *out)
+{
+    const oc_real U[4] = {-wrench_B[2], wrench_B[3] / p->arm_roll_m, wrench_B[4] / p->arm_pitch_m, wrench_B[5]};
+    oc_tilt_solve(p, c, vp, vc, st, U, wrench_B, out);
+}
+
+void oc_tilt_achieved(const oc_tilt_params *p, const oc_real rotor_speed_rad_s[5], const oc_real fan_angle_rad[3],
+                      oc_real wrench_B[6])
+{
+    oc_real u[8];
+    int r, k, i;
+    for (i = 0; i < 2; ++i) u[i] = rotor_speed_rad_s[i] * rotor_speed_rad_s[i];
+    for (i = 0; i < 3; ++i) {
+        const oc_real w = rotor_speed_rad_s[2 + i] * rotor_speed_rad_s[2 + i];
+        u[X_COL(i)] = w * OC_SIN(fan_angle_rad[i]);
+        u[Y_COL(i)] = w * OC_COS(fan_angle_rad[i]);
+    }
+    for (r = 0; r < 6; ++r) {
+        oc_real acc = OC_R(0.0);
+        for (k = 0; k < 8; ++k) acc += p->E[r][k] * u[k];
+        wrench_B[r] = acc;
+    }
+}

@@ -1,0 +1,91 @@
+/*
+ * M2 allocation: the whole body wrench from the two central rotor speeds, the three fan speeds and the three
+ * fan tilt angles (the paper's mode M2, "variable ducted fan angles and variable speeds").
+ *
+ * Formulation. Fan i thrusts kF Omega_i^2 along d_i = cos(a_i) inward_i + sin(a_i) (-z_B). In units of the
+ * fan's largest squared speed its thrust splits into a vertical and a radial (inward) component,
+ *   x_i = (Omega_i / Omega_max)^2 sin a_i,   y_i = (Omega_i / Omega_max)^2 cos a_i,
+ * and the wrench is linear in (w1, w2, x3, x4, x5, y3, y4, y5) with a constant 6 x 8 effectiveness: no
+ * singularity at any angle, and the matrix is a pure function of the geometry (omnicopter.design). For fans
+ * in the plane of the centre of mass without reaction torque (the Omnicopter's), it separates into
+ *   vertical: (U1, U2, U3, U4) from (w1, w2, x3, x4, x5): the M1 effectiveness of oc_allocation.h;
+ *   lateral:  (fx, fy) from (y3, y4, y5): a 2 x 3 matrix L.
+ * Fan i's limits are convex in (x_i, y_i): hypot(x_i, y_i) <= 1 (speed), and its angle within the window
+ * [max(a_min, a_now - rate dt), min(a_max, a_now + rate dt)] (tilt range, servo rate over one tick), i.e.
+ * y_i in [x_i cot a_hi, x_i cot a_lo].
+ *
+ * Priority, in this order:
+ *  1. thrust and attitude torque (as in M1: attitude before thrust): the M1 allocation of U, each fan's upper
+ *     limit lowered to the largest sin a of its window;
+ *  2. the vertical actuators nearest mid-range: the redundancy s along M1's null vector (the paper's free
+ *     Omega_3: raise the three fans, lower the central pair) by M1's least-squares rule, which keeps every
+ *     rotor's authority for the attitude loop. This comes before the lateral force on purpose: an allocation
+ *     that moved s to win lateral force (raising the fans towards full speed, where a narrow rate window
+ *     allows more sideways thrust) left the fans no margin for torque, and the Fig. 3 step diverged in closed
+ *     loop (docs/controllers.md "M2");
+ *  3. the lateral force: y = lam P_L f + t n_L (P_L = pinv(L); n_L spans L's null space: the fans' equal
+ *     inward squeeze), lam the value nearest 1 for which some t keeps every fan within its limits, t the one
+ *     nearest 0 (least squeeze, fans nearest vertical); both closed form (Fourier-Motzkin over the fans'
+ *     intervals; at lam = 1 no division at all). The lateral force achieved is lam times the demand (flag
+ *     OC_SAT_LATERAL when lam < 1), which the position loop gives to the tilt.
+ * Then Omega_i = Omega_max sqrt(hypot(x_i, y_i)), a_i = atan2(x_i, y_i); the commanded direction is kept for
+ * the next call's rate window.
+ * Cost: bounded, no iteration: M1's, plus the windows (no trigonometry: angle addition on the kept direction),
+ * the lateral stage (at most 6 divisions, and a square root per fan whose speed limit cuts its wedge) and an
+ * atan2 and two square roots per fan.
+ */
+#ifndef OC_TILT_ALLOCATION_H
+#define OC_TILT_ALLOCATION_H
+
+#include "oc_allocation.h"
+
+#define OC_SAT_LATERAL 8 /* the lateral force was scaled down (oc_tilt_result.lateral_scale < 1) */
+
+typedef struct {
+    /* Full effectiveness: body (f, tau) per (Omega1^2, Omega2^2, x3, y3, x4, y4, x5, y5) with x = Omega^2 sin a,
+     * y = Omega^2 cos a (N or N m per (rad/s)^2), for the achieved wrench. */
+    oc_real E[6][8];
+    oc_real arm_roll_m, arm_pitch_m; /* U2 = tau_x / arm_roll, U3 = tau_y / arm_pitch (as in M1) */
+    oc_real angle_min_rad, angle_max_rad;
+    oc_real rate_max_rad_s; /* servo rate limit */
+    oc_real dt_s;           /* period of the calls: a fan may turn rate_max dt_s between two */
+} oc_tilt_params;
+
+typedef struct {
+    oc_real L[2][3];  /* (fx, fy) per normalised radial component y of each fan, N */
+    oc_real P[3][2];  /* pinv(L) */
+    oc_real n[3];     /* unit null vector of L */
+    oc_real inv_n[3]; /* 1 / n_i (0 where n_i is 0) */
+    oc_real cos_step, sin_step;
+    oc_real cos_min, sin_min, cos_max, sin_max; /* of angle_min, angle_max */
+} oc_tilt_cache;
+
+/* The direction each fan was last commanded (the rate window's centre). */
+typedef struct {
+    oc_real cos_a[3], sin_a[3];
+    int limited; /* 1: the rate window applies; 0: the whole tilt range is open (no previous command) */
+} oc_tilt_state;
+
+typedef struct {
+    oc_real rotor_speed_rad_s[5];
+    oc_real fan_angle_rad[3];
+    oc_real lateral_scale; /* lam: the lateral force achieved is lam times the demand */
+    int saturation;        /* OC_SAT_* */
+} oc_tilt_result;
+
+/* 0 on success; -1 if L has not full row rank; -2 if the radial components make vertical force or torque (or
+ * the vertical ones lateral force): the two parts do not separate and this allocation does not apply. */
+int oc_tilt_init(const oc_tilt_params *p, const oc_alloc_params *vp, oc_tilt_cache *c);
+/* The state for fans at these angles, with the rate window (limited = 1), or without (angles NULL). */
+void oc_tilt_state_set(oc_tilt_state *s, const oc_real angles_rad[3]);
+/* Allocation of U (U1 thrust, U2..U4 as in M1) and the body lateral force f_lat (fx, fy, N). */
+void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp, const oc_alloc_cache *vc,
+                   oc_tilt_state *st, const oc_real U[4], const oc_real f_lat[2], oc_tilt_result *out);
+/* The same for a body wrench (fx, fy, fz, tau_x, tau_y, tau_z). */
+void oc_tilt_solve_wrench(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp,
+                          const oc_alloc_cache *vc, oc_tilt_state *st, const oc_real wrench_B[6], oc_tilt_result *out);
+/* The body wrench (f, tau) of rotor speeds and fan angles (reporting; the flight step does not need it). */
+void oc_tilt_achieved(const oc_tilt_params *p, const oc_real rotor_speed_rad_s[5], const oc_real fan_angle_rad[3],
+                      oc_real wrench_B[6]);
+
+#endif
