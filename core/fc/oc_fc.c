@@ -63,8 +63,10 @@ static void m2_position(const oc_fc_params *p, oc_real a1, oc_real a2, oc_real c
     s->force_N[0] = p->mass_kg * s->a_des_N[0];
     s->force_N[1] = p->mass_kg * s->a_des_N[1];
     s->force_N[2] = p->mass_kg * (s->a_des_N[2] - p->gravity_m_s2);
-    s->fan_force_N[0] = p->mass_kg * f1;
-    s->fan_force_N[1] = p->mass_kg * f2;
+    /* the fans' share low-passed at the servos' pace: they cannot follow a faster demand (the paper's 10 cm
+     * position noise would otherwise keep them at their rate limit); what is filtered out goes nowhere */
+    s->fan_force_N[0] += p->lateral_filter_gain * (p->mass_kg * f1 - s->fan_force_N[0]);
+    s->fan_force_N[1] += p->lateral_filter_gain * (p->mass_kg * f2 - s->fan_force_N[1]);
 }
 
 void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, const oc_fc_measurement *m,

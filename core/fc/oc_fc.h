@@ -52,6 +52,7 @@ typedef struct {
     oc_real fan_angle_rad;          /* M1: the fixed fan angle (what the servos are told to hold) */
     oc_real lateral_accel_max_m_s2; /* M2 */
     oc_real attitude_cmd_rad[2];    /* M2: roll and pitch held while the fans translate (0: level) */
+    oc_real lateral_filter_gain;    /* M2: first-order low-pass of the fans' share per position update, (0, 1] */
     oc_tilt_params tilt;            /* M2 allocation */
 } oc_fc_params;
 

@@ -101,13 +101,16 @@ static void windows(const oc_tilt_cache *c, const oc_tilt_state *st, oc_tilt_win
  * interval; feasible = 0 when no (lam, t) fits (then t is the middle of the nearest miss and the fans clip). */
 typedef struct {
     oc_real lam, t;
+    oc_real y_lo[3], y_hi[3]; /* each fan's interval of y */
     int feasible;
 } oc_lateral;
 
 static void lateral(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_real x[3], const oc_real a[3],
                     oc_lateral *out)
 {
-    oc_real alpha[3], beta[3], rho[3], lam_lo = -OC_R(1e30), lam_hi = OC_R(1e30), t_lo, t_hi, violation = OC_R(0.0);
+    /* lam in [0, 1]: the lateral force is never reversed nor exceeded (a rate window that forces more is met by
+     * clipping, below) */
+    oc_real alpha[3], beta[3], rho[3], lam_lo = OC_R(0.0), lam_hi = OC_R(1.0), t_lo, t_hi, violation = OC_R(0.0);
     int i, j;
     for (i = 0; i < 3; ++i) {
         oc_real lo = x[i] * w->cot_hi[i], hi = x[i] * w->cot_lo[i];
@@ -118,6 +121,8 @@ static void lateral(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_r
             if (lo < -root) lo = -root;
         }
         if (lo > hi + OC_TILT_EPS) violation += lo - hi;
+        out->y_lo[i] = lo;
+        out->y_hi[i] = hi;
         /* fan i bounds t to [alpha_i - lam rho_i, beta_i - lam rho_i] (n_i != 0; the Omnicopter's are equal) */
         if (c->inv_n[i] == OC_R(0.0)) { /* then lam a_i itself must lie in [lo, hi] */
             alpha[i] = -OC_R(1e30), beta[i] = OC_R(1e30), rho[i] = OC_R(0.0);
@@ -142,7 +147,7 @@ static void lateral(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_r
         if (alpha[i] - rho[i] > t_lo) t_lo = alpha[i] - rho[i];
         if (beta[i] - rho[i] < t_hi) t_hi = beta[i] - rho[i];
     }
-    if (violation == OC_R(0.0) && t_lo <= t_hi + OC_TILT_EPS && lam_lo <= OC_R(1.0) && lam_hi >= OC_R(1.0)) {
+    if (violation == OC_R(0.0) && t_lo <= t_hi + OC_TILT_EPS && lam_hi >= OC_R(1.0)) {
         out->lam = OC_R(1.0);
     } else {
         /* Fourier-Motzkin: a floor of fan i under a cap of fan j, lam (rho_j - rho_i) <= beta_j - alpha_i. */
@@ -159,7 +164,7 @@ static void lateral(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_r
                 }
             }
         if (lam_lo > lam_hi + OC_TILT_EPS) violation += lam_lo - lam_hi;
-        out->lam = oc_clamp_r(OC_R(1.0), lam_lo, lam_hi);
+        out->lam = lam_hi > lam_lo ? lam_hi : lam_lo;
         t_lo = -OC_R(1e30), t_hi = OC_R(1e30);
         for (i = 0; i < 3; ++i) {
             if (alpha[i] - out->lam * rho[i] > t_lo) t_lo = alpha[i] - out->lam * rho[i];
@@ -201,7 +206,8 @@ void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_all
     out->lateral_scale = lat.lam;
     for (i = 0; i < 2; ++i) out->rotor_speed_rad_s[i] = vp->speed_max_rad_s[i] * OC_SQRT(w_hat[i]);
     for (i = 0; i < 3; ++i) {
-        const oc_real y = lat.lam * a[i] + lat.t * c->n[i];
+        /* within the fan's interval always (rounding; or clipped when no lam in [0, 1] fits) */
+        const oc_real y = oc_clamp_r(lat.lam * a[i] + lat.t * c->n[i], lat.y_lo[i], lat.y_hi[i]);
         oc_real r = OC_SQRT(x[i] * x[i] + y * y), ang;
         if (r > OC_R(1.0) + OC_TILT_EPS) out->saturation |= OC_SAT_CLIPPED;
         if (r > OC_TILT_EPS) {

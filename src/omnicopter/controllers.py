@@ -159,6 +159,9 @@ class FlightController(CoreStructs):
         p.fan_angle_rad = math.radians(self.fan_angle_deg)
         p.lateral_accel_max_m_s2 = self.lateral_accel_max_m_s2
         p.attitude_cmd_rad = [math.radians(a) for a in self.attitude_deg]
+        # the fans' share filtered with twice the servos' time constant (sampled at the position rate)
+        tau, dt_pos = 2.0 * v.servo_time_constant_s, 1.0 / self.position_hz
+        p.lateral_filter_gain = dt_pos / (tau + dt_pos)
         t = p.tilt
         t.E = design.tilt_effectiveness(v).tolist()
         t.arm_roll_m, t.arm_pitch_m = design.control_arms(v)

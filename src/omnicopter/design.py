@@ -240,10 +240,12 @@ def allocation_effectiveness(vehicle: Vehicle | str, fan_angles=None) -> np.ndar
 # ---- M2: the fans tilting --------------------------------------------------------------------------------
 
 #: Bryson maxima of the M2 position design (per NED axis): position error (m), velocity error (m/s) and the
-#: acceleration the loop may ask for it (m/s^2, i.e. force per unit mass). Horizontal: 2 rad/s, damping 0.73,
-#: faster than M1's 1.2 rad/s since the fans push without the attitude loop's lag; vertical: M1's (4, 4).
-M2_POSITION_MAX_M = (0.1, 0.1, 0.1)
-M2_VELOCITY_MAX_M_S = (0.5, 0.5, 0.1 * math.sqrt(2.0))
+#: acceleration the loop may ask for it (m/s^2, i.e. force per unit mass). They give M1's bandwidth
+#: (horizontal 1.26 rad/s, damping 0.95; vertical kp = kd = 4, as M1's), so that an M1-M2 comparison shows the
+#: way of translating, not a faster loop; and a step of the paper's Fig. 3 (0.7 m) then asks for about what
+#: the fans can give level (1.1 m/s^2 against their 1.2).
+M2_POSITION_MAX_M = (0.25, 0.25, 0.1)
+M2_VELOCITY_MAX_M_S = (0.25, 0.25, 0.1 * math.sqrt(2.0))
 M2_ACCEL_MAX_M_S2 = (0.4, 0.4, 0.4)
 #: Share of the fans' zero-attitude lateral capacity the M2 position loop gives them (the rest is headroom for
 #: the servos' rate limit and the attitude loop's torques); beyond it the vehicle tilts.

@@ -111,6 +111,14 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
         "force_omega_rad_s": F(
             "float[2]", "rad/s", "d1: angular frequencies", min=0.0, max=1e4, default=(_PI, _PI / 10)
         ),
+        "force_axes": F(
+            "float[3]",
+            "",
+            "d1: factor on each NED axis (the paper's: 1, 1, 1; [1, 1, 0]: lateral only)",
+            min=0.0,
+            max=1.0,
+            default=(1.0, 1.0, 1.0),
+        ),
         "torque_amplitude_nm": F(
             "float[2]",
             "N m",

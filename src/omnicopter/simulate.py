@@ -55,7 +55,7 @@ def initial_state(vehicle: Vehicle, scenario: Scenario) -> np.ndarray:
 def _disturbance(scenario: Scenario, ffi=ffi):
     d = scenario["disturbance"]
     c = ffi.new("oc_disturbance *")
-    amp = [list(d["force_amplitude_n"])] * 3 + [list(d["torque_amplitude_nm"])] * 3
+    amp = [[a * k for a in d["force_amplitude_n"]] for k in d["force_axes"]] + [list(d["torque_amplitude_nm"])] * 3
     om = [list(d["force_omega_rad_s"])] * 3 + [list(d["torque_omega_rad_s"])] * 3
     c.amplitude = amp
     c.omega_rad_s = om
