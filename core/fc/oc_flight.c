@@ -9,6 +9,7 @@ void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s)
 {
     int k;
     oc_fc_reset(&p->fc, &s->fc);
+    oc_servo_commands(&p->motor, s->fc.fan_angle_rad, s->servo_us);
     oc_est_reset(&s->est);
     for (k = 0; k < 3; ++k) s->meas.p_N[k] = s->meas.v_N[k] = s->meas.euler_rad[k] = s->meas.omega_B[k] = OC_R(0.0);
     s->meas.tilt_cos = OC_R(1.0);
@@ -34,7 +35,9 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
     }
     oc_fc_attitude_update(&p->fc, &c->fc, &s->meas, &s->fc);
     oc_motor_commands(&p->motor, s->fc.rotor_speed_rad_s, in->battery_v, out->pwm_us);
-    oc_servo_commands(&p->motor, s->fc.fan_angle_rad, out->servo_us);
+    /* M1's servos hold one angle: their pulses are computed once, at reset (soft-float costs on the AVR) */
+    if (p->fc.mode == OC_MODE_M2) oc_servo_commands(&p->motor, s->fc.fan_angle_rad, s->servo_us);
+    for (k = 0; k < 3; ++k) out->servo_us[k] = s->servo_us[k];
     for (k = 0; k < 5; ++k) out->rotor_speed_rad_s[k] = s->fc.rotor_speed_rad_s[k];
     for (k = 0; k < 3; ++k) out->fan_angle_rad[k] = s->fc.fan_angle_rad[k];
     out->saturation = s->fc.saturation;

@@ -29,6 +29,7 @@ typedef struct {
     oc_fc_state fc;
     oc_est_state est;
     oc_fc_measurement meas;
+    uint16_t servo_us[3]; /* the tilt servos' pulses */
     int32_t tick;
 } oc_flight_state;
 

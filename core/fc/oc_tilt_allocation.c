@@ -3,6 +3,9 @@
 
 /* Tolerance on normalised components (1 = the fan's largest squared speed). */
 #define OC_TILT_EPS OC_R(1e-6)
+/* 1 / golden ratio and its square: the search's steps. */
+#define OC_TILT_PHI OC_R(0.6180339887)
+#define OC_TILT_PHI2 OC_R(0.3819660113)
 /* Entries of the effectiveness below this fraction of their column's largest are exact zeros (geometry). */
 #define OC_TILT_ZERO OC_R(1e-6)
 
@@ -97,6 +100,150 @@ static void windows(const oc_tilt_cache *c, const oc_tilt_state *st, oc_tilt_win
     }
 }
 
+/* Fan i's interval of y for its vertical component x: its window's wedge cut by its speed limit. */
+static void fan_interval(const oc_tilt_windows *w, int i, oc_real x, oc_real *lo, oc_real *hi)
+{
+    const oc_real r2 = OC_R(1.0) - x * x;
+    *lo = x * w->cot_hi[i];
+    *hi = x * w->cot_lo[i];
+    if (*hi * *hi > r2 || *lo * *lo > r2) { /* the speed limit cuts the wedge (rare: a square root only then) */
+        const oc_real root = r2 > OC_R(0.0) ? OC_SQRT(r2) : OC_R(0.0);
+        if (*hi > root) *hi = root;
+        if (*lo < -root) *lo = -root;
+    }
+}
+
+/* How far the whole lateral demand (lam = 1) is from fitting at the fans' vertical components x: the largest
+ * violated margin (0 or less: it fits). Convex in s along the null vector (each fan's lower bound is convex,
+ * its upper bound concave), so the s where it fits form an interval. */
+static oc_real full_lateral_miss(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_real x[3],
+                                 const oc_real a[3])
+{
+    oc_real t_lo = -OC_R(1e30), t_hi = OC_R(1e30), miss = -OC_R(1e30);
+    int i;
+    for (i = 0; i < 3; ++i) {
+        oc_real lo, hi;
+        fan_interval(w, i, x[i], &lo, &hi);
+        if (lo - hi > miss) miss = lo - hi;
+        if (c->inv_n[i] == OC_R(0.0)) { /* y_i = a_i itself */
+            if (lo - a[i] > miss) miss = lo - a[i];
+            if (a[i] - hi > miss) miss = a[i] - hi;
+            continue;
+        }
+        {
+            const oc_real u = (lo - a[i]) * c->inv_n[i], v = (hi - a[i]) * c->inv_n[i];
+            const oc_real tl = c->n[i] > OC_R(0.0) ? u : v, th = c->n[i] > OC_R(0.0) ? v : u;
+            if (tl > t_lo) t_lo = tl;
+            if (th < t_hi) t_hi = th;
+        }
+    }
+    /* in units of y: t moves y_i by n_i (|n_i| <= 1) */
+    return t_lo - t_hi > miss ? t_lo - t_hi : miss;
+}
+
+/*
+ * When no lam in [0, 1] fits (the rate windows force a lateral force of their own), the y in the fans' intervals
+ * nearest the demand: min |L (y - a)|^2 over the box, exactly, by its active sets (each fan free or at one end
+ * of its interval: 26 small least-squares problems, the best one inside the box). Bounded: no iteration.
+ */
+static void nearest_lateral(const oc_tilt_cache *c, const oc_real a[3], const oc_real lo[3], const oc_real hi[3],
+                            oc_real y[3])
+{
+    oc_real best = OC_R(1e30);
+    int code, i, j, k;
+    for (i = 0; i < 3; ++i) y[i] = oc_clamp_r(a[i], lo[i], hi[i]);
+    for (code = 0; code < 27; ++code) {
+        int state[3], free_[3], n_free = 0, ok = 1;
+        oc_real cand[3], r[2], obj;
+        for (i = 0, k = code; i < 3; ++i, k /= 3) state[i] = k % 3; /* 0 free, 1 at lo, 2 at hi */
+        if (state[0] == 0 && state[1] == 0 && state[2] == 0) continue;
+        for (i = 0; i < 3; ++i) {
+            cand[i] = state[i] == 1 ? lo[i] : state[i] == 2 ? hi[i] : OC_R(0.0);
+            if (state[i] == 0) free_[n_free++] = i;
+        }
+        /* residual of the fixed part: r = L (a - y_fixed) */
+        for (j = 0; j < 2; ++j) {
+            r[j] = OC_R(0.0);
+            for (i = 0; i < 3; ++i) r[j] += c->L[j][i] * (a[i] - cand[i]);
+        }
+        if (n_free == 1) {
+            const int f = free_[0];
+            const oc_real g = c->L[0][f] * c->L[0][f] + c->L[1][f] * c->L[1][f];
+            if (g <= OC_R(1e-30)) ok = 0;
+            else cand[f] = (c->L[0][f] * r[0] + c->L[1][f] * r[1]) / g;
+        } else if (n_free == 2) {
+            const int f = free_[0], h = free_[1];
+            const oc_real det = c->L[0][f] * c->L[1][h] - c->L[0][h] * c->L[1][f];
+            if (OC_FABS(det) <= OC_R(1e-30)) ok = 0;
+            else {
+                cand[f] = (r[0] * c->L[1][h] - c->L[0][h] * r[1]) / det;
+                cand[h] = (c->L[0][f] * r[1] - r[0] * c->L[1][f]) / det;
+            }
+        }
+        for (i = 0; i < 3 && ok; ++i) ok = cand[i] >= lo[i] - OC_TILT_EPS && cand[i] <= hi[i] + OC_TILT_EPS;
+        if (!ok) continue;
+        for (j = 0, obj = OC_R(0.0); j < 2; ++j) {
+            oc_real e = OC_R(0.0);
+            for (i = 0; i < 3; ++i) e += c->L[j][i] * (cand[i] - a[i]);
+            obj += e * e;
+        }
+        if (obj < best) {
+            best = obj;
+            for (i = 0; i < 3; ++i) y[i] = oc_clamp_r(cand[i], lo[i], hi[i]);
+        }
+    }
+}
+
+/* The fans' vertical components at s along the null vector. */
+static void fans_at(const oc_alloc_cache *vc, const oc_alloc_solution *sol, oc_real s, oc_real x[3])
+{
+    int i;
+    for (i = 0; i < 3; ++i) x[i] = oc_clamp_r(sol->w_base[2 + i] + s * vc->n[2 + i], vc->lo[2 + i], vc->hi[2 + i]);
+}
+
+/*
+ * The s nearest s0 in [s_lo, s_hi] at which the whole lateral demand fits, if there is one: golden-section
+ * steps to the least miss, then bisection between s0 and it, keeping the side where it fits (so the s returned
+ * fits exactly). Returns 0 when it fits nowhere (s0 is kept then).
+ */
+static int nearest_full_lateral(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_alloc_cache *vc,
+                                const oc_alloc_solution *sol, const oc_real a[3], oc_real s_lo, oc_real s_hi,
+                                oc_real *s_out)
+{
+    oc_real x[3], lo = s_lo, hi = s_hi, m1, m2, f1, f2, good, bad;
+    int k;
+    m1 = lo + OC_TILT_PHI2 * (hi - lo);
+    m2 = lo + OC_TILT_PHI * (hi - lo);
+    fans_at(vc, sol, m1, x);
+    f1 = full_lateral_miss(c, w, x, a);
+    fans_at(vc, sol, m2, x);
+    f2 = full_lateral_miss(c, w, x, a);
+    for (k = 0; k < OC_TILT_SEARCH_STEPS && f1 > OC_R(0.0) && f2 > OC_R(0.0); ++k) {
+        if (f1 > f2) {
+            lo = m1, m1 = m2, f1 = f2;
+            m2 = lo + OC_TILT_PHI * (hi - lo);
+            fans_at(vc, sol, m2, x);
+            f2 = full_lateral_miss(c, w, x, a);
+        } else {
+            hi = m2, m2 = m1, f2 = f1;
+            m1 = lo + OC_TILT_PHI2 * (hi - lo);
+            fans_at(vc, sol, m1, x);
+            f1 = full_lateral_miss(c, w, x, a);
+        }
+    }
+    if (f1 > OC_R(0.0) && f2 > OC_R(0.0)) return 0;
+    good = f1 <= OC_R(0.0) ? m1 : m2;
+    bad = sol->s;
+    for (k = 0; k < OC_TILT_SEARCH_STEPS; ++k) {
+        const oc_real mid = OC_R(0.5) * (good + bad);
+        fans_at(vc, sol, mid, x);
+        if (full_lateral_miss(c, w, x, a) <= OC_R(0.0)) good = mid;
+        else bad = mid;
+    }
+    *s_out = good;
+    return 1;
+}
+
 /* The lateral stage for fans' vertical components x: lam nearest 1 and t nearest 0 with every fan in its
  * interval; feasible = 0 when no (lam, t) fits (then t is the middle of the nearest miss and the fans clip). */
 typedef struct {
@@ -113,13 +260,8 @@ static void lateral(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_r
     oc_real alpha[3], beta[3], rho[3], lam_lo = OC_R(0.0), lam_hi = OC_R(1.0), t_lo, t_hi, violation = OC_R(0.0);
     int i, j;
     for (i = 0; i < 3; ++i) {
-        oc_real lo = x[i] * w->cot_hi[i], hi = x[i] * w->cot_lo[i];
-        const oc_real r2 = OC_R(1.0) - x[i] * x[i];
-        if (hi * hi > r2 || lo * lo > r2) { /* the speed limit cuts the wedge (rare: sqrt only then) */
-            const oc_real root = r2 > OC_R(0.0) ? OC_SQRT(r2) : OC_R(0.0);
-            if (hi > root) hi = root;
-            if (lo < -root) lo = -root;
-        }
+        oc_real lo, hi;
+        fan_interval(w, i, x[i], &lo, &hi);
         if (lo > hi + OC_TILT_EPS) violation += lo - hi;
         out->y_lo[i] = lo;
         out->y_hi[i] = hi;
@@ -184,7 +326,7 @@ void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_all
     const oc_alloc_cache *cv = vc;
     oc_alloc_solution sol;
     oc_lateral lat;
-    oc_real a[3], x[3], w_hat[5];
+    oc_real a[3], x[3], w_hat[5], y_lat[3];
     int i;
 
     windows(c, st, &w);
@@ -202,12 +344,40 @@ void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_all
         x[i] = w_hat[2 + i];
     }
     lateral(c, &w, x, a, &lat);
+    if (lat.lam < OC_R(1.0) || !lat.feasible) {
+        /* Step 2's exception: move s (within the interval that keeps step 1 exact) as little as the whole lateral
+         * demand needs, when some s lets it fit. */
+        oc_real s_lo, s_hi, s;
+        if (oc_alloc_s_interval(cv, sol.w_base, &s_lo, &s_hi) && s_hi > s_lo &&
+            nearest_full_lateral(c, &w, cv, &sol, a, s_lo, s_hi, &s)) {
+            for (i = 0; i < 5; ++i) w_hat[i] = oc_clamp_r(sol.w_base[i] + s * cv->n[i], cv->lo[i], cv->hi[i]);
+            for (i = 0; i < 3; ++i) x[i] = w_hat[2 + i];
+            lateral(c, &w, x, a, &lat);
+        }
+    }
     if (lat.lam < OC_R(1.0) - OC_R(1e-4) || !lat.feasible) out->saturation |= OC_SAT_LATERAL;
+    {
+        oc_real y_all[3];
+        if (lat.feasible) {
+            /* within the fan's interval always (rounding) */
+            for (i = 0; i < 3; ++i) y_all[i] = oc_clamp_r(lat.lam * a[i] + lat.t * c->n[i], lat.y_lo[i], lat.y_hi[i]);
+        } else {
+            /* the lateral force nearest the demand, reported as its share along the demand */
+            oc_real f_got[2], ff = OC_R(0.0), fg = OC_R(0.0);
+            nearest_lateral(c, a, lat.y_lo, lat.y_hi, y_all);
+            for (i = 0; i < 2; ++i) {
+                f_got[i] = c->L[i][0] * y_all[0] + c->L[i][1] * y_all[1] + c->L[i][2] * y_all[2];
+                ff += f_lat[i] * f_lat[i];
+                fg += f_lat[i] * f_got[i];
+            }
+            lat.lam = ff > OC_R(1e-12) ? oc_clamp_r(fg / ff, OC_R(0.0), OC_R(1.0)) : OC_R(0.0);
+        }
+        for (i = 0; i < 3; ++i) y_lat[i] = y_all[i];
+    }
     out->lateral_scale = lat.lam;
     for (i = 0; i < 2; ++i) out->rotor_speed_rad_s[i] = vp->speed_max_rad_s[i] * OC_SQRT(w_hat[i]);
     for (i = 0; i < 3; ++i) {
-        /* within the fan's interval always (rounding; or clipped when no lam in [0, 1] fits) */
-        const oc_real y = oc_clamp_r(lat.lam * a[i] + lat.t * c->n[i], lat.y_lo[i], lat.y_hi[i]);
+        const oc_real y = y_lat[i];
         oc_real r = OC_SQRT(x[i] * x[i] + y * y), ang;
         if (r > OC_R(1.0) + OC_TILT_EPS) out->saturation |= OC_SAT_CLIPPED;
         if (r > OC_TILT_EPS) {

@@ -19,10 +19,13 @@
  *     limit lowered to the largest sin a of its window;
  *  2. the vertical actuators nearest mid-range: the redundancy s along M1's null vector (the paper's free
  *     Omega_3: raise the three fans, lower the central pair) by M1's least-squares rule, which keeps every
- *     rotor's authority for the attitude loop. This comes before the lateral force on purpose: an allocation
- *     that moved s to win lateral force (raising the fans towards full speed, where a narrow rate window
- *     allows more sideways thrust) left the fans no margin for torque, and the Fig. 3 step diverged in closed
- *     loop (docs/controllers.md "M2");
+ *     rotor's authority for the attitude loop; except that when the whole lateral demand fits only at another
+ *     s (a feasible demand), s moves as little as that needs (OC_TILT_SEARCH_STEPS golden-section steps to
+ *     where it fits best, then as many bisection steps back towards M1's s, keeping the side where it fits:
+ *     the demand is then met exactly). When it fits at no s, s stays: an allocation that moved s to win
+ *     lateral force anyway (raising the fans towards full speed, where a narrow rate window allows more
+ *     sideways thrust) left the fans no margin for torque, and the Fig. 3 step diverged in closed loop
+ *     (docs/controllers.md "M2");
  *  3. the lateral force: y = lam P_L f + t n_L (P_L = pinv(L); n_L spans L's null space: the fans' equal
  *     inward squeeze), lam the value nearest 1 for which some t keeps every fan within its limits, t the one
  *     nearest 0 (least squeeze, fans nearest vertical); both closed form (Fourier-Motzkin over the fans'
@@ -30,16 +33,18 @@
  *     OC_SAT_LATERAL when lam < 1), which the position loop gives to the tilt.
  * Then Omega_i = Omega_max sqrt(hypot(x_i, y_i)), a_i = atan2(x_i, y_i); the commanded direction is kept for
  * the next call's rate window.
- * Cost: bounded, no iteration: M1's, plus the windows (no trigonometry: angle addition on the kept direction),
- * the lateral stage (at most 6 divisions, and a square root per fan whose speed limit cuts its wedge) and an
- * atan2 and two square roots per fan.
+ * Cost: bounded, no open-ended iteration: M1's, plus the windows (no trigonometry: angle addition on the kept
+ * direction), the lateral stage (at most 6 divisions, and a square root per fan whose speed limit cuts its wedge) and
+ * an atan2 and two square roots per fan; a feasible demand that needs step 2's exception adds at most 2
+ * (OC_TILT_SEARCH_STEPS + 1) evaluations of the lateral fit (multiplications, and the rare square roots).
  */
 #ifndef OC_TILT_ALLOCATION_H
 #define OC_TILT_ALLOCATION_H
 
 #include "oc_allocation.h"
 
-#define OC_SAT_LATERAL 8 /* the lateral force was scaled down (oc_tilt_result.lateral_scale < 1) */
+#define OC_SAT_LATERAL 8        /* the lateral force was scaled down (oc_tilt_result.lateral_scale < 1) */
+#define OC_TILT_SEARCH_STEPS 12 /* steps of each of the two searches of step 2 */
 
 typedef struct {
     /* Full effectiveness: body (f, tau) per (Omega1^2, Omega2^2, x3, y3, x4, y4, x5, y5) with x = Omega^2 sin a,

@@ -126,6 +126,7 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
         oc_tilt_state_set(&st->fc.tilt, a);
         st->flight.fc.tilt = st->fc.tilt;
         for (i = 0; i < 3; ++i) st->flight.fc.fan_angle_rad[i] = st->fc.fan_angle_rad[i];
+        oc_servo_commands(&fp->motor, st->flight.fc.fan_angle_rad, st->flight.servo_us);
     }
     oc_imu_reset(vp, &st->imu);
     {
@@ -345,7 +346,7 @@ static void attitude_tick(oc_block *b, int l, double t, const double xl[OC_NX_PL
         measure_attitude(xl, cfg, &st->rng, fp->fc.mode, &st->meas);
         oc_fc_attitude_update(&fp->fc, &b->fcache[l]->fc, &st->meas, &st->fc);
         oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
-        oc_servo_commands(&fp->motor, st->fc.fan_angle_rad, st->servo_us);
+        if (fp->fc.mode == OC_MODE_M2) oc_servo_commands(&fp->motor, st->fc.fan_angle_rad, st->servo_us);
     }
     if (cfg->actuators == OC_ACTUATORS_ESC) {
         oc_esc_speeds(b->vp[l], st->pwm_us, st->battery_v, st->cmd.rotor_speed_rad_s);
