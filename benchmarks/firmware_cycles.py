@@ -14,11 +14,13 @@
    Cortex-M4F: runs its replay image in qemu-system-arm (mps2-an386) with one instruction per block and counts
    the executed instructions between its markers (QEMU counts instructions, not cycles), checked on a loop
    of known length.
-4. Prints a table, or with --json one object:
+4. Does all of this for the paper's fixed fans (M1) and for the tilting fans (M2: the servos' pulses compared
+   too), and prints a table, or with --json one object:
    {"atmega2560": {"cycles_min", "cycles_max", "flash_bytes", "ram_bytes", ...},
-    "cortex_m4f": {"instructions_min", "instructions_max", "flash_bytes", "ram_bytes", ...}}.
-   Exits 1 if the chain check fails, the AVR's commands differ from the simulator's by more than 1 us, or
-   the slowest unsaturated step no longer fits the generated attitude-loop period (BOUND below).
+    "cortex_m4f": {"instructions_min", "instructions_max", "flash_bytes", "ram_bytes", ...},
+    "atmega2560_m2": {...}, "cortex_m4f_m2": {...}, "host_build", "host_build_m2", "bound", "bound_m2"}.
+   Exits 1 if the chain check fails, the AVR's or the host build's commands differ from the simulator's, or
+   M1's slowest unsaturated step no longer fits the generated attitude-loop period (M2's is reported).
 """
 
 from __future__ import annotations
@@ -41,12 +43,12 @@ M4F_CALIBRATION_INSTRUCTIONS = 2001  # MOV + 1000 x (SUBS, BNE) (firmware/bench/
 PWM_TOLERANCE_US = 1
 
 
-def record(ticks: int, gen: Path) -> dict:
+def record(ticks: int, gen: Path, mode: str) -> dict:
     from omnicopter import load_scenario, simulate
     from omnicopter.export import flight_params_header, recorded_flight_header
 
     sc = load_scenario("point-to-point").replace(sensors={"attitude": "imu"}, actuators={"model": "esc"})
-    res = simulate("stevens2012", sc, "pd", seed=1, record_ticks=ticks)
+    res = simulate("stevens2012", sc, "pd", seed=1, record_ticks=ticks, mode=mode)
     gen.mkdir(parents=True, exist_ok=True)
     cmd = "python benchmarks/firmware_cycles.py"
     (gen / "oc_params_generated.h").write_text(flight_params_header(res.controller, cmd))
@@ -54,7 +56,9 @@ def record(ticks: int, gen: Path) -> dict:
     rec = res.flight_record
     n = res.flight_record_count
     return {
-        "pwm": np.array([[rec[i].out.pwm_us[k] for k in range(5)] for i in range(n)]),
+        "pwm": np.array(
+            [[*(rec[i].out.pwm_us[k] for k in range(5)), *(rec[i].out.servo_us[k] for k in range(3))] for i in range(n)]
+        ),
         "saturated": np.array([rec[i].out.saturation != 0 for i in range(n)]),
         "attitude_hz": res.controller.attitude_hz,
     }
@@ -88,7 +92,7 @@ def run_avr(build: Path) -> dict:
     line = [l for l in out.stdout.splitlines() if l.startswith("{")][-1]
     d = json.loads(line)
     raw = bytes.fromhex(d["uart_hex"])
-    d["pwm"] = np.frombuffer(raw, dtype="<u2").reshape(-1, 5)
+    d["pwm"] = np.frombuffer(raw, dtype="<u2").reshape(-1, 8)  # five ESC pulses, three servo pulses
     return d
 
 
@@ -133,19 +137,10 @@ def run_m4f(build: Path) -> dict:
     return {"raw_steps": counts, "raw_calibration": calib}
 
 
-def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--json", action="store_true", help="print one JSON object")
-    ap.add_argument("--ticks", type=int, default=250, help="recorded attitude ticks to replay (default: %(default)s)")
-    ap.add_argument("--build", default=str(ROOT / "build" / "firmware"), help="build folder")
-    args = ap.parse_args()
-    for tool in ("avr-gcc", "arm-none-eabi-gcc", "qemu-system-arm", "pkg-config"):
-        if not shutil.which(tool):
-            print(f"firmware_cycles: {tool} not found; install the toolchains (README, 'Firmware')", file=sys.stderr)
-            return 2
-    build_dir = Path(args.build)
+def measure(build_dir: Path, ticks: int, mode: str) -> tuple[dict, list[str]]:
+    """Record, build and replay one mode's flight code; its result objects and failed checks."""
     gen = build_dir / "gen"
-    rec = record(args.ticks, gen)
+    rec = record(ticks, gen, mode)
     build(build_dir, gen)
 
     avr = run_avr(build_dir)
@@ -200,32 +195,60 @@ def main() -> int:
         failures.append(f"AVR commands differ from the simulator's by {pwm_diff} us over {n} ticks")
     if host_diff != 0:
         failures.append(f"host build of core/fc differs from the simulator's by {host_diff} us")
-    if unsat.size and unsat.max() > period_cycles:
+    fits = bool(unsat.size == 0 or unsat.max() <= period_cycles)
+    result["bound"]["unsaturated_fit"] = fits
+    # M1's bound is enforced (CI fails); M2's is measured and reported (docs/firmware.md: not met yet)
+    if mode == "m1" and not fits:
         failures.append(
             f"slowest unsaturated AVR step {unsat.max()} cycles exceeds the {rec['attitude_hz']:g} Hz period "
             f"({period_cycles:.0f})"
         )
+    return result, failures
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--json", action="store_true", help="print one JSON object")
+    ap.add_argument("--ticks", type=int, default=250, help="recorded attitude ticks to replay (default: %(default)s)")
+    ap.add_argument("--build", default=str(ROOT / "build" / "firmware"), help="build folder")
+    args = ap.parse_args()
+    for tool in ("avr-gcc", "arm-none-eabi-gcc", "qemu-system-arm", "pkg-config"):
+        if not shutil.which(tool):
+            print(f"firmware_cycles: {tool} not found; install the toolchains (README, 'Firmware')", file=sys.stderr)
+            return 2
+    result, failures = {}, []
+    for mode, suffix in (("m1", ""), ("m2", "_m2")):
+        part, fails = measure(Path(args.build + ("" if mode == "m1" else "-m2")), args.ticks, mode)
+        result.update({f"{k}{suffix}": v for k, v in part.items()})
+        failures += [f"{mode}: {f}" for f in fails]
     result["failures"] = failures
     if args.json:
         print(json.dumps(result))
     else:
-        a, m = result["atmega2560"], result["cortex_m4f"]
-        print(f"{'target':<12}{'min':>10}{'median':>10}{'max':>10}{'flash B':>10}{'RAM B':>8}  notes")
-        print(
-            f"{'ATmega2560':<12}{a['cycles_min']:>10}{a['cycles_median']:>10.0f}{a['cycles_max']:>10}"
-            f"{a['flash_bytes']:>10}{a['ram_bytes']:>8}  cycles @ 16 MHz: max {a['us_max']:.0f} us, loop <= "
-            f"{a['loop_rate_max_hz']:.0f} Hz (unsaturated: {a['loop_rate_max_unsaturated_hz']:.0f} Hz)"
-        )
-        print(
-            f"{'Cortex-M4F':<12}{m['instructions_min']:>10}{m['instructions_median']:>10.0f}{m['instructions_max']:>10}"
-            f"{m['flash_bytes']:>10}{m['ram_bytes']:>8}  instructions (QEMU)"
-        )
-        print(
-            f"chain: AVR loop {a['calibration_cycles']} cycles (4001 expected), marker overhead "
-            f"{a['marker_overhead_cycles']}; M4F loop {m['calibration_instructions']} instructions (2001); "
-            f"AVR vs simulator commands: max {a['pwm_max_difference_us']} us over {a['ticks']} ticks; host build vs "
-            f"simulator: max {result['host_build']['pwm_max_difference_us']} us"
-        )
+        print(f"{'target':<15}{'min':>10}{'median':>10}{'max':>10}{'flash B':>10}{'RAM B':>8}  notes")
+        for suffix, label in (("", "M1"), ("_m2", "M2")):
+            a, m = result["atmega2560" + suffix], result["cortex_m4f" + suffix]
+            host = result["host_build" + suffix]
+            print(
+                f"{'ATmega2560 ' + label:<15}{a['cycles_min']:>10}{a['cycles_median']:>10.0f}{a['cycles_max']:>10}"
+                f"{a['flash_bytes']:>10}{a['ram_bytes']:>8}  cycles @ 16 MHz: max {a['us_max']:.0f} us, loop <= "
+                f"{a['loop_rate_max_hz']:.0f} Hz (unsaturated: {a['loop_rate_max_unsaturated_hz']:.0f} Hz)"
+            )
+            print(
+                f"{'Cortex-M4F ' + label:<15}{m['instructions_min']:>10}{m['instructions_median']:>10.0f}"
+                f"{m['instructions_max']:>10}{m['flash_bytes']:>10}{m['ram_bytes']:>8}  instructions (QEMU)"
+            )
+            print(
+                f"  {label} chain: AVR loop {a['calibration_cycles']} cycles (4001 expected), marker overhead "
+                f"{a['marker_overhead_cycles']}; M4F loop {m['calibration_instructions']} instructions (2001); "
+                f"AVR vs simulator commands (ESCs and servos): max {a['pwm_max_difference_us']} us over "
+                f"{a['ticks']} ticks; host build vs simulator: max {host['pwm_max_difference_us']} us"
+            )
+        if not result["bound_m2"]["unsaturated_fit"]:
+            print(
+                f"NOTE: M2's slowest unsaturated AVR step ({result['atmega2560_m2']['cycles_max_unsaturated']} "
+                f"cycles) exceeds the {result['bound_m2']['period_cycles']:.0f}-cycle period (reported, not enforced)"
+            )
         for f in failures:
             print("FAIL:", f)
     return 1 if failures else 0

@@ -1,7 +1,7 @@
 /*
  * Board layer of the ArduPilotMega 2.x (ATmega2560 at 16 MHz): everything that touches hardware, kept
  * apart from the flight code (core/fc), which it only calls. The main loop (main.c) is:
- *   board_wait_tick -> board_read_sensors -> oc_flight_step -> board_write_pwm.
+ *   board_wait_tick -> board_read_sensors -> oc_flight_step -> board_write_pwm, board_write_servos.
  */
 #ifndef OC_BOARD_H
 #define OC_BOARD_H
@@ -17,5 +17,7 @@ uint8_t board_wait_tick(void);
 void board_read_sensors(oc_flight_sensors *s);
 /* Pulse widths of the five ESC outputs, microseconds. */
 void board_write_pwm(const uint16_t pwm_us[5]);
+/* Pulse widths of the three fan tilt servos, microseconds (M1: the fixed angle; M2: the commanded tilt). */
+void board_write_servos(const uint16_t servo_us[3]);
 
 #endif

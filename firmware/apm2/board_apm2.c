@@ -1,6 +1,7 @@
 /*
  * ArduPilotMega 2.x hardware. Pins (APM 2.5 schematic): MPU-6000 chip select PB0 on SPI (PB1 SCK, PB2 MOSI,
  * PB3 MISO); ESC outputs 1-2 on Timer1 OC1A/OC1B (PB5, PB6), 3-5 on Timer4 OC4A/OC4B/OC4C (PH3, PH4, PH5);
+ * the three fan tilt servos on outputs 6-8, Timer3 OC3A/OC3B/OC3C (PE3, PE4, PE5), at the standard 50 Hz;
  * battery voltage on ADC1 through the power module's divider. The MPU-6000 lies flat with its x axis
  * forward, so its frame is (forward, left, up): body = (x, -y, -z). Another mounting changes AXIS_SIGN only.
  */
@@ -26,6 +27,8 @@
 /* PWM timers: clk/8 = 0.5 us per count, 400 Hz frame. */
 #define PWM_COUNTS_PER_US 2
 #define PWM_FRAME_COUNTS 5000
+/* Servo timer: the same counts, 50 Hz frame (20 ms), as standard hobby servos expect. */
+#define SERVO_FRAME_COUNTS 40000
 
 /* Chip axes -> body axes (x forward, y right, z down). */
 static const int8_t AXIS_SIGN[3] = {1, -1, -1};
@@ -64,6 +67,10 @@ static void pwm_init(void)
     TCCR4A = (1 << COM4A1) | (1 << COM4B1) | (1 << COM4C1) | (1 << WGM41);
     TCCR4B = (1 << WGM43) | (1 << WGM42) | (1 << CS41);
     ICR4 = PWM_FRAME_COUNTS - 1;
+    DDRE |= (1 << PE3) | (1 << PE4) | (1 << PE5);
+    TCCR3A = (1 << COM3A1) | (1 << COM3B1) | (1 << COM3C1) | (1 << WGM31);
+    TCCR3B = (1 << WGM33) | (1 << WGM32) | (1 << CS31);
+    ICR3 = SERVO_FRAME_COUNTS - 1;
 }
 
 void board_init(uint16_t rate_hz)
@@ -138,4 +145,11 @@ void board_write_pwm(const uint16_t pwm_us[5])
     OCR4A = pwm_us[2] * PWM_COUNTS_PER_US;
     OCR4B = pwm_us[3] * PWM_COUNTS_PER_US;
     OCR4C = pwm_us[4] * PWM_COUNTS_PER_US;
+}
+
+void board_write_servos(const uint16_t servo_us[3])
+{
+    OCR3A = servo_us[0] * PWM_COUNTS_PER_US;
+    OCR3B = servo_us[1] * PWM_COUNTS_PER_US;
+    OCR3C = servo_us[2] * PWM_COUNTS_PER_US;
 }

@@ -1,5 +1,6 @@
 /*
- * Flight firmware for the ArduPilotMega 2.x: the paper's prototype, fixed fans. A fixed-rate loop at the
+ * Flight firmware for the ArduPilotMega 2.x: the paper's prototype, fixed fans (M1) or, with an M2 parameter
+ * block (omnicopter export-gains --mode m2), tilting fans driven by three servos. A fixed-rate loop at the
  * generated attitude rate runs the flight code's whole step on the board's sensors. Position: the
  * prototype has none on board ("manual remote control of the lift propellers and robot position"), so the
  * reference follows the measured state (zero position error) and the loop stabilises attitude and holds
@@ -25,7 +26,7 @@ int main(void)
         for (;;) {
         } /* invalid parameter block: never arm */
     }
-    oc_flight_reset(&OC_FLIGHT_PARAMS, &state);
+    oc_flight_reset(p, &state);
     for (k = 0; k < 3; ++k) {
         sensors.p_N[k] = sensors.v_N[k] = 0.0f;
         ref.p_N[k] = ref.v_N[k] = ref.a_N[k] = 0.0f;
@@ -37,5 +38,6 @@ int main(void)
         board_read_sensors(&sensors);
         oc_flight_step(p, &cache, &state, &sensors, &ref, &out);
         board_write_pwm(out.pwm_us);
+        board_write_servos(out.servo_us);
     }
 }

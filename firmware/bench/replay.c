@@ -26,7 +26,7 @@ int main(void)
         OC_MARK_START();
         oc_flight_step(&OC_FLIGHT_PARAMS, &cache, &state, &in.sensors, &in.ref, &out);
         OC_MARK_STOP();
-        target_emit(out.pwm_us);
+        target_emit(out.pwm_us, out.servo_us);
     }
     target_exit(0);
     return 0;

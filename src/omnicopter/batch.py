@@ -227,6 +227,7 @@ def simulate_batch(
     progress: bool = False,
     log_runs: int | None = None,
     chunk: int | None = None,
+    mode: str | None = None,
 ) -> BatchResult:
     """Fly ``n`` runs of ``scenario``.
 
@@ -247,6 +248,8 @@ def simulate_batch(
         With ``log_every``: keep the time series of the first ``log_runs`` runs only (default: all).
     threads : int, optional
         Threads (default: all cores).
+    mode : {"m1", "m2"}, optional
+        Fixed or tilting fans (default: the scenario's ``controller.mode``).
     """
     v = load_vehicle(vehicle)
     sc = load_scenario(scenario)
@@ -270,7 +273,7 @@ def simulate_batch(
     rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([int(seed), 1])))
     drawn = (perturb or Perturbation()).draw(n, rng)
 
-    fc = sc.flight_controller(v, controller)
+    fc = sc.flight_controller(v, controller, mode=mode)
     cfg, keep = run_config(sc, 0, noise, disturbance)
     x0 = initial_state(v, sc)
 

@@ -72,11 +72,13 @@ def _cmd_run(args) -> int:
     vehicle = load_vehicle(args.vehicle)
     scenario = load_scenario(args.scenario)
     law = args.controller or scenario.controller_law
-    out = Path(args.out) if args.out else Path("results") / f"{scenario.name}-{law}"
+    mode = args.mode or scenario.mode
+    out = Path(args.out) if args.out else Path("results") / f"{scenario.name}-{law}-{mode}"
     result = simulate(
         vehicle,
         scenario,
         law,
+        mode=mode,
         seed=args.seed,
         noise=False if args.no_noise else None,
         disturbance=False if args.no_disturbance else None,
@@ -91,7 +93,7 @@ def _cmd_run(args) -> int:
     m = result.metrics
     _say(
         args,
-        f"{scenario.name} with {law}: final error {m['final_error_m']:.3f} m, RMS tracking error "
+        f"{scenario.name} with {law} ({mode}): final error {m['final_error_m']:.3f} m, RMS tracking error "
         f"{m['rms_tracking_error_m']:.3f} m, saturated {m['saturation_time_s']:.2f} s",
     )
     _say(args, f"wrote {', '.join(str(p) for p in paths)}")
@@ -120,10 +122,12 @@ def _cmd_montecarlo(args) -> int:
     else:
         perturb = None
     law = args.controller or scenario.controller_law
-    out = Path(args.out) if args.out else Path("results") / f"montecarlo-{scenario.name}-{law}"
+    mode = args.mode or scenario.mode
+    out = Path(args.out) if args.out else Path("results") / f"montecarlo-{scenario.name}-{law}-{mode}"
     res = simulate_batch(
         vehicle,
         scenario,
+        mode=mode,
         n=args.n,
         seed=args.seed,
         perturb=perturb,
@@ -205,8 +209,10 @@ def _cmd_export_gains(args) -> int:
 
     vehicle = load_vehicle(args.vehicle)
     scenario = load_scenario(args.scenario)
-    fc = scenario.flight_controller(vehicle, args.controller)
-    command = f"omnicopter export-gains --vehicle {args.vehicle} --scenario {args.scenario} --controller {fc.law}"
+    fc = scenario.flight_controller(vehicle, args.controller, mode=args.mode)
+    command = f"omnicopter export-gains --vehicle {args.vehicle} --scenario {args.scenario} --controller {fc.law}" + (
+        f" --mode {fc.mode}" if fc.mode != "m1" else ""
+    )
     text = flight_params_header(fc, command)
     if args.out:
         out = Path(args.out)
@@ -232,8 +238,15 @@ def _cmd_reproduce(args) -> int:
 
 def _flight_options(s) -> None:
     """What run and montecarlo both let the command line change in a scenario."""
+    from .laws import MODES
     from .scenario import SCENARIO_SCHEMA
 
+    s.add_argument(
+        "--mode",
+        choices=MODES,
+        help="m1: fixed fans, the vehicle tilts to move (the paper); m2: tilting fans push sideways at the held "
+        "attitude (default: the scenario's)",
+    )
     s.add_argument("--no-noise", action="store_true", help="switch the measurement noise off")
     s.add_argument("--no-disturbance", action="store_true", help="switch the periodic disturbances off")
     s.add_argument(
@@ -257,7 +270,7 @@ def _output_options(s) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     from . import __version__
-    from .laws import LAWS
+    from .laws import LAWS, MODES
 
     p = _Parser(prog="omnicopter", description="Model, control and simulate the Omnicopter MAV (DETC2012-70486).")
     p.add_argument("--version", action="version", version=f"omnicopter {__version__}")
@@ -356,6 +369,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="scenario whose rates, estimator and gain overrides to use (default: %(default)s)",
     )
     s.add_argument("--controller", choices=LAWS, help="attitude law (default: the scenario's)")
+    s.add_argument("--mode", choices=MODES, help="m1 or m2 (default: the scenario's)")
     s.add_argument("--out", help="output file (default: standard output)")
     s.set_defaults(func=_cmd_export_gains)
 

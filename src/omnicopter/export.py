@@ -129,10 +129,13 @@ def recorded_flight_header(record, count: int, command: str) -> str:
     lines += [
         "};",
         "",
-        "/* Pulse widths the simulator's (host) build of the flight code commanded, tick by tick. */",
-        "static const uint16_t OC_REC_PWM_US[OC_REC_N][5] OC_REC_STORAGE = {",
+        "/* Pulse widths the simulator's (host) build of the flight code commanded, tick by tick: five ESCs, then",
+        " * three tilt servos. */",
+        "static const uint16_t OC_REC_PWM_US[OC_REC_N][8] OC_REC_STORAGE = {",
     ]
     for i in range(count):
-        lines.append("    {" + ", ".join(str(int(record[i].out.pwm_us[k])) for k in range(5)) + "},")
+        out = record[i].out
+        values = [int(out.pwm_us[k]) for k in range(5)] + [int(out.servo_us[k]) for k in range(3)]
+        lines.append("    {" + ", ".join(map(str, values)) + "},")
     lines += ["};", "", "#endif", ""]
     return "\n".join(lines)

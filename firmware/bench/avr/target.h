@@ -49,12 +49,17 @@ static void target_calibrate(void)
 
 #define target_read_input(dst, i) memcpy_P((dst), &OC_REC_INPUTS[(i)], sizeof(OC_REC_INPUTS[0]))
 
-static void target_emit(const uint16_t pwm_us[5])
+/* The tick's commands: five ESC pulses, then three servo pulses, little-endian. */
+static void target_emit(const uint16_t pwm_us[5], const uint16_t servo_us[3])
 {
     uint8_t k;
     for (k = 0; k < 5; ++k) {
         uart_byte((uint8_t)(pwm_us[k] & 0xFF));
         uart_byte((uint8_t)(pwm_us[k] >> 8));
+    }
+    for (k = 0; k < 3; ++k) {
+        uart_byte((uint8_t)(servo_us[k] & 0xFF));
+        uart_byte((uint8_t)(servo_us[k] >> 8));
     }
 }
 

@@ -24,9 +24,10 @@ static void target_calibrate(void)
 
 #define target_read_input(dst, i) memcpy((dst), &OC_REC_INPUTS[(i)], sizeof(OC_REC_INPUTS[0]))
 
-static void target_emit(const uint16_t pwm_us[5])
+static void target_emit(const uint16_t pwm_us[5], const uint16_t servo_us[3])
 {
-    printf("%u %u %u %u %u\n", pwm_us[0], pwm_us[1], pwm_us[2], pwm_us[3], pwm_us[4]);
+    printf("%u %u %u %u %u %u %u %u\n", pwm_us[0], pwm_us[1], pwm_us[2], pwm_us[3], pwm_us[4], servo_us[0], servo_us[1],
+           servo_us[2]);
 }
 
 static void target_exit(int code)

@@ -34,12 +34,13 @@ static void target_calibrate(void)
 
 #define target_read_input(dst, i) memcpy((dst), &OC_REC_INPUTS[(i)], sizeof(OC_REC_INPUTS[0]))
 
-static volatile uint16_t oc_sink[5];
+static volatile uint16_t oc_sink[8];
 
-static void target_emit(const uint16_t pwm_us[5])
+static void target_emit(const uint16_t pwm_us[5], const uint16_t servo_us[3])
 {
     int k;
     for (k = 0; k < 5; ++k) oc_sink[k] = pwm_us[k];
+    for (k = 0; k < 3; ++k) oc_sink[5 + k] = servo_us[k];
 }
 
 static void target_exit(int code)
