@@ -95,3 +95,15 @@ def test_step_fits_the_attitude_loop_on_the_atmega2560(firmware):
     assert a["flash_bytes"] < 256 * 1024 and a["ram_bytes"] < 8 * 1024
     m = firmware[0]["cortex_m4f"]
     assert 0 < m["instructions_min"] <= m["instructions_max"] and m["flash_bytes"] > 0
+
+
+def test_m2_flight_code_on_the_chips_commands_what_the_simulator_commanded(firmware):
+    """M2: the same replay of a recorded flight (tilting fans), ESC and servo pulses alike, and the same keys."""
+    result = firmware[0]
+    for target in ("atmega2560", "cortex_m4f", "host_build"):
+        assert set(result[target + "_m2"]) == set(result[target]), target
+    a = result["atmega2560_m2"]
+    assert a["ticks"] == 250 and a["pwm_max_difference_us"] == 0
+    assert result["host_build_m2"]["ticks"] == 250 and result["host_build_m2"]["pwm_max_difference_us"] == 0
+    assert 0 < a["cycles_min"] <= a["cycles_median"] <= a["cycles_max"]
+    assert a["flash_bytes"] < 256 * 1024 and a["ram_bytes"] < 8 * 1024

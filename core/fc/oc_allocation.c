@@ -411,3 +411,10 @@ void oc_alloc_achieved(const oc_alloc_params *p, const oc_real rotor_speed_rad_s
         U[i] = u;
     }
 }
+
+void oc_alloc_solve_many(const oc_alloc_params *p, const oc_alloc_cache *c, long n, const oc_real (*U)[4],
+                         oc_alloc_result *out)
+{
+    long k;
+    for (k = 0; k < n; ++k) oc_alloc_solve(p, c, U[k], out + k);
+}

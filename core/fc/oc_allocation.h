@@ -98,6 +98,9 @@ int oc_alloc_s_interval(const oc_alloc_cache *c, const oc_real w[5], oc_real *s_
 /* A copy of c with the normalised upper limits hi (each <= 1): a fan whose tilt window keeps it off vertical
  * can give at most sin(angle) of its thrust upwards. */
 void oc_alloc_cache_with_upper(const oc_alloc_cache *c, const oc_real hi[5], oc_alloc_cache *out);
+/* n allocations (benchmarks: one call into C for many). */
+void oc_alloc_solve_many(const oc_alloc_params *p, const oc_alloc_cache *c, long n, const oc_real (*U)[4],
+                         oc_alloc_result *out);
 /* U = E Omega^2 of given speeds: what an allocation achieved (reporting; the flight step does not need it). */
 void oc_alloc_achieved(const oc_alloc_params *p, const oc_real rotor_speed_rad_s[5], oc_real U[4]);
 

@@ -419,3 +419,14 @@ void oc_tilt_achieved(const oc_tilt_params *p, const oc_real rotor_speed_rad_s[5
         wrench_B[r] = acc;
     }
 }
+
+void oc_tilt_solve_many(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp,
+                        const oc_alloc_cache *vc, const oc_tilt_state *start, long n, const oc_real (*wrench_B)[6],
+                        oc_tilt_result *out)
+{
+    long k;
+    for (k = 0; k < n; ++k) {
+        oc_tilt_state st = *start;
+        oc_tilt_solve_wrench(p, c, vp, vc, &st, wrench_B[k], out + k);
+    }
+}

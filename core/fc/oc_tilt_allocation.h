@@ -89,6 +89,10 @@ void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_all
 /* The same for a body wrench (fx, fy, fz, tau_x, tau_y, tau_z). */
 void oc_tilt_solve_wrench(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp,
                           const oc_alloc_cache *vc, oc_tilt_state *st, const oc_real wrench_B[6], oc_tilt_result *out);
+/* n allocations, each from the state *start (benchmarks: one call into C for many). */
+void oc_tilt_solve_many(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp,
+                        const oc_alloc_cache *vc, const oc_tilt_state *start, long n, const oc_real (*wrench_B)[6],
+                        oc_tilt_result *out);
 /* The body wrench (f, tau) of rotor speeds and fan angles (reporting; the flight step does not need it). */
 void oc_tilt_achieved(const oc_tilt_params *p, const oc_real rotor_speed_rad_s[5], const oc_real fan_angle_rad[3],
                       oc_real wrench_B[6]);

@@ -83,7 +83,7 @@ static void log_row(double *row, double t, const double x[OC_NX_PLANT], const do
 static void sample(oc_run_state *st, const oc_run_config *cfg, double t, const double x[OC_NX_PLANT], double *row)
 {
     const double *ref = cfg->reference + OC_REF_NCOL * st->ref_row;
-    oc_metrics_sample(&st->metrics, x + OC_X_POS, ref, x + OC_X_QUAT, st->fc.U);
+    oc_metrics_sample(&st->metrics, x + OC_X_POS, ref, x + OC_X_QUAT, st->fc.U, st->battery_v * st->battery_a);
     if (row) {
         double e[3];
         oc_euler_from_quat(x + OC_X_QUAT, e);

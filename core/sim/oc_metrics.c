@@ -33,11 +33,13 @@ void oc_metrics_begin(oc_metrics_acc *m, const double *reference, long n_ref, co
     m->peak_roll_cos = 1.0;
     m->peak_roll_sin = m->peak_pitch_sin = 0.0;
     m->sum_U1 = m->sum_U2sq = m->sum_U3sq = m->sum_U4sq = 0.0;
+    m->sum_power_w = 0.0;
 }
 
 void oc_metrics_sample(oc_metrics_acc *m, const double p_N[3], const double ref_N[3], const double q[4],
-                       const float U[4])
+                       const float U[4], double power_w)
 {
+    m->sum_power_w += power_w;
     double e2 = 0.0, d2 = 0.0, along = 0.0, err;
     int k;
     for (k = 0; k < 3; ++k) {
@@ -95,6 +97,7 @@ void oc_metrics_finish(const oc_metrics_acc *m, double saturated_fraction, doubl
     out->rms_U2_n = sqrt(m->sum_U2sq / n);
     out->rms_U3_n = sqrt(m->sum_U3sq / n);
     out->rms_U4_nm = sqrt(m->sum_U4sq / n);
+    out->mean_power_w = m->sum_power_w / n;
     out->saturation_time_s = saturated_fraction * duration_s;
     if (m->fixed_final) {
         if (m->last_outside < 0) out->settling_time_s = 0.0;

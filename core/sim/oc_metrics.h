@@ -23,6 +23,7 @@ typedef struct {
     double peak_roll_cos, peak_roll_sin; /* direction of the peak roll: a new peak is tested without atan2 */
     double peak_pitch_sin;
     double sum_U1, sum_U2sq, sum_U3sq, sum_U4sq;
+    double sum_power_w;
 } oc_metrics_acc;
 
 typedef struct {
@@ -39,6 +40,7 @@ typedef struct {
     double settling_time_s;   /* NaN: not settled by the end, or the reference does not end fixed */
     double overshoot_percent; /* NaN when the reference does not end fixed */
     double settling_band_m;   /* NaN when the reference does not end fixed */
+    double mean_power_w;      /* electrical power drawn from the battery (terminal voltage x current) */
     long samples;
     long steps_done;
     int diverged;
@@ -47,9 +49,10 @@ typedef struct {
 /* reference: n_ref rows of 10 (p, v, a, yaw); start_N: the initial position. */
 void oc_metrics_begin(oc_metrics_acc *m, const double *reference, long n_ref, const double start_N[3],
                       double sample_dt_s);
-/* q: the attitude quaternion (w, x, y, z); roll and pitch are as oc_euler_from_quat gives them. */
+/* q: the attitude quaternion (w, x, y, z); roll and pitch are as oc_euler_from_quat gives them; power_w: the
+ * battery's electrical power. */
 void oc_metrics_sample(oc_metrics_acc *m, const double p_N[3], const double ref_N[3], const double q[4],
-                       const float U[4]);
+                       const float U[4], double power_w);
 void oc_metrics_finish(const oc_metrics_acc *m, double saturated_fraction, double duration_s, long steps_done,
                        int diverged, oc_run_metrics *out);
 

@@ -110,6 +110,44 @@ def controls(result: SimResult, title: str = "Control inputs") -> Figure:
     return fig
 
 
+def actuators(result: SimResult, title: str = "Actuators") -> Figure:
+    """Fan angles (commanded and reached), the five rotor speeds and the share of the lateral demand the fans
+    gave (M2)."""
+    fig, axes = _subplots(3, figsize=(8, 7))
+    t, d = result.t, result.data
+    for k, name in enumerate(("alpha", "beta", "gamma")):
+        axes[0].plot(t, np.degrees(d[name]), _STYLES[0], color=f"C{k}", lw=1.0, label=f"fan {k + 3}")
+        axes[0].plot(t, np.degrees(d[name + "_cmd"]), ":", color=f"C{k}", lw=0.8)
+    axes[0].set_ylabel("fan angle [deg]\n(dotted: commanded)")
+    axes[0].legend(loc="best", fontsize=7, ncol=3)
+    for i in range(5):
+        axes[1].plot(t, d[f"omega{i + 1}"], lw=0.8, label=f"Ω{i + 1}")
+    axes[1].set_ylabel("rotor speed [rad/s]")
+    axes[1].legend(loc="best", fontsize=7, ncol=5)
+    axes[2].plot(t, d["lateral_scale"], lw=0.8)
+    axes[2].set_ylabel("lateral share given")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("t [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def power(results, title: str = "Electrical power") -> Figure:
+    """Battery power (terminal voltage times current) against time; several results are overlaid."""
+    fig, ax = _subplots(1, figsize=(8, 3.2))
+    for i, (label, r) in enumerate(_labelled(results)):
+        ax.plot(r.t, r.data["battery_v"] * r.data["battery_a"], _STYLES[i % 4], lw=1.0, label=label)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("power [W]")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
 def path3d(results, title: str = "3D path") -> Figure:
     """The flown path in 3D with the reference (height plotted up)."""
     fig = _figure((7, 6))
@@ -188,6 +226,8 @@ def save_all(figures: dict[str, Figure], out_dir, fmt: str = "png") -> list[Path
 
 
 __all__ = [
+    "actuators",
+    "power",
     "position",
     "attitude",
     "controls",

@@ -223,6 +223,7 @@ METRIC_NAMES = (
     "settling_time_s",
     "overshoot_percent",
     "settling_band_m",
+    "mean_power_w",
 )
 
 
