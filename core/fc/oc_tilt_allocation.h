@@ -57,18 +57,19 @@ typedef struct {
 } oc_tilt_params;
 
 typedef struct {
-    oc_real L[2][3];  /* (fx, fy) per normalised radial component y of each fan, N */
-    oc_real P[3][2];  /* pinv(L) */
-    oc_real n[3];     /* unit null vector of L */
-    oc_real inv_n[3]; /* 1 / n_i (0 where n_i is 0) */
-    oc_real cos_step, sin_step;
+    oc_real L[2][3];                            /* (fx, fy) per normalised radial component y of each fan, N */
+    oc_real P[3][2];                            /* pinv(L) */
+    oc_real n[3];                               /* unit null vector of L */
+    oc_real inv_n[3];                           /* 1 / n_i (0 where n_i is 0) */
+    oc_real cos_step, sin_step, step_rad;       /* the angle a servo may turn between two calls */
     oc_real cos_min, sin_min, cos_max, sin_max; /* of angle_min, angle_max */
 } oc_tilt_cache;
 
 /* The direction each fan was last commanded (the rate window's centre). */
 typedef struct {
-    oc_real cos_a[3], sin_a[3];
-    int limited; /* 1: the rate window applies; 0: the whole tilt range is open (no previous command) */
+    oc_real cos_a[3], sin_a[3]; /* of the exact direction (x, y) */
+    oc_real angle_rad[3];       /* the angles commanded (the rate limit applies to these) */
+    int limited;                /* 1: the rate window applies; 0: the whole tilt range is open (no previous command) */
 } oc_tilt_state;
 
 typedef struct {
