@@ -13,23 +13,6 @@
 #define X_COL(i) (2 + 2 * (i))
 #define Y_COL(i) (3 + 2 * (i))
 
-/*
- * atan2(x, y) for x >= 0 (a fan's vertical component): its tilt angle in [0, pi]. A polynomial instead of the
- * C library's atan2, on every target alike (2,900 cycles for avr-libc's atan2f against ~1,600 here): the
- * minimax approximation of Abramowitz & Stegun 4.4.49, |error| <= 1e-5 rad on |z| <= 1 (tested), far below
- * the servos' 1 us = 0.12 deg resolution.
- */
-static oc_real oc_tilt_angle(oc_real x, oc_real y)
-{
-    const oc_real ay = OC_FABS(y);
-    const int steep = x > ay;
-    const oc_real z = steep ? ay / x : (ay > OC_R(0.0) ? x / ay : OC_R(0.0)), z2 = z * z;
-    oc_real a = z * (OC_R(0.9998660) +
-                     z2 * (OC_R(-0.3302995) + z2 * (OC_R(0.1801410) + z2 * (OC_R(-0.0851330) + z2 * OC_R(0.0208351)))));
-    if (steep) a = OC_PI_R / OC_R(2.0) - a; /* atan(x / |y|) = pi/2 - atan(|y| / x) */
-    return y < OC_R(0.0) ? OC_PI_R - a : a;
-}
-
 static oc_real column_max(const oc_real E[6][8], int col)
 {
     oc_real m = OC_R(0.0);
@@ -466,6 +449,23 @@ void oc_tilt_solve_wrench(const oc_tilt_params *p, const oc_tilt_cache *c, const
 {
     const oc_real U[4] = {-wrench_B[2], wrench_B[3] / p->arm_roll_m, wrench_B[4] / p->arm_pitch_m, wrench_B[5]};
     oc_tilt_solve(p, c, vp, vc, st, U, wrench_B, out);
+}
+
+/*
+ * atan2(x, y) for x >= 0 (a fan's vertical component): its tilt angle in [0, pi]. A polynomial instead of the
+ * C library's atan2, on every target alike (2,900 cycles for avr-libc's atan2f against ~1,600 here): the
+ * minimax approximation of Abramowitz & Stegun 4.4.49, |error| <= 1e-5 rad on |z| <= 1 (1.2e-5 evaluated in float,
+ * core/tests/test_fc.c), far below the servos' 1 us = 0.12 deg resolution.
+ */
+oc_real oc_tilt_angle(oc_real x, oc_real y)
+{
+    const oc_real ay = OC_FABS(y);
+    const int steep = x > ay;
+    const oc_real z = steep ? ay / x : (ay > OC_R(0.0) ? x / ay : OC_R(0.0)), z2 = z * z;
+    oc_real a = z * (OC_R(0.9998660) +
+                     z2 * (OC_R(-0.3302995) + z2 * (OC_R(0.1801410) + z2 * (OC_R(-0.0851330) + z2 * OC_R(0.0208351)))));
+    if (steep) a = OC_PI_R / OC_R(2.0) - a; /* atan(x / |y|) = pi/2 - atan(|y| / x) */
+    return y < OC_R(0.0) ? OC_PI_R - a : a;
 }
 
 void oc_tilt_achieved(const oc_tilt_params *p, const oc_real rotor_speed_rad_s[5], const oc_real fan_angle_rad[3],

@@ -94,6 +94,9 @@ void oc_tilt_solve_wrench(const oc_tilt_params *p, const oc_tilt_cache *c, const
 void oc_tilt_solve_many(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp,
                         const oc_alloc_cache *vc, const oc_tilt_state *start, long n, const oc_real (*wrench_B)[6],
                         oc_tilt_result *out);
+/* A fan's tilt angle atan2(x, y) in [0, pi] for x >= 0, by a polynomial (|error| <= 1.2e-5 rad in float; see the .c).
+ */
+oc_real oc_tilt_angle(oc_real x, oc_real y);
 /* The body wrench (f, tau) of rotor speeds and fan angles (reporting; the flight step does not need it). */
 void oc_tilt_achieved(const oc_tilt_params *p, const oc_real rotor_speed_rad_s[5], const oc_real fan_angle_rad[3],
                       oc_real wrench_B[6]);

@@ -1,6 +1,7 @@
 /* Host unit tests of core/fc (float): allocation round trip on a hand-computed effectiveness, the estimator's
  * alignment and rest, motor commands. Built with sanitizers in CI. */
 #include "oc_flight.h"
+#include "oc_tilt_allocation.h"
 #include "oc_test.h"
 
 static void make_params(oc_flight_params *p)
@@ -118,8 +119,25 @@ static void test_overrun_integrates_missed_periods(const oc_flight_params *p, co
     OC_CHECK_NEAR(b.meas.euler_rad[0], a.meas.euler_rad[0], 1e-6);
 }
 
+/* The tilt angle's polynomial atan2 against the library's, on x >= 0 over every direction: within 1e-5 rad
+ * (Abramowitz & Stegun 4.4.49's bound) plus float evaluation: 1.2e-5. */
+static void test_tilt_angle_approximation(void)
+{
+    double worst = 0.0;
+    int k;
+    for (k = 0; k <= 20000; ++k) {
+        const double a = 3.14159265358979 * k / 20000.0;
+        const float x = (float)sin(a), y = (float)cos(a);
+        const double err = fabs((double)oc_tilt_angle(x, y) - atan2((double)x, (double)y));
+        if (err > worst) worst = err;
+    }
+    OC_CHECK_NEAR(worst, 0.0, 1.2e-5); /* measured: 1.17e-5 */
+    OC_CHECK_NEAR(oc_tilt_angle(0.0f, 0.0f), 0.0, 0.0);
+}
+
 int main(void)
 {
+    test_tilt_angle_approximation();
     oc_flight_params p;
     oc_flight_cache c;
     make_params(&p);
