@@ -9,6 +9,7 @@ not evidence. Every number is measured by the C core; nothing here computes the 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -31,7 +32,7 @@ def _peak_tilt(metrics: dict) -> float | np.ndarray:
     return np.maximum(metrics["peak_roll_deg"], metrics["peak_pitch_deg"])
 
 
-def _stats(x: np.ndarray) -> dict:
+def _stats(x) -> dict:
     x = np.asarray(x, dtype=float)
     finite = x[np.isfinite(x)]
     if finite.size == 0:
@@ -60,7 +61,7 @@ def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100) ->
             single = dict(r.metrics)
             single["peak_tilt_deg"] = float(_peak_tilt(r.metrics))
             b = simulate_batch(vehicle, case, n=seeds, seed=seed, mode=mode)
-            noisy = {
+            noisy: dict[str, Any] = {
                 name: _stats(_peak_tilt(b.metrics) if name == "peak_tilt_deg" else b.metrics[name])
                 for name in BATCH_METRICS
             }
