@@ -376,12 +376,15 @@ void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_all
     int i;
 
     windows(c, st, &w);
-    if (w.sin_top[0] < OC_R(1.0) || w.sin_top[1] < OC_R(1.0) || w.sin_top[2] < OC_R(1.0)) {
+    /* M1's solve; again with each fan's window top as its upper limit only if a fan went above it (a copy of the
+     * cache with those limits costs more than the solve, and in flight the fans stay well below their tops) */
+    oc_alloc_solve_normalised(vc, U, &sol);
+    if (sol.w_hat[2] > w.sin_top[0] || sol.w_hat[3] > w.sin_top[1] || sol.w_hat[4] > w.sin_top[2]) {
         const oc_real hi[5] = {OC_R(1.0), OC_R(1.0), w.sin_top[0], w.sin_top[1], w.sin_top[2]};
         oc_alloc_cache_with_upper(vc, hi, &bounded);
         cv = &bounded;
+        oc_alloc_solve_normalised(cv, U, &sol);
     }
-    oc_alloc_solve_normalised(cv, U, &sol);
     for (i = 0; i < 5; ++i) w_hat[i] = sol.w_hat[i];
     out->saturation = sol.saturation;
 

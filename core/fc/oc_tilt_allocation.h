@@ -15,8 +15,8 @@
  * y_i in [x_i cot a_hi, x_i cot a_lo].
  *
  * Priority, in this order:
- *  1. thrust and attitude torque (as in M1: attitude before thrust): the M1 allocation of U, each fan's upper
- *     limit lowered to the largest sin a of its window;
+ *  1. thrust and attitude torque (as in M1: attitude before thrust): the M1 allocation of U; if it put a fan
+ *     above the largest sin a of its window, again with that as the fan's upper limit;
  *  2. the vertical actuators nearest mid-range: the redundancy s along M1's null vector (the paper's free
  *     Omega_3: raise the three fans, lower the central pair) by M1's least-squares rule, which keeps every
  *     rotor's authority for the attitude loop; except that when the whole lateral demand fits only at another

@@ -4,6 +4,9 @@
 #include "oc_plant.h"
 #include <math.h>
 
+/* pi / 2: vertical fans. */
+#define OC_HALF_PI 1.57079632679489661923
+
 /* The paper's position fix: true position and velocity plus white noise (section V). */
 static void measure_position(const double x[OC_NX_PLANT], const oc_run_config *cfg, oc_rng *rng, oc_fc_measurement *m)
 {
@@ -119,8 +122,11 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     st->summary.saturated_updates = 0;
     st->summary.diverged = 0;
     oc_flight_reset(fp, &st->flight);
-    if (fp->fc.mode == OC_MODE_M2) {
-        /* the servos start where the plant's fans are (the firmware: vertical, its reset) */
+    if (fp->fc.mode == OC_MODE_M2 &&
+        (fabs(x[OC_X_FAN] - OC_HALF_PI) > 1e-12 || fabs(x[OC_X_FAN + 1] - OC_HALF_PI) > 1e-12 ||
+         fabs(x[OC_X_FAN + 2] - OC_HALF_PI) > 1e-12)) {
+        /* the servos start where the plant's fans are; vertical fans keep the flight code's own reset (exactly
+         * the firmware's, so that a recorded flight replays bit for bit) */
         oc_real a[3];
         for (i = 0; i < 3; ++i) a[i] = st->fc.fan_angle_rad[i] = (oc_real)x[OC_X_FAN + i];
         oc_tilt_state_set(&st->fc.tilt, a);
