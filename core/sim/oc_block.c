@@ -17,10 +17,8 @@ static void measure_position(const double x[OC_NX_PLANT], const oc_run_config *c
     }
 }
 
-/* The paper's attitude sensor: true Euler angles and body rates plus white noise (section V); in M2 also the
- * rotation of the measured angles, which the M2 attitude tick turns its force demand with. */
-static void measure_attitude(const double x[OC_NX_PLANT], const oc_run_config *cfg, oc_rng *rng, int mode,
-                             oc_fc_measurement *m)
+/* The paper's attitude sensor: true Euler angles and body rates plus white noise (section V). */
+static void measure_attitude(const double x[OC_NX_PLANT], const oc_run_config *cfg, oc_rng *rng, oc_fc_measurement *m)
 {
     double e[3], em[3];
     int k;
@@ -31,14 +29,18 @@ static void measure_attitude(const double x[OC_NX_PLANT], const oc_run_config *c
         m->omega_B[k] = (oc_real)(x[OC_X_RATE + k] + cfg->noise_std_rate_rad_s * oc_rng_normal(rng));
     }
     m->tilt_cos = (oc_real)(cos(em[0]) * cos(em[1]));
-    if (mode == OC_MODE_M2) {
-        double q[4], R[3][3];
-        int j;
-        oc_quat_from_euler(em[0], em[1], em[2], q);
-        oc_rotation_from_quat(q, R);
-        for (k = 0; k < 3; ++k)
-            for (j = 0; j < 3; ++j) m->rot[k][j] = (oc_real)R[k][j];
-    }
+}
+
+/* M2 with the paper's sensor: the rotation of the measured angles, which the M2 attitude tick turns its force
+ * demand with (in IMU mode the flight step takes it from its estimator's quaternion). */
+static void measured_rotation(oc_fc_measurement *m)
+{
+    double q[4], R[3][3];
+    int k, j;
+    oc_quat_from_euler((double)m->euler_rad[0], (double)m->euler_rad[1], (double)m->euler_rad[2], q);
+    oc_rotation_from_quat(q, R);
+    for (k = 0; k < 3; ++k)
+        for (j = 0; j < 3; ++j) m->rot[k][j] = (oc_real)R[k][j];
 }
 
 static void log_row(double *row, double t, const double x[OC_NX_PLANT], const double e[3], const oc_run_state *st,
@@ -148,7 +150,8 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     st->final_sampled = 0;
     oc_metrics_begin(&st->metrics, cfg->reference, cfg->n_reference, x + OC_X_POS, (double)cfg->log_every * cfg->dt_s);
     /* The position loop's tilt compensation reads the attitude measurement: take one before it runs. */
-    measure_attitude(x, cfg, &st->rng, fp->fc.mode, &st->meas);
+    measure_attitude(x, cfg, &st->rng, &st->meas);
+    if (fp->fc.mode == OC_MODE_M2) measured_rotation(&st->meas);
 }
 
 /* IMU mode: one tick of the vehicle's own flight step on simulated IMU samples. The accelerometer needs
@@ -349,7 +352,8 @@ static void attitude_tick(oc_block *b, int l, double t, const double xl[OC_NX_PL
     if (cfg->sensors == OC_SENSORS_IMU) {
         imu_tick(b->vp[l], b->vc[l], fp, b->fcache[l], cfg, t, xl, st);
     } else {
-        measure_attitude(xl, cfg, &st->rng, fp->fc.mode, &st->meas);
+        measure_attitude(xl, cfg, &st->rng, &st->meas);
+        if (fp->fc.mode == OC_MODE_M2) measured_rotation(&st->meas);
         oc_fc_attitude_update(&fp->fc, &b->fcache[l]->fc, &st->meas, &st->fc);
         oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
         if (fp->fc.mode == OC_MODE_M2) oc_servo_commands(&fp->motor, st->fc.fan_angle_rad, st->servo_us);
