@@ -7,6 +7,7 @@ its cache (computed by ``oc_fc_init`` in C), and exposes the controller's own fu
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 
@@ -264,6 +265,13 @@ def _tilt_allocate(fc: FlightController, wrench_B, fan_angles_rad) -> TiltAlloca
     )
 
 
+@functools.lru_cache(maxsize=8)
+def _allocation_controller(vehicle: Vehicle) -> FlightController:
+    """The flight controller whose allocation :func:`allocate` calls, per vehicle (its design and C cache are
+    built once: a few milliseconds, against a microsecond per allocation)."""
+    return FlightController.create(vehicle, mode="m2", lateral_accel_max_m_s2=0.0)
+
+
 def allocate(vehicle: Vehicle | str, wrench_B, mode: str = "m2", fan_angles_rad=None):
     """Allocate a body wrench ``(fx, fy, fz, tau_x, tau_y, tau_z)`` (N, N m) to the vehicle's actuators, in C.
 
@@ -286,7 +294,7 @@ def allocate(vehicle: Vehicle | str, wrench_B, mode: str = "m2", fan_angles_rad=
     """
     if mode not in MODE_CODES:
         raise UnknownNameError("mode", mode, MODE_CODES)
-    fc = FlightController.create(vehicle, mode="m2", lateral_accel_max_m_s2=0.0)
+    fc = _allocation_controller(load_vehicle(vehicle))
     if mode == "m2":
         return _tilt_allocate(fc, wrench_B, fan_angles_rad)
     w = np.asarray(wrench_B, dtype=float).reshape(-1)
