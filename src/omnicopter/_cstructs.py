@@ -26,6 +26,14 @@ class CoreStructs:
     _CACHE_TYPE = ""
     _CACHE_INIT = ""
 
+    def __getstate__(self):
+        """Pickled without the C structs (cffi memory of this process): they are rebuilt on first use where the
+        object lands (e.g. a Dask worker)."""
+        return {k: v for k, v in self.__dict__.items() if not k.startswith(("_c_params_", "_c_cache_"))}
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+
     @property
     def c_params(self):
         """The parameter struct in the package's core (single-precision flight code)."""

@@ -228,6 +228,11 @@ def simulate_batch(
     log_runs: int | None = None,
     chunk: int | None = None,
     mode: str | None = None,
+    engine: str = "local",
+    address: str | None = None,
+    workers: int | None = None,
+    chunk_runs: int | None = None,
+    client=None,
 ) -> BatchResult:
     """Fly ``n`` runs of ``scenario``.
 
@@ -250,6 +255,11 @@ def simulate_batch(
         Threads (default: all cores).
     mode : {"m1", "m2"}, optional
         Fixed or tilting fans (default: the scenario's ``controller.mode``).
+    engine : {"local", "dask"}
+        ``"dask"``: the runs in chunks of ``chunk_runs``, each a ``simulate_batch`` on a worker of a Dask cluster
+        (``address``: an existing scheduler; else a local cluster of ``workers`` processes), gathered in order:
+        the same results, bit for bit, as ``"local"`` whatever the workers or chunks (docs/montecarlo.md); or on
+        ``client``, an open ``distributed.Client``. Needs the ``dask`` extra.
     """
     v = load_vehicle(vehicle)
     sc = load_scenario(scenario)
@@ -272,7 +282,60 @@ def simulate_batch(
         perturb = Perturbation(dict(perturb))
     rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([int(seed), 1])))
     drawn = (perturb or Perturbation()).draw(n, rng)
+    options: dict[str, Any] = {
+        "controller": controller,
+        "log_every": log_every,
+        "noise": noise,
+        "disturbance": disturbance,
+        "log_runs": log_runs,
+        "chunk": chunk,
+        "mode": mode,
+        "master_seed": int(seed),
+        "perturb": perturb,
+    }
+    if engine == "dask":
+        from .distributed import run_on_dask
 
+        return run_on_dask(
+            v,
+            sc,
+            seeds,
+            drawn,
+            options,
+            address=address,
+            workers=workers,
+            chunk_runs=chunk_runs,
+            progress=progress,
+            client=client,
+        )
+    if engine != "local":
+        raise ValueError(f"engine must be 'local' or 'dask', got {engine!r}")
+    return fly(v, sc, seeds, drawn, threads=threads, progress=progress, **options)
+
+
+def fly(
+    v: Vehicle,
+    sc: Scenario,
+    seeds: np.ndarray,
+    drawn: dict,
+    *,
+    controller,
+    log_every,
+    noise,
+    disturbance,
+    log_runs,
+    chunk,
+    mode,
+    master_seed: int,
+    perturb,
+    threads=None,
+    progress=False,
+) -> BatchResult:
+    """The runs of ``seeds`` with the perturbation factors ``drawn`` (as :meth:`Perturbation.draw` makes them),
+    in C: the part of :func:`simulate_batch` after the seeds and draws, which an engine may call on a slice of
+    them (the results of a run depend on nothing else)."""
+    n = len(seeds)
+    seed = master_seed
     fc = sc.flight_controller(v, controller, mode=mode)
     cfg, keep = run_config(sc, 0, noise, disturbance)
     x0 = initial_state(v, sc)
@@ -345,4 +408,14 @@ def simulate_batch(
     return BatchResult(_metrics_arrays(metrics, n), seeds, factors, final, log, meta, c_seconds)
 
 
-__all__ = ["simulate_batch", "BatchResult", "Perturbation", "PERTURBABLE", "run_seeds", "summarize"]
+def sweep(
+    path, engine: str = "local", address: str | None = None, workers: int | None = None, progress: bool = False
+) -> dict[str, np.ndarray]:
+    """The table of a sweep file (:mod:`omnicopter.sweep`): a row per design point, each a Monte Carlo of the
+    file's runs, locally or on Dask (``engine``, ``address``, ``workers`` as in :func:`simulate_batch`)."""
+    from .sweep import load_sweep, run_sweep
+
+    return run_sweep(load_sweep(path), engine=engine, address=address, workers=workers, progress=progress)
+
+
+__all__ = ["simulate_batch", "sweep", "BatchResult", "Perturbation", "PERTURBABLE", "run_seeds", "summarize"]

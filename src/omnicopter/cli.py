@@ -140,6 +140,10 @@ def _cmd_montecarlo(args) -> int:
         log_every=None if args.no_plots else 1,
         log_runs=min(args.n, ENVELOPE_RUNS),
         progress=not args.quiet,
+        engine=args.engine,
+        address=args.address,
+        workers=args.workers,
+        chunk_runs=args.chunk_runs,
     )
     summary = summarize(res, args.failure_error)
     summary["metadata"]["versions"] = versions()
@@ -167,6 +171,48 @@ def _cmd_montecarlo(args) -> int:
     )
     _say(args, f"wrote {', '.join(str(p) for p in paths)}")
     return 0
+
+
+def _cmd_sweep(args) -> int:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from . import sweep as sw
+    from .results import atomic_write
+
+    s = sw.load_sweep(args.file)
+    out = Path(args.out) if args.out else Path("results") / f"sweep-{Path(args.file).stem}"
+    table = sw.run_sweep(s, engine=args.engine, address=args.address, workers=args.workers, progress=not args.quiet)
+    out.mkdir(parents=True, exist_ok=True)
+    pa_table = pa.table(table)
+    atomic_write(out / "sweep.parquet", lambda tmp: pq.write_table(pa_table, tmp))
+    atomic_write(out / "sweep.csv", lambda tmp: _write_csv(table, tmp))
+    paths = [out / "sweep.parquet", out / "sweep.csv"]
+    if not args.no_plots:
+        from . import plots
+
+        paths += plots.save_all({"sweep": sw.plot(s, table)}, out, args.plot_format)
+    best = int(np.nanargmin(table[f"{s.metric}_median"]))
+    _say(
+        args,
+        f"{len(table['point'])} points x {s.runs} runs of {s.scenario.name}: lowest median {s.metric} "
+        f"{table[f'{s.metric}_median'][best]:.4g} at point {best}",
+    )
+    _say(args, f"wrote {', '.join(str(p) for p in paths)}")
+    return 0
+
+
+def _write_csv(table: dict, path) -> None:
+    keys = list(table)
+    with open(path, "w") as fh:
+        fh.write(",".join(keys) + "\n")
+        for i in range(len(table[keys[0]])):
+            fh.write(",".join(_csv_cell(table[k][i]) for k in keys) + "\n")
+
+
+def _csv_cell(x) -> str:
+    text = repr(float(x)) if isinstance(x, (float, np.floating)) else str(x)
+    return f'"{text}"' if "," in text else text
 
 
 #: Runs whose time series are kept for the envelope plot of ``omnicopter montecarlo``.
@@ -256,6 +302,20 @@ def _flight_options(s) -> None:
     )
 
 
+def _engine_options(s) -> None:
+    s.add_argument(
+        "--engine",
+        choices=("local", "dask"),
+        default="local",
+        help="local: this machine's threads; dask: chunks of runs on a Dask cluster, the same bytes (default: local)",
+    )
+    s.add_argument("--address", help="with --engine dask: an existing scheduler, e.g. tcp://host:8786")
+    s.add_argument(
+        "--workers", type=int, help="with --engine dask and no --address: local worker processes (default: 2)"
+    )
+    s.add_argument("--chunk-runs", type=int, help="with --engine dask: runs per chunk (default: about n / (4 workers))")
+
+
 def _output_options(s) -> None:
     from .plots import FORMATS
 
@@ -340,9 +400,23 @@ def build_parser() -> argparse.ArgumentParser:
         help="a run fails if it diverged or ended farther than this from the reference, m (default: %(default)s)",
     )
     s.add_argument("--out", help="output folder (default: results/montecarlo-SCENARIO-CONTROLLER)")
+    _engine_options(s)
     _flight_options(s)
     _output_options(s)
     s.set_defaults(func=_cmd_montecarlo)
+
+    s = sub.add_parser(
+        "sweep",
+        help="a grid or random design over scenario and vehicle parameters, a Monte Carlo at each point",
+        description="Run a sweep file (docs/montecarlo.md, 'Sweeps'): each point a Monte Carlo of the file's runs; "
+        "write DIR/sweep.parquet and DIR/sweep.csv (a row per point: its parameters, diverged runs, median, 5 %, "
+        "95 % and mean of every metric) and a plot of the file's metric over two parameters.",
+    )
+    s.add_argument("file", help="sweep TOML file")
+    s.add_argument("--out", help="output folder (default: results/sweep-FILE)")
+    _engine_options(s)
+    _output_options(s)
+    s.set_defaults(func=_cmd_sweep)
 
     s = sub.add_parser(
         "gains",
