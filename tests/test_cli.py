@@ -16,7 +16,17 @@ def run_cli(*args, cwd=None):
 
 
 def test_help_for_every_command():
-    for cmd in ([], ["scenarios"], ["vehicles"], ["run"], ["gains"], ["reproduce"], ["montecarlo"], ["export-gains"]):
+    for cmd in (
+        [],
+        ["scenarios"],
+        ["vehicles"],
+        ["run"],
+        ["gains"],
+        ["reproduce"],
+        ["montecarlo"],
+        ["export-gains"],
+        ["sweep"],
+    ):
         with pytest.raises(SystemExit) as info:
             main([*cmd, "--help"])
         assert info.value.code == 0
