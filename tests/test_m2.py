@@ -102,7 +102,7 @@ def test_m2_is_refused_when_radial_thrust_makes_torque(tmp_path):
     """With the fans' reaction torques on, a radial thrust twists the body: the parts do not separate."""
     v = oc.load_vehicle("stevens2012").replace(fan_reaction_torque=True)
     fc = controllers.FlightController.create(v, mode="m2", lateral_accel_max_m_s2=1.0)
-    with pytest.raises(ValueError, match="radial thrust makes torque"):
+    with pytest.raises(oc.errors.InputFileError, match="fans.reaction_torque: M2 needs the fans. radial thrust"):
         fc.c_cache  # noqa: B018 - the cache's construction is the check
 
 
@@ -133,3 +133,11 @@ def test_scenario_mode_and_the_command_line(tmp_path):
     bad.write_text(text)
     res = subprocess.run([sys.executable, "-m", "omnicopter.cli", "run", str(bad)], capture_output=True, text=True)
     assert res.returncode == 2 and "controller.mode" in res.stderr and "'m2'" in res.stderr
+
+
+def test_m2_is_refused_when_the_tilt_range_reaches_horizontal():
+    v = oc.load_vehicle("stevens2012").replace(servo_angle_min_deg=2.0)
+    fc = controllers.FlightController.create(v, mode="m2", lateral_accel_max_m_s2=1.0)
+    with pytest.raises(oc.errors.InputFileError, match="fan_servos.angle_min_deg: M2 needs the tilt range"):
+        fc.c_cache  # noqa: B018 - the cache's construction is the check
+    assert controllers.FlightController.create(v, mode="m1").c_cache is not None  # M1 does not tilt: fine

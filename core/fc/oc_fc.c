@@ -11,7 +11,10 @@ oc_real oc_fc_wrap_pi(oc_real a)
 int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c)
 {
     if (oc_alloc_init(&p->alloc, &c->alloc) != 0) return -1;
-    if (p->mode == OC_MODE_M2 && oc_tilt_init(&p->tilt, &p->alloc, &c->tilt) != 0) return -2;
+    if (p->mode == OC_MODE_M2) {
+        const int tilt = oc_tilt_init(&p->tilt, &p->alloc, &c->tilt);
+        if (tilt != 0) return tilt == -3 ? -3 : -2;
+    }
     return 0;
 }
 

@@ -97,7 +97,8 @@ typedef struct {
 } oc_fc_state;
 
 /* Computes the cache; 0 on success, -1 if the allocation's effectiveness matrix is rank deficient, -2 (M2) if
- * the tilt allocation does not apply (oc_tilt_init). */
+ * the tilt allocation does not apply to the geometry, -3 (M2) if the tilt range comes too near horizontal
+ * (oc_tilt_init). */
 int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c);
 /* Zeroes the runtime state (before a flight); the fans start at p's fixed angle (M1) or vertical (M2). */
 void oc_fc_reset(const oc_fc_params *p, oc_fc_state *s);

@@ -1,6 +1,8 @@
 #include "oc_tilt_allocation.h"
 #include <math.h>
 
+/* Nearest a window may come to horizontal thrust (rad, 1 deg). */
+#define OC_TILT_MIN_ANGLE OC_R(0.0174533)
 /* Tolerance on normalised components (1 = the fan's largest squared speed). */
 #define OC_TILT_EPS OC_R(1e-6)
 /* 1 / golden ratio and its square: the search's steps. */
@@ -26,6 +28,12 @@ int oc_tilt_init(const oc_tilt_params *p, const oc_alloc_params *vp, oc_tilt_cac
 {
     oc_real G[2][2], det, norm;
     int i, r, col;
+    /* The wedges y in [x cot a_hi, x cot a_lo] need every angle of a window strictly between 0 and pi (a fan
+     * thrusting horizontally has no vertical component to scale its wedge by). */
+    if (!(p->angle_min_rad - p->rate_max_rad_s * p->dt_s > OC_TILT_MIN_ANGLE &&
+          p->angle_max_rad + p->rate_max_rad_s * p->dt_s < OC_PI_R - OC_TILT_MIN_ANGLE &&
+          p->angle_min_rad < p->angle_max_rad))
+        return -3;
     /* The parts separate: radial columns make only (fx, fy), all others no (fx, fy). */
     for (col = 0; col < 8; ++col) {
         const int radial = col >= 3 && (col - 3) % 2 == 0;

@@ -80,7 +80,8 @@ typedef struct {
 } oc_tilt_result;
 
 /* 0 on success; -1 if L has not full row rank; -2 if the radial components make vertical force or torque (or
- * the vertical ones lateral force): the two parts do not separate and this allocation does not apply. */
+ * the vertical ones lateral force): the two parts do not separate and this allocation does not apply; -3 if
+ * the tilt range, widened by one tick of the servo rate, reaches within 1 deg of horizontal thrust. */
 int oc_tilt_init(const oc_tilt_params *p, const oc_alloc_params *vp, oc_tilt_cache *c);
 /* The state for fans at these angles, with the rate window (limited = 1), or without (angles NULL). */
 void oc_tilt_state_set(oc_tilt_state *s, const oc_real angles_rad[3]);

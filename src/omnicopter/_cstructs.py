@@ -20,7 +20,7 @@ class CoreStructs:
     """Mixin for an object with a C parameter struct and a cache computed from it in C.
 
     Subclasses set ``_CACHE_TYPE`` (the cache's C type), ``_CACHE_INIT`` (the C function filling it, returning
-    0 on success) and implement ``_build_c_params(ffi)`` and ``_cache_error()``.
+    0 on success) and implement ``_build_c_params(ffi)`` and ``_cache_error(code)`` (the error for its code).
     """
 
     _CACHE_TYPE = ""
@@ -55,8 +55,9 @@ class CoreStructs:
     def c_cache_in(self, core):
         def build():
             c = core.ffi.new(self._CACHE_TYPE + " *")
-            if getattr(core.lib, self._CACHE_INIT)(self.c_params_in(core), c) != 0:
-                raise self._cache_error()
+            code = getattr(core.lib, self._CACHE_INIT)(self.c_params_in(core), c)
+            if code != 0:
+                raise self._cache_error(code)
             return c
 
         return per_core(self, "c_cache", core, build)
@@ -64,5 +65,5 @@ class CoreStructs:
     def _build_c_params(self, ffi):  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def _cache_error(self) -> Exception:  # pragma: no cover - abstract
+    def _cache_error(self, code: int) -> Exception:  # pragma: no cover - abstract
         raise NotImplementedError

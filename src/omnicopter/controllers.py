@@ -16,7 +16,7 @@ import numpy as np
 from . import design
 from ._core import ffi, lib
 from ._cstructs import CoreStructs
-from .errors import UnknownNameError
+from .errors import InputFileError, UnknownNameError
 from .laws import LAWS, MODES, c_constant
 from .params import Vehicle, load_vehicle
 
@@ -99,16 +99,26 @@ class FlightController(CoreStructs):
     _CACHE_TYPE = "oc_flight_cache"
     _CACHE_INIT = "oc_flight_init"
 
-    def _cache_error(self) -> Exception:
-        return ValueError(
-            f"vehicle {self.vehicle.name!r}: the allocation's effectiveness matrix is rank deficient"
-            + (
-                ", or its fans' radial thrust makes torque (M2 needs fans in the plane of the centre of mass and"
-                " no fan reaction torque)"
-                if self.mode == "m2"
-                else ""
+    def _cache_error(self, code: int) -> Exception:
+        name = self.vehicle.source_file or self.vehicle.name
+        if code == -3:
+            return InputFileError(
+                name,
+                "fan_servos.angle_min_deg",
+                "M2 needs the tilt range, widened by one tick of the servo rate, to stay 1 deg or more "
+                "from horizontal thrust (0 and 180 deg)",
+                f"angle_min_deg > {1 + self.vehicle.servo_rate_max_deg_s / self.attitude_hz:.2f} "
+                "and angle_max_deg below 180 minus as much",
             )
-        )
+        if code == -2:
+            return InputFileError(
+                name,
+                "fans.reaction_torque",
+                "M2 needs the fans' radial thrust to make no torque: fans in the plane of the centre "
+                "of mass and no fan reaction torque",
+                "false",
+            )
+        return ValueError(f"vehicle {self.vehicle.name!r}: the allocation's effectiveness matrix is rank deficient")
 
     def _build_c_params(self, ffi):
         v = self.vehicle

@@ -227,7 +227,7 @@ class Vehicle(CoreStructs):
     _CACHE_TYPE = "oc_vehicle_cache"
     _CACHE_INIT = "oc_vehicle_cache_init"
 
-    def _cache_error(self) -> Exception:  # unreachable after validation
+    def _cache_error(self, code: int) -> Exception:  # unreachable after validation
         return InputFileError(
             self.source_file or self.name, "body", "mass, inertia and time constants must be positive"
         )
