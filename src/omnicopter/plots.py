@@ -209,14 +209,18 @@ def histograms(
 
 
 def standard_set(result: SimResult) -> dict[str, Figure]:
-    """The four figures of one run by file stem: position, attitude, controls, 3D path."""
+    """The figures of one run by file stem: position, attitude, controls, 3D path, and in M2 the actuators (fan
+    angles, rotor speeds, the lateral share)."""
     name = result.metadata["scenario"]
-    return {
+    figures = {
         "position": position(result, f"{name}: position"),
         "attitude": attitude(result, f"{name}: attitude"),
         "controls": controls(result, f"{name}: controls"),
         "path3d": path3d(result, f"{name}: 3D path"),
     }
+    if result.metadata.get("mode") == "m2":
+        figures["actuators"] = actuators(result, f"{name}: fans and rotors (M2)")
+    return figures
 
 
 def save_all(figures: dict[str, Figure], out_dir, fmt: str = "png") -> list[Path]:
