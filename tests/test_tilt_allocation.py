@@ -267,5 +267,7 @@ def test_lateral_capacity_at_zero_attitude_from_the_geometry():
 def test_bad_input_is_refused():
     with pytest.raises(ValueError, match="6 finite numbers"):
         controllers.allocate(V, [0.0, 1.0])
+    with pytest.raises(ValueError, match="6 finite numbers"):
+        controllers.allocate(V, "abc", mode="m1")
     with pytest.raises(ValueError, match="3 finite angles"):
         controllers.allocate(V, [0, 0, -WEIGHT, 0, 0, 0], fan_angles_rad=[1.0, float("nan"), 1.0])

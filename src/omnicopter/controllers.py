@@ -240,10 +240,18 @@ class EstimatorGains:
         }
 
 
-def _tilt_allocate(fc: FlightController, wrench_B, fan_angles_rad) -> TiltAllocation:
-    w = np.asarray(wrench_B, dtype=float).reshape(-1)
+def _wrench(wrench_B) -> np.ndarray:
+    try:
+        w = np.asarray(wrench_B, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        w = np.array([])
     if w.shape != (6,) or not np.all(np.isfinite(w)):
         raise ValueError(f"wrench_B must be 6 finite numbers (fx, fy, fz, tau_x, tau_y, tau_z), got {wrench_B!r}")
+    return w
+
+
+def _tilt_allocate(fc: FlightController, wrench_B, fan_angles_rad) -> TiltAllocation:
+    w = _wrench(wrench_B)
     cache = fc.c_cache
     tilt, alloc = ffi.addressof(fc.c_params, "fc", "tilt"), ffi.addressof(fc.c_params, "fc", "alloc")
     st = ffi.new("oc_tilt_state *")
@@ -307,7 +315,7 @@ def allocate(vehicle: Vehicle | str, wrench_B, mode: str = "m2", fan_angles_rad=
     fc = _allocation_controller(load_vehicle(vehicle))
     if mode == "m2":
         return _tilt_allocate(fc, wrench_B, fan_angles_rad)
-    w = np.asarray(wrench_B, dtype=float).reshape(-1)
+    w = _wrench(wrench_B)
     arm_roll, arm_pitch = design.control_arms(fc.vehicle)
     m1 = fc.allocate([-w[2], w[3] / arm_roll, w[4] / arm_pitch, w[5]])
     angles = np.full(3, math.pi / 2, dtype=np.float32)
