@@ -124,6 +124,8 @@ BAD_SCENARIOS = [
     ),
     ("NaN variance", "position_variance_m2 = 0.01", "position_variance_m2 = nan", "noise.position_variance_m2"),
     ("rate not dividing", "[noise]", "[rates]\nattitude_hz = 300.0\n\n[noise]", "rates.attitude_hz"),
+    ("name with a path", 'name = "point-to-point"', 'name = "/tmp/elsewhere"', "name"),
+    ("shorter than a step", "duration_s = 20.0", "duration_s = 0.0004", "duration_s"),
 ]
 
 

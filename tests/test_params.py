@@ -124,6 +124,31 @@ BAD = [
     ("spin not a sign", lambda t: _edit(t, "spin = [1, -1]", "spin = [1, 0]"), "central_rotors.spin[1]", "one of"),
     ("bad source key", lambda t: t + '"body.nothing" = "x"\n', "sources.body.nothing", "must name a field"),
     ("not TOML", lambda t: t + "\nthis is = = not toml\n", "", "not valid TOML"),
+    # what validates field by field but cannot fly
+    (
+        "no gravity",
+        lambda t: _edit(t, "gravity_m_s2 = 9.81", "gravity_m_s2 = 0.0"),
+        "body.gravity_m_s2",
+        "nothing to hover against",
+    ),
+    (
+        "cannot lift itself",
+        lambda t: _edit(t, "mass_kg = 1.00641", "mass_kg = 2.2"),
+        "central_rotors.speed_max_rad_s",
+        "thrust to weight 1.10",
+    ),
+    (
+        "coincident fans",
+        lambda t: _edit(t, "fan_azimuth_deg = [180.0, 60.0, -60.0]", "fan_azimuth_deg = [180.0, 60.0, 65.0]"),
+        "geometry.fan_azimuth_deg",
+        "5 deg apart",
+    ),
+    (
+        "no yaw torque",
+        lambda t: _edit(t, "moment_coefficient_nm_s2 = 5.22e-7", "moment_coefficient_nm_s2 = 0.0"),
+        "central_rotors.moment_coefficient_nm_s2",
+        "yaw is uncontrollable",
+    ),
 ]
 
 
@@ -139,6 +164,13 @@ def test_bad_vehicle_file_is_refused_with_one_clear_line(tmp_path, case, edit, f
     assert message.startswith(str(path))
     assert err.field == field
     assert fragment in message
+
+
+def test_a_file_that_is_not_utf8_is_named(tmp_path):
+    path = tmp_path / "latin1.toml"
+    path.write_bytes(builtin_text().replace("Omnicopter prototype", "Omnicopt\xe8re").encode("latin-1"))
+    with pytest.raises(InputFileError, match=r"latin1.toml: is not UTF-8 text \(byte \d+"):
+        load_vehicle(path)
 
 
 def test_missing_file(tmp_path):

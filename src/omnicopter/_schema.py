@@ -133,6 +133,10 @@ def load_toml(path: Path, display: str) -> dict:
         raise InputFileError(display, "", f"cannot be read ({exc.strerror})") from None
     except tomllib.TOMLDecodeError as exc:
         raise InputFileError(display, "", f"is not valid TOML ({exc})") from None
+    except UnicodeDecodeError as exc:
+        raise InputFileError(
+            display, "", f"is not UTF-8 text (byte {exc.start}: {exc.reason})", "a UTF-8 TOML file"
+        ) from None
 
 
 def validate(

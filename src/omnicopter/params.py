@@ -335,6 +335,57 @@ def _check_physics(v: dict, file: str) -> None:
         raise InputFileError(
             file, "fan_servos.angle_min_deg", f"{lo:g} is not below angle_max_deg = {hi:g}", f"< {hi:g} [deg]"
         )
+    _check_flyable(v, file)
+
+
+#: A vehicle must lift this many times its weight with every rotor at full speed and the fans vertical (room for
+#: the attitude loop's differential thrust and for manoeuvres; the prototype has 2.4).
+HOVER_MARGIN = 1.2
+#: Fans closer than this in azimuth (deg) cannot give independent roll and pitch torques.
+FAN_SEPARATION_MIN_DEG = 10.0
+
+
+def _check_flyable(v: dict, file: str) -> None:
+    """Refuse what validates field by field but cannot fly: no gravity to hover against, too little thrust,
+    fans that do not span the plane, no yaw authority."""
+    g = v["body"]["gravity_m_s2"]
+    if not g > 0:
+        raise InputFileError(
+            file, "body.gravity_m_s2", f"{g:g}: the vehicle has nothing to hover against", "> 0 [m/s^2]"
+        )
+    weight = v["body"]["mass_kg"] * g
+    c, f = v["central_rotors"], v["fans"]
+    thrust = (
+        2 * c["thrust_coefficient_n_s2"] * c["speed_max_rad_s"] ** 2
+        + 3 * f["thrust_coefficient_n_s2"] * f["speed_max_rad_s"] ** 2
+    )
+    if thrust < HOVER_MARGIN * weight:
+        raise InputFileError(
+            file,
+            "central_rotors.speed_max_rad_s",
+            f"all rotors at full speed lift {thrust:.3g} N against a weight of {weight:.3g} N "
+            f"(thrust to weight {thrust / weight:.2f})",
+            f"thrust to weight >= {HOVER_MARGIN} (raise speed_max_rad_s or thrust_coefficient_n_s2, or lower mass_kg)",
+        )
+    az = [a % 360.0 for a in v["geometry"]["fan_azimuth_deg"]]
+    for i in range(3):
+        for j in range(i + 1, 3):
+            gap = abs(az[i] - az[j]) % 360.0
+            gap = min(gap, 360.0 - gap)
+            if gap < FAN_SEPARATION_MIN_DEG:
+                raise InputFileError(
+                    file,
+                    "geometry.fan_azimuth_deg",
+                    f"fans {i + 3} and {j + 3} are {gap:g} deg apart: they cannot give independent roll and pitch",
+                    f"azimuths at least {FAN_SEPARATION_MIN_DEG:g} deg apart",
+                )
+    if c["moment_coefficient_nm_s2"] == 0 and not (f["reaction_torque"] and f["moment_coefficient_nm_s2"] > 0):
+        raise InputFileError(
+            file,
+            "central_rotors.moment_coefficient_nm_s2",
+            "0: no rotor makes a yaw torque (the fans' reaction torques are off or zero), yaw is uncontrollable",
+            "> 0 [N m/(rad/s)^2]",
+        )
 
 
 def _from_dict(data: dict, file: str, sources: dict | None = None) -> Vehicle:

@@ -8,6 +8,7 @@ the starting point for a user's own.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -275,9 +276,27 @@ class Scenario:
         return out
 
 
+#: What a scenario's name may hold: it names output folders (results/NAME-LAW-MODE), so no path of its own.
+_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]{0,63}$")
+
+
 def _from_dict(data: dict, file: str) -> Scenario:
     v = validate(data, SCENARIO_SCHEMA, file)
     top = v.pop("")
+    if not _NAME.match(top["name"]):
+        raise InputFileError(
+            file,
+            "name",
+            f"{top['name']!r} cannot name an output folder",
+            "1-64 letters, digits and _ . + -, starting with a letter or digit (no path)",
+        )
+    if top["duration_s"] * v["rates"]["physics_hz"] < 1.0:
+        raise InputFileError(
+            file,
+            "duration_s",
+            f"{top['duration_s']:g} s is shorter than one physics step ({1 / v['rates']['physics_hz']:g} s)",
+            f">= {1 / v['rates']['physics_hz']:g} [s]",
+        )
     ref = v["reference"]
     if ref["kind"] == "waypoints" and not ref["waypoints"]:
         raise InputFileError(
