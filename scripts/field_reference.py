@@ -21,12 +21,18 @@ def pages() -> dict[str, str]:
         f"{GENERATED}\n\nA scenario file says what to fly: initial state, reference, actuator and sensor models, "
         "loop rates, noise, disturbances and the controller. Every section is optional except `[reference]`; "
         "`omnicopter scenarios show NAME --full` prints a built-in one with every field. Angles ending in `_deg` "
-        "are degrees; everything else is SI, as each name's suffix says (docs/conventions.md)."
+        "are degrees; everything else is SI, as each name's suffix says (docs/conventions.md). `name` names the "
+        "output folders, so it is a plain folder name (1-64 letters, digits and `_ . + -`); `duration_s` is at "
+        "least one physics step; every loop rate divides the physics rate."
     )
     vehicle_intro = (
         f"{GENERATED}\n\nA vehicle file holds the physical parameters of one Omnicopter; the built-in "
         "`stevens2012` carries a `[sources]` table naming where each number comes from "
-        "(docs/vehicle-stevens2012.md). Every field is required unless a default is given."
+        "(docs/vehicle-stevens2012.md). Every field is required unless a default is given. Beyond each field's "
+        "range, a vehicle that cannot fly is refused, naming the field: inertias breaking the triangle inequality, "
+        "minimum limits not below maximum ones, no gravity, thrust to weight under 1.2 with every rotor at full "
+        "speed, fans under 10 deg apart in azimuth, no rotor making yaw torque; and M2 needs fans whose radial "
+        "thrust makes no torque and a tilt range at least 1 deg plus one servo step from horizontal."
     )
     return {
         "scenario-file.md": reference_markdown(SCENARIO_SCHEMA, "Scenario files: field reference", scenario_intro),
