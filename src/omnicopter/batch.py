@@ -265,6 +265,18 @@ def simulate_batch(
     sc = load_scenario(scenario)
     if actuators is not None:
         sc = sc.replace(actuators={"model": actuators})
+    for name, value, least in (
+        ("n", n, 1),
+        ("threads", threads, 1),
+        ("chunk", chunk, 1),
+        ("log_runs", log_runs, 0),
+        ("chunk_runs", chunk_runs, 1),
+        ("workers", workers, 1),
+    ):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least):
+            raise ValueError(f"{name} must be an integer >= {least}, got {value!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= int(seed) < 2**64:
+        raise ValueError(f"seed must be an integer in [0, 2**64), got {seed!r}")
     if seeds is None:
         if n is None or n < 1:
             raise ValueError(f"n must be a positive integer, got {n}")

@@ -77,7 +77,7 @@ class FlightController(CoreStructs):
             raise UnknownNameError("mode", mode, MODE_CODES)
         g = gains or (design.m2_gains(v) if mode == "m2" else design.equivalent_gains(v))
         if overrides:
-            g = design.with_overrides(g, **overrides)
+            g = design.with_overrides(g, **checked_gains(overrides))
         fc = cls(
             v,
             law,
@@ -238,6 +238,41 @@ class EstimatorGains:
             "accel_reject_m_s2": self.accel_reject_m_s2,
             "bias_max_rad_s": self.bias_max_rad_s,
         }
+
+
+#: Where keyword arguments are named in errors (as a file is for its fields).
+KEYWORDS = "keyword argument"
+
+
+def checked_gains(overrides: dict) -> dict:
+    """Gain overrides given as keywords, through the same validation as a scenario file's ``[controller]`` table
+    (a list of the right length, finite, in range; ``lqr_K`` as 3 x 6 or 18 numbers), so that ``pd_kp=(1.0,)`` or a
+    NaN is refused as it would be in a file. Raises :class:`~omnicopter.errors.InputFileError` naming the keyword."""
+    from ._schema import check_value
+    from .scenario import GAIN_FIELDS, SCENARIO_SCHEMA
+
+    out = {}
+    for key, value in overrides.items():
+        if key in GAIN_FIELDS:
+            raw = np.asarray(value, dtype=object).reshape(-1).tolist() if key == "lqr_K" else value
+            if isinstance(raw, (tuple, np.ndarray)):
+                raw = list(raw)
+            if isinstance(raw, list):
+                raw = [x.item() if isinstance(x, np.generic) else x for x in raw]
+            checked = check_value(raw, SCENARIO_SCHEMA["controller"][key], KEYWORDS, key)
+            out[key] = tuple(tuple(checked[6 * i : 6 * i + 6]) for i in range(3)) if key == "lqr_K" else checked
+        elif key == "tilt_max_rad":
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < math.pi / 2:
+                raise InputFileError(KEYWORDS, key, f"{value!r} is out of range", "> 0 and < pi/2 [rad]")
+            out[key] = float(value)
+        elif key == "tilt_compensation":
+            if not isinstance(value, bool):
+                raise InputFileError(KEYWORDS, key, f"expected True or False, got {value!r}", "a bool")
+            out[key] = value
+        else:
+            allowed = ", ".join((*GAIN_FIELDS, "tilt_max_rad", "tilt_compensation"))
+            raise InputFileError(KEYWORDS, key, "not a gain", allowed)
+    return out
 
 
 def _wrench(wrench_B) -> np.ndarray:

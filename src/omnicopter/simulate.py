@@ -83,7 +83,7 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     cfg.noise_std_vel_m_s = math.sqrt(nz["velocity_variance_m2_s2"]) if noise_on else 0.0
     cfg.noise_std_att_rad = math.sqrt(nz["attitude_variance_rad2"]) if noise_on else 0.0
     cfg.noise_std_rate_rad_s = math.sqrt(nz["rate_variance_rad2_s2"]) if noise_on else 0.0
-    if not 0 <= int(seed) < 2**64:
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= int(seed) < 2**64:
         raise ValueError(f"seed must be an integer in [0, 2**64), got {seed}")
     cfg.seed = int(seed)
     cfg.fan_angle_cmd_rad = [math.radians(scenario["controller"]["fan_angle_deg"])] * 3
