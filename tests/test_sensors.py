@@ -116,3 +116,50 @@ def test_esc_mode_flies_like_speed_commands():
     assert np.max(np.abs(esc.position() - lag.position())) < 5e-3  # pulse-width quantisation only
     assert esc.data["battery_v"][-1] < esc.data["battery_v"][0]
     assert 1000 < esc.data["pwm1"][-1] < 2000
+
+
+def test_a_depleted_battery_is_an_event_not_silent(tmp_path):
+    """A 30 mAh pack cannot feed a 200 W hover for long: the run records when the terminal voltage fell under the
+    empty level (cells x cell_empty_v), in the metrics, run.json's events and a warning of the command line."""
+    import json
+    import subprocess
+    import sys
+
+    import omnicopter as oc
+
+    v = oc.load_vehicle("stevens2012").replace(battery_capacity_mah=30.0)
+    r = oc.simulate(v, "hover", seed=1, actuators="esc")
+    empty = v.battery_cells * v.battery_cell_empty_v
+    t_empty = r.metrics["battery_empty_s"]
+    assert 0 < t_empty < 20
+    first = np.flatnonzero(r.data["battery_v"] < empty)[0]
+    assert t_empty == pytest.approx(r.t[first], abs=1e-12)
+    assert r.metadata["events"] == [
+        {"t_s": t_empty, "event": "battery empty", "detail": f"terminal voltage under {empty:g} V"}
+    ]
+    assert oc.simulate("stevens2012", "hover", seed=1).metadata["events"] == []
+    path = tmp_path / "small.toml"
+    text = oc.params.resources.files("omnicopter").joinpath("vehicles", "stevens2012.toml").read_text()
+    path.write_text(text.replace("capacity_mah = 2700.0", "capacity_mah = 30.0"))
+    out = tmp_path / "run"
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "omnicopter.cli",
+            "run",
+            "hover",
+            "--vehicle",
+            str(path),
+            "--actuators",
+            "esc",
+            "--no-plots",
+            "--quiet",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+    )
+    assert res.returncode == 0 and "warning: battery empty at t =" in res.stderr
+    assert json.loads((out / "run.json").read_text())["metadata"]["events"][0]["event"] == "battery empty"

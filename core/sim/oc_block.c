@@ -88,7 +88,7 @@ static void log_row(double *row, double t, const double x[OC_NX_PLANT], const do
 static void sample(oc_run_state *st, const oc_run_config *cfg, double t, const double x[OC_NX_PLANT], double *row)
 {
     const double *ref = cfg->reference + OC_REF_NCOL * st->ref_row;
-    oc_metrics_sample(&st->metrics, x + OC_X_POS, ref, x + OC_X_QUAT, st->fc.U, st->battery_v * st->battery_a);
+    oc_metrics_sample(&st->metrics, x + OC_X_POS, ref, x + OC_X_QUAT, st->fc.U, st->battery_v, st->battery_a);
     if (row) {
         double e[3];
         oc_euler_from_quat(x + OC_X_QUAT, e);
@@ -148,7 +148,8 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     st->record_capacity = 0;
     st->record_count = 0;
     st->final_sampled = 0;
-    oc_metrics_begin(&st->metrics, cfg->reference, cfg->n_reference, x + OC_X_POS, (double)cfg->log_every * cfg->dt_s);
+    oc_metrics_begin(&st->metrics, cfg->reference, cfg->n_reference, x + OC_X_POS, (double)cfg->log_every * cfg->dt_s,
+                     vp->battery_cells * vp->battery_cell_empty_v);
     /* The position loop's tilt compensation reads the attitude measurement: take one before it runs. */
     measure_attitude(x, cfg, &st->rng, &st->meas);
     if (fp->fc.mode == OC_MODE_M2) measured_rotation(&st->meas);

@@ -6,7 +6,7 @@
 #define OC_RAD_TO_DEG 57.29577951308232
 
 void oc_metrics_begin(oc_metrics_acc *m, const double *reference, long n_ref, const double start_N[3],
-                      double sample_dt_s)
+                      double sample_dt_s, double battery_empty_v)
 {
     const double *last = reference + 10 * (n_ref - 1);
     long r;
@@ -34,12 +34,15 @@ void oc_metrics_begin(oc_metrics_acc *m, const double *reference, long n_ref, co
     m->peak_roll_sin = m->peak_pitch_sin = 0.0;
     m->sum_U1 = m->sum_U2sq = m->sum_U3sq = m->sum_U4sq = 0.0;
     m->sum_power_w = 0.0;
+    m->empty_v = battery_empty_v;
+    m->first_empty = -1;
 }
 
 void oc_metrics_sample(oc_metrics_acc *m, const double p_N[3], const double ref_N[3], const double q[4],
-                       const float U[4], double power_w)
+                       const float U[4], double battery_v, double battery_a)
 {
-    m->sum_power_w += power_w;
+    m->sum_power_w += battery_v * battery_a;
+    if (m->first_empty < 0 && battery_v < m->empty_v) m->first_empty = m->samples;
     double e2 = 0.0, d2 = 0.0, along = 0.0, err;
     int k;
     for (k = 0; k < 3; ++k) {
@@ -98,6 +101,7 @@ void oc_metrics_finish(const oc_metrics_acc *m, double saturated_fraction, doubl
     out->rms_U3_n = sqrt(m->sum_U3sq / n);
     out->rms_U4_nm = sqrt(m->sum_U4sq / n);
     out->mean_power_w = m->sum_power_w / n;
+    out->battery_empty_s = m->first_empty >= 0 ? (double)m->first_empty * m->sample_dt_s : (double)NAN;
     out->saturation_time_s = saturated_fraction * duration_s;
     if (m->fixed_final) {
         if (m->last_outside < 0) out->settling_time_s = 0.0;

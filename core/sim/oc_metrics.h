@@ -24,6 +24,8 @@ typedef struct {
     double peak_pitch_sin;
     double sum_U1, sum_U2sq, sum_U3sq, sum_U4sq;
     double sum_power_w;
+    double empty_v;   /* the battery's empty terminal voltage (cells x cell_empty_v) */
+    long first_empty; /* the first sample below it, -1 if none */
 } oc_metrics_acc;
 
 typedef struct {
@@ -41,6 +43,7 @@ typedef struct {
     double overshoot_percent; /* NaN when the reference does not end fixed */
     double settling_band_m;   /* NaN when the reference does not end fixed */
     double mean_power_w;      /* electrical power drawn from the battery (terminal voltage x current) */
+    double battery_empty_s;   /* when the battery's terminal voltage first fell below its empty level; NaN: never */
     long samples;
     long steps_done;
     int diverged;
@@ -48,11 +51,11 @@ typedef struct {
 
 /* reference: n_ref rows of 10 (p, v, a, yaw); start_N: the initial position. */
 void oc_metrics_begin(oc_metrics_acc *m, const double *reference, long n_ref, const double start_N[3],
-                      double sample_dt_s);
-/* q: the attitude quaternion (w, x, y, z); roll and pitch are as oc_euler_from_quat gives them; power_w: the
- * battery's electrical power. */
+                      double sample_dt_s, double battery_empty_v);
+/* q: the attitude quaternion (w, x, y, z); roll and pitch are as oc_euler_from_quat gives them; the battery's
+ * terminal voltage and current. */
 void oc_metrics_sample(oc_metrics_acc *m, const double p_N[3], const double ref_N[3], const double q[4],
-                       const float U[4], double power_w);
+                       const float U[4], double battery_v, double battery_a);
 void oc_metrics_finish(const oc_metrics_acc *m, double saturated_fraction, double duration_s, long steps_done,
                        int diverged, oc_run_metrics *out);
 

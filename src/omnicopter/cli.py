@@ -97,6 +97,8 @@ def _cmd_run(args) -> int:
         f"{m['rms_tracking_error_m']:.3f} m, saturated {m['saturation_time_s']:.2f} s",
     )
     _say(args, f"wrote {', '.join(str(p) for p in paths)}")
+    for e in result.metadata["events"]:
+        print(f"omnicopter run: warning: {e['event']} at t = {e['t_s']:.2f} s ({e['detail']})", file=sys.stderr)
     return 0
 
 

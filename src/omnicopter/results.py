@@ -84,6 +84,22 @@ def column_dtype(name: str, precision: str = "float32") -> np.dtype:
     return np.dtype(np.float64)
 
 
+def events(metrics: dict, vehicle) -> list[dict]:
+    """What happened during a run that the metrics alone would leave silent, in time order: the battery's terminal
+    voltage falling under its empty level."""
+    out = []
+    t_empty = metrics.get("battery_empty_s", float("nan"))
+    if t_empty == t_empty:  # not NaN
+        out.append(
+            {
+                "t_s": t_empty,
+                "event": "battery empty",
+                "detail": f"terminal voltage under {vehicle.battery_empty_v:g} V",
+            }
+        )
+    return out
+
+
 def run_metadata(vehicle, scenario, controller, noise: bool, disturbance: bool, precision: str = "float32") -> dict:
     """What a run was flown with, as ``run.json`` and a Monte Carlo's ``summary.json`` record it."""
     return {
@@ -187,7 +203,7 @@ class SimResult:
             for name, (idx, _) in COLUMNS.items()
         }
         meta = run_metadata(vehicle, scenario, controller, noise, disturbance, precision)
-        meta.update(seed=int(seed), diverged=metrics["diverged"])
+        meta.update(seed=int(seed), diverged=metrics["diverged"], events=events(metrics, vehicle))
         return cls(data, meta, {k: v for k, v in metrics.items() if k != "diverged"})
 
     @classmethod

@@ -224,6 +224,7 @@ METRIC_NAMES = (
     "overshoot_percent",
     "settling_band_m",
     "mean_power_w",
+    "battery_empty_s",
 )
 
 
