@@ -243,7 +243,7 @@ def test_montecarlo_takes_the_run_options(tmp_path):
     run = tmp_path / "run"
     assert run_cli("run", "hover", "--no-plots", "--quiet", "--out", str(run)).returncode == 0
     run_meta = json.loads((run / "run.json").read_text())["metadata"]
-    assert set(run_meta) - {"seed", "diverged", "events"} <= set(meta)  # per-run facts
+    assert set(run_meta) - {"seed", "diverged", "events", "failure"} <= set(meta)  # per-run facts
     for key in ("sensors", "rates_hz", "scenario_file", "vehicle_file", "estimator", "gains"):
         assert meta[key] == run_meta[key], key
 

@@ -84,10 +84,51 @@ static void log_row(double *row, double t, const double x[OC_NX_PLANT], const do
     row[OC_LOG_SAT] = (double)s->saturation;
 }
 
+/* The failure checks of one sample (OC_FAIL_*); err: the tracking error of the sample. */
+static int failure_of(const oc_run_state *st, const double x[OC_NX_PLANT], double err, long sample, double dt_sample,
+                      double *value)
+{
+    const double *q = x + OC_X_QUAT;
+    const double r33 = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
+    if (err > st->fail_error_m) return *value = err, OC_FAIL_POSITION;
+    if (r33 <= 0.0 && st->flipped_since >= 0 && (double)(sample - st->flipped_since) * dt_sample >= OC_FAIL_FLIPPED_S)
+        return *value = acos(r33 < -1.0 ? -1.0 : r33) * 57.29577951308232, OC_FAIL_ATTITUDE;
+    if (st->saturated_since >= 0 && (double)(sample - st->saturated_since) * dt_sample >= OC_FAIL_STUCK_S &&
+        err >= OC_FAIL_STUCK_ERROR_M)
+        return *value = err, OC_FAIL_STUCK;
+    return OC_FAIL_NONE;
+}
+
 /* One sample: metrics always, a log row (with the Euler angles) when a log is kept. */
 static void sample(oc_run_state *st, const oc_run_config *cfg, double t, const double x[OC_NX_PLANT], double *row)
 {
     const double *ref = cfg->reference + OC_REF_NCOL * st->ref_row;
+    const long n = st->metrics.samples;
+    /* stuck: saturated, or resting on the ground (a PD loop without integral action can sit there unsaturated) */
+    if ((st->fc.saturation & (OC_SAT_THRUST | OC_SAT_ATTITUDE)) || x[OC_X_POS + 2] > 0.0) {
+        if (st->saturated_since < 0) st->saturated_since = n;
+    } else {
+        st->saturated_since = st->flipped_since = -1;
+    }
+    {
+        const double *q = x + OC_X_QUAT;
+        if (1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]) <= 0.0) {
+            if (st->flipped_since < 0) st->flipped_since = n;
+        } else {
+            st->flipped_since = -1;
+        }
+    }
+    if (!st->summary.failure) {
+        double e2 = 0.0, value = 0.0;
+        int k, code;
+        for (k = 0; k < 3; ++k) e2 += (x[OC_X_POS + k] - ref[k]) * (x[OC_X_POS + k] - ref[k]);
+        code = failure_of(st, x, sqrt(e2), n, (double)cfg->log_every * cfg->dt_s, &value);
+        if (code) {
+            st->summary.failure = code;
+            st->summary.failure_t_s = t;
+            st->summary.failure_value = value;
+        }
+    }
     oc_metrics_sample(&st->metrics, x + OC_X_POS, ref, x + OC_X_QUAT, st->fc.U, st->battery_v, st->battery_a);
     if (row) {
         double e[3];
@@ -101,8 +142,12 @@ void oc_block_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_m
     const double frac = st->summary.attitude_updates > 0
                             ? (double)st->summary.saturated_updates / (double)st->summary.attitude_updates
                             : 0.0;
-    oc_metrics_finish(&st->metrics, frac, (double)cfg->n_steps * cfg->dt_s, st->summary.steps_done,
+    /* over the flown part only: a stopped run's time saturated is a share of what it flew */
+    oc_metrics_finish(&st->metrics, frac, (double)st->summary.steps_done * cfg->dt_s, st->summary.steps_done,
                       st->summary.diverged, out);
+    out->failure = st->summary.failure;
+    out->failure_t_s = st->summary.failure ? st->summary.failure_t_s : (double)NAN;
+    out->failure_value = st->summary.failure ? st->summary.failure_value : (double)NAN;
 }
 
 static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, const oc_run_config *cfg,
@@ -123,6 +168,23 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     st->summary.attitude_updates = 0;
     st->summary.saturated_updates = 0;
     st->summary.diverged = 0;
+    st->summary.failure = OC_FAIL_NONE;
+    st->summary.failure_t_s = st->summary.failure_value = 0.0;
+    st->saturated_since = -1;
+    {
+        /* the reference's extent: how far it goes from the start */
+        double extent = 0.0;
+        long r;
+        for (r = 0; r < cfg->n_reference; ++r) {
+            const double *row = cfg->reference + OC_REF_NCOL * r;
+            double d2 = 0.0;
+            for (i = 0; i < 3; ++i) d2 += (row[i] - x[OC_X_POS + i]) * (row[i] - x[OC_X_POS + i]);
+            if (d2 > extent) extent = d2;
+        }
+        extent = sqrt(extent);
+        st->fail_error_m = OC_FAIL_POSITION_SCALE * extent > OC_FAIL_POSITION_MIN_M ? OC_FAIL_POSITION_SCALE * extent
+                                                                                    : OC_FAIL_POSITION_MIN_M;
+    }
     oc_flight_reset(fp, &st->flight);
     if (fp->fc.mode == OC_MODE_M2 &&
         (fabs(x[OC_X_FAN] - OC_HALF_PI) > 1e-12 || fabs(x[OC_X_FAN + 1] - OC_HALF_PI) > 1e-12 ||
@@ -373,6 +435,16 @@ static void attitude_tick(oc_block *b, int l, double t, const double xl[OC_NX_PL
     hold_commands(b, l);
 }
 
+/* Stops lane l after steps_done steps: its state kept for oc_block_state, the lane put back at its start. */
+static void stop_lane(oc_block *b, int l, long steps_done)
+{
+    oc_run_state *st = &b->st[l];
+    st->summary.diverged = 1;
+    st->summary.steps_done = st->k = steps_done;
+    get_lane((const double(*)[OC_LANES])b->x, l, b->x_end[l]);
+    put_lane(b->x, l, b->x0[l]);
+}
+
 /* One run's part of physics step k before the plant moves: loops due at k, sensors, commands, a sample. */
 static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *const *log, long *rows)
 {
@@ -395,25 +467,30 @@ static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *con
          * in state order: OC_X_FAN = OC_X_ROTOR + 5). */
         for (i = 0; i < OC_LANE_NCMD; ++i) b->x[OC_X_ROTOR + i][l] = xl[OC_X_ROTOR + i] = b->in.cmd[i][l];
     }
-    if (due.logging) sample_lane(b, l, t, xl, log, rows);
+    if (due.logging) {
+        sample_lane(b, l, t, xl, log, rows);
+        if (st->summary.failure) stop_lane(b, l, k); /* a failure check fired at this sample */
+    }
 }
 
 /* After the plant moved at step k: a lane that diverged is frozen (its state kept) and put back at its start. */
 static void check_lanes(oc_block *b, long k)
 {
-    int l, bad[OC_LANES], any = 0;
+    int l, bad[OC_LANES], strike[OC_LANES], any = 0;
     for (l = 0; l < OC_LANES; ++l) {
         bad[l] = !(fabs(b->x[OC_X_POS + 2][l]) < 1e6) | (b->x[OC_X_QUAT][l] != b->x[OC_X_QUAT][l]);
-        any |= bad[l];
+        /* the contact lasts milliseconds: checked every step, not at the samples */
+        strike[l] = (b->x[OC_X_POS + 2][l] > 0.0) & (b->x[OC_X_VEL + 2][l] > OC_FAIL_STRIKE_M_S);
+        any |= bad[l] | strike[l];
     }
     if (!any) return;
     for (l = 0; l < b->n_lanes; ++l) {
         oc_run_state *st = &b->st[l];
-        if (st->summary.diverged || !bad[l]) continue;
-        st->summary.diverged = 1;
-        st->summary.steps_done = st->k = k + 1;
-        get_lane((const double(*)[OC_LANES])b->x, l, b->x_end[l]);
-        put_lane(b->x, l, b->x0[l]);
+        if (st->summary.diverged || !(bad[l] | strike[l])) continue;
+        st->summary.failure = bad[l] ? OC_FAIL_NON_FINITE : OC_FAIL_GROUND_STRIKE;
+        st->summary.failure_t_s = (double)(k + 1) * b->cfg[l].dt_s;
+        st->summary.failure_value = bad[l] ? b->x[OC_X_POS + 2][l] : b->x[OC_X_VEL + 2][l];
+        stop_lane(b, l, k + 1);
     }
 }
 
@@ -454,6 +531,7 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
             st->battery_a = b->battery.current_a[l];
             get_lane((const double(*)[OC_LANES])b->x, l, xl);
             sample_lane(b, l, (double)cfg0->n_steps * cfg0->dt_s, xl, log, rows);
+            if (st->summary.failure) st->summary.diverged = 1; /* fired at the last sample: flown in full */
             st->final_sampled = 1;
         }
     }

@@ -90,8 +90,26 @@ typedef struct {
     long steps_done;
     long attitude_updates;
     long saturated_updates; /* attitude updates whose allocation saturated */
-    int diverged;           /* 1 if the state became non-finite (run stopped) */
+    int diverged;           /* 1 if a failure check stopped the run */
+    int failure;            /* OC_FAIL_*: the first check that fired */
+    double failure_t_s;     /* when */
+    double failure_value;   /* the checked quantity then (see OC_FAIL_*) */
 } oc_run_summary;
+
+/* Failure checks, evaluated per run at every sample (and the state's finiteness at every step); the first that
+ * fires stops the run (docs/model.md "Failures"). */
+#define OC_FAIL_NONE 0
+#define OC_FAIL_NON_FINITE 1    /* the state is not finite, or |z| >= 1e6 m; value: z (m) */
+#define OC_FAIL_POSITION 2      /* tracking error beyond max(20 m, 5 x the reference's extent); value: error (m) */
+#define OC_FAIL_ATTITUDE 3      /* tilted 90 deg or more for 1 s on end (body z at or below the horizon); tilt (deg) */
+#define OC_FAIL_GROUND_STRIKE 4 /* in ground contact moving down faster than 2 m/s (every step); speed (m/s) */
+#define OC_FAIL_STUCK 5         /* saturated or on the ground 2 s on end, 0.5 m or more off; error (m) */
+#define OC_FAIL_POSITION_MIN_M 20.0
+#define OC_FAIL_POSITION_SCALE 5.0
+#define OC_FAIL_STRIKE_M_S 2.0
+#define OC_FAIL_STUCK_S 2.0
+#define OC_FAIL_STUCK_ERROR_M 0.5
+#define OC_FAIL_FLIPPED_S 1.0
 
 /* One attitude tick of the flight code in IMU mode: what it was given and what it commanded. */
 typedef struct {
@@ -115,8 +133,11 @@ typedef struct {
     oc_metrics_acc metrics;
     oc_flight_state flight; /* IMU mode: estimator and the flight code's own state */
     oc_imu_state imu;
-    double battery_v; /* battery terminal voltage (the block's lanes integrate the charge) */
-    double battery_a; /* and its current */
+    double battery_v;     /* battery terminal voltage (the block's lanes integrate the charge) */
+    double battery_a;     /* and its current */
+    double fail_error_m;  /* OC_FAIL_POSITION's limit for this run */
+    long saturated_since; /* since when saturated (thrust or attitude) or on the ground without a break; -1 */
+    long flipped_since;   /* the sample since which the vehicle is tilted 90 deg or more; -1: none */
     uint16_t pwm_us[5];
     uint16_t servo_us[3];
     oc_real U_achieved[4];    /* E Omega^2 of the commanded speeds (reporting) */

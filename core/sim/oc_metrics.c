@@ -116,5 +116,4 @@ void oc_metrics_finish(const oc_metrics_acc *m, double saturated_fraction, doubl
     out->samples = m->samples;
     out->steps_done = steps_done;
     out->diverged = diverged;
-    if (diverged) out->final_error_m = out->rms_tracking_error_m = (double)INFINITY;
 }

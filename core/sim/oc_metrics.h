@@ -47,6 +47,9 @@ typedef struct {
     long samples;
     long steps_done;
     int diverged;
+    int failure;          /* OC_FAIL_* (oc_block.h) */
+    double failure_t_s;   /* NaN: none */
+    double failure_value; /* NaN: none */
 } oc_run_metrics;
 
 /* reference: n_ref rows of 10 (p, v, a, yaw); start_N: the initial position. */

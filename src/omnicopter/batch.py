@@ -25,7 +25,7 @@ from .params import Vehicle, load_vehicle
 from .progress import Progress
 from .results import run_metadata
 from .scenario import Scenario, load_scenario
-from .simulate import METRIC_NAMES, initial_state, run_config
+from .simulate import FAILURES, METRIC_NAMES, initial_state, run_config
 
 #: Perturbable quantities: name -> column of the C factor table (core/sim/oc_batch.h).
 PERTURBABLE = {
@@ -157,17 +157,21 @@ class BatchResult:
 
 def _metrics_arrays(buf, n: int) -> dict[str, np.ndarray]:
     names = {name: (np.float64, ffi.offsetof("oc_run_metrics", name)) for name in METRIC_NAMES}
+    extra = {"diverged": np.intc, "failure": np.intc, "failure_t_s": np.float64, "failure_value": np.float64}
     dtype = np.dtype(
         {
-            "names": [*names, "diverged"],
-            "formats": [np.float64] * len(names) + [np.intc],
-            "offsets": [o for _, o in names.values()] + [ffi.offsetof("oc_run_metrics", "diverged")],
+            "names": [*names, *extra],
+            "formats": [np.float64] * len(names) + list(extra.values()),
+            "offsets": [o for _, o in names.values()] + [ffi.offsetof("oc_run_metrics", k) for k in extra],
             "itemsize": ffi.sizeof("oc_run_metrics"),
         }
     )
     arr = np.frombuffer(ffi.buffer(buf, n * ffi.sizeof("oc_run_metrics")), dtype=dtype)
     out = {name: np.array(arr[name]) for name in names}
     out["diverged"] = arr["diverged"].astype(bool)
+    out["failure"] = np.array([FAILURES[c][0] if c else "" for c in arr["failure"]], dtype=object)
+    out["failure_t_s"] = np.array(arr["failure_t_s"])
+    out["failure_value"] = np.array(arr["failure_value"])
     return out
 
 
@@ -196,11 +200,24 @@ def summarize(result: BatchResult, failure_error_m: float) -> dict:
             "count": int(x.size),
         }
     failed = result.metrics["diverged"] | ~(result.metrics["final_error_m"] <= failure_error_m)
+    checks = result.metrics["failure"]
+    stopped = {name: int((checks == name).sum()) for name, *_ in FAILURES.values() if (checks == name).any()}
+    first = [
+        {
+            "run": int(i),
+            "check": checks[i],
+            "t_s": float(result.metrics["failure_t_s"][i]),
+            "value": float(result.metrics["failure_value"][i]),
+        }
+        for i in np.flatnonzero(checks != "")[:20]
+    ]
     return {
         "n": result.n,
         "failures": int(failed.sum()),
         "failure_rule": f"diverged or final_error_m > {failure_error_m:g}",
         "diverged": int(result.metrics["diverged"].sum()),
+        "stopped_by": stopped,
+        "stopped_runs": first,
         "metrics": stats,
         "metadata": result.metadata,
     }

@@ -1,5 +1,6 @@
 """The ``omnicopter`` command line. Every command has ``--help``; bad input exits with status 2 and one line
-on standard error naming the file, the field and what is allowed."""
+on standard error naming the file, the field and what is allowed; a run stopped by a failure check exits 3
+(its files written, one line saying which check, when and at what value)."""
 
 from __future__ import annotations
 
@@ -13,6 +14,8 @@ import numpy as np
 from .errors import OmnicopterError
 
 EXIT_USAGE = 2
+#: A run that a failure check stopped (docs/model.md "Failures"): its files are written, the exit code says so.
+EXIT_FAILED = 3
 
 
 class _Parser(argparse.ArgumentParser):
@@ -99,6 +102,14 @@ def _cmd_run(args) -> int:
     _say(args, f"wrote {', '.join(str(p) for p in paths)}")
     for e in result.metadata["events"]:
         print(f"omnicopter run: warning: {e['event']} at t = {e['t_s']:.2f} s ({e['detail']})", file=sys.stderr)
+    f = result.metadata["failure"]
+    if f:
+        print(
+            f"omnicopter run: run failed: {f['check']} at t = {f['t_s']:.3f} s ({f['variable']} = {f['value']:.4g}: "
+            f"{f['meaning']}); the files hold the flown part",
+            file=sys.stderr,
+        )
+        return EXIT_FAILED
     return 0
 
 
@@ -171,6 +182,13 @@ def _cmd_montecarlo(args) -> int:
         if fe
         else f"{res.n} runs: all diverged",
     )
+    if summary["stopped_by"]:
+        _say(
+            args,
+            "stopped by failure checks: "
+            + ", ".join(f"{k} {v}" for k, v in summary["stopped_by"].items())
+            + " (summary.json lists the first 20)",
+        )
     _say(args, f"wrote {', '.join(str(p) for p in paths)}")
     return 0
 

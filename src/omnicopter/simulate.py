@@ -201,6 +201,7 @@ def simulate(
         metrics=metrics_dict(metrics[0]),
         precision=precision,
     )
+    result.metadata["failure"] = failure_dict(metrics[0])
     if record_ticks:
         result.flight_record = record  # cffi array; the first flight_record_count entries are filled
         result.flight_record_count = int(st.record_count)
@@ -226,6 +227,34 @@ METRIC_NAMES = (
     "mean_power_w",
     "battery_empty_s",
 )
+
+
+#: The failure checks by their C codes (core/sim/oc_block.h OC_FAIL_*): name, what the value is.
+FAILURES = {
+    1: ("non_finite", "z (m)", "the state became non-finite or |z| >= 1e6 m"),
+    2: ("position_error", "tracking error (m)", "tracking error beyond max(20 m, 5 x the reference's extent)"),
+    3: ("attitude", "tilt (deg)", "tilted 90 deg or more for 1 s: no law here recovers"),
+    4: ("ground_strike", "downward speed (m/s)", "hit the ground faster than 2 m/s"),
+    5: (
+        "stuck_saturated",
+        "tracking error (m)",
+        "saturated (thrust or attitude) or resting on the ground 2 s on end, 0.5 m or more from the reference",
+    ),
+}
+
+
+def failure_dict(m) -> dict | None:
+    """The first failure check that stopped a run (``oc_run_metrics``), or None."""
+    if not m.failure:
+        return None
+    name, variable, meaning = FAILURES[int(m.failure)]
+    return {
+        "check": name,
+        "t_s": float(m.failure_t_s),
+        "variable": variable,
+        "value": float(m.failure_value),
+        "meaning": meaning,
+    }
 
 
 def metrics_dict(m) -> dict:
