@@ -47,8 +47,12 @@ static int run_block(const oc_run_config *cfg, const oc_batch *b, long first, in
     }
     for (; l < OC_LANES; ++l) logs[l] = 0;
     {
-        long rows[OC_LANES] = {0};
-        oc_block_advance(&blk, cfg->n_steps, logs, rows);
+        long rows[OC_LANES] = {0}, done = 0;
+        while (done < cfg->n_steps) {
+            if (b->stop && *b->stop) return -3;
+            oc_block_advance(&blk, OC_BATCH_STOP_STEPS, logs, rows);
+            done += OC_BATCH_STOP_STEPS;
+        }
     }
     for (l = 0; l < count; ++l) {
         oc_block_metrics(&blk.cfg[l], &blk.st[l], metrics + l);
@@ -73,12 +77,16 @@ int oc_batch_run(const oc_run_config *cfg, const oc_batch *b, long first, long c
     for (j = 0; j < n_blocks; ++j) {
         const long o = j * OC_LANES;
         const int m = count - o < OC_LANES ? (int)(count - o) : OC_LANES;
-        if (run_block(cfg, b, first + o, m, x_final + o * OC_NX_PLANT, metrics + o,
-                      log ? log + o * log_rows * OC_LOG_NCOL : 0, log_rows) != 0) {
+        int r;
+        if (b->stop && *b->stop) r = -3; /* stopping: the blocks not yet begun are skipped */
+        else
+            r = run_block(cfg, b, first + o, m, x_final + o * OC_NX_PLANT, metrics + o,
+                          log ? log + o * log_rows * OC_LOG_NCOL : 0, log_rows);
+        if (r != 0) {
 #ifdef _OPENMP
 #pragma omp atomic write
 #endif
-            status = -2;
+            status = r;
         }
     }
     return status;

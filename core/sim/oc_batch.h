@@ -27,14 +27,20 @@ typedef struct {
     long reference_stride;
     const double *x0; /* x0 + i * x0_stride (doubles), OC_NX_PLANT each */
     long x0_stride;
+    const volatile int *stop; /* NULL, or a flag another thread may set: the batch then stops within a block's
+                                 OC_BATCH_STOP_STEPS steps and returns -3 (outputs not complete) */
 } oc_batch;
+
+/* Steps a block flies between two looks at the stop flag (50 ms of a block of eight at 1 kHz steps). */
+#define OC_BATCH_STOP_STEPS 20000
 
 /*
  * Runs vehicles [first, first + count) of the batch to the end with n_threads threads (<= 0: all).
  * x_final: count x OC_NX_PLANT. metrics: count. log: NULL, or count x log_rows x OC_LOG_NCOL with
  * log_rows = cfg->n_steps / cfg->log_every + 1. Returns 0; -1 if OpenMP is absent and n_threads > 1 was
  * asked for (the batch then runs on one thread, with the same results); -2 if a block refused a run (its
- * outputs are then not written; cannot happen while all runs share cfg's timing, as here).
+ * outputs are then not written; cannot happen while all runs share cfg's timing, as here); -3 if b->stop was
+ * set (the outputs are then incomplete).
  */
 int oc_batch_run(const oc_run_config *cfg, const oc_batch *b, long first, long count, double *x_final,
                  oc_run_metrics *metrics, double *log, int n_threads);

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import os
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -223,6 +224,37 @@ def summarize(result: BatchResult, failure_error_m: float) -> dict:
     }
 
 
+def interruptible(call, stop):
+    """``call()`` (one C batch call, the GIL released) on a helper thread, the main thread waiting in short
+    slices: Ctrl-C sets the C batch's stop flag, which it reads between blocks and every
+    ``OC_BATCH_STOP_STEPS`` steps (about 50 ms), and the KeyboardInterrupt goes on once it has returned (never
+    before: the C code writes into this process's arrays). Waits on an Event, not ``Thread.join``: a join that a
+    KeyboardInterrupt cut short may return at once the next time (CPython), while the thread still runs."""
+    out: dict = {}
+    done = threading.Event()
+
+    def target():
+        try:
+            out["status"] = call()
+        finally:
+            done.set()
+
+    threading.Thread(target=target, daemon=True).start()
+    try:
+        while not done.wait(0.05):
+            pass
+    except KeyboardInterrupt:
+        stop[0] = 1
+        while True:
+            try:
+                done.wait()
+                break
+            except KeyboardInterrupt:  # a second Ctrl-C: still wait for the C code to let go of the arrays
+                continue
+        raise
+    return out["status"]
+
+
 def run_seeds(seed: int, n: int) -> np.ndarray:
     """The noise seeds of n runs derived from one master seed (numpy SeedSequence)."""
     return np.random.SeedSequence(int(seed)).generate_state(n, dtype=np.uint64)
@@ -389,6 +421,8 @@ def fly(
     b.disturbance_phase_rad = ffi.from_buffer("double[]", phase)
     b.reference, b.reference_stride = cfg.reference, 0
     b.x0, b.x0_stride = ffi.from_buffer("double[]", x0), 0
+    stop = ffi.new("int *")
+    b.stop = stop
 
     n_threads = int(threads) if threads else (os.cpu_count() or 1)
     final = np.zeros((n, lib.OC_NX_PLANT))
@@ -406,15 +440,18 @@ def fly(
             count = last - first
             out_log = ffi.from_buffer("double[]", log[first:last]) if log is not None and first < n_logged else ffi.NULL
             t0 = time.perf_counter()
-            status = lib.oc_batch_run(
-                cfg,
-                b,
-                first,
-                count,
-                ffi.from_buffer("double[]", final[first:last]),
-                metrics + first,
-                out_log,
-                n_threads,
+            status = interruptible(
+                lambda first=first, last=last, count=count, out_log=out_log: lib.oc_batch_run(
+                    cfg,
+                    b,
+                    first,
+                    count,
+                    ffi.from_buffer("double[]", final[first:last]),
+                    metrics + first,
+                    out_log,
+                    n_threads,
+                ),
+                stop,
             )
             c_seconds += time.perf_counter() - t0
             if status == -2:  # a block refused a run: the runs' timings differ (a bug here, not bad input)

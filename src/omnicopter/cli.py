@@ -16,6 +16,8 @@ from .errors import OmnicopterError
 EXIT_USAGE = 2
 #: A run that a failure check stopped (docs/model.md "Failures"): its files are written, the exit code says so.
 EXIT_FAILED = 3
+#: Ctrl-C, as shells report SIGINT.
+EXIT_INTERRUPTED = 130
 
 
 class _Parser(argparse.ArgumentParser):
@@ -88,11 +90,15 @@ def _cmd_run(args) -> int:
         actuators=args.actuators,
         progress=not args.quiet,
     )
-    paths = list(result.save(out).values())
-    if not args.no_plots:
-        from . import plots
+    from .results import output_directory
 
-        paths += plots.save_all(plots.standard_set(result), out, args.plot_format)
+    with output_directory(out) as tmp:  # written whole, or the folder left as it was
+        written = list(result.save(tmp).values())
+        if not args.no_plots:
+            from . import plots
+
+            written += plots.save_all(plots.standard_set(result), tmp, args.plot_format)
+    paths = [out / p.name for p in written]
     m = result.metrics
     _say(
         args,
@@ -119,7 +125,7 @@ def _cmd_montecarlo(args) -> int:
 
     from .batch import simulate_batch, summarize
     from .params import load_vehicle
-    from .results import atomic_write, json_safe, versions
+    from .results import atomic_write, json_safe, output_directory, versions
     from .scenario import load_scenario
 
     if args.n < 1:
@@ -160,20 +166,21 @@ def _cmd_montecarlo(args) -> int:
     )
     summary = summarize(res, args.failure_error)
     summary["metadata"]["versions"] = versions()
-    out.mkdir(parents=True, exist_ok=True)
     table = pa.table(res.table())
-    atomic_write(out / "runs.parquet", lambda tmp: pq.write_table(table, tmp))
     text = json.dumps(json_safe(summary), indent=2, sort_keys=True, allow_nan=False) + "\n"
-    atomic_write(out / "summary.json", lambda tmp: tmp.write_text(text))
-    paths = [out / "runs.parquet", out / "summary.json"]
-    if not args.no_plots and res.log is not None:
-        from . import plots
+    with output_directory(out) as d:  # written whole, or the folder left as it was
+        atomic_write(d / "runs.parquet", lambda tmp: pq.write_table(table, tmp))
+        atomic_write(d / "summary.json", lambda tmp: tmp.write_text(text))
+        written = [d / "runs.parquet", d / "summary.json"]
+        if not args.no_plots and res.log is not None:
+            from . import plots
 
-        figures = {
-            "envelope": plots.envelope(res.log, f"{scenario.name}, {law}: trajectory envelope"),
-            "histograms": plots.histograms(res.metrics, title=f"{scenario.name}, {law}: {res.n} runs"),
-        }
-        paths += plots.save_all(figures, out, args.plot_format)
+            figures = {
+                "envelope": plots.envelope(res.log, f"{scenario.name}, {law}: trajectory envelope"),
+                "histograms": plots.histograms(res.metrics, title=f"{scenario.name}, {law}: {res.n} runs"),
+            }
+            written += plots.save_all(figures, d, args.plot_format)
+    paths = [out / p.name for p in written]
     fe = summary["metrics"]["final_error_m"]
     _say(
         args,
@@ -198,20 +205,21 @@ def _cmd_sweep(args) -> int:
     import pyarrow.parquet as pq
 
     from . import sweep as sw
-    from .results import atomic_write
+    from .results import atomic_write, output_directory
 
     s = sw.load_sweep(args.file)
     out = Path(args.out) if args.out else Path("results") / f"sweep-{Path(args.file).stem}"
     table = sw.run_sweep(s, engine=args.engine, address=args.address, workers=args.workers, progress=not args.quiet)
-    out.mkdir(parents=True, exist_ok=True)
     pa_table = pa.table(table)
-    atomic_write(out / "sweep.parquet", lambda tmp: pq.write_table(pa_table, tmp))
-    atomic_write(out / "sweep.csv", lambda tmp: _write_csv(table, tmp))
-    paths = [out / "sweep.parquet", out / "sweep.csv"]
-    if not args.no_plots:
-        from . import plots
+    with output_directory(out) as d:  # written whole, or the folder left as it was
+        atomic_write(d / "sweep.parquet", lambda tmp: pq.write_table(pa_table, tmp))
+        atomic_write(d / "sweep.csv", lambda tmp: _write_csv(table, tmp))
+        written = [d / "sweep.parquet", d / "sweep.csv"]
+        if not args.no_plots:
+            from . import plots
 
-        paths += plots.save_all({"sweep": sw.plot(s, table)}, out, args.plot_format)
+            written += plots.save_all({"sweep": sw.plot(s, table)}, d, args.plot_format)
+    paths = [out / p.name for p in written]
     best = int(np.nanargmin(table[f"{s.metric}_median"]))
     _say(
         args,
@@ -292,9 +300,11 @@ def _cmd_export_gains(args) -> int:
 
 def _cmd_reproduce(args) -> int:
     from . import reproduce
+    from .results import output_directory
 
     out = Path(args.out)
-    metrics = reproduce.run(out, vehicle=args.vehicle, seed=args.seed, log=lambda *_: None)
+    with output_directory(out) as d:  # written whole, or the folder left as it was
+        metrics = reproduce.run(d, vehicle=args.vehicle, seed=args.seed, log=lambda *_: None)
     print(f"K_c matches the paper to 4 decimals: {metrics['kc']['match_4_decimals']}")
     for law, m in metrics["point_to_point"].items():
         print(f"point-to-point {law:>8}: final error {m['final_error_m']:.3f} m, settling {m['settling_time_s']:.2f} s")
@@ -494,6 +504,12 @@ def main(argv=None) -> int:
     except OSError as exc:
         print(f"omnicopter {args.command}: error: {exc.filename or ''}: {exc.strerror}", file=sys.stderr)
         return EXIT_USAGE
+    except KeyboardInterrupt:
+        print(
+            f"omnicopter {args.command}: interrupted (nothing written: output folders are replaced only when complete)",
+            file=sys.stderr,
+        )
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

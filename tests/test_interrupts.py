@@ -1,0 +1,69 @@
+"""Ctrl-C stops within a second with one line and exit 130, and output folders are written whole or not at
+all: an interrupted run leaves the folder as it was, a completed rerun replaces it whole."""
+
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+import omnicopter
+
+
+def _interrupt(args, after_s):
+    p = subprocess.Popen(
+        [sys.executable, "-m", "omnicopter.cli", *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    time.sleep(after_s)
+    if p.poll() is not None:
+        pytest.fail(f"finished before the interrupt: {p.communicate()}")
+    t0 = time.perf_counter()
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=30)
+    return p.returncode, time.perf_counter() - t0, err
+
+
+def _long_hover(folder):
+    text = omnicopter.scenario.builtin_scenario_text("hover").replace("duration_s = 20.0", "duration_s = 20000.0")
+    path = folder / "long.toml"
+    path.write_text(text)
+    return str(path)
+
+
+@pytest.mark.parametrize("kind", ["many runs", "one long block"])
+def test_ctrl_c_stops_a_batch_within_a_second_and_leaves_the_folder_as_it_was(tmp_path, kind):
+    scenarios = tmp_path / "scenarios"
+    scenarios.mkdir()
+    if kind == "many runs":
+        args = ["montecarlo", "point-to-point", "-n", "50000", "--no-plots"]
+    else:  # a block of eight runs of 20,000 s: stopped inside the block
+        args = ["montecarlo", _long_hover(scenarios), "-n", "8", "--threads", "1", "--no-plots"]
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "earlier-result.txt").write_text("kept")
+    rc, took, err = _interrupt([*args, "--out", str(out)], after_s=2.5)
+    assert rc == 130 and took < 1.0, (rc, took, err)
+    lines = [line for line in err.replace("\r", "\n").splitlines() if line.strip() and "%" not in line]
+    assert len(lines) == 1 and "interrupted" in lines[0] and "Traceback" not in err
+    assert sorted(p.name for p in out.iterdir()) == ["earlier-result.txt"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out", "scenarios"]  # no partial folder left behind
+
+
+def test_ctrl_c_stops_a_long_single_run(tmp_path):
+    rc, took, err = _interrupt(["run", _long_hover(tmp_path), "--no-plots", "--out", str(tmp_path / "o")], 2.5)
+    assert rc == 130 and took < 1.0 and not (tmp_path / "o").exists(), (rc, took, err)
+
+
+def test_a_completed_rerun_replaces_the_folder_whole(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "stale-plot.png").write_text("from an earlier run")
+    res = subprocess.run(
+        [sys.executable, "-m", "omnicopter.cli", "run", "hover", "--no-plots", "--quiet", "--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
+    assert res.returncode == 0, res.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["log.csv", "log.parquet", "run.json"]
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
