@@ -24,7 +24,7 @@ from ._schema import Field, load_toml, validate
 from .errors import InputFileError
 from .params import Vehicle, load_vehicle
 from .progress import Progress
-from .results import run_metadata
+from .results import check_memory, run_metadata
 from .scenario import Scenario, load_scenario
 from .simulate import FAILURES, METRIC_NAMES, initial_state, run_config
 
@@ -224,6 +224,20 @@ def summarize(result: BatchResult, failure_error_m: float) -> dict:
     }
 
 
+def _check_batch_memory(n: int, rows: int, n_logged: int) -> None:
+    """Refuse up front a batch that would not fit: per run its seed, factors, metrics, final state and table
+    columns, and the kept time series."""
+    per_run = ffi.sizeof("oc_run_metrics") + 8 * (
+        1 + lib.OC_PERTURB_N + 2 + lib.OC_NX_PLANT + 2 * (len(METRIC_NAMES) + 16)
+    )
+    check_memory(
+        f"{n:,} runs" + (f" with {n_logged:,} time series of {rows:,} rows" if n_logged else ""),
+        n * per_run + n_logged * rows * lib.OC_LOG_NCOL * 8,
+        "fly fewer runs per call (their tables can be joined), keep fewer time series (log_runs, log_every), or "
+        "lower the log rate",
+    )
+
+
 def interruptible(call, stop):
     """``call()`` (one C batch call, the GIL released) on a helper thread, the main thread waiting in short
     slices: Ctrl-C sets the C batch's stop flag, which it reads between blocks and every
@@ -329,6 +343,10 @@ def simulate_batch(
     if seeds is None:
         if n is None or n < 1:
             raise ValueError(f"n must be a positive integer, got {n}")
+        # before the seeds and draws are made: they alone would not fit a billion runs
+        rows = int(round(sc.duration_s * sc["rates"]["log_hz"] / (log_every or 1))) + 1
+        kept = 0 if log_every is None else (n if log_runs is None else min(int(log_runs), n))
+        _check_batch_memory(int(n), rows, kept)
         seeds = run_seeds(seed, n)
     seeds = np.ascontiguousarray(seeds, dtype=np.uint64)
     n = len(seeds)
@@ -425,10 +443,11 @@ def fly(
     b.stop = stop
 
     n_threads = int(threads) if threads else (os.cpu_count() or 1)
-    final = np.zeros((n, lib.OC_NX_PLANT))
-    metrics = ffi.new("oc_run_metrics[]", n)
     rows = cfg.n_steps // cfg.log_every + 1
     n_logged = 0 if log_every is None else (n if log_runs is None else max(0, min(int(log_runs), n)))
+    _check_batch_memory(n, rows, n_logged)
+    final = np.zeros((n, lib.OC_NX_PLANT))
+    metrics = ffi.new("oc_run_metrics[]", n)
     log = np.zeros((n_logged, rows, lib.OC_LOG_NCOL)) if log_every is not None else None
     step = chunk or max(1, min(n, 1024))
     # Chunks: the logged runs first (their own chunks), then the rest; a chunk is one call into C.

@@ -48,3 +48,15 @@ class UnknownNameError(OmnicopterError, ValueError):
         super().__init__(
             f"unknown {kind} {name!r}: not a file, and not one of the built-ins ({', '.join(self.choices)}){hint}"
         )
+
+
+class MemoryBudgetError(OmnicopterError, ValueError):
+    """What was asked for would need more memory than this machine can give; the message says how much, and
+    which option reduces it."""
+
+    def __init__(self, what: str, need_bytes: float, budget_bytes: float, remedy: str):
+        self.what, self.need_bytes, self.budget_bytes, self.remedy = what, need_bytes, budget_bytes, remedy
+        super().__init__(
+            f"{what} would need {need_bytes / 2**30:.1f} GiB of memory, more than the "
+            f"{budget_bytes / 2**30:.1f} GiB this machine has to spare; {remedy}"
+        )

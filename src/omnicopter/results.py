@@ -87,6 +87,28 @@ def column_dtype(name: str, precision: str = "float32") -> np.dtype:
     return np.dtype(np.float64)
 
 
+#: Share of the machine's available memory one command may plan to use.
+MEMORY_SHARE = 0.5
+
+
+def memory_budget() -> float:
+    """Bytes a command may plan for: :data:`MEMORY_SHARE` of the memory available now (Linux sysconf; 8 GiB
+    where unknown)."""
+    try:
+        return MEMORY_SHARE * os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return MEMORY_SHARE * 8 * 2**30
+
+
+def check_memory(what: str, need_bytes: float, remedy: str) -> None:
+    """Refuse up front what would not fit (:class:`~omnicopter.errors.MemoryBudgetError`), before allocating."""
+    from .errors import MemoryBudgetError
+
+    budget = memory_budget()
+    if need_bytes > budget:
+        raise MemoryBudgetError(what, need_bytes, budget, remedy)
+
+
 def events(metrics: dict, vehicle) -> list[dict]:
     """What happened during a run that the metrics alone would leave silent, in time order: the battery's terminal
     voltage falling under its empty level."""

@@ -18,7 +18,7 @@ from ._core import ffi
 from .design import Gains
 from .params import Vehicle, load_vehicle
 from .progress import Progress
-from .results import SimResult
+from .results import SimResult, check_memory
 from .scenario import Scenario, load_scenario
 
 
@@ -155,7 +155,14 @@ def simulate(
     ffi, lib = core.ffi, core.lib
     cfg, keep = run_config(sc, seed, noise, disturbance, core)
     x = initial_state(v, sc)
-    log = np.zeros((cfg.n_steps // cfg.log_every + 1, lib.OC_LOG_NCOL))
+    rows_needed = cfg.n_steps // cfg.log_every + 1
+    # the C log, its columns in the result, and the CSV's matrix: three copies at the peak
+    check_memory(
+        f"a log of {rows_needed:,} rows ({sc.duration_s:g} s at {sc['rates']['log_hz']:g} Hz)",
+        3.0 * rows_needed * lib.OC_LOG_NCOL * 8,
+        "lower rates.log_hz or duration_s",
+    )
+    log = np.zeros((rows_needed, lib.OC_LOG_NCOL))
     # A single run is a block of one lane: the same SIMD plant step and flight code as every batch.
     blk = ffi.new("oc_block *")
     lib.oc_block_init(blk)
