@@ -2,17 +2,12 @@
 
 import json
 import os
-import subprocess
-import sys
 
 import pytest
+from command_line import run_cli
 
 from omnicopter.cli import main
 from omnicopter.scenario import builtin_scenario_text
-
-
-def run_cli(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "omnicopter.cli", *args], capture_output=True, text=True, cwd=cwd)
 
 
 def test_help_for_every_command():

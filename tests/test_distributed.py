@@ -3,13 +3,12 @@ workers or chunks, a worker killed mid-run survived, a sweep's table equal to it
 
 import os
 import signal
-import subprocess
-import sys
 import threading
 import time
 
 import numpy as np
 import pytest
+from command_line import run_cli
 
 distributed = pytest.importorskip("distributed")
 
@@ -78,25 +77,8 @@ def test_the_command_line_writes_the_same_bytes(tmp_path):
     outs = []
     for extra in ([], ["--engine", "dask", "--workers", "2", "--chunk-runs", "25"]):
         out = tmp_path / ("dask" if extra else "local")
-        res = subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "omnicopter.cli",
-                "montecarlo",
-                "hover",
-                "-n",
-                "100",
-                "--seed",
-                "5",
-                "--no-plots",
-                "--quiet",
-                "--out",
-                str(out),
-                *extra,
-            ],
-            capture_output=True,
-            text=True,
+        res = run_cli(
+            "montecarlo", "hover", "-n", "100", "--seed", "5", "--no-plots", "--quiet", "--out", str(out), *extra
         )
         assert res.returncode == 0, res.stderr
         outs.append(out)
@@ -153,11 +135,7 @@ def test_bad_sweep_files_name_the_field(tmp_path):
     for body, field in cases.items():
         path = tmp_path / "bad.toml"
         path.write_text(head + body + "\n")
-        res = subprocess.run(
-            [sys.executable, "-m", "omnicopter.cli", "sweep", str(path), "--out", str(tmp_path / "o")],
-            capture_output=True,
-            text=True,
-        )
+        res = run_cli("sweep", str(path), "--out", str(tmp_path / "o"))
         assert res.returncode == 2 and field in res.stderr and len(res.stderr.strip().splitlines()) == 1, res.stderr
         assert not (tmp_path / "o").exists()
 

@@ -3,11 +3,10 @@ reports the check, its time and value in run.json, the batch tables and the comm
 stopped run cover the flown part only."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from command_line import run_cli
 
 import omnicopter as oc
 from omnicopter.batch import simulate_batch, summarize
@@ -73,11 +72,7 @@ def test_the_command_line_exits_3_with_one_line_and_keeps_the_files(tmp_path):
     text = oc.scenario.builtin_scenario_text("hover").replace("[reference]", "[reference]\ndisarm_at_s = 1.0")
     path.write_text(text)
     out = tmp_path / "run"
-    res = subprocess.run(
-        [sys.executable, "-m", "omnicopter.cli", "run", str(path), "--no-plots", "--quiet", "--out", str(out)],
-        capture_output=True,
-        text=True,
-    )
+    res = run_cli("run", str(path), "--no-plots", "--quiet", "--out", str(out))
     assert res.returncode == 3
     lines = res.stderr.strip().splitlines()
     assert len(lines) == 1 and "run failed: ground_strike at t =" in lines[0] and "Traceback" not in res.stderr

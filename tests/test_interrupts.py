@@ -7,6 +7,7 @@ import sys
 import time
 
 import pytest
+from command_line import run_cli
 
 import omnicopter
 
@@ -59,11 +60,7 @@ def test_a_completed_rerun_replaces_the_folder_whole(tmp_path):
     out = tmp_path / "out"
     out.mkdir()
     (out / "stale-plot.png").write_text("from an earlier run")
-    res = subprocess.run(
-        [sys.executable, "-m", "omnicopter.cli", "run", "hover", "--no-plots", "--quiet", "--out", str(out)],
-        capture_output=True,
-        text=True,
-    )
+    res = run_cli("run", "hover", "--no-plots", "--quiet", "--out", str(out))
     assert res.returncode == 0, res.stderr
     assert sorted(p.name for p in out.iterdir()) == ["log.csv", "log.parquet", "run.json"]
     assert [p.name for p in tmp_path.iterdir()] == ["out"]

@@ -3,11 +3,10 @@ batches, the command line)."""
 
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from command_line import run_cli
 
 import omnicopter as oc
 from omnicopter import controllers, design
@@ -108,30 +107,14 @@ def test_m2_is_refused_when_radial_thrust_makes_torque(tmp_path):
 
 def test_scenario_mode_and_the_command_line(tmp_path):
     out = tmp_path / "lt"
-    res = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "omnicopter.cli",
-            "run",
-            "level-translation",
-            "--mode",
-            "m2",
-            "--no-noise",
-            "--no-plots",
-            "--out",
-            str(out),
-        ],
-        capture_output=True,
-        text=True,
-    )
+    res = run_cli("run", "level-translation", "--mode", "m2", "--no-noise", "--no-plots", "--out", str(out))
     assert res.returncode == 0, res.stderr
     meta = json.loads((out / "run.json").read_text())
     assert meta["metadata"]["mode"] == "m2" and meta["metrics"]["peak_roll_deg"] < 0.5
     text = oc.scenario.builtin_scenario_text("hover").replace('law = "pd"', 'law = "pd"\nmode = "m3"')
     bad = tmp_path / "bad.toml"
     bad.write_text(text)
-    res = subprocess.run([sys.executable, "-m", "omnicopter.cli", "run", str(bad)], capture_output=True, text=True)
+    res = run_cli("run", str(bad))
     assert res.returncode == 2 and "controller.mode" in res.stderr and "'m2'" in res.stderr
 
 

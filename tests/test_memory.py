@@ -1,11 +1,10 @@
 """Memory bounded for every accepted input: what would not fit is refused up front, before allocating, with the
 estimate and the option that reduces it (exit 2, one line), instead of a MemoryError traceback."""
 
-import subprocess
-import sys
 import time
 
 import pytest
+from command_line import run_cli
 
 import omnicopter as oc
 from omnicopter import results
@@ -15,7 +14,7 @@ from omnicopter.errors import MemoryBudgetError
 
 def _cli(*args, cwd):
     t0 = time.perf_counter()
-    res = subprocess.run([sys.executable, "-m", "omnicopter.cli", *args], capture_output=True, text=True, cwd=cwd)
+    res = run_cli(*args, cwd=cwd)
     return res, time.perf_counter() - t0
 
 

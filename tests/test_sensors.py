@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from command_line import run_cli
 from omnicopter._core import ffi, lib
 
 from omnicopter import load_scenario, model, simulate
@@ -122,8 +123,6 @@ def test_a_depleted_battery_is_an_event_not_silent(tmp_path):
     """A 30 mAh pack cannot feed a 200 W hover for long: the run records when the terminal voltage fell under the
     empty level (cells x cell_empty_v), in the metrics, run.json's events and a warning of the command line."""
     import json
-    import subprocess
-    import sys
 
     import omnicopter as oc
 
@@ -142,24 +141,8 @@ def test_a_depleted_battery_is_an_event_not_silent(tmp_path):
     text = oc.params.resources.files("omnicopter").joinpath("vehicles", "stevens2012.toml").read_text()
     path.write_text(text.replace("capacity_mah = 2700.0", "capacity_mah = 30.0"))
     out = tmp_path / "run"
-    res = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "omnicopter.cli",
-            "run",
-            "hover",
-            "--vehicle",
-            str(path),
-            "--actuators",
-            "esc",
-            "--no-plots",
-            "--quiet",
-            "--out",
-            str(out),
-        ],
-        capture_output=True,
-        text=True,
+    res = run_cli(
+        "run", "hover", "--vehicle", str(path), "--actuators", "esc", "--no-plots", "--quiet", "--out", str(out)
     )
     assert res.returncode == 0 and "warning: battery empty at t =" in res.stderr
     assert json.loads((out / "run.json").read_text())["metadata"]["events"][0]["event"] == "battery empty"
