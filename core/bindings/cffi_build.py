@@ -25,6 +25,8 @@ HEADERS = [
     "model/oc_ground.h",
     "model/oc_actuators.h",
     "model/oc_disturbance.h",
+    "model/oc_aero.h",
+    "model/oc_wind.h",
     "model/oc_plant.h",
     "model/oc_lanes.h",
     "model/oc_power.h",
@@ -39,6 +41,7 @@ HEADERS = [
     "sim/oc_metrics.h",
     "sim/oc_block.h",
     "sim/oc_batch.h",
+    "sim/oc_wind_series.h",
 ]
 SOURCES = sorted(str(p.relative_to(CORE.parent)) for d in ("model", "fc", "sim") for p in (CORE / d).glob("*.c"))
 _INT_DEFINE = re.compile(r"^#define\s+\w+\s+-?\d+\s*$")

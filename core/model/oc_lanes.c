@@ -28,7 +28,10 @@ static void scatter_axes(oc_lanes_work *w, int l)
     for (k = 0; k < 6; ++k)
         for (i = 0; i < 5; ++i) w->E[k][i][l] = m->E[k][i];
     for (i = 0; i < 5; ++i)
-        for (k = 0; k < 3; ++k) w->h[i][k][l] = 0.0;
+        for (k = 0; k < 3; ++k) {
+            w->h[i][k][l] = 0.0;
+            w->axis[i][k][l] = m->axis_B[i][k];
+        }
     for (i = 0; i < m->n_h; ++i)
         for (k = 0; k < 3; ++k) w->h[m->h_rotor[i]][k][l] = m->h_coeff[i][k];
 }
@@ -59,6 +62,12 @@ void oc_lanes_set_vehicle(oc_lanes_params *lp, oc_lanes_work *w, int l, const oc
     lp->battery_capacity_c[l] = p->battery_capacity_c;
     lp->battery_resistance_ohm[l] = p->battery_resistance_ohm;
     lp->drive_efficiency[l] = p->drive_efficiency;
+    for (i = 0; i < 3; ++i) lp->half_rho_cda[i][l] = c->half_rho_cda[i];
+    for (i = 0; i < 5; ++i) {
+        int k;
+        lp->rotor_drag[i][l] = p->rotor_drag_kg[i];
+        for (k = 0; k < 3; ++k) lp->rotor_pos[i][k][l] = c->rotor_pos_B_m[i][k];
+    }
     w->vehicle[l] = p;
     w->cache[l] = c;
     w->axes[l].valid = 0;
@@ -101,7 +110,7 @@ static void update_geometry(oc_lanes_work *w, const double x[OC_NX_PLANT][L], in
 
 /* The per-lane physics, straight-line over lanes (the compiler vectorises the l loop). */
 OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_lanes_work *restrict w,
-                                 const oc_lanes_inputs *restrict in, int stage, const int n,
+                                 const oc_lanes_inputs *restrict in, int stage, const int n, const int aero,
                                  const double (*restrict x)[L], double (*restrict xdot)[L])
 {
     const double(*d)[L] = in->dist[stage];
@@ -138,6 +147,43 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
         tB0 = wr[3] - (wy * hz - wz * hy);
         tB1 = wr[4] - (wz * hx - wx * hz);
         tB2 = wr[5] - (wx * hy - wy * hx);
+        if (aero) {
+            /* Drag (oc_aero.c): airspeed in body axes, R^T (v - w) = a - qw t + u x t with t = 2 u x a. */
+            const double ax = vx - in->wind[0][l], ay = vy - in->wind[1][l], az = vz - in->wind[2][l];
+            const double tx = 2.0 * (qy * az - qz * ay), ty = 2.0 * (qz * ax - qx * az), tz = 2.0 * (qx * ay - qy * ax);
+            const double b0 = ax - qw * tx + (qy * tz - qz * ty);
+            const double b1 = ay - qw * ty + (qz * tx - qx * tz);
+            const double b2 = az - qw * tz + (qx * ty - qy * tx);
+            const double speed = sqrt(b0 * b0 + b1 * b1 + b2 * b2);
+            double f0 = -speed * lp->half_rho_cda[0][l] * b0, f1 = -speed * lp->half_rho_cda[1][l] * b1,
+                   f2 = -speed * lp->half_rho_cda[2][l] * b2, m0 = 0.0, m1 = 0.0, m2 = 0.0;
+            /* rotor i's H-force at its position (written out over the rotors, as above) */
+#define OC_ROTOR_DRAG(i, o)                                                                                            \
+    {                                                                                                                  \
+        const double d0 = w->axis[i][0][l], d1 = w->axis[i][1][l], d2 = w->axis[i][2][l];                              \
+        const double along = b0 * d0 + b1 * d1 + b2 * d2, k_i = -lp->rotor_drag[i][l] * (o);                           \
+        const double e0 = k_i * (b0 - along * d0), e1 = k_i * (b1 - along * d1), e2 = k_i * (b2 - along * d2);         \
+        const double r0 = lp->rotor_pos[i][0][l], r1 = lp->rotor_pos[i][1][l], r2 = lp->rotor_pos[i][2][l];            \
+        f0 += e0;                                                                                                      \
+        f1 += e1;                                                                                                      \
+        f2 += e2;                                                                                                      \
+        m0 += r1 * e2 - r2 * e1;                                                                                       \
+        m1 += r2 * e0 - r0 * e2;                                                                                       \
+        m2 += r0 * e1 - r1 * e0;                                                                                       \
+    }
+            OC_ROTOR_DRAG(0, o0)
+            OC_ROTOR_DRAG(1, o1)
+            OC_ROTOR_DRAG(2, o2)
+            OC_ROTOR_DRAG(3, o3)
+            OC_ROTOR_DRAG(4, o4)
+#undef OC_ROTOR_DRAG
+            fB0 += f0;
+            fB1 += f1;
+            fB2 += f2;
+            tB0 += m0;
+            tB1 += m1;
+            tB2 += m2;
+        }
 
         /* Ground contact (oc_ground.c), as a select: contact is the normal force, 0 off the ground. */
         normal = lp->gear_k[l] * z + lp->gear_c[l] * vz;
@@ -203,7 +249,8 @@ void oc_lanes_derivative(const oc_lanes_params *lp, oc_lanes_work *w, const oc_l
                          const double x[OC_NX_PLANT][OC_LANES], double xdot[OC_NX_PLANT][OC_LANES])
 {
     update_geometry(w, x, L);
-    derivative_kernel(lp, w, in, stage, L, x, xdot);
+    if (in->aero) derivative_kernel(lp, w, in, stage, L, 1, x, xdot);
+    else derivative_kernel(lp, w, in, stage, L, 0, x, xdot);
 }
 
 /* xs = x + h k, over every state and lane. */
@@ -217,7 +264,7 @@ OC_INLINE void stage_state(const double (*restrict x)[L], const double (*restric
 
 OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
                           const oc_lanes_inputs *restrict in, double dt, double x[restrict OC_NX_PLANT][OC_LANES],
-                          const int n)
+                          const int n, const int aero)
 {
     const double h2 = 0.5 * dt, h6 = dt / 6.0;
     double(*k1)[L] = w->k[0], (*k2)[L] = w->k[1], (*k3)[L] = w->k[2], (*k4)[L] = w->k[3];
@@ -225,16 +272,16 @@ OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *res
     const int moving = fans_moving(w, in, (const double(*)[L])x, n);
     int i, l;
     if (moving) update_geometry(w, (const double(*)[L])x, n);
-    derivative_kernel(lp, w, in, 0, n, (const double(*)[L])x, k1);
+    derivative_kernel(lp, w, in, 0, n, aero, (const double(*)[L])x, k1);
     stage_state((const double(*)[L])x, (const double(*)[L])k1, h2, xs, n);
     if (moving) update_geometry(w, (const double(*)[L])xs, n);
-    derivative_kernel(lp, w, in, 1, n, (const double(*)[L])xs, k2);
+    derivative_kernel(lp, w, in, 1, n, aero, (const double(*)[L])xs, k2);
     stage_state((const double(*)[L])x, (const double(*)[L])k2, h2, xs, n);
     if (moving) update_geometry(w, (const double(*)[L])xs, n);
-    derivative_kernel(lp, w, in, 1, n, (const double(*)[L])xs, k3);
+    derivative_kernel(lp, w, in, 1, n, aero, (const double(*)[L])xs, k3);
     stage_state((const double(*)[L])x, (const double(*)[L])k3, dt, xs, n);
     if (moving) update_geometry(w, (const double(*)[L])xs, n);
-    derivative_kernel(lp, w, in, 2, n, (const double(*)[L])xs, k4);
+    derivative_kernel(lp, w, in, 2, n, aero, (const double(*)[L])xs, k4);
     for (i = 0; i < OC_NX_PLANT; ++i)
         for (l = 0; l < n; ++l) x[i][l] += h6 * (k1[i][l] + 2.0 * (k2[i][l] + k3[i][l]) + k4[i][l]);
     for (l = 0; l < n; ++l) {
@@ -251,8 +298,14 @@ OC_SIMD_CLONES
 void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w, const oc_lanes_inputs *restrict in,
                    double dt, double x[restrict OC_NX_PLANT][OC_LANES], int n)
 {
-    if (n == 1) step_lanes(lp, w, in, dt, x, 1);
-    else step_lanes(lp, w, in, dt, x, L);
+    /* aero a constant in each instance: without wind the drag's code is not there at all */
+    if (n == 1) {
+        if (in->aero) step_lanes(lp, w, in, dt, x, 1, 1);
+        else step_lanes(lp, w, in, dt, x, 1, 0);
+    } else {
+        if (in->aero) step_lanes(lp, w, in, dt, x, L, 1);
+        else step_lanes(lp, w, in, dt, x, L, 0);
+    }
 }
 
 OC_INLINE void battery_lanes(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_PLANT][OC_LANES],

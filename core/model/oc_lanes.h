@@ -38,6 +38,10 @@ typedef struct {
     double moment_coeff[5][OC_LANES];
     double battery_cells[OC_LANES], cell_full_v[OC_LANES], cell_empty_v[OC_LANES];
     double battery_capacity_c[OC_LANES], battery_resistance_ohm[OC_LANES], drive_efficiency[OC_LANES];
+    /* aerodynamics (oc_aero.h) */
+    double half_rho_cda[3][OC_LANES];
+    double rotor_drag[5][OC_LANES];
+    double rotor_pos[5][3][OC_LANES];
 } oc_lanes_params;
 
 /* Battery state of every lane. */
@@ -48,8 +52,9 @@ typedef struct {
 } oc_lanes_battery;
 
 typedef struct {
-    double E[6][5][OC_LANES]; /* effectiveness for the lane's current fan angles */
-    double h[5][3][OC_LANES]; /* s_i J_i d_i: rotor angular momentum per rad/s */
+    double E[6][5][OC_LANES];    /* effectiveness for the lane's current fan angles */
+    double h[5][3][OC_LANES];    /* s_i J_i d_i: rotor angular momentum per rad/s */
+    double axis[5][3][OC_LANES]; /* d_i: the rotors' thrust axes (rotor drag) */
     oc_axes_cache axes[OC_LANES];
     const oc_vehicle_params *vehicle[OC_LANES];
     const oc_vehicle_cache *cache[OC_LANES];
@@ -61,6 +66,8 @@ typedef struct {
 typedef struct {
     double cmd[OC_LANE_NCMD][OC_LANES]; /* saturated actuator commands */
     double dist[3][6][OC_LANES];        /* d1_N, d2_B at t, t + h/2, t + h */
+    double wind[3][OC_LANES];           /* air velocity, NED (used when aero is set) */
+    int aero;                           /* 1: aerodynamic drag in every lane (oc_aero.h); 0: none */
 } oc_lanes_inputs;
 
 /*

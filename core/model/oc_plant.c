@@ -1,4 +1,5 @@
 #include "oc_plant.h"
+#include "oc_aero.h"
 #include "oc_rigid_body.h"
 #include "oc_rk4.h"
 #include "oc_rotation.h"
@@ -10,8 +11,22 @@ void oc_plant_derivative(const void *plant_inputs, int stage, double t, const do
 {
     const oc_plant_inputs *in = (const oc_plant_inputs *)plant_inputs;
     const double *d = in->stage_disturbance[STAGE_TIME[stage]];
+    double with_aero[6];
     (void)t;
     oc_axes_cache_update(in->params, in->cache, x + OC_X_FAN, in->axes_cache);
+    if (in->aero) {
+        /* the drag as external force (rotated to NED) and torque */
+        double f_B[3], tau_B[3], R[3][3];
+        int k;
+        oc_aero_wrench(in->params, in->cache, x + OC_X_QUAT, x + OC_X_VEL, in->wind_N, x + OC_X_ROTOR,
+                       (const double(*)[3])in->axes_cache->axis_B, f_B, tau_B);
+        oc_rotation_from_quat(x + OC_X_QUAT, R);
+        for (k = 0; k < 3; ++k) {
+            with_aero[k] = d[k] + (R[k][0] * f_B[0] + R[k][1] * f_B[1] + R[k][2] * f_B[2]);
+            with_aero[3 + k] = d[3 + k] + tau_B[k];
+        }
+        d = with_aero;
+    }
     oc_state_derivative_cached(in->params, in->cache, x, x + OC_X_ROTOR, in->axes_cache, d, d + 3, xdot);
     oc_actuator_derivative(in->params, in->cache, x + OC_X_ROTOR, x + OC_X_FAN, &in->saturated_cmd, xdot + OC_X_ROTOR,
                            xdot + OC_X_FAN);

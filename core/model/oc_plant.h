@@ -1,9 +1,9 @@
 /*
  * One physics step of the plant: rigid body + rotor lags + fan servos, RK4 with the actuator commands
  * and disturbance model held over the step (the disturbance is evaluated at each stage's time), then
- * the quaternion renormalised. State layout in oc_state.h (OC_NX_PLANT doubles).
- * Lanes twin: the same plant for every lane at once: oc_lanes.h (every closed-loop run steps there;
- * test_lanes_match_scalar_model).
+ * the quaternion renormalised. With aero set, the drag of oc_aero.h in the wind held over the step. State layout in
+ * oc_state.h (OC_NX_PLANT doubles). Lanes twin: the same plant for every lane at once: oc_lanes.h (every closed-loop
+ * run steps there; test_lanes_match_scalar_model).
  */
 #ifndef OC_PLANT_H
 #define OC_PLANT_H
@@ -19,6 +19,8 @@ typedef struct {
     const oc_vehicle_cache *cache;
     const oc_actuator_cmd *cmd;
     const oc_disturbance *disturbance; /* may be NULL: no disturbance */
+    int aero;                          /* 1: aerodynamic drag (oc_aero.h) in the wind wind_N; 0: none (the paper) */
+    double wind_N[3];                  /* air velocity, NED, held over the step */
     oc_axes_cache *axes_cache;         /* working memory (required): rotor geometry for the fan angles */
     double stage_disturbance[3][6];    /* filled by oc_plant_step: d1, d2 at t, t + h/2, t + h */
     oc_actuator_cmd saturated_cmd;     /* filled by oc_plant_step: cmd within the actuators' limits */

@@ -33,5 +33,6 @@ int oc_vehicle_cache_init(const oc_vehicle_params *p, oc_vehicle_cache *c)
         c->fan_inward_B[i][2] = 0.0;
         c->reaction_coeff[OC_N_CENTRAL + i] = p->fan_reaction_torque ? p->moment_coeff_nm_s2[OC_N_CENTRAL + i] : 0.0;
     }
+    for (i = 0; i < 3; ++i) c->half_rho_cda[i] = 0.5 * p->air_density_kg_m3 * p->drag_area_m2[i];
     return 0;
 }

@@ -56,6 +56,10 @@ typedef struct {
     double imu_accel_bias_m_s2[3];
     double imu_accel_bias_walk_m_s2_rts;
     double imu_heading_noise_rad; /* magnetometer heading, per sample */
+    /* Aerodynamics (oc_aero.h), acting only when a run has wind (the paper's model has none) */
+    double air_density_kg_m3;
+    double drag_area_m2[3];  /* drag coefficient x reference area, per body axis */
+    double rotor_drag_kg[5]; /* H-force per (m/s) of in-plane airspeed per (rad/s) of rotor speed */
 } oc_vehicle_params;
 
 typedef struct {
@@ -66,6 +70,7 @@ typedef struct {
     double rotor_pos_B_m[5][3];
     double fan_inward_B[3][3]; /* unit vector from each fan towards the body z axis */
     double reaction_coeff[5];  /* moment coefficient actually applied (0 where disabled) */
+    double half_rho_cda[3];    /* rho CdA / 2 per body axis */
 } oc_vehicle_cache;
 
 /* Returns 0, or -1 when a parameter makes the cache undefined (non-positive mass, inertia or time constant). */

@@ -1,4 +1,5 @@
 #include "oc_block.h"
+#include "oc_aero.h"
 #include "oc_rng.h"
 #include "oc_rotation.h"
 #include "oc_plant.h"
@@ -61,6 +62,10 @@ static void log_row(double *row, double t, const double x[OC_NX_PLANT], const do
     row[OC_LOG_F_LAT + 1] = (double)s->f_lat_B[1];
     row[OC_LOG_LATERAL_SCALE] = (double)s->lateral_scale;
     row[OC_LOG_BATTERY_A] = st->battery_a;
+    for (k = 0; k < 3; ++k) {
+        row[OC_LOG_WIND + k] = st->wind_N[k];
+        row[OC_LOG_AERO_F + k] = st->aero_f_B[k];
+    }
     for (k = 0; k < 3; ++k) {
         row[OC_LOG_POS + k] = x[OC_X_POS + k];
         row[OC_LOG_VEL + k] = x[OC_X_VEL + k];
@@ -210,6 +215,14 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     st->record_capacity = 0;
     st->record_count = 0;
     st->final_sampled = 0;
+    for (i = 0; i < 3; ++i) st->wind_N[i] = st->aero_f_B[i] = 0.0;
+    if (cfg->wind) {
+        double n[OC_WIND_NORMALS];
+        oc_rng_seed(&st->wind_rng, cfg->seed ^ (uint64_t)OC_WIND_STREAM);
+        for (i = 0; i < OC_WIND_NORMALS; ++i) n[i] = oc_rng_normal(&st->wind_rng);
+        oc_wind_reset(cfg->wind, &st->wind, n);
+        oc_wind_velocity(cfg->wind, &st->wind, 0.0, st->wind_N);
+    }
     oc_metrics_begin(&st->metrics, cfg->reference, cfg->n_reference, x + OC_X_POS, (double)cfg->log_every * cfg->dt_s,
                      vp->battery_cells * vp->battery_cell_empty_v);
     /* The position loop's tilt compensation reads the attitude measurement: take one before it runs. */
@@ -234,6 +247,8 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, co
     in.cmd = &st->cmd;
     in.disturbance = cfg->disturbance;
     in.axes_cache = &st->axes;
+    in.aero = cfg->wind != 0; /* the accelerometer feels the drag */
+    for (k = 0; k < 3; ++k) in.wind_N[k] = st->wind_N[k];
     oc_actuator_saturate(vp, &st->cmd, &in.saturated_cmd);
     if (cfg->disturbance) oc_disturbance_eval(cfg->disturbance, t, d1, d2);
     for (k = 0; k < 3; ++k) {
@@ -306,6 +321,7 @@ static void fill_lane(oc_block *b, int l)
         oc_lanes_disturbance_set(&b->disturbances, j, b->cfg[l].disturbance);
         for (s = 0; s < 3; ++s)
             for (c = 0; c < 6; ++c) b->in.dist[s][c][j] = 0.0;
+        for (c = 0; c < 3; ++c) b->in.wind[c][j] = b->st[l].wind_N[c];
         if (j != l) {
             for (c = 0; c < OC_LANE_NCMD; ++c) b->in.cmd[c][j] = b->in.cmd[c][l];
         }
@@ -315,13 +331,15 @@ static void fill_lane(oc_block *b, int l)
 void oc_block_init(oc_block *b)
 {
     b->n_lanes = 0;
+    b->in.aero = 0;
 }
 
 static int same_timing(const oc_run_config *a, const oc_run_config *c)
 {
     return a->dt_s == c->dt_s && a->n_steps == c->n_steps && a->attitude_every == c->attitude_every &&
            a->position_every == c->position_every && a->log_every == c->log_every && a->sensors == c->sensors &&
-           a->actuators == c->actuators && a->disarm_step == c->disarm_step;
+           a->actuators == c->actuators && a->disarm_step == c->disarm_step && (a->wind != 0) == (c->wind != 0) &&
+           (!a->wind || a->wind->update_every == c->wind->update_every);
 }
 
 int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
@@ -335,6 +353,11 @@ int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cach
         b->disturbance[l] = *cfg->disturbance;
         b->cfg[l].disturbance = &b->disturbance[l];
     }
+    if (cfg->wind) {
+        b->wind[l] = *cfg->wind;
+        b->cfg[l].wind = &b->wind[l];
+    }
+    b->in.aero = cfg->wind != 0;
     b->vp[l] = vp;
     b->vc[l] = vc;
     b->fp[l] = fp;
@@ -468,9 +491,36 @@ static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *con
         for (i = 0; i < OC_LANE_NCMD; ++i) b->x[OC_X_ROTOR + i][l] = xl[OC_X_ROTOR + i] = b->in.cmd[i][l];
     }
     if (due.logging) {
+        if (b->cfg[l].wind) {
+            double axes[5][3], tau_B[3]; /* the torque is not logged */
+            oc_rotor_axes(b->vc[l], xl + OC_X_FAN, axes);
+            oc_aero_wrench(b->vp[l], b->vc[l], xl + OC_X_QUAT, xl + OC_X_VEL, st->wind_N, xl + OC_X_ROTOR,
+                           (const double(*)[3])axes, st->aero_f_B, tau_B);
+        }
         sample_lane(b, l, t, xl, log, rows);
         if (st->summary.failure) stop_lane(b, l, k); /* a failure check fired at this sample */
     }
+}
+
+/* The wind over physics step k for every lane: the turbulence advanced when an update is due (frozen field at the
+ * lane's airspeed then), plus the gusts at t; unused lanes repeat lane 0. */
+static void wind_step(oc_block *b, long k)
+{
+    int l, c;
+    for (l = 0; l < b->n_lanes; ++l) {
+        oc_run_state *st = &b->st[l];
+        const oc_wind_params *w = b->cfg[l].wind;
+        if (k > 0 && k % w->update_every == 0) {
+            double n[OC_WIND_NORMALS], v[3];
+            for (c = 0; c < OC_WIND_NORMALS; ++c) n[c] = oc_rng_normal(&st->wind_rng);
+            for (c = 0; c < 3; ++c) v[c] = b->x[OC_X_VEL + c][l];
+            oc_wind_turbulence_step(w, &st->wind, oc_wind_airspeed(w, v), (double)w->update_every * b->cfg[l].dt_s, n);
+        }
+        oc_wind_velocity(w, &st->wind, (double)k * b->cfg[l].dt_s, st->wind_N);
+        for (c = 0; c < 3; ++c) b->in.wind[c][l] = st->wind_N[c];
+    }
+    for (; l < OC_LANES; ++l)
+        for (c = 0; c < 3; ++c) b->in.wind[c][l] = b->in.wind[c][0];
 }
 
 /* After the plant moved at step k: a lane that diverged is frozen (its state kept) and put back at its start. */
@@ -511,6 +561,7 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
         live = 0;
         for (l = 0; l < b->n_lanes; ++l) live += !b->st[l].summary.diverged;
         if (!live) break;
+        if (cfg0->wind) wind_step(b, k);
         /* Most steps have nothing due: the runs' own code is then skipped altogether. */
         if (due.any)
             for (l = 0; l < b->n_lanes; ++l)

@@ -26,10 +26,15 @@
 #include "oc_state.h"
 #include "oc_rng.h"
 #include "oc_vehicle.h"
+#include "oc_wind.h"
 #include "oc_wrench.h"
 
 /* Reference rows: p_N (3), v_N (3), a_N (3), yaw, one per position update. */
 #define OC_REF_NCOL 10
+
+/* The turbulence's random stream: the run's seed with these bits flipped ("WIND"), through splitmix64 like the
+ * noise, so that wind does not shift the sensor noise's draws. */
+#define OC_WIND_STREAM 0x57494E44
 
 /* Log columns. */
 #define OC_LOG_T 0
@@ -56,7 +61,9 @@
 #define OC_LOG_F_LAT 64         /* M2: lateral body force asked of the fans (x, y) */
 #define OC_LOG_LATERAL_SCALE 66 /* M2: the share of it the allocation gave */
 #define OC_LOG_BATTERY_A 67
-#define OC_LOG_NCOL 68
+#define OC_LOG_WIND 68   /* air velocity at the vehicle, NED (m/s; 0 without wind) */
+#define OC_LOG_AERO_F 71 /* aerodynamic force, body axes (N; 0 without wind) */
+#define OC_LOG_NCOL 74
 
 /* Where the attitude loop's attitude comes from. */
 #define OC_SENSORS_PAPER 0 /* true Euler angles and rates plus white noise (section V) */
@@ -82,6 +89,7 @@ typedef struct {
     int actuators;                     /* OC_ACTUATORS_* */
     int sensors;                       /* OC_SENSORS_* */
     const oc_disturbance *disturbance; /* NULL: none */
+    const oc_wind_params *wind;        /* NULL: no wind and no aerodynamic drag (the paper's model) */
     const double *reference;           /* n_reference rows of OC_REF_NCOL */
     long n_reference;
 } oc_run_config;
@@ -145,6 +153,10 @@ typedef struct {
     long record_capacity;
     long record_count;
     int final_sampled; /* the sample at t = n_steps dt has been taken */
+    oc_rng wind_rng;   /* the turbulence's own stream (seeded from seed): wind does not shift the sensor noise */
+    oc_wind_state wind;
+    double wind_N[3];   /* the wind over the current step */
+    double aero_f_B[3]; /* the drag at the last sample (reporting) */
 } oc_run_state;
 
 /* A block of runs flown together. Lanes [0, n_lanes) are runs; the rest repeat lane 0 (never reported). */
@@ -152,6 +164,7 @@ typedef struct {
     int n_lanes;
     oc_run_config cfg[OC_LANES];
     oc_disturbance disturbance[OC_LANES]; /* each run's own copy (batches shift its phases) */
+    oc_wind_params wind[OC_LANES];        /* and of its wind (batches scale it) */
     const oc_vehicle_params *vp[OC_LANES];
     const oc_vehicle_cache *vc[OC_LANES];
     const oc_flight_params *fp[OC_LANES];
@@ -172,9 +185,9 @@ void oc_block_init(oc_block *b);
 /*
  * Adds a run starting from plant state x0 (rotor commands start at its rotor speeds); returns its lane, or -1
  * when the block is full or cfg's timing (dt, steps, loop rates, logging, sensors, actuators, disarm step)
- * differs from lane 0's. cfg is copied, its disturbance too; the vehicle, flight parameters and cfg's
- * reference must outlive the block's use. To keep a lane's flight records, set b->st[lane].record and
- * record_capacity after this call.
+ * differs from lane 0's (or one has wind and the other not). cfg is copied, its disturbance and wind too; the vehicle,
+ * flight parameters and cfg's reference must outlive the block's use. To keep a lane's flight records, set
+ * b->st[lane].record and record_capacity after this call.
  */
 int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
                  const oc_flight_cache *fcache, const oc_run_config *cfg, const double x0[OC_NX_PLANT]);

@@ -24,8 +24,10 @@ class Field:
     """One field of an input file.
 
     ``kind`` is ``"float"``, ``"int"``, ``"bool"``, ``"str"``, ``"float[n]"`` or ``"int[n]"`` (a list
-    of exactly n values) or ``"float[]"`` (any non-empty length). A bound applies to every element, or, given
-    as a tuple of n bounds, element by element (``initial.position_m``: only z is bounded by the ground).
+    of exactly n values) or ``"float[]"`` (any non-empty length), or ``"table[]"``: a list of inline tables,
+    each validated against ``row`` (``(key, Field)`` pairs; at most ``max`` of them). A bound applies to every
+    element, or, given as a tuple of n bounds, element by element (``initial.position_m``: only z is bounded by
+    the ground).
     """
 
     kind: str
@@ -37,6 +39,7 @@ class Field:
     max_open: bool = False
     choices: tuple | None = None
     default: Any = _MISSING
+    row: tuple[tuple[str, Field], ...] | None = None
 
     @property
     def required(self) -> bool:
@@ -61,6 +64,9 @@ class Field:
             )
         if self.choices is not None:
             return "one of " + ", ".join(repr(c) for c in self.choices)
+        if self.kind == "table[]":
+            keys = ", ".join(k for k, _ in self.row or ())
+            return f"a list of at most {self.max:g} tables {{{keys}}}"
         if self.kind.startswith("float[]["):
             row = self.kind[len("float[][") : -1]
             return f"a list of rows of {row} numbers" + (f" [{self.unit}]" if self.unit else "")
@@ -105,8 +111,34 @@ def _check_scalar(value, f: Field, base: str, file: str, path: str):
     return float(value) if base == "float" else value
 
 
+def _check_rows(value, f: Field, file: str, path: str) -> tuple:
+    """A list of inline tables, each against f.row: a tuple of dicts with defaults filled in."""
+    if not isinstance(value, list) or not all(isinstance(r, dict) for r in value):
+        raise InputFileError(file, path, f"expected a list of tables, got {value!r}", f.allowed())
+    if f.max is not None and len(value) > f.max:  # type: ignore[operator]
+        raise InputFileError(file, path, f"{len(value)} tables are too many", f.allowed())
+    fields = dict(f.row or ())
+    out = []
+    for i, r in enumerate(value):
+        for key in r:
+            if key not in fields:
+                raise InputFileError(file, f"{path}[{i}].{key}", "unknown key", ", ".join(fields))
+        row = {}
+        for key, rf in fields.items():
+            if key in r:
+                row[key] = check_value(r[key], rf, file, f"{path}[{i}].{key}")
+            elif rf.required:
+                raise InputFileError(file, f"{path}[{i}].{key}", "missing field", rf.allowed())
+            else:
+                row[key] = rf.default
+        out.append(row)
+    return tuple(out)
+
+
 def check_value(value, f: Field, file: str, path: str):
     """Validate one value against its field; returns it normalised (floats as float, lists as tuples)."""
+    if f.kind == "table[]":
+        return _check_rows(value, f, file, path)
     if f.kind.startswith("float[]["):
         # A table: a list of rows, each a list of a fixed count of numbers.
         row = Field(f.kind[len("float[]") :].join(("float", "")), f.unit, f.doc, f.min, f.max, f.min_open, f.max_open)
@@ -206,6 +238,8 @@ def _toml_value(value) -> str:
         return "true" if value else "false"
     if isinstance(value, str):
         return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k} = {_toml_value(v)}" for k, v in value.items() if v is not None) + "}"
     if isinstance(value, (list, tuple)):
         return "[" + ", ".join(_toml_value(v) for v in value) + "]"
     if isinstance(value, float):
@@ -246,5 +280,9 @@ def reference_markdown(schema: dict[str, dict[str, Field]], title: str, intro: s
             default = "required" if f.required else ("—" if f.default is None else f"`{_toml_value(f.default)}`")
             doc, allowed = f.doc.replace("|", r"\|"), f.allowed().replace("|", r"\|")
             out.append(f"| `{key}` | {allowed} | {default} | {doc} |")
+            for sub, sf in f.row or ():
+                sub_default = "required" if sf.required else f"`{_toml_value(sf.default)}`"
+                sub_doc, sub_allowed = sf.doc.replace("|", r"\|"), sf.allowed().replace("|", r"\|")
+                out.append(f"| `{key}[].{sub}` | {sub_allowed} | {sub_default} | {sub_doc} |")
         out.append("")
     return "\n".join(out)

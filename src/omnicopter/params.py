@@ -113,6 +113,35 @@ VEHICLE_SCHEMA: dict[str, dict[str, Field]] = {
         "accel_bias_walk_m_s2_rts": F("float", "m/s^2/sqrt(s)", "accelerometer bias random walk", min=0.0, max=1.0),
         "heading_noise_rad": F("float", "rad", "magnetometer heading noise per sample", min=0.0, max=1.0),
     },
+    "aerodynamics": {
+        "air_density_kg_m3": F(
+            "float", "kg/m^3", "air density (ISA sea level: 1.225)", min=0.0, min_open=True, max=10.0, default=1.225
+        ),
+        "drag_area_m2": F(
+            "float[3]",
+            "m^2",
+            "body drag: drag coefficient x reference area along body x, y, z (force -|v| rho CdA v / 2 per axis)",
+            min=0.0,
+            max=100.0,
+            default=(0.0, 0.0, 0.0),
+        ),
+        "central_rotor_drag_kg": F(
+            "float",
+            "N/((m/s)(rad/s))",
+            "rotor drag (H-force) of each central rotor per m/s of airspeed in its disc per rad/s of its speed",
+            min=0.0,
+            max=1.0,
+            default=0.0,
+        ),
+        "fan_rotor_drag_kg": F(
+            "float",
+            "N/((m/s)(rad/s))",
+            "the same for each fan, in its tilted disc",
+            min=0.0,
+            max=1.0,
+            default=0.0,
+        ),
+    },
 }
 
 _ATTR_PREFIX = {
@@ -126,6 +155,7 @@ _ATTR_PREFIX = {
     "esc": "esc_",
     "battery": "battery_",
     "imu": "imu_",
+    "aerodynamics": "aero_",
 }
 _BUILTIN_DIR = "vehicles"
 
@@ -197,6 +227,10 @@ class Vehicle(CoreStructs):
     imu_accel_bias_m_s2: tuple[float, float, float]
     imu_accel_bias_walk_m_s2_rts: float
     imu_heading_noise_rad: float
+    aero_air_density_kg_m3: float
+    aero_drag_area_m2: tuple[float, float, float]
+    aero_central_rotor_drag_kg: float
+    aero_fan_rotor_drag_kg: float
     sources: dict[str, str] = field(default_factory=dict, compare=False, repr=False)
     source_file: str = field(default="", compare=False, repr=False)
 
@@ -274,7 +308,15 @@ class Vehicle(CoreStructs):
         p.imu_accel_bias_m_s2 = list(self.imu_accel_bias_m_s2)
         p.imu_accel_bias_walk_m_s2_rts = self.imu_accel_bias_walk_m_s2_rts
         p.imu_heading_noise_rad = self.imu_heading_noise_rad
+        p.air_density_kg_m3 = self.aero_air_density_kg_m3
+        p.drag_area_m2 = list(self.aero_drag_area_m2)
+        p.rotor_drag_kg = [self.aero_central_rotor_drag_kg] * 2 + [self.aero_fan_rotor_drag_kg] * 3
         return p
+
+    @property
+    def has_drag(self) -> bool:
+        """Whether any aerodynamic drag coefficient is non-zero (wind acts through them)."""
+        return any(self.aero_drag_area_m2) or self.aero_central_rotor_drag_kg > 0 or self.aero_fan_rotor_drag_kg > 0
 
     def replace(self, **changes: Any) -> Vehicle:
         """A copy with some attributes changed, validated like a file (errors name ``<replace>``)."""

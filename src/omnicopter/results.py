@@ -57,6 +57,8 @@ for _names, _start, _unit in (
     (["f_lat_x", "f_lat_y"], _L.OC_LOG_F_LAT, "N (M2: lateral body force asked of the fans)"),
     (["lateral_scale"], _L.OC_LOG_LATERAL_SCALE, "1 (M2: the share of it the allocation gave)"),
     (["battery_a"], _L.OC_LOG_BATTERY_A, "A"),
+    (["wind_n", "wind_e", "wind_d"], _L.OC_LOG_WIND, "m/s (air velocity at the vehicle, NED)"),
+    (["aero_fx", "aero_fy", "aero_fz"], _L.OC_LOG_AERO_F, "N (aerodynamic drag, body axes)"),
 ):
     for _n, _i in _cols(_names, _start).items():
         COLUMNS[_n] = (_i, _unit)

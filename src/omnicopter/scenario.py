@@ -132,6 +132,81 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
             "float[2]", "rad/s", "d2: angular frequencies", min=0.0, max=1e4, default=(_PI, _PI / 10)
         ),
     },
+    "wind": {
+        "enabled": F(
+            "bool",
+            "",
+            "wind and aerodynamic drag (the paper's model has neither); an empty [wind] table is still air with drag",
+            default=None,
+        ),
+        "mean_m_s": F(
+            "float[3]",
+            "m/s",
+            "steady wind, NED (air moving towards north for x > 0)",
+            min=-50.0,
+            max=50.0,
+            default=(0.0, 0.0, 0.0),
+        ),
+        "turbulence": F(
+            "str", "", "turbulence model (MIL-F-8785C Dryden forms)", choices=("none", "dryden"), default="none"
+        ),
+        "sigma_m_s": F(
+            "float[3]",
+            "m/s",
+            "dryden: intensities of u (along the mean wind), v (across), w (down)",
+            min=0.0,
+            max=20.0,
+            default=None,
+        ),
+        "length_scale_m": F("float[3]", "m", "dryden: scale lengths L_u, L_v, L_w", min=0.1, max=1e4, default=None),
+        "altitude_m": F(
+            "float",
+            "m",
+            "dryden, instead of sigma and L: height above ground (MIL-F-8785C low altitude)",
+            min=1.0,
+            max=304.8,
+            default=None,
+        ),
+        "w20_m_s": F(
+            "float",
+            "m/s",
+            "dryden, with altitude_m: wind speed at 6.1 m (20 ft), sets sigma_w = 0.1 W20",
+            min=0.0,
+            max=50.0,
+            default=None,
+        ),
+        "update_hz": F(
+            "float",
+            "Hz",
+            "turbulence updates (exact steps of the Dryden filters, held in between)",
+            min=1.0,
+            max=1e6,
+            default=100.0,
+        ),
+        "gusts": F(
+            "table[]",
+            "",
+            "discrete 1-cosine gusts",
+            max=8,
+            default=(),
+            row=(
+                ("start_s", F("float", "s", "when the gust starts", min=0.0, max=1e5)),
+                ("duration_s", F("float", "s", "pulse: rise and fall; step: rise", min=0.0, min_open=True, max=1e4)),
+                ("amplitude_m_s", F("float[3]", "m/s", "peak wind added, NED", min=-50.0, max=50.0)),
+                (
+                    "shape",
+                    F(
+                        "str",
+                        "",
+                        "pulse: (A/2)(1 - cos(2 pi t/d)), back to 0; step: MIL-F-8785C's "
+                        "(A/2)(1 - cos(pi t/d)), then held at A",
+                        choices=("pulse", "step"),
+                        default="pulse",
+                    ),
+                ),
+            ),
+        ),
+    },
     "controller": {
         "law": F("str", "", "attitude control law", choices=LAWS, default="pd"),
         "mode": F(
@@ -267,13 +342,20 @@ class Scenario:
     def to_dict(self) -> dict:
         out: dict[str, Any] = {"name": self.name, "description": self.description, "duration_s": self.duration_s}
         for section, values in self.sections.items():
-            clean = {
-                k: (list(map(list, v)) if k == "waypoints" else list(v) if isinstance(v, tuple) else v)
-                for k, v in values.items()
-                if v is not None
-            }
+            if section == "wind" and not values["enabled"]:
+                continue  # no [wind] table: still no wind when loaded again, and replace(wind=...) turns it on
+            clean = {k: _plain(v) for k, v in values.items() if v is not None}
             out[section] = clean
         return out
+
+
+def _plain(value):
+    """A validated value as the lists and dicts a TOML document has (tuples back to lists, at any depth)."""
+    if isinstance(value, tuple):
+        return [_plain(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items() if v is not None}
+    return value
 
 
 #: What a scenario's name may hold: it names output folders (results/NAME-LAW-MODE), so no path of its own.
@@ -316,6 +398,7 @@ def _from_dict(data: dict, file: str) -> Scenario:
                 f"z = {w[3]:g} m is below the ground",
                 "z <= 0.5 m (NED: up is negative)",
             )
+    _check_wind(data, v, file)
     rates = v["rates"]
     for name in ("attitude_hz", "position_hz", "log_hz"):
         ratio = rates["physics_hz"] / rates[name]
@@ -335,6 +418,46 @@ def _from_dict(data: dict, file: str) -> Scenario:
             "attitude_hz / N for a whole N >= 1",
         )
     return Scenario(top["name"], top["description"], top["duration_s"], v, file)
+
+
+def _check_wind(data: dict, v: dict, file: str) -> None:
+    """[wind]: on when the file has the table; the turbulence given one way (sigma and L, or altitude and
+    W20), and only with turbulence = "dryden"; the update rate a divisor of the physics rate."""
+    w = v["wind"]
+    if w["enabled"] is None:
+        w["enabled"] = "wind" in data
+    direct, handbook = ("sigma_m_s", "length_scale_m"), ("altitude_m", "w20_m_s")
+    given = [k for k in direct + handbook if w[k] is not None]
+    if w["turbulence"] == "none":
+        if given:
+            raise InputFileError(file, f"wind.{given[0]}", 'applies to turbulence = "dryden" only', '"dryden" or none')
+    else:
+        for keys, others in ((direct, handbook), (handbook, direct)):
+            if any(w[k] is not None for k in keys):
+                missing = [k for k in keys if w[k] is None]
+                if missing:
+                    raise InputFileError(file, f"wind.{missing[0]}", f"missing: {keys[0]} and {keys[1]} go together")
+                mixed = [k for k in others if w[k] is not None]
+                if mixed:
+                    raise InputFileError(
+                        file, f"wind.{mixed[0]}", "give sigma_m_s and length_scale_m, or altitude_m and w20_m_s"
+                    )
+        if not given:
+            raise InputFileError(
+                file,
+                "wind.sigma_m_s",
+                'turbulence = "dryden" needs its intensity',
+                "sigma_m_s and length_scale_m, or altitude_m and w20_m_s",
+            )
+    physics = v["rates"]["physics_hz"]
+    ratio = physics / w["update_hz"]
+    if w["update_hz"] > physics or abs(ratio - round(ratio)) > 1e-9 * ratio:
+        raise InputFileError(
+            file,
+            "wind.update_hz",
+            f"{w['update_hz']:g} Hz does not divide physics_hz = {physics:g} Hz",
+            "physics_hz / N for a whole N >= 1",
+        )
 
 
 def builtin_scenarios() -> list[str]:

@@ -20,6 +20,7 @@ from .params import Vehicle, load_vehicle
 from .progress import Progress
 from .results import SimResult, check_memory
 from .scenario import Scenario, load_scenario
+from .wind import c_wind_params, check_vehicle
 
 
 def _core_fc64():
@@ -96,9 +97,11 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     dist_on = scenario["disturbance"]["enabled"] if disturbance is None else disturbance
     dist = _disturbance(scenario, ffi) if dist_on else ffi.NULL
     cfg.disturbance = dist
+    wind = c_wind_params(scenario, core)
+    cfg.wind = wind
     cfg.reference = ffi.from_buffer("double[]", ref_rows)
     cfg.n_reference = n_ref
-    return cfg, (dist, ref_rows)
+    return cfg, (dist, ref_rows, wind)
 
 
 def simulate(
@@ -148,6 +151,7 @@ def simulate(
     if actuators is not None:
         sc = sc.replace(actuators={"model": actuators})
     law = controller or sc.controller_law
+    check_vehicle(v, sc)
     fc = sc.flight_controller(v, law, gains, mode=mode, **gain_overrides)
     if precision not in CORES:
         raise ValueError(f"precision must be one of {sorted(CORES)}, got {precision!r}")
@@ -198,6 +202,7 @@ def simulate(
     metrics = ffi.new("oc_run_metrics *")
     lib.oc_block_metrics(ffi.addressof(blk.cfg[0]), ffi.addressof(blk.st[0]), metrics)
     flags = {"noise": bool(cfg.noise_std_pos_m or cfg.noise_std_att_rad), "disturbance": keep[0] != ffi.NULL}
+    # wind is recorded in the scenario (run.json) and in the log's wind columns
     result = SimResult.from_log(
         log[:rows],
         vehicle=v,
