@@ -147,7 +147,7 @@ def test_bad_scenario_file_exits_2_with_one_line_and_writes_nothing(tmp_path, ca
         (["run", "hover", "--controller", "pid"], "invalid choice"),
         (["scenarios", "show", "nope"], "unknown scenario"),
         (["scenarios", "show", "hovr"], "did you mean 'hover'?"),
-        (["scenarios", "show"], "give a scenario name (built-ins: disturbance-rejection, hover"),
+        (["scenarios", "show"], "give a scenario name (built-ins: disturbance-rejection, gust-translation, hover"),
         (["vehicles", "show"], "give a vehicle name (built-ins: stevens2012"),
         (["vehicles", "show", "stevens2013"], "did you mean 'stevens2012'?"),
         (["run", "hover", "--plot-format", "jpg"], "invalid choice"),

@@ -42,8 +42,7 @@ static void second_order_step(double x[2], double sigma, double r, const double 
     const double e = exp(-r), e2 = e * e;
     const double i0 = 0.5 * (1.0 - e2), i1 = 0.25 * (1.0 - e2 * (2.0 * r + 1.0)),
                  i2 = 0.25 * (1.0 - e2 * (2.0 * r * r + 2.0 * r + 1.0));
-    const double q11 = sigma * sigma * i2, q12 = sigma * sigma * (i1 - i2),
-                 q22 = sigma * sigma * (i0 - 2.0 * i1 + i2);
+    const double q11 = sigma * sigma * i2, q12 = sigma * sigma * (i1 - i2), q22 = sigma * sigma * (i0 - 2.0 * i1 + i2);
     const double l11 = nonneg_sqrt(q11), l21 = l11 > 0.0 ? q12 / l11 : 0.0, l22 = nonneg_sqrt(q22 - l21 * l21);
     const double x0 = e * ((1.0 + r) * x[0] + r * x[1]), x1 = e * (-r * x[0] + (1.0 - r) * x[1]);
     x[0] = x0 + l11 * n[0];

@@ -25,6 +25,7 @@ static int run_block(const oc_run_config *cfg, const oc_batch *b, long first, in
         const long i = first + l;
         oc_run_config c = *cfg;
         oc_disturbance dist;
+        oc_wind_params wind;
         c.seed = b->seed[i];
         if (b->noise_scale) {
             const double s = b->noise_scale[i];
@@ -38,6 +39,17 @@ static int run_block(const oc_run_config *cfg, const oc_batch *b, long first, in
             for (ch = 0; ch < 6; ++ch)
                 for (k = 0; k < 2; ++k) dist.phase_rad[ch][k] += b->disturbance_phase_rad[i];
             c.disturbance = &dist; /* oc_block_add copies it */
+        }
+        if (cfg->wind && (b->wind_scale || b->turbulence_scale)) {
+            const double ws = b->wind_scale ? b->wind_scale[i] : 1.0;
+            wind = *cfg->wind;
+            for (ch = 0; ch < 3; ++ch) {
+                wind.mean_N[ch] *= ws;
+                wind.sigma_m_s[ch] *= b->turbulence_scale ? b->turbulence_scale[i] : 1.0;
+            }
+            for (k = 0; k < wind.n_gusts; ++k)
+                for (ch = 0; ch < 3; ++ch) wind.gust[k].amplitude_N[ch] *= ws;
+            c.wind = &wind; /* oc_block_add copies it */
         }
         c.reference = b->reference + i * b->reference_stride;
         if (oc_block_add(&blk, b->vehicle + i * b->vehicle_stride, b->vehicle_cache + i * b->vehicle_stride,

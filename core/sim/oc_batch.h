@@ -23,6 +23,8 @@ typedef struct {
     const uint64_t *seed;                /* n noise seeds */
     const double *noise_scale;           /* n multipliers of the configured noise, or NULL for 1 */
     const double *disturbance_phase_rad; /* n phase offsets of every disturbance sine, or NULL for 0 */
+    const double *wind_scale;            /* n multipliers of the mean wind and the gusts, or NULL for 1 */
+    const double *turbulence_scale;      /* n multipliers of the turbulence intensities, or NULL for 1 */
     const double *reference;             /* reference + i * reference_stride (doubles); stride 0: shared */
     long reference_stride;
     const double *x0; /* x0 + i * x0_stride (doubles), OC_NX_PLANT each */

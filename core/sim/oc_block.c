@@ -402,6 +402,13 @@ static oc_due due_at(const oc_run_config *cfg, long k)
 static void sample_lane(oc_block *b, int l, double t, const double xl[OC_NX_PLANT], double *const *log, long *rows)
 {
     double *row = log && log[l] ? log[l] + OC_LOG_NCOL * (rows ? rows[l] : 0) : 0;
+    if (row && b->cfg[l].wind) {
+        /* the drag at the sample, for the log (the plant's own is inside its RK4 stages) */
+        double axes[5][3], tau_B[3]; /* the torque is not logged */
+        oc_rotor_axes(b->vc[l], xl + OC_X_FAN, axes);
+        oc_aero_wrench(b->vp[l], b->vc[l], xl + OC_X_QUAT, xl + OC_X_VEL, b->st[l].wind_N, xl + OC_X_ROTOR,
+                       (const double(*)[3])axes, b->st[l].aero_f_B, tau_B);
+    }
     sample(&b->st[l], &b->cfg[l], t, xl, row);
     if (row && rows) ++rows[l];
 }
@@ -491,36 +498,46 @@ static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *con
         for (i = 0; i < OC_LANE_NCMD; ++i) b->x[OC_X_ROTOR + i][l] = xl[OC_X_ROTOR + i] = b->in.cmd[i][l];
     }
     if (due.logging) {
-        if (b->cfg[l].wind) {
-            double axes[5][3], tau_B[3]; /* the torque is not logged */
-            oc_rotor_axes(b->vc[l], xl + OC_X_FAN, axes);
-            oc_aero_wrench(b->vp[l], b->vc[l], xl + OC_X_QUAT, xl + OC_X_VEL, st->wind_N, xl + OC_X_ROTOR,
-                           (const double(*)[3])axes, st->aero_f_B, tau_B);
-        }
         sample_lane(b, l, t, xl, log, rows);
         if (st->summary.failure) stop_lane(b, l, k); /* a failure check fired at this sample */
     }
 }
 
+/* Whether a gust shapes the wind at t (a step gust until just after it has reached its plateau). */
+static int gust_at(const oc_wind_params *w, double t, double dt)
+{
+    int i;
+    for (i = 0; i < w->n_gusts; ++i)
+        if (t >= w->gust[i].start_s - dt && t <= w->gust[i].start_s + w->gust[i].duration_s + 2.0 * dt) return 1;
+    return 0;
+}
+
 /* The wind over physics step k for every lane: the turbulence advanced when an update is due (frozen field at the
- * lane's airspeed then), plus the gusts at t; unused lanes repeat lane 0. */
+ * lane's airspeed then), plus the gusts at t; between updates and outside gusts it stays what it was, and is not
+ * recomputed. Unused lanes repeat lane 0. */
 static void wind_step(oc_block *b, long k)
 {
     int l, c;
     for (l = 0; l < b->n_lanes; ++l) {
         oc_run_state *st = &b->st[l];
         const oc_wind_params *w = b->cfg[l].wind;
-        if (k > 0 && k % w->update_every == 0) {
+        const double dt = b->cfg[l].dt_s, t = (double)k * dt;
+        const int update = k > 0 && k % w->update_every == 0 && w->turbulence != OC_TURBULENCE_NONE;
+        if (!update && !gust_at(w, t, dt)) continue;
+        if (update) {
             double n[OC_WIND_NORMALS], v[3];
             for (c = 0; c < OC_WIND_NORMALS; ++c) n[c] = oc_rng_normal(&st->wind_rng);
             for (c = 0; c < 3; ++c) v[c] = b->x[OC_X_VEL + c][l];
-            oc_wind_turbulence_step(w, &st->wind, oc_wind_airspeed(w, v), (double)w->update_every * b->cfg[l].dt_s, n);
+            oc_wind_turbulence_step(w, &st->wind, oc_wind_airspeed(w, v), (double)w->update_every * dt, n);
         }
-        oc_wind_velocity(w, &st->wind, (double)k * b->cfg[l].dt_s, st->wind_N);
+        oc_wind_velocity(w, &st->wind, t, st->wind_N);
         for (c = 0; c < 3; ++c) b->in.wind[c][l] = st->wind_N[c];
+        if (l == 0)
+            for (c = 0; c < 3; ++c) {
+                int j;
+                for (j = b->n_lanes; j < OC_LANES; ++j) b->in.wind[c][j] = st->wind_N[c];
+            }
     }
-    for (; l < OC_LANES; ++l)
-        for (c = 0; c < 3; ++c) b->in.wind[c][l] = b->in.wind[c][0];
 }
 
 /* After the plant moved at step k: a lane that diverged is frozen (its state kept) and put back at its start. */
@@ -574,6 +591,7 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
     for (l = 0; l < b->n_lanes; ++l)
         if (!b->st[l].summary.diverged) b->st[l].summary.steps_done = b->st[l].k = k;
     if (k == cfg0->n_steps && cfg0->n_steps % cfg0->log_every == 0) {
+        if (cfg0->wind) wind_step(b, k); /* the wind at the final sample's time, as at every other sample */
         for (l = 0; l < b->n_lanes; ++l) {
             oc_run_state *st = &b->st[l];
             double xl[OC_NX_PLANT];

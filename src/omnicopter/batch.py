@@ -27,6 +27,7 @@ from .progress import Progress
 from .results import check_memory, run_metadata
 from .scenario import Scenario, load_scenario
 from .simulate import FAILURES, METRIC_NAMES, initial_state, run_config
+from .wind import check_vehicle
 
 #: Perturbable quantities: name -> column of the C factor table (core/sim/oc_batch.h).
 PERTURBABLE = {
@@ -39,8 +40,11 @@ PERTURBABLE = {
     "moment_coefficient_central": lib.OC_PERTURB_KM_CENTRAL,
     "motor_time_constant": lib.OC_PERTURB_MOTOR_TAU,
 }
-#: Not vehicle parameters, but drawn the same way: the noise level and the disturbance phase.
-EXTRA = ("sensor_noise", "disturbance_phase")
+#: Not vehicle parameters, but drawn the same way: the noise level, the disturbance phase, and the wind's
+#: strength (mean and gusts) and turbulence intensity (each run's turbulence is its own draw from its seed).
+EXTRA = ("sensor_noise", "disturbance_phase", "wind_speed", "turbulence_intensity")
+#: Extras that are factors (as the vehicle's), each filling its own per-run array.
+_SCALES = ("sensor_noise", "wind_speed", "turbulence_intensity")
 _DIST = Field("str", "", "distribution of the multiplicative factor", choices=("normal", "uniform"))
 PERTURB_SCHEMA = {
     name: {
@@ -48,7 +52,7 @@ PERTURB_SCHEMA = {
         "std": Field("float", "", "normal: standard deviation of the factor around 1", min=0.0, max=0.5, default=0.0),
         "half_range": Field("float", "", "uniform: factor in [1 - h, 1 + h]", min=0.0, max=0.9, default=0.0),
     }
-    for name in (*PERTURBABLE, "sensor_noise")
+    for name in (*PERTURBABLE, *_SCALES)
 }
 PERTURB_SCHEMA["disturbance_phase"] = {
     "distribution": Field(
@@ -96,9 +100,10 @@ class Perturbation:
         return cls(spec)
 
     def draw(self, n: int, rng: np.random.Generator) -> dict[str, np.ndarray]:
-        """Factors for n runs: the C factor table (n x 8), noise scales, phase offsets."""
+        """Factors for n runs: the C factor table (n x 8), the scales of noise, wind and turbulence, phase
+        offsets."""
         table = np.ones((n, lib.OC_PERTURB_N))
-        noise = np.ones(n)
+        scales = {name: np.ones(n) for name in _SCALES}
         phase = np.zeros(n)
         for name in sorted(self.spec):  # a fixed order: the same seed gives the same draws
             dist, width = self.spec[name]
@@ -112,11 +117,17 @@ class Perturbation:
                 f = 1.0 + width * z
             else:
                 f = rng.uniform(1.0 - width, 1.0 + width, n)
-            if name == "sensor_noise":
-                noise = f
+            if name in scales:
+                scales[name] = f
             else:
                 table[:, PERTURBABLE[name]] = f
-        return {"table": np.ascontiguousarray(table), "noise_scale": noise, "phase": phase}
+        return {
+            "table": np.ascontiguousarray(table),
+            "noise_scale": scales["sensor_noise"],
+            "wind_scale": scales["wind_speed"],
+            "turbulence_scale": scales["turbulence_intensity"],
+            "phase": phase,
+        }
 
 
 @dataclass
@@ -415,6 +426,7 @@ def fly(
     them (the results of a run depend on nothing else)."""
     n = len(seeds)
     seed = master_seed
+    check_vehicle(v, sc)
     fc = sc.flight_controller(v, controller, mode=mode)
     cfg, keep = run_config(sc, 0, noise, disturbance)
     x0 = initial_state(v, sc)
@@ -437,6 +449,10 @@ def fly(
     phase = np.ascontiguousarray(drawn["phase"])
     b.noise_scale = ffi.from_buffer("double[]", noise_scale)
     b.disturbance_phase_rad = ffi.from_buffer("double[]", phase)
+    wind_scale = np.ascontiguousarray(drawn.get("wind_scale", np.ones(n)))
+    turbulence_scale = np.ascontiguousarray(drawn.get("turbulence_scale", np.ones(n)))
+    b.wind_scale = ffi.from_buffer("double[]", wind_scale)
+    b.turbulence_scale = ffi.from_buffer("double[]", turbulence_scale)
     b.reference, b.reference_stride = cfg.reference, 0
     b.x0, b.x0_stride = ffi.from_buffer("double[]", x0), 0
     stop = ffi.new("int *")
@@ -482,6 +498,8 @@ def fly(
     factors = {name: drawn["table"][:, col] for name, col in PERTURBABLE.items()}
     factors["sensor_noise"] = noise_scale
     factors["disturbance_phase"] = phase
+    factors["wind_speed"] = wind_scale
+    factors["turbulence_intensity"] = turbulence_scale
     noise_on = bool(cfg.noise_std_pos_m or cfg.noise_std_att_rad)
     meta = run_metadata(v, sc, fc, noise_on, disturbance_on)
     meta.update(
