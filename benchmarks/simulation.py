@@ -11,6 +11,10 @@ benchmarks/.peers-venv with PyPI's rotorpy and crazyflow):
   runs of 20 s, except N = 100,000 whose runs last 2 s (the same work per step, a tenth of the wall time).
   Peer: crazyflow (its default drone, dynamics, integrator and default attitude controller, fused JAX steps,
   CPU), N = 1, 100, 10,000.
+- wind (issue "Wind"): the N = 10,000 batch again with drag in still air, in a steady 3 m/s wind, and in that
+  wind plus Dryden turbulence (the low-altitude model, W20 = 4 m/s, 100 Hz updates), each against its baseline
+  measured in the same run (the drag's cost against no wind, the turbulence's against steady wind); and one
+  900 s hover in that turbulence (time inside C).
 - `omnicopter reproduce` end to end, wall seconds (a subprocess: imports, design, seven runs, figures, report).
 The peers' quadrotors are not our vehicle: a speed ratio compares simulators at the same step rate and
 duration, not the same physics.
@@ -64,8 +68,14 @@ def python_loop_baseline(seconds: float = 0.3) -> float:
     return n / (time.perf_counter() - t0)
 
 
-def batched(n: int, threads: int | None) -> tuple[float, float]:
+#: The wind of the wind rows: steady 3 m/s plus the handbook's low-altitude turbulence at 1 m, W20 = 4 m/s.
+WIND = {"mean_m_s": [0.0, 3.0, 0.0], "turbulence": "dryden", "altitude_m": 1.0, "w20_m_s": 4.0}
+
+
+def batched(n: int, threads: int | None, wind: dict | None = None) -> tuple[float, float]:
     sc = load_scenario("point-to-point")
+    if wind is not None:
+        sc = sc.replace(wind=wind)
     duration = 2.0 if n >= 100_000 else sc.duration_s
     sc = sc.replace(duration_s=duration)
     res = simulate_batch("stevens2012", sc, n=n, seed=1, threads=threads)
@@ -127,6 +137,35 @@ def main() -> None:
                 "n": n,
             }
         )
+    n_wind = 1000 if args.quick else 10_000
+    plain, _ = batched(n_wind, args.threads)
+    steady, _ = batched(n_wind, args.threads, {"mean_m_s": WIND["mean_m_s"]})
+    still, _ = batched(n_wind, args.threads, {})
+    turbulent, _ = batched(n_wind, args.threads, WIND)
+    for label, speed, base, base_name in (
+        ("drag in still air", still, plain, "the same batch without wind, this run"),
+        ("3 m/s steady wind", steady, plain, "the same batch without wind, this run"),
+        ("3 m/s wind + Dryden turbulence", turbulent, steady, "the same batch in steady wind: the turbulence's cost"),
+    ):
+        rows.append(
+            {
+                "row": f"batched N = {n_wind:,} with {label}, {args.threads} threads",
+                "unit": "vehicle-steps/s",
+                "ours": speed,
+                "baseline": base,
+                "baseline_name": base_name,
+                "n": n_wind,
+            }
+        )
+    hover = load_scenario("hover").replace(duration_s=900.0, wind=WIND)
+    rows.append(
+        {
+            "row": "one 900 s hover in Dryden turbulence, time in C",
+            "unit": "s",
+            "ours": min(simulate_batch("stevens2012", hover, seeds=[1]).c_seconds for _ in range(3)),
+            "target": 1.0,
+        }
+    )
     if not args.quick:
         rows.append({"row": "omnicopter reproduce, end to end", "unit": "s", "ours": reproduce_wall(), "target": 5.0})
     if args.peers and not args.quick:

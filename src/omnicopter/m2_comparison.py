@@ -28,11 +28,11 @@ MODES = ("m1", "m2")
 BATCH_METRICS = ("peak_tilt_deg", "rms_tracking_error_m", "settling_time_s", "mean_power_w")
 
 
-def _peak_tilt(metrics: dict) -> float | np.ndarray:
+def peak_tilt(metrics: dict) -> float | np.ndarray:
     return np.maximum(metrics["peak_roll_deg"], metrics["peak_pitch_deg"])
 
 
-def _stats(x) -> dict:
+def stats(x) -> dict:
     x = np.asarray(x, dtype=float)
     finite = x[np.isfinite(x)]
     if finite.size == 0:
@@ -59,10 +59,10 @@ def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100) ->
             r = simulate(vehicle, case, mode=mode, seed=seed, noise=False)
             traces[(case, mode)] = r
             single = dict(r.metrics)
-            single["peak_tilt_deg"] = float(_peak_tilt(r.metrics))
+            single["peak_tilt_deg"] = float(peak_tilt(r.metrics))
             b = simulate_batch(vehicle, case, n=seeds, seed=seed, mode=mode)
             noisy: dict[str, Any] = {
-                name: _stats(_peak_tilt(b.metrics) if name == "peak_tilt_deg" else b.metrics[name])
+                name: stats(peak_tilt(b.metrics) if name == "peak_tilt_deg" else b.metrics[name])
                 for name in BATCH_METRICS
             }
             noisy["diverged"] = int(b.metrics["diverged"].sum())
@@ -113,7 +113,7 @@ def report_lines(m: dict) -> list[str]:
             s = row[mode]["noiseless"]
             lines.append(
                 f"| {case} | {mode.upper()} | {s['peak_tilt_deg']:.3f} | {s['rms_tracking_error_m']:.4f} | "
-                f"{s['final_error_m']:.4f} | {_num(s['settling_time_s'], 2)} | {s['mean_power_w']:.1f} |"
+                f"{s['final_error_m']:.4f} | {fmt_num(s['settling_time_s'], 2)} | {s['mean_power_w']:.1f} |"
             )
     lines += [
         "",
@@ -125,7 +125,7 @@ def report_lines(m: dict) -> list[str]:
     for case, row in m["cases"].items():
         for mode in MODES:
             s = row[mode]["noisy"]
-            cells = [_range(s[name], nd) for name, nd in zip(BATCH_METRICS, (2, 3, 2, 1), strict=True)]
+            cells = [fmt_range(s[name], nd) for name, nd in zip(BATCH_METRICS, (2, 3, 2, 1), strict=True)]
             lines.append(f"| {case} | {mode.upper()} | " + " | ".join(cells) + f" | {s['diverged']} |")
     lines += [
         "",
@@ -147,11 +147,11 @@ def report_lines(m: dict) -> list[str]:
     return lines
 
 
-def _num(x, nd) -> str:
+def fmt_num(x, nd) -> str:
     return "nan" if x is None or not np.isfinite(x) else f"{x:.{nd}f}"
 
 
-def _range(s: dict, nd: int) -> str:
+def fmt_range(s: dict, nd: int) -> str:
     if not s["finite"]:
         return "nan"
     return f"{s['median']:.{nd}f} [{s['p5']:.{nd}f}, {s['p95']:.{nd}f}]"

@@ -134,6 +134,29 @@ def actuators(result: SimResult, title: str = "Actuators") -> Figure:
     return fig
 
 
+def wind(results, title: str = "Wind and drag") -> Figure:
+    """The air's velocity at the vehicle (NED) and the aerodynamic force on it (body axes) against time; several
+    results are overlaid (the wind of the first)."""
+    fig, axes = _subplots(2, figsize=(8, 5))
+    items = _labelled(results)
+    first = items[0][1]
+    for k, name in enumerate(("wind_n", "wind_e", "wind_d")):
+        axes[0].plot(first.t, first.data[name], lw=0.8, color=f"C{k}", label=name.split("_")[1].upper())
+    axes[0].set_ylabel("wind [m/s]")
+    axes[0].legend(loc="best", fontsize=7, ncol=3)
+    for i, (label, r) in enumerate(items):
+        for k, name in enumerate(("aero_fx", "aero_fy", "aero_fz")):
+            axes[1].plot(r.t, r.data[name], _STYLES[i % 4], lw=0.8, color=f"C{k}", label=f"{label} {name[-2:]}")
+    axes[1].set_ylabel("drag, body axes [N]")
+    axes[1].legend(loc="best", fontsize=7, ncol=3)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("t [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
 def power(results, title: str = "Electrical power") -> Figure:
     """Battery power (terminal voltage times current) against time; several results are overlaid."""
     fig, ax = _subplots(1, figsize=(8, 3.2))

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import design, m2_comparison, plots
+from . import design, m2_comparison, plots, wind_comparison
 from .laws import LAWS, TITLES
 from .params import load_vehicle
 from .results import atomic_write, json_safe, versions
@@ -32,7 +32,8 @@ def _fmt(v, nd=3):
 
 def run(out_dir, vehicle="stevens2012", seed: int = 2012, log=print, m2_seeds: int = 100) -> dict:
     """Run everything, write figures, ``metrics.json`` and ``report.md`` into ``out_dir``; returns the metrics.
-    ``m2_seeds``: noisy runs per mode in each M1-M2 comparison (:mod:`omnicopter.m2_comparison`)."""
+    ``m2_seeds``: noisy runs per mode in each M1-M2 comparison (:mod:`omnicopter.m2_comparison`) and each wind case
+    (:mod:`omnicopter.wind_comparison`)."""
     t0 = time.perf_counter()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -83,6 +84,8 @@ def run(out_dir, vehicle="stevens2012", seed: int = 2012, log=print, m2_seeds: i
     log("extras done")
     m2 = m2_comparison.run(out, v, seed=seed, seeds=m2_seeds)
     log("M2 done")
+    wind = wind_comparison.run(out, v, seed=seed, seeds=m2_seeds)
+    log("wind done")
 
     metrics = {
         "kc": {
@@ -114,6 +117,7 @@ def run(out_dir, vehicle="stevens2012", seed: int = 2012, log=print, m2_seeds: i
             "rotor_speed_max_rad_s": float(max(landing.data[f"omega{i}"][-1] for i in range(1, 6))),
         },
         "m2": m2,
+        "wind": wind,
         "seed": seed,
         "vehicle": v.name,
         "versions": versions(),
@@ -264,6 +268,7 @@ def _report(m: dict, v) -> str:
         f"{m['takeoff_land_final_state']['rotor_speed_max_rad_s']:.2f} rad/s.",
         "",
         *m2_comparison.report_lines(m["m2"]),
+        *wind_comparison.report_lines(m["wind"]),
         "## Errata applied",
         "",
         "The printed altitude laws (8) and (12) do not stabilise the vehicle in NED: with the altitude gains used "
