@@ -257,7 +257,7 @@ def test_monte_carlo_varies_the_wind():
         ({"update_hz": 300.0}, "wind.update_hz"),
         ({"gusts": [{"start_s": 1.0, "duration_s": 1.0}]}, "wind.gusts[0].amplitude_m_s"),
         ({"gusts": [{"start_s": 1.0, "duration_s": 1.0, "amplitude_m_s": [1, 0, 0], "size": 2}]}, "wind.gusts[0].size"),
-        ({"gusts": [{"start_s": 0.0, "duration_s": 1.0, "amplitude_m_s": [1, 0, 0]}] * 9}, "wind.gusts"),
+        ({"gusts": [{"start_s": 0.0, "duration_s": 1.0, "amplitude_m_s": [1, 0, 0]}] * 33}, "wind.gusts"),
     ],
 )
 def test_bad_wind_tables_name_the_field(wind, field):

@@ -11,13 +11,13 @@
  * instants have exactly the Dryden process's statistics; the value is held between updates. The states are
  * scaled so that their stationary covariance does not depend on V (u: sigma_u^2; v, w: sigma^2 / 4 each), and
  * they start in it: a run begins in developed turbulence, and a changing airspeed keeps the variance.
- * Gusts: 1-cosine; OC_GUST_PULSE rises and returns to zero over duration_s (a full cosine period),
- * OC_GUST_STEP is MIL-F-8785C's: rises over duration_s, then holds its amplitude.
+ * Gusts (up to OC_WIND_MAX_GUSTS): 1-cosine; OC_GUST_PULSE rises and returns to zero over duration_s (a full cosine
+ * period), OC_GUST_STEP is MIL-F-8785C's: rises over duration_s, then holds its amplitude.
  */
 #ifndef OC_WIND_H
 #define OC_WIND_H
 
-#define OC_WIND_MAX_GUSTS 8
+#define OC_WIND_MAX_GUSTS 32
 #define OC_GUST_PULSE 0
 #define OC_GUST_STEP 1
 #define OC_TURBULENCE_NONE 0

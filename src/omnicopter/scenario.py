@@ -187,7 +187,7 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
             "table[]",
             "",
             "discrete 1-cosine gusts",
-            max=8,
+            max=32,
             default=(),
             row=(
                 ("start_s", F("float", "s", "when the gust starts", min=0.0, max=1e5)),
