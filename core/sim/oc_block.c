@@ -4,6 +4,9 @@
 #include "oc_rotation.h"
 #include "oc_plant.h"
 #include <math.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 /* pi / 2: vertical fans. */
 #define OC_HALF_PI 1.57079632679489661923
@@ -216,6 +219,14 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     st->record_count = 0;
     st->final_sampled = 0;
     for (i = 0; i < 3; ++i) st->wind_N[i] = st->aero_f_B[i] = 0.0;
+    {
+        double *o = &st->obs.t_s;
+        for (i = 0; i < OC_OBS_N; ++i) o[i] = 0.0;
+    }
+    for (i = 0; i < 5; ++i) st->command[i] = x[OC_X_ROTOR + i];
+    for (i = 0; i < 3; ++i) st->command[5 + i] = cfg->fan_angle_cmd_rad[i];
+    st->sensed_step = -1;
+    st->k0 = 0;
     if (cfg->wind) {
         double n[OC_WIND_NORMALS];
         oc_rng_seed(&st->wind_rng, cfg->seed ^ (uint64_t)OC_WIND_STREAM);
@@ -230,17 +241,14 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     if (fp->fc.mode == OC_MODE_M2) measured_rotation(&st->meas);
 }
 
-/* IMU mode: one tick of the vehicle's own flight step on simulated IMU samples. The accelerometer needs
- * the state's derivative at t: the scalar plant model's (oc_plant_derivative), with the commands held. */
-static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
-                     const oc_flight_cache *fcache, const oc_run_config *cfg, double t, const double x[OC_NX_PLANT],
-                     oc_run_state *st)
+/* IMU mode: this tick's samples as the flight code's sensor inputs. The accelerometer needs the state's derivative
+ * at t: the scalar plant model's (oc_plant_derivative), with the commands held. */
+static void imu_sensors(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_run_config *cfg, double t,
+                        const double x[OC_NX_PLANT], oc_run_state *st, oc_flight_sensors *sensors)
 {
     double xdot[OC_NX_PLANT], d1[3] = {0.0, 0.0, 0.0}, d2[3] = {0.0, 0.0, 0.0};
     oc_plant_inputs in;
     oc_imu_sample imu;
-    oc_flight_sensors sensors;
-    oc_flight_output out;
     int k;
     in.params = vp;
     in.cache = vc;
@@ -258,15 +266,26 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, co
     oc_plant_derivative(&in, 0, t, x, xdot);
     oc_imu_sample_state(vp, &st->imu, &st->rng, x, xdot, cfg->dt_s * cfg->attitude_every, &imu);
     for (k = 0; k < 3; ++k) {
-        sensors.gyro_B[k] = (oc_real)imu.gyro_B[k];
-        sensors.accel_B[k] = (oc_real)imu.accel_B[k];
-        sensors.p_N[k] = st->meas.p_N[k]; /* the latest position fix (taken at position ticks) */
-        sensors.v_N[k] = st->meas.v_N[k];
+        sensors->gyro_B[k] = (oc_real)imu.gyro_B[k];
+        sensors->accel_B[k] = (oc_real)imu.accel_B[k];
+        sensors->p_N[k] = st->meas.p_N[k]; /* the latest position fix (taken at position ticks) */
+        sensors->v_N[k] = st->meas.v_N[k];
     }
-    sensors.heading_rad = (oc_real)imu.heading_rad;
-    sensors.heading_valid = 1;
-    sensors.battery_v = (oc_real)st->battery_v;
-    sensors.periods = 1; /* the simulated loop never overruns */
+    sensors->heading_rad = (oc_real)imu.heading_rad;
+    sensors->heading_valid = 1;
+    sensors->battery_v = (oc_real)st->battery_v;
+    sensors->periods = 1; /* the simulated loop never overruns */
+}
+
+/* IMU mode: one tick of the vehicle's own flight step on simulated IMU samples. */
+static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
+                     const oc_flight_cache *fcache, const oc_run_config *cfg, double t, const double x[OC_NX_PLANT],
+                     oc_run_state *st)
+{
+    oc_flight_sensors sensors;
+    oc_flight_output out;
+    int k;
+    imu_sensors(vp, vc, cfg, t, x, st, &sensors);
     st->flight.fc = st->fc;
     oc_flight_step(fp, fcache, &st->flight, &sensors, &st->ref, &out);
     if (st->record && st->record_count < st->record_capacity) {
@@ -332,6 +351,7 @@ void oc_block_init(oc_block *b)
 {
     b->n_lanes = 0;
     b->in.aero = 0;
+    b->wind_k = -1;
 }
 
 static int same_timing(const oc_run_config *a, const oc_run_config *c)
@@ -431,7 +451,95 @@ static void position_tick(oc_block *b, int l, const double xl[OC_NX_PLANT])
     }
     st->ref.yaw_rad = (oc_real)row[9];
     measure_position(xl, cfg, &st->rng, &st->meas);
-    if (cfg->sensors == OC_SENSORS_PAPER) oc_fc_position_update(&b->fp[l]->fc, &st->ref, &st->meas, &st->fc);
+    if (cfg->sensors == OC_SENSORS_PAPER && cfg->control == OC_CONTROL_FLIGHT_CODE)
+        oc_fc_position_update(&b->fp[l]->fc, &st->ref, &st->meas, &st->fc);
+}
+
+/* External control: the observation of the attitude tick at t (the position fix comes from the position tick). */
+static void sense_attitude(oc_block *b, int l, double t, const double xl[OC_NX_PLANT])
+{
+    const oc_run_config *cfg = &b->cfg[l];
+    oc_run_state *st = &b->st[l];
+    oc_observation *o = &st->obs;
+    double e[3];
+    int k;
+    o->t_s = t - (double)st->k0 * cfg->dt_s;
+    for (k = 0; k < 3; ++k) {
+        o->p_N[k] = (double)st->meas.p_N[k];
+        o->v_N[k] = (double)st->meas.v_N[k];
+    }
+    o->battery_v = st->battery_v;
+    if (cfg->sensors == OC_SENSORS_IMU) {
+        const oc_flight_params *fp = b->fp[l];
+        oc_flight_sensors in;
+        oc_real euler[3], omega[3], tilt;
+        imu_sensors(b->vp[l], b->vc[l], cfg, t, xl, st, &in);
+        oc_est_update(&fp->est, &st->flight.est, in.gyro_B, in.accel_B, in.heading_rad, in.heading_valid, fp->dt_s);
+        oc_est_euler(&st->flight.est, euler, &tilt);
+        oc_est_rates(&st->flight.est, in.gyro_B, omega);
+        for (k = 0; k < 4; ++k) o->q_wxyz[k] = (double)st->flight.est.q[k];
+        for (k = 0; k < 3; ++k) {
+            o->euler_rad[k] = (double)euler[k];
+            o->omega_B[k] = (double)omega[k];
+            o->gyro_B[k] = (double)in.gyro_B[k];
+            o->accel_B[k] = (double)in.accel_B[k];
+        }
+        o->heading_rad = (double)in.heading_rad;
+        return;
+    }
+    measure_attitude(xl, cfg, &st->rng, &st->meas);
+    for (k = 0; k < 3; ++k) {
+        e[k] = o->euler_rad[k] = (double)st->meas.euler_rad[k];
+        o->omega_B[k] = (double)st->meas.omega_B[k];
+    }
+    oc_quat_from_euler(e[0], e[1], e[2], o->q_wxyz);
+}
+
+/* External control: the commands for this tick (the controller's, or st.command), then the flight code's motor
+ * layer (pulse widths for the ESC model) and the same actuator path as the laws'. */
+static void external_tick(oc_block *b, int l, double t)
+{
+    const oc_run_config *cfg = &b->cfg[l];
+    oc_run_state *st = &b->st[l];
+    const oc_flight_params *fp = b->fp[l];
+    double cmd[8];
+    int i;
+    if (cfg->control == OC_CONTROL_CALLBACK) {
+        const int r = cfg->controller(cfg->controller_user, &st->obs, cmd);
+        if (r != 0 && !st->summary.failure) {
+            st->summary.failure = OC_FAIL_CONTROLLER;
+            st->summary.failure_t_s = t - (double)st->k0 * cfg->dt_s;
+            st->summary.failure_value = (double)r;
+        }
+        for (i = 0; i < 8; ++i) st->command[i] = cmd[i];
+    }
+    if (cfg->command_kind == OC_COMMAND_CONTROLS) {
+        oc_alloc_result r;
+        oc_real U[4];
+        for (i = 0; i < 4; ++i) st->fc.U[i] = U[i] = (oc_real)st->command[i];
+        oc_alloc_solve(&fp->fc.alloc, &b->fcache[l]->fc.alloc, U, &r);
+        for (i = 0; i < 5; ++i) st->fc.rotor_speed_rad_s[i] = r.rotor_speed_rad_s[i];
+        st->fc.saturation = r.saturation;
+    } else {
+        for (i = 0; i < 5; ++i) st->fc.rotor_speed_rad_s[i] = (oc_real)st->command[i];
+        for (i = 0; i < 3; ++i) st->fc.fan_angle_rad[i] = (oc_real)st->command[5 + i];
+        st->fc.saturation = OC_SAT_NONE;
+    }
+    oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
+    oc_servo_commands(&fp->motor, st->fc.fan_angle_rad, st->servo_us);
+    if (cfg->actuators == OC_ACTUATORS_ESC) {
+        oc_esc_speeds(b->vp[l], st->pwm_us, st->battery_v, st->cmd.rotor_speed_rad_s);
+        oc_servo_angles(b->vp[l], st->servo_us, st->cmd.fan_angle_rad);
+    } else {
+        for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = (double)st->fc.rotor_speed_rad_s[i];
+        for (i = 0; i < 3; ++i) st->cmd.fan_angle_rad[i] = (double)st->fc.fan_angle_rad[i];
+    }
+    oc_alloc_achieved(&fp->fc.alloc, st->fc.rotor_speed_rad_s, st->U_achieved);
+    if (cfg->command_kind != OC_COMMAND_CONTROLS)
+        for (i = 0; i < 4; ++i) st->fc.U[i] = st->U_achieved[i];
+    ++st->summary.attitude_updates;
+    if (st->fc.saturation) ++st->summary.saturated_updates;
+    hold_commands(b, l);
 }
 
 /* Attitude tick: the flight code's attitude loop and allocation, then the rotor commands through the actuator
@@ -485,12 +593,18 @@ static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *con
     st->battery_v = b->battery.voltage_v[l];
     st->battery_a = b->battery.current_a[l];
     get_lane((const double(*)[OC_LANES])b->x, l, xl);
-    if (due.position) position_tick(b, l, xl);
+    /* (an observation taken ahead by oc_block_sense already has this step's position fix and attitude) */
+    if (due.position && st->sensed_step != k) position_tick(b, l, xl);
     if (due.disarmed) {
         for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = 0.0;
         hold_commands(b, l);
     } else if (due.attitude) {
-        attitude_tick(b, l, t, xl);
+        if (b->cfg[l].control == OC_CONTROL_FLIGHT_CODE) {
+            attitude_tick(b, l, t, xl);
+        } else {
+            if (st->sensed_step != k) sense_attitude(b, l, t, xl);
+            external_tick(b, l, t);
+        }
     }
     if (b->cfg[l].actuators == OC_ACTUATORS_IDEAL) {
         /* Ideal actuators: rotors and fans take the held (saturated) commands at once (the command slots are
@@ -500,6 +614,8 @@ static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *con
     if (due.logging) {
         sample_lane(b, l, t, xl, log, rows);
         if (st->summary.failure) stop_lane(b, l, k); /* a failure check fired at this sample */
+    } else if (st->summary.failure == OC_FAIL_CONTROLLER && !st->summary.diverged) {
+        stop_lane(b, l, k);
     }
 }
 
@@ -518,10 +634,12 @@ static int gust_at(const oc_wind_params *w, double t, double dt)
 static void wind_step(oc_block *b, long k)
 {
     int l, c;
+    if (b->wind_k == k) return; /* taken ahead (oc_block_sense) */
+    b->wind_k = k;
     for (l = 0; l < b->n_lanes; ++l) {
         oc_run_state *st = &b->st[l];
         const oc_wind_params *w = b->cfg[l].wind;
-        const double dt = b->cfg[l].dt_s, t = (double)k * dt;
+        const double dt = b->cfg[l].dt_s, t = (double)(k - st->k0) * dt; /* gusts count from the run's start */
         const int update = k > 0 && k % w->update_every == 0 && w->turbulence != OC_TURBULENCE_NONE;
         if (!update && !gust_at(w, t, dt)) continue;
         if (update) {
@@ -603,5 +721,101 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
             if (st->summary.failure) st->summary.diverged = 1; /* fired at the last sample: flown in full */
             st->final_sampled = 1;
         }
+    }
+}
+
+/* The block's current step: where its runs are (a reset lane is put there too). */
+static long block_step(const oc_block *b)
+{
+    long k = b->st[0].k;
+    int l;
+    for (l = 1; l < b->n_lanes; ++l)
+        if (b->st[l].k > k) k = b->st[l].k;
+    return k;
+}
+
+/* Takes lane l's observation of the attitude tick at step k ahead of oc_block_advance (with the position fix when
+ * due, or when forced: a run's first tick). */
+static void sense_lane(oc_block *b, int l, long k, int force_position)
+{
+    const oc_run_config *cfg = &b->cfg[l];
+    oc_run_state *st = &b->st[l];
+    const oc_due due = due_at(cfg, k);
+    double xl[OC_NX_PLANT];
+    if (st->summary.diverged || due.disarmed || !due.attitude || k >= cfg->n_steps || st->sensed_step == k) return;
+    st->battery_v = b->battery.voltage_v[l];
+    st->battery_a = b->battery.current_a[l];
+    get_lane((const double(*)[OC_LANES])b->x, l, xl);
+    if (due.position || force_position) position_tick(b, l, xl);
+    sense_attitude(b, l, (double)k * cfg->dt_s, xl);
+    st->sensed_step = k;
+}
+
+void oc_block_sense(oc_block *b)
+{
+    const long k = block_step(b);
+    int l;
+    if (b->n_lanes == 0) return;
+    if (b->cfg[0].wind) wind_step(b, k);
+    for (l = 0; l < b->n_lanes; ++l)
+        if (b->cfg[l].control == OC_CONTROL_COMMANDS) sense_lane(b, l, k, 0);
+}
+
+void oc_block_reset_lane(oc_block *b, int lane, const double x0[OC_NX_PLANT], uint64_t seed)
+{
+    const long k = block_step(b);
+    oc_run_state *st = &b->st[lane];
+    int i;
+    b->cfg[lane].seed = seed;
+    for (i = 0; i < OC_NX_PLANT; ++i) b->x0[lane][i] = b->x_end[lane][i] = x0[i];
+    run_start(b->vp[lane], b->fp[lane], &b->cfg[lane], x0, st);
+    st->k = st->k0 = k;
+    st->summary.steps_done = 0;
+    hold_commands(b, lane);
+    put_lane(b->x, lane, x0);
+    b->battery.charge_used_c[lane] = 0.0;
+    b->battery.voltage_v[lane] = st->battery_v;
+    b->battery.current_a[lane] = st->battery_a;
+    if (b->cfg[lane].wind) {
+        /* the wind of its new start (its gusts count from it); the block's step k keeps its wind for the others */
+        oc_wind_velocity(b->cfg[lane].wind, &st->wind, 0.0, st->wind_N);
+        for (i = 0; i < 3; ++i) b->in.wind[i][lane] = st->wind_N[i];
+    }
+    if (b->cfg[lane].control == OC_CONTROL_COMMANDS) sense_lane(b, lane, k, 1);
+}
+
+void oc_blocks_step(oc_block *blocks, long n_blocks, long n_runs, const double *command, long n_steps, int n_threads)
+{
+    long j;
+#ifdef _OPENMP
+    if (n_threads <= 0) n_threads = omp_get_max_threads();
+#pragma omp parallel for schedule(static) num_threads(n_threads)
+#else
+    (void)n_threads;
+#endif
+    for (j = 0; j < n_blocks; ++j) {
+        oc_block *b = blocks + j;
+        int l, c;
+        for (l = 0; l < b->n_lanes; ++l) {
+            const long i = j * OC_LANES + l;
+            if (i < n_runs)
+                for (c = 0; c < 8; ++c) b->st[l].command[c] = command[i * 8 + c];
+        }
+        oc_block_advance(b, n_steps, 0, 0);
+        oc_block_sense(b);
+    }
+}
+
+void oc_blocks_observe(const oc_block *blocks, long n_runs, double *obs, double *x, int *failure)
+{
+    long i;
+    for (i = 0; i < n_runs; ++i) {
+        const oc_block *b = blocks + i / OC_LANES;
+        const int l = (int)(i % OC_LANES);
+        const double *o = &b->st[l].obs.t_s;
+        int c;
+        for (c = 0; c < OC_OBS_N; ++c) obs[i * OC_OBS_N + c] = o[c];
+        if (x) oc_block_state(b, l, x + i * OC_NX_PLANT);
+        if (failure) failure[i] = b->st[l].summary.failure;
     }
 }

@@ -29,6 +29,37 @@
 #include "oc_wind.h"
 #include "oc_wrench.h"
 
+/*
+ * External control (Python controllers, stepping, Gymnasium): instead of the flight code's laws, an attitude tick
+ * hands what the scenario's sensors give (oc_observation) to a controller and applies its commands through the
+ * same actuator models. OC_CONTROL_CALLBACK calls cfg.controller at the tick; OC_CONTROL_COMMANDS takes the run's
+ * st.command, set by the caller between calls of oc_block_advance, which then stops with the next tick's
+ * observation taken (oc_block_sense), so that the caller sees it before it chooses the command.
+ */
+#define OC_CONTROL_FLIGHT_CODE 0
+#define OC_CONTROL_CALLBACK 1
+#define OC_CONTROL_COMMANDS 2
+/* What st.command holds in OC_CONTROL_COMMANDS (and what a callback writes): */
+#define OC_COMMAND_ROTORS 0   /* five rotor speeds (rad/s), three fan angles (rad) */
+#define OC_COMMAND_CONTROLS 1 /* U1 (N), U2, U3 (N), U4 (N m) through the flight code's M1 allocation */
+
+/* What the sensors give at an attitude tick. Paper sensors: the noisy position fix, Euler angles and rates of
+ * section V (q from those angles); IMU: the fix, the flight code's estimator (q, bias-corrected rates) and the raw
+ * samples. OC_OBS_N doubles, in this order. */
+typedef struct {
+    double t_s;
+    double p_N[3], v_N[3]; /* the latest position fix */
+    double q_wxyz[4];
+    double omega_B[3];
+    double euler_rad[3];
+    double gyro_B[3], accel_B[3], heading_rad; /* IMU mode: this tick's raw samples; paper: 0 */
+    double battery_v;
+} oc_observation;
+#define OC_OBS_N 25
+
+/* A controller: writes cmd (OC_COMMAND_*, 8 doubles); returns 0 to go on, anything else stops the run. */
+typedef int (*oc_controller_fn)(void *user, const oc_observation *obs, double cmd[8]);
+
 /* Reference rows: p_N (3), v_N (3), a_N (3), yaw, one per position update. */
 #define OC_REF_NCOL 10
 
@@ -90,7 +121,11 @@ typedef struct {
     int sensors;                       /* OC_SENSORS_* */
     const oc_disturbance *disturbance; /* NULL: none */
     const oc_wind_params *wind;        /* NULL: no wind and no aerodynamic drag (the paper's model) */
-    const double *reference;           /* n_reference rows of OC_REF_NCOL */
+    int control;                       /* OC_CONTROL_* */
+    int command_kind;                  /* OC_COMMAND_*: what an external controller gives */
+    oc_controller_fn controller;       /* OC_CONTROL_CALLBACK */
+    void *controller_user;
+    const double *reference; /* n_reference rows of OC_REF_NCOL */
     long n_reference;
 } oc_run_config;
 
@@ -112,6 +147,7 @@ typedef struct {
 #define OC_FAIL_ATTITUDE 3      /* tilted 90 deg or more for 1 s on end (body z at or below the horizon); tilt (deg) */
 #define OC_FAIL_GROUND_STRIKE 4 /* in ground contact moving down faster than 2 m/s (every step); speed (m/s) */
 #define OC_FAIL_STUCK 5         /* saturated or on the ground 2 s on end, 0.5 m or more off; error (m) */
+#define OC_FAIL_CONTROLLER 6    /* an external controller asked to stop (or failed); value: what it returned */
 #define OC_FAIL_POSITION_MIN_M 20.0
 #define OC_FAIL_POSITION_SCALE 5.0
 #define OC_FAIL_STRIKE_M_S 2.0
@@ -157,6 +193,10 @@ typedef struct {
     oc_wind_state wind;
     double wind_N[3];   /* the wind over the current step */
     double aero_f_B[3]; /* the drag at the last sample (reporting) */
+    oc_observation obs; /* external control: the last tick's observation */
+    double command[8];  /* OC_CONTROL_COMMANDS: what the next ticks apply */
+    long sensed_step;   /* the step whose observation obs holds (-1: none) */
+    long k0;            /* the block's step at which this run started (a lane reset mid-flight: oc_block_reset_lane) */
 } oc_run_state;
 
 /* A block of runs flown together. Lanes [0, n_lanes) are runs; the rest repeat lane 0 (never reported). */
@@ -178,6 +218,7 @@ typedef struct {
     oc_lanes_battery battery;
     oc_lanes_disturbance disturbances;
     double x[OC_NX_PLANT][OC_LANES]; /* the plant states, structure of arrays */
+    long wind_k;                     /* the step whose wind in.wind holds (-1: none yet) */
 } oc_block;
 
 void oc_block_init(oc_block *b);
@@ -199,6 +240,23 @@ int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cach
  * full run writes n_steps / log_every + 1 rows, a diverged one stops where it diverged.
  */
 void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows);
+
+/* External control by commands: takes the observation of the tick at the block's current step for every run
+ * that has one due (position fix included), so that the caller can read st.obs before setting st.command. */
+void oc_block_sense(oc_block *b);
+
+/* Starts lane's run again from x0 with this seed at the block's current step (Gymnasium's autoreset): its
+ * state, estimator, metrics and failure checks anew; the block's clock goes on (the periodic disturbance's phase
+ * with it), the wind's gusts count from the new start. Then senses it (OC_CONTROL_COMMANDS). */
+void oc_block_reset_lane(oc_block *b, int lane, const double x0[OC_NX_PLANT], uint64_t seed);
+
+/* Many blocks of OC_CONTROL_COMMANDS runs stepped together (stepping, vector environments): command[i * 8 ..] to
+ * run i (blocks[i / OC_LANES].st[i % OC_LANES]), then n_steps physics steps each and a sense; OpenMP threads share
+ * the blocks (n_threads <= 0: all). */
+void oc_blocks_step(oc_block *blocks, long n_blocks, long n_runs, const double *command, long n_steps, int n_threads);
+/* Their observations (n_runs x OC_OBS_N), plant states (n_runs x OC_NX_PLANT, NULL: not wanted) and failure codes
+ * (OC_FAIL_*, NULL: not wanted). */
+void oc_blocks_observe(const oc_block *blocks, long n_runs, double *obs, double *x, int *failure);
 
 /* The plant state of a lane (for a diverged run, the state at which it diverged). */
 void oc_block_state(const oc_block *b, int lane, double x[OC_NX_PLANT]);

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import importlib
 import math
+from collections.abc import Callable
 
 import numpy as np
 
@@ -99,6 +100,11 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     cfg.disturbance = dist
     wind = c_wind_params(scenario, core)
     cfg.wind = wind
+    # the flight code's laws; omnicopter.stepping switches to external control
+    cfg.control = lib.OC_CONTROL_FLIGHT_CODE
+    cfg.command_kind = lib.OC_COMMAND_ROTORS
+    cfg.controller = ffi.NULL
+    cfg.controller_user = ffi.NULL
     cfg.reference = ffi.from_buffer("double[]", ref_rows)
     cfg.n_reference = n_ref
     return cfg, (dist, ref_rows, wind)
@@ -107,7 +113,7 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
 def simulate(
     vehicle: Vehicle | str,
     scenario: Scenario | str,
-    controller: str | None = None,
+    controller: str | Callable | None = None,
     seed: int = 0,
     gains: Gains | None = None,
     noise: bool | None = None,
@@ -124,8 +130,12 @@ def simulate(
     Parameters
     ----------
     vehicle, scenario : name, path or object
-    controller : {"pd", "lyapunov", "lqr"}, optional
-        The attitude law; by default the scenario's ``controller.law``.
+    controller : {"pd", "lyapunov", "lqr"} or callable, optional
+        The attitude law; by default the scenario's ``controller.law``. Or your own controller
+        (:mod:`omnicopter.stepping`): ``controller(t_s, observation)`` is called at every attitude tick with what the
+        scenario's sensors give and returns five rotor speeds or (rotor speeds, fan angles); an object with
+        ``reset()`` is reset first. The actuator models, log and metrics are the same as the laws'; an exception it
+        raises stops the run and is raised again here.
     seed : int
         Seed of the measurement-noise generator; the same seed gives byte-identical logs.
     gains : Gains, optional
@@ -150,7 +160,8 @@ def simulate(
     sc = load_scenario(scenario)
     if actuators is not None:
         sc = sc.replace(actuators={"model": actuators})
-    law = controller or sc.controller_law
+    external = controller if callable(controller) else None
+    law: str = controller if isinstance(controller, str) else sc.controller_law
     check_vehicle(v, sc)
     fc = sc.flight_controller(v, law, gains, mode=mode, **gain_overrides)
     if precision not in CORES:
@@ -159,6 +170,18 @@ def simulate(
     ffi, lib = core.ffi, core.lib
     cfg, keep = run_config(sc, seed, noise, disturbance, core)
     x = initial_state(v, sc)
+    errors: list[BaseException] = []
+    if external is not None:
+        if precision != "float32":
+            raise ValueError("a Python controller flies with the float32 core")
+        from .stepping import controller_callback
+
+        if hasattr(external, "reset"):
+            external.reset()
+        callback, errors = controller_callback(external, list(cfg.fan_angle_cmd_rad))
+        keep = (*keep, callback)
+        cfg.control = lib.OC_CONTROL_CALLBACK
+        cfg.controller = callback
     rows_needed = cfg.n_steps // cfg.log_every + 1
     # the C log, its columns in the result, and the CSV's matrix: three copies at the peak
     check_memory(
@@ -197,6 +220,8 @@ def simulate(
         while st.k < cfg.n_steps and not st.summary.diverged:
             lib.oc_block_advance(blk, chunk, logs, rows)
             bar.update(st.k)
+    if errors:
+        raise errors[0]
     lib.oc_block_state(blk, 0, ffi.from_buffer("double[]", x))
     rows = int(rows[0])
     metrics = ffi.new("oc_run_metrics *")
@@ -214,6 +239,8 @@ def simulate(
         precision=precision,
     )
     result.metadata["failure"] = failure_dict(metrics[0])
+    if external is not None:
+        result.metadata["controller"] = "python: " + getattr(external, "__name__", type(external).__name__)
     if record_ticks:
         result.flight_record = record  # cffi array; the first flight_record_count entries are filled
         result.flight_record_count = int(st.record_count)
@@ -252,6 +279,7 @@ FAILURES = {
         "tracking error (m)",
         "saturated (thrust or attitude) or resting on the ground 2 s on end, 0.5 m or more from the reference",
     ),
+    6: ("controller", "its return value", "the external controller raised an error or asked to stop"),
 }
 
 

@@ -1,0 +1,368 @@
+"""Your own controller on the C core: Python controllers in the closed loop, and simulators you step yourself.
+
+Both replace the flight code's laws at the attitude tick by external commands (core/sim/oc_block.h, "External
+control") and keep everything else the scenarios have: the sensors (the paper's noisy measurements, or the IMU
+through the flight code's estimator), the actuator models (lags, ESC and battery, tilt servos), disturbances, wind,
+failure checks. A controller sees an :class:`Observation` and returns
+
+- five rotor speeds (rad/s; the fans keep the scenario's fixed angle), or
+- a pair (five rotor speeds, three fan angles in rad), or, with ``command="controls"``,
+- U1 (N), U2, U3 (N), U4 (N m), allocated to the rotors by the flight code's M1 allocation (in C).
+
+:func:`omnicopter.simulate` takes such a controller (``controller=fn``) and calls it in the loop;
+:class:`Simulator` and :class:`BatchSimulator` (N vehicles on the SIMD core) are stepped by the caller.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from ._core import ffi, lib
+from .params import Vehicle, load_vehicle
+from .scenario import Scenario, load_scenario
+
+#: Observation fields, in the C struct's order (oc_observation): name, length.
+OBS_FIELDS = (
+    ("t_s", 1),
+    ("p_N", 3),
+    ("v_N", 3),
+    ("q_wxyz", 4),
+    ("omega_B", 3),
+    ("euler_rad", 3),
+    ("gyro_B", 3),
+    ("accel_B", 3),
+    ("heading_rad", 1),
+    ("battery_v", 1),
+)
+#: Column of each field in an observation row (slices for vectors, ints for scalars).
+OBS_INDEX: dict[str, Any] = {}
+_i = 0
+for _name, _n in OBS_FIELDS:
+    OBS_INDEX[_name] = _i if _n == 1 else slice(_i, _i + _n)
+    _i += _n
+assert _i == lib.OC_OBS_N
+COMMANDS = {"rotors": lib.OC_COMMAND_ROTORS, "controls": lib.OC_COMMAND_CONTROLS}
+#: A run's steps when it has no end of its own (stepping, Gymnasium): 3,000 years at 1 kHz.
+UNBOUNDED_STEPS = 10**14
+
+
+class Observation:
+    """What the scenario's sensors give at one attitude tick (copies: keep them as long as you like).
+
+    Attributes
+    ----------
+    t_s : float
+        Time since the run's start.
+    p_N, v_N : ndarray (3,)
+        The latest position fix (NED, m and m/s), noisy as the scenario's ``[noise]`` says; taken at the
+        position-loop rate.
+    q_wxyz : ndarray (4,)
+        Attitude, body to NED: from the measured Euler angles (paper sensors) or the flight code's estimator (IMU).
+    omega_B : ndarray (3,)
+        Body rates: measured (paper) or the gyro less the estimator's bias (IMU), rad/s.
+    euler_rad : ndarray (3,)
+        The same attitude as roll, pitch, yaw.
+    gyro_B, accel_B : ndarray (3,); heading_rad : float
+        ``[sensors] attitude = "imu"``: this tick's raw samples (specific force in m/s^2); zeros otherwise.
+    battery_v : float
+        Battery terminal voltage.
+    """
+
+    __slots__ = tuple(name for name, _ in OBS_FIELDS)
+    t_s: float
+    p_N: np.ndarray
+    v_N: np.ndarray
+    q_wxyz: np.ndarray
+    omega_B: np.ndarray
+    euler_rad: np.ndarray
+    gyro_B: np.ndarray
+    accel_B: np.ndarray
+    heading_rad: float
+    battery_v: float
+
+    def __init__(self, row: np.ndarray):
+        for name, _ in OBS_FIELDS:
+            value = row[OBS_INDEX[name]]
+            setattr(self, name, float(value) if np.ndim(value) == 0 else np.array(value))
+
+    def __repr__(self) -> str:
+        return f"Observation(t_s={self.t_s:.4f}, p_N={self.p_N}, q_wxyz={self.q_wxyz})"
+
+
+def command_row(out, fan_angles_rad, kind: str) -> np.ndarray:
+    """A controller's output as the 8 doubles of a C command (OC_COMMAND_*)."""
+    cmd = np.empty(8)
+    if kind == "controls":
+        u = np.asarray(out, dtype=float).reshape(-1)
+        if u.shape != (4,):
+            raise ValueError(f"a controls command is U1..U4 (4 numbers), got shape {u.shape}")
+        cmd[:4], cmd[4:] = u, 0.0
+        return cmd
+    if isinstance(out, tuple) and len(out) == 2:
+        speeds, fans = (np.asarray(a, dtype=float).reshape(-1) for a in out)
+    else:
+        speeds, fans = np.asarray(out, dtype=float).reshape(-1), np.asarray(fan_angles_rad, dtype=float)
+    if speeds.shape != (5,) or fans.shape != (3,):
+        raise ValueError(
+            f"a rotors command is 5 rotor speeds (rad/s) or (5 speeds, 3 fan angles), got {speeds.shape}, {fans.shape}"
+        )
+    cmd[:5], cmd[5:] = speeds, fans
+    if not np.all(np.isfinite(cmd)):
+        raise ValueError(f"the controller returned a non-finite command {cmd}")
+    return cmd
+
+
+def controller_callback(controller: Callable, fan_angles_rad, kind: str = "rotors"):
+    """The C callback (``oc_controller_fn``) that calls ``controller(t_s, observation)`` at every attitude tick.
+
+    Returns ``(callback, errors)``: an exception the controller raises is kept in ``errors`` and stops the run
+    (the caller re-raises it)."""
+    errors: list[BaseException] = []
+    n = lib.OC_OBS_N
+
+    def on_error(exc_type, exc_value, tb):
+        errors.append(exc_value)
+        return 1
+
+    @ffi.callback("oc_controller_fn", onerror=on_error)
+    def call(user, obs, cmd):
+        row = np.frombuffer(ffi.buffer(obs, n * 8), dtype=np.float64)
+        out = controller(float(row[0]), Observation(row))
+        ffi.memmove(cmd, command_row(out, fan_angles_rad, kind).tobytes(), 64)
+        return 0
+
+    return call, errors
+
+
+def _c_setup(vehicle, scenario, mode, command: str, duration_s):
+    from .simulate import _steps, run_config
+    from .wind import check_vehicle
+
+    if command not in COMMANDS:
+        raise ValueError(f"command must be one of {sorted(COMMANDS)}, got {command!r}")
+    v, sc = load_vehicle(vehicle), load_scenario(scenario)
+    check_vehicle(v, sc)
+    fc = sc.flight_controller(v, mode=mode)
+    cfg, keep = run_config(sc, 0)
+    cfg.control = lib.OC_CONTROL_COMMANDS
+    cfg.command_kind = COMMANDS[command]
+    cfg.n_steps = UNBOUNDED_STEPS if duration_s is None else int(round(duration_s * sc["rates"]["physics_hz"]))
+    cfg.log_every = _steps(sc)["log_every"]
+    return v, sc, fc, cfg, keep
+
+
+class BatchSimulator:
+    """N vehicles flown by your commands on the SIMD core, stepped together (vector environments, batched
+    controllers). Each is a run of ``scenario`` with its own seed, in blocks of eight lanes; a step is one call
+    into C for all of them, threads sharing the blocks.
+
+    Parameters
+    ----------
+    vehicle, scenario : name, path or object
+    n : int
+    seed : int
+        Master seed: run i's noise and turbulence seed is ``omnicopter.batch.run_seeds(seed, n)[i]``.
+    mode : {"m1", "m2"}, optional
+        Whose flight-code parameters (estimator, motor layer, allocation) the runs use; the scenario's by default.
+    command : {"rotors", "controls"}
+        What :meth:`step` takes: rotor speeds and fan angles, or U1..U4 through the M1 allocation.
+    duration_s : float or None
+        Run length; None (default): no end (the caller truncates).
+    threads : int, optional
+        Threads for :meth:`step` (default: all cores).
+    """
+
+    def __init__(
+        self,
+        vehicle: Vehicle | str,
+        scenario: Scenario | str,
+        n: int,
+        seed: int = 0,
+        mode: str | None = None,
+        command: str = "rotors",
+        duration_s: float | None = None,
+        threads: int | None = None,
+    ):
+        from .batch import run_seeds
+        from .simulate import initial_state
+
+        if n < 1:
+            raise ValueError(f"n must be >= 1, got {n}")
+        self.vehicle, self.scenario, self.fc, self._cfg, self._keep = _c_setup(
+            vehicle, scenario, mode, command, duration_s
+        )
+        self.n = int(n)
+        self.command = command
+        self.threads = int(threads or 0)
+        self.attitude_every = int(self._cfg.attitude_every)
+        self.dt_s = float(self._cfg.dt_s) * self.attitude_every
+        self.x0 = initial_state(self.vehicle, self.scenario)
+        self.fan_angles_rad = np.array(list(self._cfg.fan_angle_cmd_rad))
+        self._n_blocks = (self.n + lib.OC_LANES - 1) // lib.OC_LANES
+        self._blocks = ffi.new("oc_block[]", self._n_blocks)
+        self._seeds = run_seeds(seed, self.n)
+        self._obs = np.zeros((self.n, lib.OC_OBS_N))
+        self._x = np.zeros((self.n, lib.OC_NX_PLANT))
+        self._failure = np.zeros(self.n, dtype=np.int32)
+        self.reset()
+
+    def reset(self, seeds=None, x0=None) -> np.ndarray:
+        """Every run from its start (``x0``: (n, 21) initial plant states, default the scenario's); returns the
+        observations (n, OC_OBS_N rows; :data:`OBS_INDEX` names the columns)."""
+        if seeds is not None:
+            self._seeds = np.asarray(seeds, dtype=np.uint64).reshape(self.n)
+        x0 = np.broadcast_to(self.x0 if x0 is None else np.asarray(x0, dtype=float), (self.n, lib.OC_NX_PLANT))
+        x0 = np.ascontiguousarray(x0)
+        cfg = self._cfg  # oc_block_add copies it, seed included
+        for j in range(self._n_blocks):
+            blk = self._blocks + j
+            lib.oc_block_init(blk)
+            for i in range(j * lib.OC_LANES, min(self.n, (j + 1) * lib.OC_LANES)):
+                cfg.seed = int(self._seeds[i])
+                lane = lib.oc_block_add(
+                    blk,
+                    self.vehicle.c_params,
+                    self.vehicle.c_cache,
+                    self.fc.c_params,
+                    self.fc.c_cache,
+                    cfg,
+                    ffi.from_buffer("double[]", x0[i]),
+                )
+                if lane < 0:  # cannot happen: every run shares cfg's timing
+                    raise RuntimeError("oc_block_add refused a run")
+            lib.oc_block_sense(blk)
+        return self.observe()
+
+    def reset_runs(self, index, seeds, x0=None) -> None:
+        """Runs ``index`` from their start again with ``seeds`` (``x0``: their initial states), the others going
+        on: Gymnasium's per-environment reset. The block's clock goes on (the periodic disturbance's phase with
+        it); each run's time, gusts, estimator and failure checks start anew."""
+        index = np.asarray(index, dtype=np.int64).reshape(-1)
+        seeds = np.asarray(seeds, dtype=np.uint64).reshape(-1)
+        x0 = np.broadcast_to(self.x0 if x0 is None else np.asarray(x0, dtype=float), (len(index), lib.OC_NX_PLANT))
+        x0 = np.ascontiguousarray(x0)
+        for k, i in enumerate(index):
+            self._seeds[i] = seeds[k]
+            lib.oc_block_reset_lane(
+                self._blocks + int(i) // lib.OC_LANES,
+                int(i) % lib.OC_LANES,
+                ffi.from_buffer("double[]", x0[k]),
+                int(seeds[k]),
+            )
+
+    def step(self, commands) -> np.ndarray:
+        """Apply ``commands`` (n x 8 rotor speeds and fan angles, n x 5 rotor speeds with the fans at the scenario's
+        angle, or with ``command="controls"`` n x 4 U1..U4) for one attitude period; returns the observations of
+        the next tick."""
+        c = np.asarray(commands, dtype=float)
+        if c.ndim == 1:
+            c = c[None, :]
+        want = {"rotors": (5, 8), "controls": (4,)}[self.command]
+        if c.shape[0] != self.n or c.shape[1] not in want:
+            raise ValueError(f"commands must have shape ({self.n}, {' or '.join(map(str, want))}), got {c.shape}")
+        full = np.empty((self.n, 8))
+        if c.shape[1] == 5:
+            full[:, :5], full[:, 5:] = c, self.fan_angles_rad
+        elif c.shape[1] == 4:
+            full[:, :4], full[:, 4:] = c, 0.0
+        else:
+            full[:] = c
+        if not np.all(np.isfinite(full)):
+            raise ValueError("commands must be finite")
+        lib.oc_blocks_step(
+            self._blocks,
+            self._n_blocks,
+            self.n,
+            ffi.from_buffer("double[]", full),
+            self.attitude_every,
+            self.threads,
+        )
+        return self.observe()
+
+    def observe(self) -> np.ndarray:
+        """The last observations (n x OC_OBS_N), and with them :attr:`state` and :attr:`failure`."""
+        lib.oc_blocks_observe(
+            self._blocks,
+            self.n,
+            ffi.from_buffer("double[]", self._obs),
+            ffi.from_buffer("double[]", self._x),
+            ffi.from_buffer("int[]", self._failure),
+        )
+        return self._obs.copy()
+
+    @property
+    def state(self) -> np.ndarray:
+        """True plant states (n x 21: position, velocity, quaternion, rates, rotor speeds, fan angles); a stopped run
+        keeps the state at which it stopped."""
+        return self._x.copy()
+
+    @property
+    def failure(self) -> np.ndarray:
+        """Each run's failure code (0: none; see :data:`omnicopter.simulate.FAILURES`): a stopped run stays
+        stopped until it is reset."""
+        return self._failure.copy()
+
+
+class Simulator:
+    """One vehicle flown by your commands, stepped one attitude period at a time.
+
+    ``sim = Simulator("stevens2012", "hover", seed=1)``; ``obs = sim.reset()``; ``obs = sim.step(speeds)``
+    (five rotor speeds, or (speeds, fan angles), or U1..U4 with ``command="controls"``). :attr:`state` is the true
+    plant state, :attr:`t` the time, :attr:`failure` the failure check that stopped the run (or None). The
+    same C code as :class:`BatchSimulator` with one run, and as every scenario run.
+    """
+
+    def __init__(
+        self,
+        vehicle: Vehicle | str,
+        scenario: Scenario | str,
+        seed: int = 0,
+        mode: str | None = None,
+        command: str = "rotors",
+        duration_s: float | None = None,
+    ):
+        self._batch = BatchSimulator(vehicle, scenario, 1, 0, mode, command, duration_s, threads=1)
+        self.seed = int(seed)
+        self.reset()
+
+    def reset(self, seed: int | None = None) -> Observation:
+        """Back to the scenario's start (with a new noise and turbulence seed if given)."""
+        if seed is not None:
+            self.seed = int(seed)
+        return Observation(self._batch.reset(seeds=[self.seed])[0])
+
+    def step(self, command) -> Observation:
+        """Apply ``command`` for one attitude period; the next tick's observation."""
+        out = command_row(command, self._batch.fan_angles_rad, self._batch.command)
+        c = out[:4] if self._batch.command == "controls" else out
+        return Observation(self._batch.step(c[None, :])[0])
+
+    @property
+    def observation(self) -> Observation:
+        return Observation(self._batch._obs[0])
+
+    @property
+    def state(self) -> np.ndarray:
+        return self._batch.state[0]
+
+    @property
+    def t(self) -> float:
+        return float(self._batch._obs[0, OBS_INDEX["t_s"]])
+
+    @property
+    def dt_s(self) -> float:
+        """The attitude-loop period: what one :meth:`step` advances."""
+        return self._batch.dt_s
+
+    @property
+    def failure(self) -> dict | None:
+        from .simulate import FAILURES
+
+        code = int(self._batch.failure[0])
+        return None if code == 0 else {"check": FAILURES[code][0], "meaning": FAILURES[code][2]}
+
+
+__all__ = ["Observation", "Simulator", "BatchSimulator", "OBS_FIELDS", "OBS_INDEX", "controller_callback"]
