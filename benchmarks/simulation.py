@@ -15,6 +15,11 @@ benchmarks/.peers-venv with PyPI's rotorpy and crazyflow):
   wind plus Dryden turbulence (the low-altitude model, W20 = 4 m/s, 100 Hz updates), each against its baseline
   measured in the same run (the drag's cost against no wind, the turbulence's against steady wind); and one
   900 s hover in that turbulence (time inside C).
+- your own controller (issue "Bring your own controller"): the Gymnasium vector environment
+  (``omnicopter/Hover-v0``, 4,096 environments, random actions) in environment steps per second, at the
+  attitude-loop rate (one tick per step) and at its default 50 Hz (five ticks, 20 physics steps per step), beside
+  crazyflow's ``DroneReachPos-v0`` vector environment (50 Hz) with --peers; and the overhead per call of a Python
+  controller in ``simulate`` (a controller that returns a constant, against the built-in law's run).
 - `omnicopter reproduce` end to end, wall seconds (a subprocess: imports, design, seven runs, figures, report).
 The peers' quadrotors are not our vehicle: a speed ratio compares simulators at the same step rate and
 duration, not the same physics.
@@ -80,6 +85,52 @@ def batched(n: int, threads: int | None, wind: dict | None = None) -> tuple[floa
     sc = sc.replace(duration_s=duration)
     res = simulate_batch("stevens2012", sc, n=n, seed=1, threads=threads)
     return n * duration * 1000 / res.c_seconds, duration
+
+
+def vector_env(control_hz: float, n: int = 4096, steps: int = 100) -> float:
+    import warnings
+
+    import gymnasium
+    import numpy as np
+
+    import omnicopter.gym  # noqa: F401  (registers the environments)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        envs = gymnasium.make_vec(
+            "omnicopter/Hover-v0", num_envs=n, vectorization_mode="vector_entry_point", control_hz=control_hz
+        )
+    envs.reset(seed=0)
+    rng = np.random.default_rng(0)
+    actions = [rng.uniform(-1, 1, envs.action_space.shape).astype(np.float32) for _ in range(10)]
+    best = 0.0
+    for _ in range(3):
+        t0 = time.perf_counter()
+        for k in range(steps):
+            envs.step(actions[k % 10])
+        best = max(best, n * steps / (time.perf_counter() - t0))
+    return best
+
+
+def python_controller_overhead_us() -> float:
+    from omnicopter import simulate
+
+    v = model.load_vehicle("stevens2012")
+    trim = model.hover_rotor_speeds(v)
+    sc = load_scenario("hover")
+
+    def constant(t, obs):
+        return trim
+
+    def wall(**kw) -> float:
+        t0 = time.perf_counter()
+        simulate(v, sc, seed=1, **kw)
+        return time.perf_counter() - t0
+
+    builtin = min(wall(controller="pd") for _ in range(3))
+    ours = min(wall(controller=constant) for _ in range(3))
+    calls = sc.duration_s * sc["rates"]["attitude_hz"]
+    return (ours - builtin) / calls * 1e6
 
 
 def reproduce_wall() -> float:
@@ -157,6 +208,23 @@ def main() -> None:
                 "n": n_wind,
             }
         )
+    for hz in (250.0, 50.0):
+        rows.append(
+            {
+                "row": f"Gymnasium vector env, 4,096 envs, random actions, {hz:g} Hz steps",
+                "unit": "env-steps/s",
+                "ours": vector_env(hz),
+                "target": 5e5,
+                "gym_hz": hz,
+            }
+        )
+    rows.append(
+        {
+            "row": "Python controller in simulate(): overhead per call",
+            "unit": "us",
+            "ours": python_controller_overhead_us(),
+        }
+    )
     hover = load_scenario("hover").replace(duration_s=900.0, wind=WIND)
     rows.append(
         {
@@ -176,6 +244,10 @@ def main() -> None:
         for r in rows:
             if r.get("n") in cf:
                 r["peer"], r["peer_name"] = cf[r["n"]]["vehicle_steps_per_s"], "crazyflow (quadrotor, JAX, CPU)"
+        cf_gym = run_peer(py, "crazyflow_gym.py", "4096", "200")[0]
+        for r in rows:
+            if r.get("gym_hz") == 50.0:
+                r["peer"], r["peer_name"] = cf_gym["env_steps_per_s"], "crazyflow DroneReachPos-v0 (50 Hz, JAX, CPU)"
 
     machine = (
         f"{platform.machine()}, {os.cpu_count()} cores, {platform.processor() or 'cpu'}, "
@@ -192,7 +264,7 @@ def main() -> None:
             if r.get("target") is None
             else (f"{r['target']:.0f} s" if r["unit"] == "s" else f"{r['target'] / 1e6:g}M")
         )
-        ours_s = f"{r['ours']:.2f} s" if r["unit"] == "s" else f"{r['ours']:,.0f}"
+        ours_s = {"s": f"{r['ours']:.2f} s", "us": f"{r['ours']:.1f} us"}.get(r["unit"], f"{r['ours']:,.0f}")
         ref = r.get("peer") or r.get("baseline")
         ratio = f"{r['ours'] / ref:.1f}" if ref else ""
         vs = r.get("peer_name") or r.get("baseline_name") or ""

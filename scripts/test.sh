@@ -21,7 +21,7 @@ if [ ${#need[@]} -gt 0 ]; then
     echo "note: missing ${need[*]}; the firmware tests will be skipped (run as root with apt-get to install)"
   fi
 fi
-python3 -m pip install --quiet --disable-pip-version-check '.[test,lint,dask]'
+python3 -m pip install --quiet --disable-pip-version-check '.[test,lint,dask,gym]'
 echo "== lint, format, types"
 python3 -m ruff check .
 python3 -m ruff format --check .

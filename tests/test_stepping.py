@@ -190,3 +190,19 @@ def test_same_seed_same_observations():
 def test_log_columns_unchanged_for_built_in_laws():
     assert len(COLUMNS) == lib.OC_LOG_NCOL
     assert ffi.sizeof("oc_observation") == lib.OC_OBS_N * 8
+
+
+def test_the_worked_example_flies_like_the_built_in_law():
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent.parent / "examples" / "python_controller.py"
+    spec = importlib.util.spec_from_file_location("python_controller", path)
+    example = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(example)
+    sc = load_scenario("point-to-point").replace(duration_s=8.0)
+    ours = simulate("stevens2012", sc, controller=example.QuaternionPD("stevens2012", sc), seed=1)
+    builtin = simulate("stevens2012", sc, "pd", seed=1)
+    assert ours.metadata["failure"] is None
+    for k in ("x", "y", "z"):  # the quaternion error equals the Euler error to first order
+        assert np.abs(np.asarray(ours.data[k]) - np.asarray(builtin.data[k])).max() < 5e-3

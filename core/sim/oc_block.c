@@ -519,6 +519,7 @@ static void external_tick(oc_block *b, int l, double t)
         for (i = 0; i < 4; ++i) st->fc.U[i] = U[i] = (oc_real)st->command[i];
         oc_alloc_solve(&fp->fc.alloc, &b->fcache[l]->fc.alloc, U, &r);
         for (i = 0; i < 5; ++i) st->fc.rotor_speed_rad_s[i] = r.rotor_speed_rad_s[i];
+        for (i = 0; i < 3; ++i) st->fc.fan_angle_rad[i] = (oc_real)cfg->fan_angle_cmd_rad[i];
         st->fc.saturation = r.saturation;
     } else {
         for (i = 0; i < 5; ++i) st->fc.rotor_speed_rad_s[i] = (oc_real)st->command[i];
@@ -527,13 +528,15 @@ static void external_tick(oc_block *b, int l, double t)
     }
     oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
     oc_servo_commands(&fp->motor, st->fc.fan_angle_rad, st->servo_us);
-    if (cfg->actuators == OC_ACTUATORS_ESC) {
+    if (cfg->actuators == OC_ACTUATORS_ESC)
         oc_esc_speeds(b->vp[l], st->pwm_us, st->battery_v, st->cmd.rotor_speed_rad_s);
-        oc_servo_angles(b->vp[l], st->servo_us, st->cmd.fan_angle_rad);
-    } else {
+    else
         for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = (double)st->fc.rotor_speed_rad_s[i];
-        for (i = 0; i < 3; ++i) st->cmd.fan_angle_rad[i] = (double)st->fc.fan_angle_rad[i];
-    }
+    /* the fan angles go to the servo model as given, in double: fans held at the scenario's angle stay exactly
+     * there (as M1's do), so the plant need not redo their geometry at every step */
+    for (i = 0; i < 3; ++i)
+        st->cmd.fan_angle_rad[i] =
+            cfg->command_kind == OC_COMMAND_CONTROLS ? cfg->fan_angle_cmd_rad[i] : st->command[5 + i];
     oc_alloc_achieved(&fp->fc.alloc, st->fc.rotor_speed_rad_s, st->U_achieved);
     if (cfg->command_kind != OC_COMMAND_CONTROLS)
         for (i = 0; i < 4; ++i) st->fc.U[i] = st->U_achieved[i];

@@ -253,10 +253,11 @@ class BatchSimulator:
                 int(seeds[k]),
             )
 
-    def step(self, commands) -> np.ndarray:
+    def step(self, commands, ticks: int = 1, observe: bool = True) -> np.ndarray | None:
         """Apply ``commands`` (n x 8 rotor speeds and fan angles, n x 5 rotor speeds with the fans at the scenario's
-        angle, or with ``command="controls"`` n x 4 U1..U4) for one attitude period; returns the observations of
-        the next tick."""
+        angle, or with ``command="controls"`` n x 4 U1..U4) for ``ticks`` attitude periods (the same command at each
+        tick, as a slower controller would hold it); returns the observations of the tick after (``observe=False``:
+        nothing; call :meth:`observe` when they are wanted)."""
         c = np.asarray(commands, dtype=float)
         if c.ndim == 1:
             c = c[None, :]
@@ -277,10 +278,10 @@ class BatchSimulator:
             self._n_blocks,
             self.n,
             ffi.from_buffer("double[]", full),
-            self.attitude_every,
+            self.attitude_every * int(ticks),
             self.threads,
         )
-        return self.observe()
+        return self.observe() if observe else None
 
     def observe(self) -> np.ndarray:
         """The last observations (n x OC_OBS_N), and with them :attr:`state` and :attr:`failure`."""
@@ -338,7 +339,8 @@ class Simulator:
         """Apply ``command`` for one attitude period; the next tick's observation."""
         out = command_row(command, self._batch.fan_angles_rad, self._batch.command)
         c = out[:4] if self._batch.command == "controls" else out
-        return Observation(self._batch.step(c[None, :])[0])
+        self._batch.step(c[None, :])
+        return self.observation
 
     @property
     def observation(self) -> Observation:
