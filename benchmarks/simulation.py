@@ -205,7 +205,7 @@ def main() -> None:
                 "ours": speed,
                 "baseline": base,
                 "baseline_name": base_name,
-                "n": n_wind,
+                "runs": n_wind,  # not "n": crazyflow's rows are matched by n
             }
         )
     for hz in (250.0, 50.0):

@@ -4,9 +4,10 @@
 # its unit tests (ctest); checks that the source distribution installs; then runs the Python tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# Firmware toolchains for the AVR and Cortex-M4F tests (tests/test_firmware.py), from Debian's packages.
+# Firmware toolchains for the AVR and Cortex-M4F tests (tests/test_firmware.py), headless Chromium for the replay
+# page and ffmpeg for its video (tests/test_replay.py), from Debian's packages.
 need=()
-for tool in avr-gcc arm-none-eabi-gcc qemu-system-arm cmake make cc pkg-config clang clang-format; do
+for tool in avr-gcc arm-none-eabi-gcc qemu-system-arm cmake make cc pkg-config clang clang-format chromium ffmpeg; do
   command -v "$tool" >/dev/null || need+=("$tool")
 done
 [ -f /usr/include/simavr/sim_avr.h ] || need+=(simavr)
@@ -16,12 +17,12 @@ if [ ${#need[@]} -gt 0 ]; then
     apt-get update -qq
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq build-essential cmake pkg-config gcc-avr avr-libc \
       binutils-avr simavr libsimavr-dev libelf-dev gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm \
-      clang clang-format libomp-dev >/dev/null
+      clang clang-format libomp-dev chromium ffmpeg >/dev/null
   else
-    echo "note: missing ${need[*]}; the firmware tests will be skipped (run as root with apt-get to install)"
+    echo "note: missing ${need[*]}; the tests that need them will be skipped (run as root with apt-get to install)"
   fi
 fi
-python3 -m pip install --quiet --disable-pip-version-check '.[test,lint,dask,gym]'
+python3 -m pip install --quiet --disable-pip-version-check '.[test,lint,dask,gym,foxglove]'
 echo "== lint, format, types"
 python3 -m ruff check .
 python3 -m ruff format --check .

@@ -1,5 +1,6 @@
 """The command line: every command, and bad input exiting 2 with one line and no files written."""
 
+import importlib.util
 import json
 import os
 
@@ -8,6 +9,9 @@ from command_line import run_cli
 
 from omnicopter.cli import main
 from omnicopter.scenario import builtin_scenario_text
+
+#: omnicopter run also writes log.mcap where the [foxglove] extra (mcap) is installed, as in CI
+MCAP = ["log.mcap"] if importlib.util.find_spec("mcap") else []
 
 
 def test_help_for_every_command():
@@ -49,7 +53,8 @@ def test_run_writes_logs_metadata_and_plots(tmp_path):
     res = run_cli("run", "hover", "--controller", "lqr", "--seed", "5", "--out", str(out), "--no-disturbance")
     assert res.returncode == 0, res.stderr
     names = sorted(p.name for p in out.iterdir())
-    assert names == ["attitude.png", "controls.png", "log.csv", "log.parquet", "path3d.png", "position.png", "run.json"]
+    expected = ["attitude.png", "controls.png", "log.csv", "log.parquet", "path3d.png", "position.png", "run.json"]
+    assert names == sorted(expected + MCAP)
     header = (out / "log.csv").read_text().splitlines()[0].split(",")
     for col in (
         "t",
@@ -206,7 +211,7 @@ def test_run_with_esc_actuators_no_plots_pdf_and_quiet(tmp_path):
     res = run_cli("run", "hover", "--actuators", "esc", "--no-plots", "--quiet", "--out", str(out))
     assert res.returncode == 0, res.stderr
     assert res.stdout == "" and res.stderr == ""
-    assert sorted(p.name for p in out.iterdir()) == ["log.csv", "log.parquet", "run.json"]
+    assert sorted(p.name for p in out.iterdir()) == sorted(["log.csv", "log.parquet", "run.json"] + MCAP)
     assert json.loads((out / "run.json").read_text())["metadata"]["actuators"] == "esc"
     out = tmp_path / "pdf"
     res = run_cli("run", "hover", "--no-noise", "--plot-format", "pdf", "--out", str(out))

@@ -1,6 +1,7 @@
 """Ctrl-C stops within a second with one line and exit 130, and output folders are written whole or not at
 all: an interrupted run leaves the folder as it was, a completed rerun replaces it whole."""
 
+import importlib.util
 import signal
 import subprocess
 import sys
@@ -10,6 +11,9 @@ import pytest
 from command_line import run_cli
 
 import omnicopter
+
+#: omnicopter run also writes log.mcap where the [foxglove] extra (mcap) is installed, as in CI
+MCAP = ["log.mcap"] if importlib.util.find_spec("mcap") else []
 
 
 def _interrupt(args, after_s):
@@ -62,5 +66,5 @@ def test_a_completed_rerun_replaces_the_folder_whole(tmp_path):
     (out / "stale-plot.png").write_text("from an earlier run")
     res = run_cli("run", "hover", "--no-plots", "--quiet", "--out", str(out))
     assert res.returncode == 0, res.stderr
-    assert sorted(p.name for p in out.iterdir()) == ["log.csv", "log.parquet", "run.json"]
+    assert sorted(p.name for p in out.iterdir()) == sorted(["log.csv", "log.parquet", "run.json"] + MCAP)
     assert [p.name for p in tmp_path.iterdir()] == ["out"]

@@ -94,6 +94,10 @@ def _cmd_run(args) -> int:
 
     with output_directory(out) as tmp:  # written whole, or the folder left as it was
         written = list(result.save(tmp).values())
+        if _has_mcap():
+            from . import mcap_log
+
+            written.append(mcap_log.write(result, tmp / "log.mcap"))
         if not args.no_plots:
             from . import plots
 
@@ -180,6 +184,9 @@ def _cmd_montecarlo(args) -> int:
                 "histograms": plots.histograms(res.metrics, title=f"{scenario.name}, {law}: {res.n} runs"),
             }
             written += plots.save_all(figures, d, args.plot_format)
+            from .replay import write_paths
+
+            written.append(write_paths(res.log, d / "paths.parquet"))
     paths = [out / p.name for p in written]
     fe = summary["metrics"]["final_error_m"]
     _say(
@@ -197,6 +204,38 @@ def _cmd_montecarlo(args) -> int:
             + " (summary.json lists the first 20)",
         )
     _say(args, f"wrote {', '.join(str(p) for p in paths)}")
+    return 0
+
+
+def _has_mcap() -> bool:
+    """Whether the [foxglove] extra (the mcap package) is installed: runs then also write log.mcap."""
+    import importlib.util
+
+    return importlib.util.find_spec("mcap") is not None
+
+
+def _cmd_export(args) -> int:
+    from . import mcap_log
+    from .results import SimResult
+
+    folder = Path(args.folder)
+    if not _has_mcap():
+        raise OmnicopterError("MCAP output needs the mcap package: pip install 'omnicopter[foxglove]'")
+    path = mcap_log.write(SimResult.load(folder), folder / "log.mcap")
+    _say(args, f"wrote {path}")
+    return 0
+
+
+def _cmd_replay(args) -> int:
+    from . import replay
+
+    if args.video:
+        if args.fps < 1 or args.speed <= 0:
+            raise OmnicopterError(f"--fps must be >= 1 and --speed > 0, got {args.fps} and {args.speed}")
+        path = replay.video(args.folder, args.video, fps=args.fps, speed=args.speed)
+    else:
+        path = replay.write(args.folder)
+    _say(args, f"wrote {path}")
     return 0
 
 
@@ -411,7 +450,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Fly a scenario N times (own noise seed each, optional parameter perturbations), "
         "in C across threads; write DIR/runs.parquet (one row per run: seed, factors, "
         "metrics), DIR/summary.json (mean, std, percentiles, failures) and plots (trajectory "
-        f"envelope of the first {ENVELOPE_RUNS} runs, metric histograms). The same seed "
+        f"envelope of the first {ENVELOPE_RUNS} runs, metric histograms) with DIR/paths.parquet (the first "
+        "runs' paths, for omnicopter replay). The same seed "
         "gives the same bytes whatever the thread count.",
     )
     s.add_argument("scenario", help="built-in scenario name or TOML file")
@@ -476,6 +516,34 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--mode", choices=MODES, help="m1 or m2 (default: the scenario's)")
     s.add_argument("--out", help="output file (default: standard output)")
     s.set_defaults(func=_cmd_export_gains)
+
+    s = sub.add_parser(
+        "export",
+        help="write an existing run's log in another format (mcap: Foxglove)",
+        description="Write DIR/log.mcap for the run in DIR (omnicopter run's output): Foxglove's FrameTransform for "
+        "the body and each fan's tilt, a SceneUpdate with a simple vehicle model and the paths, and plot-friendly "
+        "channels of references, state, controls, rotor speeds, saturation and wind (docs/replay.md). Needs the "
+        "[foxglove] extra; omnicopter run writes it by itself when that is installed.",
+    )
+    s.add_argument("format", choices=["mcap"], help="output format")
+    s.add_argument("folder", help="a run folder (run.json, log.parquet)")
+    s.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    s.set_defaults(func=_cmd_export)
+
+    s = sub.add_parser(
+        "replay",
+        help="write a replay page (DIR/replay.html) of a run or a Monte Carlo, or an MP4 with --video",
+        description="Write DIR/replay.html: one self-contained page (no network; opens from file://) with the "
+        "vehicle in 3D, its fans at their logged tilt, the flown and reference paths, a time slider with "
+        "play/pause/speed and linked plots; for a Monte Carlo folder, the envelope of its runs. With --video, an "
+        "MP4 of the run instead (matplotlib and ffmpeg).",
+    )
+    s.add_argument("folder", help="a run folder (omnicopter run) or a Monte Carlo folder (omnicopter montecarlo)")
+    s.add_argument("--video", metavar="OUT.mp4", help="write an MP4 of the run here instead of the page")
+    s.add_argument("--fps", type=int, default=30, help="with --video: frames per second (default: %(default)s)")
+    s.add_argument("--speed", type=float, default=1.0, help="with --video: simulated s per video s (default: 1)")
+    s.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    s.set_defaults(func=_cmd_replay)
 
     s = sub.add_parser(
         "reproduce",

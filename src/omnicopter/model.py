@@ -63,6 +63,22 @@ def effectiveness(vehicle: Vehicle | str, fan_angles=FANS_VERTICAL_RAD) -> np.nd
     return E
 
 
+def rotor_axes(vehicle: Vehicle | str, fan_angles=FANS_VERTICAL_RAD) -> np.ndarray:
+    """Unit thrust axes of the five rotors in body axes (5 x 3), for the fans' tilt angles (rad), in C."""
+    v = load_vehicle(vehicle)
+    out = np.empty((5, 3))
+    lib.oc_rotor_axes(
+        v.c_cache, _dbl(_vec(fan_angles, 3, "fan_angles")), ffi.cast("double (*)[3]", _dbl(out.reshape(-1)))
+    )
+    return out
+
+
+def rotor_positions(vehicle: Vehicle | str) -> np.ndarray:
+    """Positions of the five rotors' hubs in body axes (5 x 3, m), from the C cache."""
+    v = load_vehicle(vehicle)
+    return np.array([list(v.c_cache.rotor_pos_B_m[i]) for i in range(5)])
+
+
 def state_derivative(
     vehicle: Vehicle | str,
     state,
