@@ -12,7 +12,7 @@ benchmarks/.peers-venv with PyPI's rotorpy and crazyflow):
   Peer: crazyflow (its default drone, dynamics, integrator and default attitude controller, fused JAX steps,
   CPU), N = 1, 100, 10,000.
 - wind (issue "Wind"): the N = 10,000 batch again with drag in still air, in a steady 3 m/s wind, and in that
-  wind plus Dryden turbulence (the low-altitude model, W20 = 4 m/s, 100 Hz updates), each against its baseline
+  wind plus Dryden turbulence (the low-altitude model, W20 = 4 m/s, 50 Hz updates), each against its baseline
   measured in the same run (the drag's cost against no wind, the turbulence's against steady wind); and one
   900 s hover in that turbulence (time inside C).
 - your own controller (issue "Bring your own controller"): the Gymnasium vector environment
@@ -189,10 +189,13 @@ def main() -> None:
             }
         )
     n_wind = 1000 if args.quick else 10_000
-    plain, _ = batched(n_wind, args.threads)
-    steady, _ = batched(n_wind, args.threads, {"mean_m_s": WIND["mean_m_s"]})
-    still, _ = batched(n_wind, args.threads, {})
-    turbulent, _ = batched(n_wind, args.threads, WIND)
+    # interleaved, best of three each: on a shared machine one batch's speed varies by 20 % from run to run
+    variants = {"plain": None, "steady": {"mean_m_s": WIND["mean_m_s"]}, "still": {}, "turbulent": WIND}
+    best = dict.fromkeys(variants, 0.0)
+    for _ in range(3):
+        for name, wind in variants.items():
+            best[name] = max(best[name], batched(n_wind, args.threads, wind)[0])
+    plain, steady, still, turbulent = (best[k] for k in ("plain", "steady", "still", "turbulent"))
     for label, speed, base, base_name in (
         ("drag in still air", still, plain, "the same batch without wind, this run"),
         ("3 m/s steady wind", steady, plain, "the same batch without wind, this run"),

@@ -37,9 +37,9 @@ void oc_wind_reset(const oc_wind_params *p, oc_wind_state *s, const double n[OC_
  * z1 + sqrt(3) z2. Over h (r = h / T) its transition is e^-r [[1 + r, r], [-r, 1 - r]] and its step covariance
  * sigma^2 [[I2, I1 - I2], [I1 - I2, I0 - 2 I1 + I2]] with Ij = int_0^r s^j e^-2s ds.
  */
-static void second_order_step(double x[2], double sigma, double r, const double n[2])
+static void second_order_step(double x[2], double sigma, double r, double e, const double n[2])
 {
-    const double e = exp(-r), e2 = e * e;
+    const double e2 = e * e; /* e = exp(-r), from the caller (u and v share it when their lengths agree) */
     const double i0 = 0.5 * (1.0 - e2), i1 = 0.25 * (1.0 - e2 * (2.0 * r + 1.0)),
                  i2 = 0.25 * (1.0 - e2 * (2.0 * r * r + 2.0 * r + 1.0));
     const double q11 = sigma * sigma * i2, q12 = sigma * sigma * (i1 - i2), q22 = sigma * sigma * (i0 - 2.0 * i1 + i2);
@@ -55,12 +55,13 @@ void oc_wind_turbulence_step(const oc_wind_params *p, oc_wind_state *s, double a
     const double V = airspeed_m_s > OC_WIND_AIRSPEED_MIN_M_S ? airspeed_m_s : OC_WIND_AIRSPEED_MIN_M_S;
     if (p->turbulence != OC_TURBULENCE_DRYDEN) return;
     {
+        const double ru = h_s * V / p->length_m[0], rv = h_s * V / p->length_m[1], rw = h_s * V / p->length_m[2];
+        const double eu = exp(-ru), ev = rv == ru ? eu : exp(-rv), ew = rw == ru ? eu : exp(-rw);
         /* first order: the exact Ornstein-Uhlenbeck step */
-        const double e = exp(-h_s * V / p->length_m[0]);
-        s->u = e * s->u + p->sigma_m_s[0] * nonneg_sqrt(1.0 - e * e) * n[0];
+        s->u = eu * s->u + p->sigma_m_s[0] * nonneg_sqrt(1.0 - eu * eu) * n[0];
+        second_order_step(s->v, p->sigma_m_s[1], rv, ev, n + 1);
+        second_order_step(s->w, p->sigma_m_s[2], rw, ew, n + 3);
     }
-    second_order_step(s->v, p->sigma_m_s[1], h_s * V / p->length_m[1], n + 1);
-    second_order_step(s->w, p->sigma_m_s[2], h_s * V / p->length_m[2], n + 3);
     wind_axes(s, s->turb_N, s->u, s->v[0] + OC_SQRT3 * s->v[1], s->w[0] + OC_SQRT3 * s->w[1]);
 }
 

@@ -41,6 +41,30 @@ def stats(x) -> dict:
     return {"median": float(p50), "p5": float(p5), "p95": float(p95), "finite": int(finite.size)}
 
 
+def fly_cases(vehicle, cases, seed: int, seeds: int, batch_metrics) -> tuple[dict, dict]:
+    """Each case in both modes: one run without measurement noise (its metrics and peak tilt) and a batch of
+    ``seeds`` noisy runs (median and 5-95 % of ``batch_metrics``, diverged runs). Returns (rows by case and mode,
+    the noiseless results by (case, mode))."""
+    rows: dict = {}
+    traces = {}
+    for case in cases:
+        row: dict = {}
+        for mode in MODES:
+            r = simulate(vehicle, case, mode=mode, seed=seed, noise=False)
+            traces[(case, mode)] = r
+            single = dict(r.metrics)
+            single["peak_tilt_deg"] = float(peak_tilt(r.metrics))
+            b = simulate_batch(vehicle, case, n=seeds, seed=seed, mode=mode)
+            noisy: dict[str, Any] = {
+                name: stats(peak_tilt(b.metrics) if name == "peak_tilt_deg" else b.metrics[name])
+                for name in batch_metrics
+            }
+            noisy["diverged"] = int(b.metrics["diverged"].sum())
+            row[mode] = {"noiseless": single, "noisy": noisy}
+        rows[case] = row
+    return rows, traces
+
+
 def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100) -> dict:
     """Fly every case in both modes, write the figures into ``out``; returns the numbers for the report."""
     out = Path(out)
@@ -52,22 +76,7 @@ def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100) ->
         "max": float(capacity.max()),
         "used": fc.lateral_accel_max_m_s2,
     }
-    traces = {}
-    for case in CASES:
-        row: dict = {}
-        for mode in MODES:
-            r = simulate(vehicle, case, mode=mode, seed=seed, noise=False)
-            traces[(case, mode)] = r
-            single = dict(r.metrics)
-            single["peak_tilt_deg"] = float(peak_tilt(r.metrics))
-            b = simulate_batch(vehicle, case, n=seeds, seed=seed, mode=mode)
-            noisy: dict[str, Any] = {
-                name: stats(peak_tilt(b.metrics) if name == "peak_tilt_deg" else b.metrics[name])
-                for name in BATCH_METRICS
-            }
-            noisy["diverged"] = int(b.metrics["diverged"].sum())
-            row[mode] = {"noiseless": single, "noisy": noisy}
-        result["cases"][case] = row
+    result["cases"], traces = fly_cases(vehicle, CASES, seed, seeds, BATCH_METRICS)
     _figures(traces, out)
     return result
 

@@ -181,7 +181,7 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
             "turbulence updates (exact steps of the Dryden filters, held in between)",
             min=1.0,
             max=1e6,
-            default=100.0,
+            default=50.0,
         ),
         "gusts": F(
             "table[]",

@@ -9,12 +9,9 @@ number is measured by the C core.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
 
 from . import plots
-from .batch import simulate_batch
-from .m2_comparison import MODES, fmt_num, fmt_range, peak_tilt, stats
-from .simulate import simulate
+from .m2_comparison import MODES, fly_cases, fmt_num, fmt_range
 
 CASES = {
     "hover-wind": "hover at 1 m in 3 m/s steady wind, Dryden turbulence of the low-altitude model (W20 = 4 m/s)",
@@ -26,23 +23,8 @@ BATCH_METRICS = ("peak_tilt_deg", "rms_tracking_error_m", "max_tracking_error_m"
 def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100) -> dict:
     """Fly both cases in both modes, write the figures into ``out``; returns the numbers for the report."""
     out = Path(out)
-    result: dict = {"seeds": seeds, "cases": {}}
-    traces = {}
-    for case in CASES:
-        row: dict = {}
-        for mode in MODES:
-            r = simulate(vehicle, case, mode=mode, seed=seed, noise=False)
-            traces[(case, mode)] = r
-            single = dict(r.metrics)
-            single["peak_tilt_deg"] = float(peak_tilt(r.metrics))
-            b = simulate_batch(vehicle, case, n=seeds, seed=seed, mode=mode)
-            noisy: dict[str, Any] = {
-                name: stats(peak_tilt(b.metrics) if name == "peak_tilt_deg" else b.metrics[name])
-                for name in BATCH_METRICS
-            }
-            noisy["diverged"] = int(b.metrics["diverged"].sum())
-            row[mode] = {"noiseless": single, "noisy": noisy}
-        result["cases"][case] = row
+    result: dict = {"seeds": seeds}
+    result["cases"], traces = fly_cases(vehicle, CASES, seed, seeds, BATCH_METRICS)
     gust = {m.upper(): traces[("gust-translation", m)] for m in MODES}
     plots.save(plots.position(gust, "Side gust during a translation: M1 vs M2"), out / "wind_gust_position.png")
     plots.save(plots.attitude(gust, "Side gust during a translation: attitude"), out / "wind_gust_attitude.png")
