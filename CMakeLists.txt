@@ -51,5 +51,7 @@ foreach(src ${OC_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE oc_sim oc_model oc_fc)
+  # test_sim flies the parameter block the firmware flies
+  target_include_directories(${name} PRIVATE firmware/generated)
   add_test(NAME ${name} COMMAND ${name})
 endforeach()

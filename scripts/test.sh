@@ -42,3 +42,8 @@ echo "== source distribution"
 bash scripts/check_sdist.sh
 echo "== Python tests"
 python3 -m pytest -q -p no:cacheprovider
+echo "== the tests that drive the C core, against the core built with ASan and UBSan (float-cast-overflow included)"
+bash scripts/test_sanitized.sh tests/test_dynamics.py tests/test_wrench.py tests/test_lanes.py tests/test_block.py \
+  tests/test_batch.py tests/test_rng.py tests/test_sensors.py tests/test_failures.py tests/test_allocation.py \
+  tests/test_tilt_allocation.py tests/test_stepping.py tests/test_gym.py tests/test_wind.py tests/test_properties.py \
+  tests/test_fuzz_files.py tests/test_memory.py tests/test_api_strict.py

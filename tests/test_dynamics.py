@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from oracle import paper_force_B, paper_torque_B, r_rot
 
-from omnicopter import model
+from omnicopter import load_vehicle, model
 
 AIRBORNE = (0.0, 0.0, -10.0)
 
@@ -152,3 +152,14 @@ def test_euler_quaternion_helpers_match_r_rot(rng):
         assert np.linalg.norm(q) == pytest.approx(1.0)
         np.testing.assert_allclose(model.rotation_matrix(q), r_rot(*e), atol=1e-14)
         np.testing.assert_allclose(model.quat_to_euler(q), e, atol=1e-10)
+
+
+@pytest.mark.parametrize("mass_kg", [0.1, 1.00641, 1.9])
+def test_hover_trim_lifts_the_weight_within_every_speed_range(mass_kg):
+    # a light vehicle gets less fan thrust (its fans alone at half range would lift more than its weight), a heavy one
+    # more; the trim always lifts exactly the weight with every rotor within its range (found by tests/test_fuzz_files)
+    v = load_vehicle("stevens2012").replace(mass_kg=mass_kg)
+    w = model.hover_rotor_speeds(v)
+    thrust = v.central_thrust_coefficient_n_s2 * np.sum(w[:2] ** 2) + v.fan_thrust_coefficient_n_s2 * np.sum(w[2:] ** 2)
+    assert thrust == pytest.approx(v.weight_n, rel=1e-12)
+    assert np.all(w >= np.array(v.rotor_speed_min_rad_s)) and np.all(w <= np.array(v.rotor_speed_max_rad_s) + 1e-9)

@@ -89,8 +89,20 @@ BASE_FLAGS = ["-std=c99", "-O2", "-ffp-contract=off", "-fno-math-errno"]
 OPTIONAL_FLAGS = [["-fopenmp"], ["-flto"], ["-fno-semantic-interposition"]]
 
 
+#: OC_SANITIZE=1 at build time (scripts/test_sanitized.sh): the core built with address and undefined-behaviour
+#: sanitizers (float-cast-overflow included, every report fatal) for running the Python tests against it; no LTO.
+SANITIZE_FLAGS = [
+    "-fsanitize=address,undefined,float-cast-overflow",
+    "-fno-sanitize-recover=all",
+    "-fno-omit-frame-pointer",
+    "-g",
+]
+
+
 def compile_flags() -> list[str]:
     """The flags the core is built with on this machine (each optional one probed)."""
+    if os.environ.get("OC_SANITIZE") == "1":
+        return BASE_FLAGS + SANITIZE_FLAGS + (["-fopenmp"] if _supported(["-fopenmp"]) else [])
     return BASE_FLAGS + [f for opt in OPTIONAL_FLAGS if _supported(opt) for f in opt]
 
 

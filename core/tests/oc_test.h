@@ -16,6 +16,14 @@ static int oc_test_failures = 0;
         }                                                                                                              \
     } while (0)
 
+#define OC_CHECK(condition)                                                                                            \
+    do {                                                                                                               \
+        if (!(condition)) {                                                                                            \
+            fprintf(stderr, "%s:%d: %s does not hold\n", __FILE__, __LINE__, #condition);                              \
+            ++oc_test_failures;                                                                                        \
+        }                                                                                                              \
+    } while (0)
+
 #define OC_TEST_RESULT() (oc_test_failures ? (fprintf(stderr, "%d check(s) failed\n", oc_test_failures), 1) : 0)
 
 #endif

@@ -146,15 +146,22 @@ def hover_rotor_speeds(vehicle: Vehicle | str, fan_share: float = 0.5) -> np.nda
     """Rotor speeds (rad/s) whose thrust holds the vehicle's weight with zero torque, fans vertical.
 
     The one free choice is how much fan thrust there is: ``fan_share`` in [0, 1] sets the three equal fans'
-    squared speed as that fraction of their range (the zero-roll, zero-pitch condition forces equal fans).
+    squared speed as that fraction of their range (the zero-roll, zero-pitch condition forces equal fans), moved
+    as little as needed to keep the central pair within its speed range (a light vehicle: less fan thrust; a heavy
+    one: more). A vehicle that loads always has such a trim (its file's checks: thrust to weight, minimum thrust).
     """
     v = load_vehicle(vehicle)
+    if not 0.0 <= fan_share <= 1.0:
+        raise ValueError(f"fan_share must be in [0, 1], got {fan_share}")
+    kc, kf, w = v.central_thrust_coefficient_n_s2, v.fan_thrust_coefficient_n_s2, v.weight_n
     lo2, hi2 = v.fan_speed_min_rad_s**2, v.fan_speed_max_rad_s**2
-    w_fan = lo2 + fan_share * (hi2 - lo2)
-    w_central = (v.weight_n - 3.0 * v.fan_thrust_coefficient_n_s2 * w_fan) / (2.0 * v.central_thrust_coefficient_n_s2)
-    if w_central < 0:
-        raise ValueError(f"fan_share={fan_share} gives more fan thrust than the weight")
-    return np.sqrt([w_central, w_central, w_fan, w_fan, w_fan])
+    c_lo2, c_hi2 = v.central_speed_min_rad_s**2, v.central_speed_max_rad_s**2
+    # fans' squared speeds that keep the central pair's (w - 3 kf w_fan) / (2 kc) within its range
+    fan_lo = max(lo2, (w - 2.0 * kc * c_hi2) / (3.0 * kf))
+    fan_hi = min(hi2, (w - 2.0 * kc * c_lo2) / (3.0 * kf))
+    w_fan = min(max(lo2 + fan_share * (hi2 - lo2), fan_lo), fan_hi)
+    w_central = (w - 3.0 * kf * w_fan) / (2.0 * kc)
+    return np.sqrt(np.maximum([w_central, w_central, w_fan, w_fan, w_fan], 0.0))
 
 
 class Plant:

@@ -409,6 +409,18 @@ def _check_flyable(v: dict, file: str) -> None:
             f"(thrust to weight {thrust / weight:.2f})",
             f"thrust to weight >= {HOVER_MARGIN} (raise speed_max_rad_s or thrust_coefficient_n_s2, or lower mass_kg)",
         )
+    least = (
+        2 * c["thrust_coefficient_n_s2"] * c["speed_min_rad_s"] ** 2
+        + 3 * f["thrust_coefficient_n_s2"] * f["speed_min_rad_s"] ** 2
+    )
+    if least >= weight:
+        raise InputFileError(
+            file,
+            "central_rotors.speed_min_rad_s",
+            f"every rotor at its lowest speed lifts {least:.3g} N, not less than the weight of {weight:.3g} N: "
+            "the vehicle cannot descend",
+            "minimum speeds whose thrust is below the weight",
+        )
     az = [a % 360.0 for a in v["geometry"]["fan_azimuth_deg"]]
     for i in range(3):
         for j in range(i + 1, 3):
