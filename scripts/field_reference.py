@@ -31,8 +31,9 @@ def pages() -> dict[str, str]:
         "(docs/vehicle-stevens2012.md). Every field is required unless a default is given. Beyond each field's "
         "range, a vehicle that cannot fly is refused, naming the field: inertias breaking the triangle inequality, "
         "minimum limits not below maximum ones, no gravity, thrust to weight under 1.2 with every rotor at full "
-        "speed, at least the weight with every rotor at its lowest speed, fans under 10 deg apart in azimuth, no rotor making yaw torque; and M2 needs fans whose radial "
-        "thrust makes no torque and a tilt range at least 1 deg plus one servo step from horizontal."
+        "speed, at least the weight with every rotor at its lowest speed, fans under 10 deg apart in azimuth, no "
+        "rotor making yaw torque; and M2 needs fans whose radial thrust makes no torque and a tilt range at least "
+        "1 deg plus one servo step from horizontal."
     )
     return {
         "scenario-file.md": reference_markdown(SCENARIO_SCHEMA, "Scenario files: field reference", scenario_intro),

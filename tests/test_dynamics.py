@@ -156,8 +156,9 @@ def test_euler_quaternion_helpers_match_r_rot(rng):
 
 @pytest.mark.parametrize("mass_kg", [0.1, 1.00641, 1.9])
 def test_hover_trim_lifts_the_weight_within_every_speed_range(mass_kg):
-    # a light vehicle gets less fan thrust (its fans alone at half range would lift more than its weight), a heavy one
-    # more; the trim always lifts exactly the weight with every rotor within its range (found by tests/test_fuzz_files.py)
+    # a light vehicle gets less fan thrust (its fans alone at half range would lift more than its weight), a heavy
+    # one more; the trim always lifts exactly the weight with every rotor within its range (found by
+    # tests/test_fuzz_files.py)
     v = load_vehicle("stevens2012").replace(mass_kg=mass_kg)
     w = model.hover_rotor_speeds(v)
     thrust = v.central_thrust_coefficient_n_s2 * np.sum(w[:2] ** 2) + v.fan_thrust_coefficient_n_s2 * np.sum(w[2:] ** 2)
