@@ -3,6 +3,7 @@ opened in headless Chromium (drawn, no script errors, the pose following the tim
 and the video."""
 
 import json
+import os
 import shutil
 import subprocess
 import time
@@ -84,6 +85,8 @@ def test_export_mcap_rewrites_the_same_bytes(run_dir, tmp_path):
 
 
 def _chromium(url: str, *extra: str) -> subprocess.CompletedProcess:
+    # the browser is not under test: without the sanitizer runtime scripts/test_sanitized.sh preloads into Python
+    env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
     return subprocess.run(
         [
             CHROMIUM,
@@ -102,6 +105,7 @@ def _chromium(url: str, *extra: str) -> subprocess.CompletedProcess:
         capture_output=True,
         text=True,
         timeout=120,
+        env=env,
     )
 
 
