@@ -220,7 +220,6 @@ def write(result: SimResult, path) -> Path:
                 series[topic] = (channel(topic, name, schema), cols)
             t0 = float(t[0])
             put(tf, t0, _transform(t0, "world", "ned", (0.0, 0.0, 0.0), dict(zip("xyzw", NED_IN_ENU, strict=True))))
-            ducts = {"central": DUCT["central"], "fan": DUCT["fan"]}
             entities = [
                 {
                     "timestamp": _stamp(t0),
@@ -232,7 +231,7 @@ def write(result: SimResult, path) -> Path:
                     "arrows": [],
                     "cubes": [],
                     "spheres": [],
-                    "cylinders": [_cylinder(*ducts["central"], (0.2, 0.4, 0.8, 0.8))],
+                    "cylinders": [_cylinder(*DUCT["central"], (0.2, 0.4, 0.8, 0.8))],
                     "lines": [],
                     "triangles": [],
                     "texts": [],
@@ -241,7 +240,7 @@ def write(result: SimResult, path) -> Path:
             ]
             for i in range(3):
                 e = dict(entities[0], frame_id=f"fan{i + 3}", id=f"fan {i + 3} duct")
-                e["cylinders"] = [_cylinder(*ducts["fan"], (0.9, 0.5, 0.1, 0.9))]
+                e["cylinders"] = [_cylinder(*DUCT["fan"], (0.9, 0.5, 0.1, 0.9))]
                 entities.append(e)
             paths = dict(entities[0], frame_id="ned", id="paths", frame_locked=False, cylinders=[])
             paths["lines"] = [_path(ref, (0.5, 0.5, 0.5, 1.0)), _path(pos, (0.1, 0.7, 0.2, 1.0))]

@@ -65,7 +65,7 @@ def run_data(result: SimResult, vehicle) -> dict:
     d = result.data
     n = len(result.t)
     idx = np.unique(np.linspace(0, n - 1, min(n, MAX_FRAMES)).round().astype(int))
-    sub = {k: np.asarray(d[k])[idx] for k in d.keys()} if hasattr(d, "keys") else {k: np.asarray(d[k])[idx] for k in d}
+    sub = {k: np.asarray(d[k])[idx] for k in d}
     pos = np.column_stack([sub[k] for k in ("x", "y", "z")])
     omega = np.column_stack([sub[f"omega{i}"] for i in range(1, 6)])
     share = (omega / np.asarray(vehicle.rotor_speed_max_rad_s)) ** 2

@@ -138,7 +138,7 @@ def controller_callback(controller: Callable, fan_angles_rad, kind: str = "rotor
 
 
 def _c_setup(vehicle, scenario, mode, command: str, duration_s):
-    from .simulate import _steps, run_config
+    from .simulate import run_config
     from .wind import check_vehicle
 
     if command not in COMMANDS:
@@ -150,7 +150,6 @@ def _c_setup(vehicle, scenario, mode, command: str, duration_s):
     cfg.control = lib.OC_CONTROL_COMMANDS
     cfg.command_kind = COMMANDS[command]
     cfg.n_steps = UNBOUNDED_STEPS if duration_s is None else int(round(duration_s * sc["rates"]["physics_hz"]))
-    cfg.log_every = _steps(sc)["log_every"]
     return v, sc, fc, cfg, keep
 
 
