@@ -44,7 +44,9 @@ class FlightCodePD:
             m.p_N, m.v_N = list(obs.p_N), list(obs.v_N)
             if self.tick == 0:  # the tilt of the tick before: here, this one's
                 m.tilt_cos = math.cos(obs.euler_rad[0]) * math.cos(obs.euler_rad[1])
-            lib.oc_fc_position_update(self.fc.c_fc_params, self.ref, m, self.state)
+            lib.oc_fc_position_update(
+                self.fc.c_fc_params, ffi.addressof(self.fc.c_cache, "fc"), self.ref, m, self.state
+            )
         m.euler_rad, m.omega_B = list(obs.euler_rad), list(obs.omega_B)
         m.tilt_cos = math.cos(obs.euler_rad[0]) * math.cos(obs.euler_rad[1])
         lib.oc_fc_attitude_update(self.fc.c_fc_params, ffi.addressof(self.fc.c_cache, "fc"), m, self.state)

@@ -32,6 +32,7 @@ HEADERS = [
     "model/oc_power.h",
     "fc/oc_allocation.h",
     "fc/oc_tilt_allocation.h",
+    "fc/oc_nonlinear.h",
     "fc/oc_fc.h",
     "fc/oc_estimator.h",
     "fc/oc_motor.h",

@@ -302,28 +302,34 @@ static oc_real preferred_s(const oc_alloc_cache *c, const oc_real w[5])
     return s;
 }
 
-/* Attitude demand a scaled by the largest lam in [0, 1] that fits with thrust U1 and s at their values for zero
- * attitude demand (one division per rotor: cheap enough for the 8-bit flight computer, never infeasible). */
-static oc_real attitude_scale(const oc_alloc_cache *c, const oc_real a[5], oc_real U1)
+/* Bisection steps of the attitude share: the share found is within 2^-10 below the largest that fits. */
+#define OC_ALLOC_SHARE_STEPS 10
+
+/*
+ * The largest share lam in [0, 1] of the attitude demand a for which some thrust fits, within 2^-10 below it,
+ * with that thrust range. The feasible (U1, s, lam) form a convex set that holds lam = 0 (when zero_ok), so the
+ * feasible shares are an interval [0, lam_max] and bisection on thrust_range finds its end in a bounded number
+ * of steps (OC_ALLOC_SHARE_STEPS calls, multiplications and comparisons only).
+ */
+static oc_real attitude_share(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_lo, oc_real *u_hi)
 {
-    oc_real s_lo = -OC_R(1e30), s_hi = OC_R(1e30), s, lam = OC_R(1.0);
-    int g, j;
-    /* the s interval of w = U1 col, group by group (U1 is within the zero-demand range: rotors with n_j = 0 fit) */
-    for (g = 0; g < c->n_groups; ++g) {
-        const oc_real shift = U1 * c->group_rho[g], a_lo = c->group_c_lo[g] - shift, b_hi = c->group_c_hi[g] - shift;
-        if (a_lo > s_lo) s_lo = a_lo;
-        if (b_hi < s_hi) s_hi = b_hi;
+    oc_real lo = OC_R(0.0), hi = OC_R(1.0), b[5];
+    int k, j;
+    *u_lo = c->zero_u_lo;
+    *u_hi = c->zero_u_hi;
+    for (k = 0; k < OC_ALLOC_SHARE_STEPS; ++k) {
+        const oc_real mid = OC_R(0.5) * (lo + hi);
+        oc_real l, h;
+        for (j = 0; j < 5; ++j) b[j] = mid * a[j];
+        if (thrust_range(c, b, &l, &h)) {
+            lo = mid;
+            *u_lo = l;
+            *u_hi = h;
+        } else {
+            hi = mid;
+        }
     }
-    if (s_lo > s_hi + OC_ALLOC_EPS) return OC_R(0.0);
-    s = oc_clamp_r(c->pref_mid - U1 * c->pref_col, s_lo, s_hi);
-    for (j = 0; j < 5; ++j) {
-        const oc_real bj = U1 * c->col[j] + s * c->n[j];
-        oc_real lj = lam;
-        if (a[j] > OC_ALLOC_TINY) lj = (c->hi[j] - bj) / a[j];
-        else if (a[j] < -OC_ALLOC_TINY) lj = (c->lo[j] - bj) / a[j];
-        if (lj < lam) lam = lj;
-    }
-    return lam < OC_R(0.0) ? OC_R(0.0) : lam;
+    return lo;
 }
 
 int oc_alloc_solve_normalised(const oc_alloc_cache *c, const oc_real U[4], oc_alloc_solution *out)
@@ -353,10 +359,13 @@ int oc_alloc_solve_normalised(const oc_alloc_cache *c, const oc_real U[4], oc_al
             U1 = oc_clamp_r(U1, u_lo, u_hi);
             out->saturation |= OC_SAT_THRUST;
         } else {
-            /* Scale the attitude demand: U1 and s as for zero attitude, then the largest factor that fits. */
+            /* Attitude before thrust, to the end: the largest share of the attitude demand that any thrust
+             * lets through, then the thrust nearest the demand for it. (With every minimum speed zero, torque
+             * needs thrust: an inverted vehicle, whose thrust demand is zero, gets the least thrust that gives
+             * it its largest torque.) */
             oc_real lam;
-            if (c->zero_ok) U1 = oc_clamp_r(U1, c->zero_u_lo, c->zero_u_hi);
-            lam = attitude_scale(c, a, U1);
+            lam = c->zero_ok ? attitude_share(c, a, &u_lo, &u_hi) : OC_R(0.0);
+            if (c->zero_ok) U1 = oc_clamp_r(U1, u_lo, u_hi);
             for (j = 0; j < 5; ++j) a[j] *= lam;
             out->saturation |= OC_SAT_ATTITUDE | OC_SAT_THRUST;
         }

@@ -105,14 +105,14 @@ void oc_est_rates(const oc_est_state *s, const oc_real gyro_B[3], oc_real omega_
 
 void oc_est_rotation(const oc_est_state *s, oc_real R[3][3])
 {
-    const oc_real w = s->q[0], x = s->q[1], y = s->q[2], z = s->q[3];
-    R[0][0] = OC_R(1.0) - OC_R(2.0) * (y * y + z * z);
-    R[0][1] = OC_R(2.0) * (x * y - w * z);
-    R[0][2] = OC_R(2.0) * (x * z + w * y);
-    R[1][0] = OC_R(2.0) * (x * y + w * z);
-    R[1][1] = OC_R(1.0) - OC_R(2.0) * (x * x + z * z);
-    R[1][2] = OC_R(2.0) * (y * z - w * x);
-    R[2][0] = OC_R(2.0) * (x * z - w * y);
-    R[2][1] = OC_R(2.0) * (y * z + w * x);
-    R[2][2] = OC_R(1.0) - OC_R(2.0) * (x * x + y * y);
+    oc_nl_rotation_from_quat(s->q, R);
+}
+
+void oc_est_attitude(oc_est_state *s, oc_real q[4], oc_real R[3][3], oc_real *tilt_cos)
+{
+    int k;
+    for (k = 0; k < 4; ++k) q[k] = s->q[k];
+    oc_nl_rotation_from_quat(s->q, R);
+    *tilt_cos = R[2][2];
+    s->yaw_rad = yaw_of(s->q); /* the next update's heading error */
 }

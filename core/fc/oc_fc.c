@@ -11,6 +11,7 @@ oc_real oc_fc_wrap_pi(oc_real a)
 int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c)
 {
     if (oc_alloc_init(&p->alloc, &c->alloc) != 0) return -1;
+    c->tan_tilt_max = OC_TAN(p->tilt_max_rad);
     if (p->mode == OC_MODE_M2) {
         const int tilt = oc_tilt_init(&p->tilt, &p->alloc, &c->tilt);
         if (tilt != 0) return tilt == -3 ? -3 : -2;
@@ -34,6 +35,72 @@ void oc_fc_reset(const oc_fc_params *p, oc_fc_state *s)
     /* M2: the servos start vertical, and turn at most rate_max per tick from there */
     oc_tilt_state_set(&s->tilt, 0);
     s->tilt.limited = 1;
+    for (i = 0; i < 3; ++i) {
+        int j;
+        for (j = 0; j < 3; ++j) s->R_des[i][j] = i == j ? OC_R(1.0) : OC_R(0.0);
+        s->omega_des_B[i] = s->integral_m_s2[i] = OC_R(0.0);
+    }
+    s->q_des[0] = OC_R(1.0);
+    s->q_des[1] = s->q_des[2] = s->q_des[3] = OC_R(0.0);
+}
+
+/*
+ * Laws on the rotation, M1: the thrust vector T = m (g e3 - a_des) (NED; the rotors push along -b3, so
+ * -|T| b3 = m (a_des - g e3)), its horizontal part limited to T_z tan(tilt_max) and T_z kept at a tenth of
+ * the weight or more; b3_des = T / |T| with the reference heading gives R_des (oc_nonlinear.h). The attitude
+ * tick projects the same T on the body axis it then has: U1 = T . b3 (Lee et al.'s f = -F . R e3).
+ * Feed-forward body rates from the reference jerk j (differential flatness, the reference's yaw held):
+ * d/dt(|T| b3) = -m j and b3' = q b1 - p b2 give p = m j . b2 / |T|, q = -m j . b1 / |T|, r = 0.
+ */
+static void rotation_position(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_reference *ref, oc_real cy,
+                              oc_real sy, oc_fc_state *s)
+{
+    oc_real T[3], b3[3], h2, n, lim;
+    int i;
+    T[0] = -p->mass_kg * s->a_des_N[0];
+    T[1] = -p->mass_kg * s->a_des_N[1];
+    T[2] = p->mass_kg * (p->gravity_m_s2 - s->a_des_N[2]);
+    if (T[2] < OC_R(0.1) * p->mass_kg * p->gravity_m_s2) T[2] = OC_R(0.1) * p->mass_kg * p->gravity_m_s2;
+    h2 = T[0] * T[0] + T[1] * T[1];
+    lim = T[2] * c->tan_tilt_max;
+    if (h2 > lim * lim) {
+        const oc_real k = lim / OC_SQRT(h2);
+        T[0] *= k;
+        T[1] *= k;
+        h2 = T[0] * T[0] + T[1] * T[1];
+    }
+    n = OC_SQRT(h2 + T[2] * T[2]);
+    for (i = 0; i < 3; ++i) {
+        b3[i] = T[i] / n;
+        s->force_N[i] = -T[i];
+    }
+    oc_nl_rotation_from_axis(b3, cy, sy, s->R_des); /* b3 is never horizontal here: T_z > 0 */
+    {
+        oc_real jb1 = OC_R(0.0), jb2 = OC_R(0.0);
+        const oc_real k = p->mass_kg / n;
+        for (i = 0; i < 3; ++i) {
+            jb1 += ref->j_N[i] * s->R_des[i][0];
+            jb2 += ref->j_N[i] * s->R_des[i][1];
+        }
+        s->omega_des_B[0] = k * jb2;
+        s->omega_des_B[1] = -k * jb1;
+        s->omega_des_B[2] = OC_R(0.0);
+    }
+}
+
+/* Integral action: one update of each axis' integral acceleration, skipped on what saturated last tick. */
+static void integrate_position(const oc_fc_params *p, const oc_fc_reference *ref, const oc_fc_measurement *m,
+                               oc_fc_state *s)
+{
+    const int held = (s->saturation & (OC_SAT_THRUST | OC_SAT_ATTITUDE)) != 0;
+    const int held_lateral = held || (p->mode == OC_MODE_M2 && (s->saturation & OC_SAT_LATERAL));
+    int i;
+    for (i = 0; i < 3; ++i) {
+        if (i < 2 ? held_lateral : held) continue;
+        s->integral_m_s2[i] =
+            oc_clamp_r(s->integral_m_s2[i] + p->pos_ki[i] * (ref->p_N[i] - m->p_N[i]) * p->position_dt_s,
+                       -p->integral_max_m_s2, p->integral_max_m_s2);
+    }
 }
 
 /*
@@ -72,8 +139,8 @@ static void m2_position(const oc_fc_params *p, oc_real a1, oc_real a2, oc_real c
     s->fan_force_N[1] += p->lateral_filter_gain * (p->mass_kg * f2 - s->fan_force_N[1]);
 }
 
-void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, const oc_fc_measurement *m,
-                           oc_fc_state *s)
+void oc_fc_position_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_reference *ref,
+                           const oc_fc_measurement *m, oc_fc_state *s)
 {
     const oc_real g = p->gravity_m_s2;
     oc_real a1, a2, thrust, cy, sy;
@@ -87,9 +154,10 @@ void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, co
     }
     cy = s->cos_yaw_ref;
     sy = s->sin_yaw_ref;
+    if (p->integral) integrate_position(p, ref, m, s);
     for (i = 0; i < 3; ++i)
-        s->a_des_N[i] =
-            ref->a_N[i] + p->pos_kd[i] * (ref->v_N[i] - m->v_N[i]) + p->pos_kp[i] * (ref->p_N[i] - m->p_N[i]);
+        s->a_des_N[i] = ref->a_N[i] + p->pos_kd[i] * (ref->v_N[i] - m->v_N[i]) +
+                        p->pos_kp[i] * (ref->p_N[i] - m->p_N[i]) + s->integral_m_s2[i];
     a1 = s->a_des_N[0];
     a2 = s->a_des_N[1];
     /* Small-angle inverse of eps1'' = -g (cos psi theta + sin psi phi), eps2'' = -g (sin psi theta - cos psi phi). */
@@ -101,6 +169,16 @@ void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, co
     s->euler_des_rad[2] = ref->yaw_rad;
     if (p->mode == OC_MODE_M2) {
         m2_position(p, a1, a2, cy, sy, s);
+        if (OC_LAW_ON_ROTATION(p->law)) {
+            /* the held attitude plus the tilt's share, as a rotation; no feed-forward rates in M2 */
+            oc_nl_rotation_from_euler(s->euler_des_rad[0], s->euler_des_rad[1], cy, sy, s->R_des);
+            if (p->law == OC_LAW_QUATERNION) oc_nl_quat_from_rotation((const oc_real(*)[3])s->R_des, s->q_des);
+        }
+        return;
+    }
+    if (OC_LAW_ON_ROTATION(p->law)) {
+        rotation_position(p, c, ref, cy, sy, s);
+        if (p->law == OC_LAW_QUATERNION) oc_nl_quat_from_rotation((const oc_real(*)[3])s->R_des, s->q_des);
         return;
     }
     /* eps3'' = g - U1 cos(phi) cos(theta) / m  (NED: positive a_des,z is downwards). */
@@ -150,15 +228,60 @@ void oc_fc_attitude_law(const oc_fc_params *p, const oc_real euler_des[3], const
     }
 }
 
+void oc_fc_rotation_law(const oc_fc_params *p, const oc_fc_state *s, const oc_fc_measurement *m, oc_real U234[3])
+{
+    const oc_real *w = m->omega_B;
+    oc_real e[3], ew[3], coupling[3];
+    int i;
+    if (p->law == OC_LAW_GEOMETRIC) {
+        /* e_W = W - E^T W_d with E = R_d^T R: the desired rates carried into the body axes */
+        oc_real E[3][3];
+        oc_nl_so3_error(s->R_des, m->rot, e, E);
+        for (i = 0; i < 3; ++i)
+            ew[i] = w[i] - (E[0][i] * s->omega_des_B[0] + E[1][i] * s->omega_des_B[1] + E[2][i] * s->omega_des_B[2]);
+    } else {
+        /* the rate error in the desired axes (exact at zero attitude error, where the flight stacks take it) */
+        oc_nl_quat_error(s->q_des, m->q, e);
+        for (i = 0; i < 3; ++i) ew[i] = w[i] - s->omega_des_B[i];
+    }
+    for (i = 0; i < 3; ++i) {
+        /* Bounded angular acceleration a (nl_accel_max > 0): the angle term becomes a rate demand shaped so
+         * that the vehicle can stop at the target decelerating at a, w_d = -sgn(e) sqrt(2 a (|e| - a / 2k^2))
+         * (k = k_angle / k_rate), linear -k e within |e| <= a / k^2 where it is exactly the law above (the
+         * square-root controller of ArduPilot's attitude loop); without it a vehicle of little torque (the
+         * fans: about 2 rad/s^2 here) spins through the target from a large upset. */
+        const oc_real a = p->nl_accel_max[i];
+        if (a > OC_R(0.0)) {
+            const oc_real k = p->nl_k_angle[i] / p->nl_k_rate[i], ae = OC_FABS(e[i]), lin = a / (k * k);
+            if (ae > lin) {
+                const oc_real wd = OC_SQRT(OC_R(2.0) * a * (ae - OC_R(0.5) * lin));
+                /* k_rate (e_W - w_d) replaces k_angle e + k_rate e_W */
+                ew[i] -= e[i] < OC_R(0.0) ? wd : -wd;
+                e[i] = OC_R(0.0);
+            }
+        }
+    }
+    coupling[0] = p->inertia_coupling[0] * w[1] * w[2];
+    coupling[1] = p->inertia_coupling[1] * w[0] * w[2];
+    coupling[2] = p->inertia_coupling[2] * w[0] * w[1];
+    for (i = 0; i < 3; ++i) U234[i] = (-p->nl_k_angle[i] * e[i] - p->nl_k_rate[i] * ew[i] + coupling[i]) / p->b[i];
+}
+
+/* U1 of the laws on the rotation (M1 and M2): the force demand's part along the body's thrust axis. */
+static oc_real thrust_on_body_axis(const oc_fc_measurement *m, const oc_fc_state *s)
+{
+    const oc_real Fz_B = m->rot[0][2] * s->force_N[0] + m->rot[1][2] * s->force_N[1] + m->rot[2][2] * s->force_N[2];
+    return Fz_B < OC_R(0.0) ? -Fz_B : OC_R(0.0);
+}
+
 /* M2 attitude tick, with the attitude of this tick: the thrust U1 is the body z part of the whole force demand
  * (R^T F_N, as M1's tilt compensation), the fans' lateral force the body x, y part of their share (R^T F_fan);
  * the tilt supplies the rest. Then the tilt allocation of the whole wrench. */
 static void m2_attitude(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m, oc_fc_state *s)
 {
     oc_tilt_result r;
-    const oc_real Fz_B = m->rot[0][2] * s->force_N[0] + m->rot[1][2] * s->force_N[1] + m->rot[2][2] * s->force_N[2];
     int i;
-    s->U[0] = Fz_B < OC_R(0.0) ? -Fz_B : OC_R(0.0);
+    s->U[0] = thrust_on_body_axis(m, s);
     for (i = 0; i < 2; ++i) s->f_lat_B[i] = m->rot[0][i] * s->fan_force_N[0] + m->rot[1][i] * s->fan_force_N[1];
     oc_tilt_solve(&p->tilt, &c->tilt, &p->alloc, &c->alloc, &s->tilt, s->U, s->f_lat_B, &r);
     for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = r.rotor_speed_rad_s[i];
@@ -171,7 +294,12 @@ void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc
 {
     oc_alloc_result r;
     int i;
-    oc_fc_attitude_law(p, s->euler_des_rad, m->euler_rad, m->omega_B, s->U + 1);
+    if (OC_LAW_ON_ROTATION(p->law)) {
+        oc_fc_rotation_law(p, s, m, s->U + 1);
+        if (p->mode == OC_MODE_M1) s->U[0] = thrust_on_body_axis(m, s);
+    } else {
+        oc_fc_attitude_law(p, s->euler_des_rad, m->euler_rad, m->omega_B, s->U + 1);
+    }
     if (p->mode == OC_MODE_M2) {
         m2_attitude(p, c, m, s);
         return;

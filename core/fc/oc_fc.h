@@ -5,7 +5,10 @@
  *   position loop (slow):  reference p, v, a, yaw + measured p, v, attitude
  *                          -> desired accelerations -> phi_des, theta_des and U1      (IV-A, eqs. 8, 12)
  *   attitude loop (fast):  desired attitude + measured attitude and body rates -> U2, U3, U4
- *                          by one of three laws: PD (7), Lyapunov (14), LQR (15)
+ *                          by one of the paper's three laws: PD (7), Lyapunov (14), LQR (15), on Euler angles,
+ *                          or one of two nonlinear laws on the rotation itself (oc_nonlinear.h): geometric
+ *                          on SO(3) (Lee, Leok, McClamroch 2010) or quaternion error; these take the thrust
+ *                          direction of the whole force demand and project the thrust on the body axis
  *   allocation:            U1..U4 -> five rotor speeds (oc_allocation.h)
  *
  * Sign conventions are NED (docs/conventions.md); errata E3 and E4 (docs/errata.md) fix the printed altitude
@@ -15,11 +18,16 @@
 #define OC_FC_H
 
 #include "oc_allocation.h"
+#include "oc_nonlinear.h"
 #include "oc_tilt_allocation.h"
 
 #define OC_LAW_PD 0
 #define OC_LAW_LYAPUNOV 1
 #define OC_LAW_LQR 2
+#define OC_LAW_GEOMETRIC 3  /* the rotation error of SO(3), thrust projected on the body axis */
+#define OC_LAW_QUATERNION 4 /* the quaternion error, feedback linearising; no Euler angles at all */
+/* Whether a law works on the rotation (fills and reads R_des, q_des) rather than on Euler angles. */
+#define OC_LAW_ON_ROTATION(law) ((law) >= OC_LAW_GEOMETRIC)
 
 /* How the vehicle moves sideways (the paper's section II). */
 #define OC_MODE_M1 0 /* fixed fan angles: the vehicle tilts to move (the paper's flights and simulations) */
@@ -44,6 +52,22 @@ typedef struct {
     oc_real lyap_k_rate[3];  /* k10, k11, k12: 1/s */
     /* LQR, eq. (15): u = -K x, x = [phi - phi_des, phi', theta - theta_des, theta', psi - psi_des, psi'] */
     oc_real lqr_K[3][6];
+    /* Geometric and quaternion laws: alpha_des = -k_angle e - k_rate e_W + J^-1 (W x J W), then
+     * U_{i+1} = alpha_des,i / b_i; e from oc_nonlinear.h. Defaults equal the Lyapunov constants (the same
+     * closed loop as eq. 14 near hover). */
+    oc_real nl_k_angle[3];       /* 1/s^2 */
+    oc_real nl_k_rate[3];        /* 1/s */
+    oc_real inertia_coupling[3]; /* (Izz - Iyy)/Ixx, (Ixx - Izz)/Iyy, (Iyy - Ixx)/Izz: J^-1 (W x J W) / (qr, pr, pq) */
+    oc_real nl_accel_max[3];     /* rad/s^2: the angular acceleration the rate demand is shaped for beyond the linear
+                                    region (0: none, the laws exactly as published) */
+    /* Integral action in the position loop (every law, M1 and M2): a_des += i, i += pos_ki (p_ref - p) dt per
+     * position update, each axis held in [-integral_max, integral_max]; the update is skipped while the last
+     * allocation saturated (thrust or attitude; M2's lateral limit too for the horizontal axes), so that the
+     * integral does not wind up on what the rotors cannot give. */
+    int integral;              /* 0: the paper's loops (no integral) */
+    oc_real pos_ki[3];         /* 1/s^3 */
+    oc_real integral_max_m_s2; /* bound on each axis' integral acceleration */
+    oc_real position_dt_s;     /* position-loop period */
     oc_alloc_params alloc;
     /* M2 (docs/controllers.md "M2"): the fans' lateral share of the position loop's horizontal acceleration
      * is capped at lateral_accel_max (a fraction of what the fans can hold at zero attitude, computed from the
@@ -59,6 +83,7 @@ typedef struct {
 typedef struct {
     oc_alloc_cache alloc;
     oc_tilt_cache tilt;
+    oc_real tan_tilt_max; /* laws on the rotation: the thrust direction's limit, tan(tilt_max) */
 } oc_fc_cache;
 
 /* Measured (or estimated) state handed to the controller. */
@@ -68,7 +93,8 @@ typedef struct {
     oc_real euler_rad[3]; /* roll, pitch, yaw (ZYX) */
     oc_real omega_B[3];   /* body rates p, q, r */
     oc_real tilt_cos;     /* cos(roll) cos(pitch): R33, from the estimator's quaternion or the sensor */
-    oc_real rot[3][3];    /* M2: R (body -> NED) of the same attitude (filled only in M2) */
+    oc_real rot[3][3];    /* R (body -> NED) of the same attitude (filled in M2 and for laws on the rotation) */
+    oc_real q[4];         /* its quaternion, w first (filled for laws on the rotation) */
 } oc_fc_measurement;
 
 typedef struct {
@@ -76,6 +102,7 @@ typedef struct {
     oc_real v_N[3];
     oc_real a_N[3];
     oc_real yaw_rad;
+    oc_real j_N[3]; /* jerk: the laws on the rotation feed forward the body rates it implies (flatness) */
 } oc_fc_reference;
 
 /* Runtime state: what the slow loop leaves for the fast one, and the last outputs. */
@@ -94,6 +121,12 @@ typedef struct {
     oc_real lateral_scale;    /* the share of it they gave (1: all) */
     oc_real fan_angle_rad[3]; /* commanded fan angles (M1: the fixed angle) */
     oc_tilt_state tilt;
+    /* laws on the rotation */
+    oc_real R_des[3][3];    /* desired rotation (body -> NED) */
+    oc_real q_des[4];       /* its quaternion (quaternion law) */
+    oc_real omega_des_B[3]; /* feed-forward body rates of the reference (flatness, M1), in the desired axes */
+    /* integral action */
+    oc_real integral_m_s2[3]; /* the integral's share of a_des, NED */
 } oc_fc_state;
 
 /* Computes the cache; 0 on success, -1 if the allocation's effectiveness matrix is rank deficient, -2 (M2) if
@@ -103,11 +136,14 @@ int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c);
 /* Zeroes the runtime state (before a flight); the fans start at p's fixed angle (M1) or vertical (M2). */
 void oc_fc_reset(const oc_fc_params *p, oc_fc_state *s);
 /* Position loop: desired attitude and U1 (M1), or desired attitude and the force demand (M2). */
-void oc_fc_position_update(const oc_fc_params *p, const oc_fc_reference *ref, const oc_fc_measurement *m,
-                           oc_fc_state *s);
+void oc_fc_position_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_reference *ref,
+                           const oc_fc_measurement *m, oc_fc_state *s);
 /* Attitude loop and allocation: U2..U4, then rotor speeds from U1..U4 (M1), or rotor speeds and fan angles
  * from U1..U4 and the lateral force (M2, needs m->rot). */
 void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m, oc_fc_state *s);
+/* The laws on the rotation alone: U2..U4 from the desired rotation (geometric) or quaternion (quaternion law),
+ * the feed-forward rates, and the measurement's rot, q and body rates; for tests. */
+void oc_fc_rotation_law(const oc_fc_params *p, const oc_fc_state *s, const oc_fc_measurement *m, oc_real U234[3]);
 /* The attitude law alone (U2..U4 from attitude error and rates), for tests and parity checks. */
 void oc_fc_attitude_law(const oc_fc_params *p, const oc_real euler_des[3], const oc_real euler[3],
                         const oc_real omega_B[3], oc_real U234[3]);

@@ -35,8 +35,8 @@ static void measure_attitude(const double x[OC_NX_PLANT], const oc_run_config *c
     m->tilt_cos = (oc_real)(cos(em[0]) * cos(em[1]));
 }
 
-/* M2 with the paper's sensor: the rotation of the measured angles, which the M2 attitude tick turns its force
- * demand with (in IMU mode the flight step takes it from its estimator's quaternion). */
+/* M2 and the laws on the rotation with the paper's sensor: the rotation and quaternion of the measured angles
+ * (in IMU mode the flight step takes them from its estimator's quaternion). */
 static void measured_rotation(oc_fc_measurement *m)
 {
     double q[4], R[3][3];
@@ -45,6 +45,22 @@ static void measured_rotation(oc_fc_measurement *m)
     oc_rotation_from_quat(q, R);
     for (k = 0; k < 3; ++k)
         for (j = 0; j < 3; ++j) m->rot[k][j] = (oc_real)R[k][j];
+    for (k = 0; k < 4; ++k) m->q[k] = (oc_real)q[k];
+}
+
+/* Whether the attitude tick needs measured_rotation. */
+static int needs_rotation(const oc_fc_params *p)
+{
+    return p->mode == OC_MODE_M2 || OC_LAW_ON_ROTATION(p->law);
+}
+
+/* ZYX angles of a flight-code rotation matrix, in double (for the log: the laws on the rotation keep none). */
+static void euler_of_rotation(const oc_real R[3][3], double e[3])
+{
+    const double sp = -(double)R[2][0];
+    e[0] = atan2((double)R[2][1], (double)R[2][2]);
+    e[1] = asin(sp > 1.0 ? 1.0 : (sp < -1.0 ? -1.0 : sp));
+    e[2] = atan2((double)R[1][0], (double)R[0][0]);
 }
 
 static void log_row(double *row, double t, const double x[OC_NX_PLANT], const double e[3], const oc_run_state *st,
@@ -55,6 +71,13 @@ static void log_row(double *row, double t, const double x[OC_NX_PLANT], const do
     int k;
     row[OC_LOG_T] = t;
     for (k = 0; k < 3; ++k) row[OC_LOG_EULER_USED + k] = (double)st->meas.euler_rad[k];
+    if (st->rotation_law) {
+        double ed[3];
+        euler_of_rotation(s->R_des, ed);
+        for (k = 0; k < 3; ++k) row[OC_LOG_EULER_DES + k] = ed[k];
+    } else {
+        for (k = 0; k < 3; ++k) row[OC_LOG_EULER_DES + k] = (double)s->euler_des_rad[k];
+    }
     row[OC_LOG_BATTERY_V] = st->battery_v;
     for (k = 0; k < 5; ++k) row[OC_LOG_PWM + k] = st->pwm_us[k];
     for (k = 0; k < 3; ++k) {
@@ -76,7 +99,6 @@ static void log_row(double *row, double t, const double x[OC_NX_PLANT], const do
         row[OC_LOG_RATE + k] = x[OC_X_RATE + k];
         row[OC_LOG_REF_POS + k] = ref[k];
         row[OC_LOG_REF_VEL + k] = ref[3 + k];
-        row[OC_LOG_EULER_DES + k] = (double)s->euler_des_rad[k];
         row[OC_LOG_FAN + k] = x[OC_X_FAN + k];
     }
     row[OC_LOG_REF_YAW] = ref[9];
@@ -99,9 +121,9 @@ static int failure_of(const oc_run_state *st, const double x[OC_NX_PLANT], doubl
     const double *q = x + OC_X_QUAT;
     const double r33 = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
     if (err > st->fail_error_m) return *value = err, OC_FAIL_POSITION;
-    if (r33 <= 0.0 && st->flipped_since >= 0 && (double)(sample - st->flipped_since) * dt_sample >= OC_FAIL_FLIPPED_S)
+    if (r33 <= 0.0 && st->flipped_since >= 0 && (double)(sample - st->flipped_since) * dt_sample >= st->fail_flipped_s)
         return *value = acos(r33 < -1.0 ? -1.0 : r33) * 57.29577951308232, OC_FAIL_ATTITUDE;
-    if (st->saturated_since >= 0 && (double)(sample - st->saturated_since) * dt_sample >= OC_FAIL_STUCK_S &&
+    if (st->saturated_since >= 0 && (double)(sample - st->saturated_since) * dt_sample >= st->fail_stuck_s &&
         err >= OC_FAIL_STUCK_ERROR_M)
         return *value = err, OC_FAIL_STUCK;
     return OC_FAIL_NONE;
@@ -166,7 +188,7 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     oc_fc_reset(&fp->fc, &st->fc);
     for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = x[OC_X_ROTOR + i];
     for (i = 0; i < 3; ++i) st->cmd.fan_angle_rad[i] = cfg->fan_angle_cmd_rad[i];
-    for (i = 0; i < 3; ++i) st->ref.p_N[i] = st->ref.v_N[i] = st->ref.a_N[i] = 0.0f;
+    for (i = 0; i < 3; ++i) st->ref.p_N[i] = st->ref.v_N[i] = st->ref.a_N[i] = st->ref.j_N[i] = 0.0f;
     st->ref.yaw_rad = 0.0f;
     st->axes.valid = 0;
     st->k = 0;
@@ -179,6 +201,8 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     st->summary.failure = OC_FAIL_NONE;
     st->summary.failure_t_s = st->summary.failure_value = 0.0;
     st->saturated_since = -1;
+    st->fail_flipped_s = cfg->flipped_limit_s > 0.0 ? cfg->flipped_limit_s : OC_FAIL_FLIPPED_S;
+    st->fail_stuck_s = cfg->stuck_limit_s > 0.0 ? cfg->stuck_limit_s : OC_FAIL_STUCK_S;
     {
         /* the reference's extent: how far it goes from the start */
         double extent = 0.0;
@@ -192,6 +216,7 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
         extent = sqrt(extent);
         st->fail_error_m = OC_FAIL_POSITION_SCALE * extent > OC_FAIL_POSITION_MIN_M ? OC_FAIL_POSITION_SCALE * extent
                                                                                     : OC_FAIL_POSITION_MIN_M;
+        if (cfg->position_limit_m > 0.0) st->fail_error_m = cfg->position_limit_m;
     }
     oc_flight_reset(fp, &st->flight);
     if (fp->fc.mode == OC_MODE_M2 &&
@@ -237,8 +262,9 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     oc_metrics_begin(&st->metrics, cfg->reference, cfg->n_reference, x + OC_X_POS, (double)cfg->log_every * cfg->dt_s,
                      vp->battery_cells * vp->battery_cell_empty_v);
     /* The position loop's tilt compensation reads the attitude measurement: take one before it runs. */
+    st->rotation_law = OC_LAW_ON_ROTATION(fp->fc.law);
     measure_attitude(x, cfg, &st->rng, &st->meas);
-    if (fp->fc.mode == OC_MODE_M2) measured_rotation(&st->meas);
+    if (needs_rotation(&fp->fc)) measured_rotation(&st->meas);
 }
 
 /* IMU mode: this tick's samples as the flight code's sensor inputs. The accelerometer needs the state's derivative
@@ -295,6 +321,12 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, co
         r->out = out;
     }
     st->fc = st->flight.fc;
+    if (st->rotation_law) {
+        /* the flight step kept no Euler angles: the estimate's, for the log */
+        double e[3];
+        euler_of_rotation((const oc_real(*)[3])st->flight.meas.rot, e);
+        for (k = 0; k < 3; ++k) st->flight.meas.euler_rad[k] = (oc_real)e[k];
+    }
     for (k = 0; k < 3; ++k) {
         st->meas.euler_rad[k] = st->flight.meas.euler_rad[k];
         st->meas.omega_B[k] = st->flight.meas.omega_B[k];
@@ -448,11 +480,12 @@ static void position_tick(oc_block *b, int l, const double xl[OC_NX_PLANT])
         st->ref.p_N[i] = (oc_real)row[i];
         st->ref.v_N[i] = (oc_real)row[3 + i];
         st->ref.a_N[i] = (oc_real)row[6 + i];
+        st->ref.j_N[i] = (oc_real)row[10 + i];
     }
     st->ref.yaw_rad = (oc_real)row[9];
     measure_position(xl, cfg, &st->rng, &st->meas);
     if (cfg->sensors == OC_SENSORS_PAPER && cfg->control == OC_CONTROL_FLIGHT_CODE)
-        oc_fc_position_update(&b->fp[l]->fc, &st->ref, &st->meas, &st->fc);
+        oc_fc_position_update(&b->fp[l]->fc, &b->fcache[l]->fc, &st->ref, &st->meas, &st->fc);
 }
 
 /* External control: the observation of the attitude tick at t (the position fix comes from the position tick). */
@@ -557,7 +590,7 @@ static void attitude_tick(oc_block *b, int l, double t, const double xl[OC_NX_PL
         imu_tick(b->vp[l], b->vc[l], fp, b->fcache[l], cfg, t, xl, st);
     } else {
         measure_attitude(xl, cfg, &st->rng, &st->meas);
-        if (fp->fc.mode == OC_MODE_M2) measured_rotation(&st->meas);
+        if (needs_rotation(&fp->fc)) measured_rotation(&st->meas);
         oc_fc_attitude_update(&fp->fc, &b->fcache[l]->fc, &st->meas, &st->fc);
         oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
         if (fp->fc.mode == OC_MODE_M2) oc_servo_commands(&fp->motor, st->fc.fan_angle_rad, st->servo_us);

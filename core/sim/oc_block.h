@@ -60,8 +60,7 @@ typedef struct {
 /* A controller: writes cmd (OC_COMMAND_*, 8 doubles); returns 0 to go on, anything else stops the run. */
 typedef int (*oc_controller_fn)(void *user, const oc_observation *obs, double cmd[8]);
 
-/* Reference rows: p_N (3), v_N (3), a_N (3), yaw, one per position update. */
-#define OC_REF_NCOL 10
+/* Reference rows (OC_REF_NCOL, oc_metrics.h): one per position update. */
 
 /* The turbulence's random stream: the run's seed with these bits flipped ("WIND"), through splitmix64 like the
  * noise, so that wind does not shift the sensor noise's draws. */
@@ -127,6 +126,11 @@ typedef struct {
     void *controller_user;
     const double *reference; /* n_reference rows of OC_REF_NCOL */
     long n_reference;
+    double flipped_limit_s;  /* OC_FAIL_ATTITUDE: how long the vehicle may stay tilted 90 deg or more (0: the
+                                default OC_FAIL_FLIPPED_S) */
+    double stuck_limit_s;    /* OC_FAIL_STUCK: how long saturated or grounded (0: OC_FAIL_STUCK_S) */
+    double position_limit_m; /* OC_FAIL_POSITION: the tracking error limit (0: max(OC_FAIL_POSITION_MIN_M,
+                                OC_FAIL_POSITION_SCALE x the reference's extent)) */
 } oc_run_config;
 
 typedef struct {
@@ -177,9 +181,11 @@ typedef struct {
     oc_metrics_acc metrics;
     oc_flight_state flight; /* IMU mode: estimator and the flight code's own state */
     oc_imu_state imu;
-    double battery_v;     /* battery terminal voltage (the block's lanes integrate the charge) */
-    double battery_a;     /* and its current */
-    double fail_error_m;  /* OC_FAIL_POSITION's limit for this run */
+    double battery_v;      /* battery terminal voltage (the block's lanes integrate the charge) */
+    double battery_a;      /* and its current */
+    double fail_error_m;   /* OC_FAIL_POSITION's limit for this run */
+    double fail_flipped_s; /* OC_FAIL_ATTITUDE's and OC_FAIL_STUCK's time limits for this run */
+    double fail_stuck_s;
     long saturated_since; /* since when saturated (thrust or attitude) or on the ground without a break; -1 */
     long flipped_since;   /* the sample since which the vehicle is tilted 90 deg or more; -1: none */
     uint16_t pwm_us[5];
@@ -197,6 +203,7 @@ typedef struct {
     double command[8];  /* OC_CONTROL_COMMANDS: what the next ticks apply */
     long sensed_step;   /* the step whose observation obs holds (-1: none) */
     long k0;            /* the block's step at which this run started (a lane reset mid-flight: oc_block_reset_lane) */
+    int rotation_law;   /* the flight code's law works on the rotation (its Euler angles are the log's, from R) */
 } oc_run_state;
 
 /* A block of runs flown together. Lanes [0, n_lanes) are runs; the rest repeat lane 0 (never reported). */

@@ -8,13 +8,13 @@
 void oc_metrics_begin(oc_metrics_acc *m, const double *reference, long n_ref, const double start_N[3],
                       double sample_dt_s, double battery_empty_v)
 {
-    const double *last = reference + 10 * (n_ref - 1);
+    const double *last = reference + OC_REF_NCOL * (n_ref - 1);
     long r;
     int k;
     m->fixed_final = 1;
     for (r = n_ref / 2; r < n_ref && m->fixed_final; ++r)
         for (k = 0; k < 3; ++k)
-            if (fabs(reference[10 * r + k] - last[k]) > 1e-9) m->fixed_final = 0;
+            if (fabs(reference[OC_REF_NCOL * r + k] - last[k]) > 1e-9) m->fixed_final = 0;
     m->distance_m = 0.0;
     for (k = 0; k < 3; ++k) {
         m->target_N[k] = last[k];

@@ -9,6 +9,9 @@
 #ifndef OC_METRICS_H
 #define OC_METRICS_H
 
+/* Reference rows: p_N (3), v_N (3), a_N (3), yaw, j_N (3: jerk), one per position update. */
+#define OC_REF_NCOL 13
+
 typedef struct {
     double target_N[3];
     double direction_N[3]; /* unit vector of the move */
@@ -52,7 +55,7 @@ typedef struct {
     double failure_value; /* NaN: none */
 } oc_run_metrics;
 
-/* reference: n_ref rows of 10 (p, v, a, yaw); start_N: the initial position. */
+/* reference: n_ref rows of OC_REF_NCOL (p, v, a, yaw, j); start_N: the initial position. */
 void oc_metrics_begin(oc_metrics_acc *m, const double *reference, long n_ref, const double start_N[3],
                       double sample_dt_s, double battery_empty_v);
 /* q: the attitude quaternion (w, x, y, z); roll and pitch are as oc_euler_from_quat gives them; the battery's

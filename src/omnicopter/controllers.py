@@ -33,7 +33,8 @@ class FlightController(CoreStructs):
     Parameters
     ----------
     vehicle : Vehicle
-    law : {"pd", "lyapunov", "lqr"}
+    law : {"pd", "lyapunov", "lqr", "geometric", "quaternion"}
+        The paper's laws on Euler angles, or the laws on the rotation (geometric on SO(3), quaternion error).
     gains : design.Gains
         By default :func:`omnicopter.design.equivalent_gains` (the paper's LQR design mapped onto all three);
         in M2 :func:`omnicopter.design.m2_gains` (the position loop of the fully-actuated LQR).
@@ -42,6 +43,8 @@ class FlightController(CoreStructs):
         the attitude is held (``attitude_deg``, level by default), the vehicle tilting only for what exceeds
         ``lateral_accel_max_m_s2`` (by default :data:`omnicopter.design.M2_LATERAL_SHARE` of what the fans
         can hold at zero attitude, :func:`lateral_capacity`).
+    integral : bool
+        Integral action in the position loop (``gains.pos_ki``, anti-windup on the allocation's saturation).
     """
 
     vehicle: Vehicle
@@ -54,6 +57,7 @@ class FlightController(CoreStructs):
     fan_angle_deg: float = 90.0
     lateral_accel_max_m_s2: float = 0.0
     attitude_deg: tuple[float, float] = (0.0, 0.0)
+    integral: bool = False
 
     @classmethod
     def create(
@@ -68,6 +72,7 @@ class FlightController(CoreStructs):
         fan_angle_deg: float = 90.0,
         lateral_accel_max_m_s2: float | None = None,
         attitude_deg=(0.0, 0.0),
+        integral: bool = False,
         **overrides,
     ) -> FlightController:
         v = load_vehicle(vehicle)
@@ -77,7 +82,13 @@ class FlightController(CoreStructs):
             raise UnknownNameError("mode", mode, MODE_CODES)
         g = gains or (design.m2_gains(v) if mode == "m2" else design.equivalent_gains(v))
         if overrides:
-            g = design.with_overrides(g, **checked_gains(overrides))
+            checked = checked_gains(overrides)
+            if ("pos_kp" in checked or "pos_kd" in checked) and "pos_ki" not in checked:
+                # the integral follows the loop it is part of
+                checked["pos_ki"] = design.integral_gains(
+                    checked.get("pos_kp", g.pos_kp), checked.get("pos_kd", g.pos_kd)
+                )
+            g = design.with_overrides(g, **checked)
         fc = cls(
             v,
             law,
@@ -89,6 +100,7 @@ class FlightController(CoreStructs):
             float(fan_angle_deg),
             0.0,
             (float(attitude_deg[0]), float(attitude_deg[1])),
+            bool(integral),
         )
         if mode == "m2":
             if lateral_accel_max_m_s2 is None:
@@ -163,6 +175,15 @@ class FlightController(CoreStructs):
         p.lyap_k_angle = list(g.lyap_k_angle)
         p.lyap_k_rate = list(g.lyap_k_rate)
         p.lqr_K = [list(r) for r in g.lqr_K]
+        p.nl_k_angle = list(g.nl_k_angle)
+        p.nl_k_rate = list(g.nl_k_rate)
+        p.nl_accel_max = list(g.nl_accel_max)
+        Ixx, Iyy, Izz = v.inertia_kg_m2
+        p.inertia_coupling = [(Izz - Iyy) / Ixx, (Ixx - Izz) / Iyy, (Iyy - Ixx) / Izz]
+        p.integral = int(self.integral)
+        p.pos_ki = list(g.pos_ki)
+        p.integral_max_m_s2 = g.integral_max_m_s2
+        p.position_dt_s = 1.0 / self.position_hz
         p.alloc.E = design.allocation_effectiveness(v).tolist()
         p.alloc.speed_min_rad_s = list(v.rotor_speed_min_rad_s)
         p.alloc.speed_max_rad_s = list(v.rotor_speed_max_rad_s)

@@ -163,6 +163,13 @@ class Gains:
     ``pd_kp``, ``pd_kd``: eq. (7) (N/rad, N s/rad; yaw N m/rad, N m s/rad).
     ``lyap_k_angle`` (k7..k9, 1/s^2), ``lyap_k_rate`` (k10..k12, 1/s): eq. (14).
     ``lqr_K``: 3 x 6, eq. (15).
+    ``nl_k_angle`` (1/s^2), ``nl_k_rate`` (1/s): the geometric and quaternion laws' angular accelerations per
+    unit attitude and rate error (core/fc/oc_fc.h); by default the Lyapunov constants, the same closed loop
+    near hover.
+    ``nl_accel_max`` (rad/s^2): the angular acceleration those laws shape their rate demand for far from the
+    target (0: the laws as published); by default :data:`NL_ACCEL_SHARE` of :func:`attitude_authority`.
+    ``pos_ki`` (1/s^3): the position loop's integral gain, used when integral action is on;
+    ``integral_max_m_s2``: the bound on each axis' integral acceleration.
     """
 
     pos_kp: tuple[float, ...]
@@ -172,6 +179,11 @@ class Gains:
     lyap_k_angle: tuple[float, ...]
     lyap_k_rate: tuple[float, ...]
     lqr_K: tuple[tuple[float, ...], ...]
+    nl_k_angle: tuple[float, ...] = (0.0, 0.0, 0.0)
+    nl_k_rate: tuple[float, ...] = (0.0, 0.0, 0.0)
+    nl_accel_max: tuple[float, ...] = (0.0, 0.0, 0.0)
+    pos_ki: tuple[float, ...] = (0.0, 0.0, 0.0)
+    integral_max_m_s2: float = 2.0
     tilt_max_rad: float = math.radians(30.0)
     tilt_compensation: bool = True
 
@@ -184,6 +196,11 @@ class Gains:
             "lyap_k_angle": list(self.lyap_k_angle),
             "lyap_k_rate": list(self.lyap_k_rate),
             "lqr_K": [list(r) for r in self.lqr_K],
+            "nl_k_angle": list(self.nl_k_angle),
+            "nl_k_rate": list(self.nl_k_rate),
+            "nl_accel_max": list(self.nl_accel_max),
+            "pos_ki": list(self.pos_ki),
+            "integral_max_m_s2": self.integral_max_m_s2,
             "tilt_max_rad": self.tilt_max_rad,
             "tilt_compensation": self.tilt_compensation,
         }
@@ -194,7 +211,8 @@ def equivalent_gains(
 ) -> Gains:
     """Gains for the three laws that are equivalent on the linearised model (6): from the LQR gain
     (by default :func:`paper_lqr`), ``pd_kp = K[i, 2i]``, ``pd_kd = K[i, 2i+1]``, and the Lyapunov constants
-    ``k_{7+i} = b_i pd_kp_i``, ``k_{10+i} = b_i pd_kd_i``."""
+    ``k_{7+i} = b_i pd_kp_i``, ``k_{10+i} = b_i pd_kd_i``, which the laws on the rotation take too; the
+    position loop's integral gain from :func:`integral_gains`."""
     v = load_vehicle(vehicle)
     res = lqr_result or paper_lqr(v)
     K = np.array(res.K)
@@ -210,7 +228,52 @@ def equivalent_gains(
         lyap_k_angle=tuple(map(float, b * kp)),
         lyap_k_rate=tuple(map(float, b * kd)),
         lqr_K=tuple(tuple(map(float, row)) for row in K),
+        nl_k_angle=tuple(map(float, b * kp)),
+        nl_k_rate=tuple(map(float, b * kd)),
+        nl_accel_max=tuple(float(NL_ACCEL_SHARE * a) for a in attitude_authority(v)),
+        pos_ki=integral_gains(pos_kp, pos_kd),
     )
+
+
+#: The share of the vehicle's angular acceleration at hover thrust (:func:`attitude_authority`) that the laws
+#: on the rotation plan their large-angle rate demand for: the rest is margin for the thrust and the other axes.
+NL_ACCEL_SHARE = 0.5
+
+
+def attitude_authority(vehicle: Vehicle | str) -> np.ndarray:
+    """The largest angular acceleration (rad/s^2) about each body axis that the rotors can give at hover thrust
+    with no torque about the other two, the smaller of the two directions: ``b_i max |U_{i+1}|`` over the
+    squared speeds in their limits, a linear programme on the allocation's effectiveness
+    (:func:`allocation_effectiveness`, fans vertical) solved by scipy's HiGHS. For the Omnicopter it is the
+    fans' thrust (about 1 N each) on their arms: roughly 2 rad/s^2 in roll and pitch."""
+    from scipy.optimize import linprog
+
+    v = load_vehicle(vehicle)
+    E = allocation_effectiveness(v)
+    w_max = np.asarray(v.rotor_speed_max_rad_s, dtype=float) ** 2
+    w_min = np.asarray(v.rotor_speed_min_rad_s, dtype=float) ** 2
+    b = attitude_gains_b(v)
+    out = np.zeros(3)
+    for axis in range(3):
+        best = np.inf
+        for sign in (1.0, -1.0):
+            others = [r for r in range(4) if r != axis + 1]
+            rhs = np.zeros(3)
+            rhs[0] = v.mass_kg * v.gravity_m_s2
+            res = linprog(-sign * E[axis + 1], A_eq=E[others], b_eq=rhs, bounds=list(zip(w_min, w_max, strict=True)))
+            best = min(best, -res.fun if res.status == 0 else 0.0)
+        out[axis] = b[axis] * best
+    return out
+
+
+def integral_gains(pos_kp, pos_kd) -> tuple[float, ...]:
+    """Integral gains (1/s^3) for a position loop ``kp, kd`` per axis: the PID's integral time four times its
+    derivative time, ``T_i = 4 T_d`` (Ziegler and Nichols 1942; Astrom and Hagglund, *PID Controllers*, 1995),
+    i.e. ``ki = kp / T_i = kp^2 / (4 kd)``. On the double integrator the loop ``s^3 + kd s^2 + kp s + ki``
+    stays stable (``kd kp > ki`` for any ``kp, kd > 0``) and keeps the PD's poles nearly where they were: for
+    the default vertical loop (kp = 4, kd = 4) the poles are -1, -0.38 and -2.62 (1/s), i.e. a steady offset
+    decays with a 2.6 s time constant. An axis without damping (kd = 0) gets no integral."""
+    return tuple(float(kp * kp / (4.0 * kd)) if kd > 0 else 0.0 for kp, kd in zip(pos_kp, pos_kd, strict=True))
 
 
 def with_overrides(gains: Gains, **overrides) -> Gains:

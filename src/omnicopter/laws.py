@@ -7,12 +7,23 @@ command line does not load the C core.
 
 from __future__ import annotations
 
-#: Attitude laws: PD (eq. 7), Lyapunov-based (eq. 14), LQR (eq. 15).
-LAWS: tuple[str, ...] = ("pd", "lyapunov", "lqr")
+#: The paper's attitude laws, on Euler angles: PD (eq. 7), Lyapunov-based (eq. 14), LQR (eq. 15).
+PAPER_LAWS: tuple[str, ...] = ("pd", "lyapunov", "lqr")
+#: Laws on the rotation itself (docs/controllers.md "Nonlinear laws"): geometric on SO(3) (Lee, Leok,
+#: McClamroch 2010) and the quaternion-error law.
+ROTATION_LAWS: tuple[str, ...] = ("geometric", "quaternion")
+#: Every attitude law the flight code has.
+LAWS: tuple[str, ...] = PAPER_LAWS + ROTATION_LAWS
 #: How the vehicle moves sideways: M1 fixed fans (the vehicle tilts), M2 tilting fans (C: ``OC_MODE_M1/M2``).
 MODES: tuple[str, ...] = ("m1", "m2")
 #: Report labels.
-TITLES: dict[str, str] = {"pd": "PD (7)", "lyapunov": "Lyapunov (14)", "lqr": "LQR (15)"}
+TITLES: dict[str, str] = {
+    "pd": "PD (7)",
+    "lyapunov": "Lyapunov (14)",
+    "lqr": "LQR (15)",
+    "geometric": "geometric SO(3)",
+    "quaternion": "quaternion error",
+}
 
 
 def c_constant(law: str) -> str:

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from . import design, m2_comparison, plots, wind_comparison
-from .laws import LAWS, TITLES
+from .laws import PAPER_LAWS, TITLES
 from .params import load_vehicle
 from .results import atomic_write, json_safe, versions
 from .simulate import simulate
@@ -43,7 +43,7 @@ def run(out_dir, vehicle="stevens2012", seed: int = 2012, log=print, m2_seeds: i
     K = np.round(lqr.K, 4) + 0.0
     kc_match = bool(np.array_equal(K, design.PAPER_KC))
 
-    fig3 = {law: simulate(v, "point-to-point", law, seed=seed) for law in LAWS}
+    fig3 = {law: simulate(v, "point-to-point", law, seed=seed) for law in PAPER_LAWS}
     dev = {
         f"{a}-{b}": _max_deviation(fig3[a], fig3[b])
         for a, b in (("pd", "lyapunov"), ("pd", "lqr"), ("lyapunov", "lqr"))
@@ -66,10 +66,10 @@ def run(out_dir, vehicle="stevens2012", seed: int = 2012, log=print, m2_seeds: i
     plots.save(plots.attitude(traj, "Fig. 4: PD trajectory tracking, attitude"), out / "fig4_attitude.png")
     plots.save(plots.controls(traj, "Fig. 5: PD trajectory tracking, control inputs"), out / "fig5_controls.png")
     plots.save(plots.path3d(traj, "Fig. 6: PD 3D trajectory tracking with noise"), out / "fig6_path3d.png")
-    traj_laws = {law: (traj if law == "pd" else simulate(v, "trajectory", law, seed=seed)) for law in LAWS}
+    traj_laws = {law: (traj if law == "pd" else simulate(v, "trajectory", law, seed=seed)) for law in PAPER_LAWS}
     log("figs. 4-6 done")
 
-    lagged = {law: simulate(v, "point-to-point", law, seed=seed, actuators="lag") for law in LAWS}
+    lagged = {law: simulate(v, "point-to-point", law, seed=seed, actuators="lag") for law in PAPER_LAWS}
     plots.save(
         plots.position(
             {"ideal actuators (paper)": fig3["pd"], "motor lags (50 ms)": lagged["pd"]},

@@ -17,7 +17,7 @@ from typing import Any
 from ._schema import Field, load_named, validate
 from .errors import InputFileError, UnknownNameError
 from .laws import LAWS, MODES
-from .trajectories import Helix, Waypoints
+from .trajectories import Helix, MinSnap, Waypoints
 
 F = Field
 _PI = math.pi
@@ -39,17 +39,34 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
         ),
         "velocity_m_s": F("float[3]", "m/s", "NED velocity", min=-100.0, max=100.0, default=(0.0, 0.0, 0.0)),
         "euler_deg": F("float[3]", "deg", "roll, pitch, yaw", min=-180.0, max=180.0, default=(0.0, 0.0, 0.0)),
+        "rates_deg_s": F(
+            "float[3]", "deg/s", "body rates p, q, r (FRD)", min=-3600.0, max=3600.0, default=(0.0, 0.0, 0.0)
+        ),
         "rotors": F(
             "str", "", "initial rotor speeds: hover trim or stopped", choices=("hover", "off"), default="hover"
         ),
     },
     "reference": {
-        "kind": F("str", "", "reference trajectory", choices=("waypoints", "helix")),
+        "kind": F(
+            "str",
+            "",
+            "reference trajectory: waypoints (steps or minimum-jerk moves), a helix, or a minimum-snap spline "
+            "through the waypoints",
+            choices=("waypoints", "helix", "min-snap"),
+        ),
         "interpolation": F(
             "str", "", "waypoints: step set-points or minimum-jerk moves", choices=("step", "min-jerk"), default="step"
         ),
         "waypoints": F(
             "float[][5]", "", "waypoints: [[t_s, x_m, y_m, z_m, yaw_deg], ...]", min=-1e5, max=1e5, default=()
+        ),
+        "time_allocation": F(
+            "str",
+            "",
+            "min-snap: pass each waypoint at its time (given), or keep the last time and split it between the "
+            "segments to minimise the total snap (optimal)",
+            choices=("given", "optimal"),
+            default="given",
         ),
         "center_m": F("float[3]", "m", "helix: centre (NED)", min=-1e4, max=1e4, default=(0.0, 0.0, -1.0)),
         "radius_m": F("float", "m", "helix: radius", min=0.0, max=1e3, default=0.5),
@@ -207,6 +224,32 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
             ),
         ),
     },
+    "checks": {
+        "position_error_m": F(
+            "float",
+            "m",
+            "stop the run as failed once the tracking error exceeds this (0: max(20 m, 5 x the reference's extent))",
+            min=0.0,
+            max=1e6,
+            default=0.0,
+        ),
+        "flipped_s": F(
+            "float",
+            "s",
+            "stop the run as failed once tilted 90 deg or more this long on end (upset recovery needs longer)",
+            min=0.01,
+            max=1e5,
+            default=1.0,
+        ),
+        "stuck_s": F(
+            "float",
+            "s",
+            "stop the run as failed once saturated or on the ground this long on end, 0.5 m or more off",
+            min=0.01,
+            max=1e5,
+            default=2.0,
+        ),
+    },
     "controller": {
         "law": F("str", "", "attitude control law", choices=LAWS, default="pd"),
         "mode": F(
@@ -240,10 +283,60 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
         "lyap_k_angle": F("float[3]", "1/s^2", "eq. (14) k7..k9", min=0.0, max=1e5, default=None),
         "lyap_k_rate": F("float[3]", "1/s", "eq. (14) k10..k12", min=0.0, max=1e4, default=None),
         "lqr_K": F("float[18]", "", "eq. (15) K, 3 x 6 row by row", min=-1e5, max=1e5, default=None),
+        "nl_k_angle": F(
+            "float[3]",
+            "1/s^2",
+            "geometric, quaternion: angular acceleration per rad of error",
+            min=0.0,
+            max=1e5,
+            default=None,
+        ),
+        "nl_k_rate": F(
+            "float[3]",
+            "1/s",
+            "geometric, quaternion: angular acceleration per rad/s of rate error",
+            min=0.0,
+            max=1e4,
+            default=None,
+        ),
+        "nl_accel_max": F(
+            "float[3]",
+            "rad/s^2",
+            "geometric, quaternion: angular acceleration of the large-angle rate demand "
+            "(0: the laws as published; default: half of what the rotors give at hover thrust)",
+            min=0.0,
+            max=1e5,
+            default=None,
+        ),
+        "integral": F(
+            "bool",
+            "",
+            "integral action in the position loop, with anti-windup (the paper's loops have none)",
+            default=False,
+        ),
+        "pos_ki": F(
+            "float[3]", "1/s^3", "integral gain, NED axes (default: T_i = 4 T_d)", min=0.0, max=1e4, default=None
+        ),
+        "integral_max_m_s2": F(
+            "float", "m/s^2", "bound on each axis' integral acceleration", min=0.0, max=100.0, default=2.0
+        ),
     },
 }
 
-GAIN_FIELDS = ("pos_kp", "pos_kd", "pd_kp", "pd_kd", "lyap_k_angle", "lyap_k_rate", "lqr_K")
+GAIN_FIELDS = (
+    "pos_kp",
+    "pos_kd",
+    "pd_kp",
+    "pd_kd",
+    "lyap_k_angle",
+    "lyap_k_rate",
+    "lqr_K",
+    "nl_k_angle",
+    "nl_k_rate",
+    "nl_accel_max",
+    "pos_ki",
+    "integral_max_m_s2",
+)
 
 
 @dataclass(frozen=True)
@@ -298,6 +391,7 @@ class Scenario:
             fan_angle_deg=c["fan_angle_deg"],
             lateral_accel_max_m_s2=c["lateral_accel_max_m_s2"],
             attitude_deg=c["attitude_deg"],
+            integral=c["integral"],
             **{**self.gain_overrides(), **gain_overrides},
         )
 
@@ -311,6 +405,8 @@ class Scenario:
                 tuple(r["center_m"]), r["radius_m"], r["period_s"], r["climb_rate_m_s"], r["start_s"], r["ramp_s"], yaw0
             )
         pts = tuple((w[0], w[1], w[2], w[3], math.radians(w[4])) for w in r["waypoints"])
+        if r["kind"] == "min-snap":
+            return MinSnap((*ini["position_m"], yaw0), pts, r["time_allocation"])
         return Waypoints((*ini["position_m"], yaw0), pts, r["interpolation"])
 
     def replace(self, **updates) -> Scenario:
@@ -380,14 +476,21 @@ def _from_dict(data: dict, file: str) -> Scenario:
             f">= {1 / v['rates']['physics_hz']:g} [s]",
         )
     ref = v["reference"]
-    if ref["kind"] == "waypoints" and not ref["waypoints"]:
+    if ref["kind"] in ("waypoints", "min-snap") and not ref["waypoints"]:
         raise InputFileError(
             file,
             "reference.waypoints",
-            'at least one waypoint is needed for kind = "waypoints"',
+            f'at least one waypoint is needed for kind = "{ref["kind"]}"',
             "[[t_s, x_m, y_m, z_m, yaw_deg], ...]",
         )
     times = [w[0] for w in ref["waypoints"]]
+    if ref["kind"] == "min-snap" and any(b <= a for a, b in zip([0.0, *times[:-1]], times, strict=True)):
+        raise InputFileError(
+            file,
+            "reference.waypoints",
+            f"min-snap: times {times} must increase strictly from t = 0 (every segment needs a duration)",
+            "0 < t_1 < t_2 < ... [s]",
+        )
     if any(t < 0 for t in times) or times != sorted(times):
         raise InputFileError(file, "reference.waypoints", f"times {times} must be >= 0 and non-decreasing")
     for i, w in enumerate(ref["waypoints"]):

@@ -48,7 +48,9 @@ def _steps(scenario: Scenario) -> dict[str, int]:
 def initial_state(vehicle: Vehicle, scenario: Scenario) -> np.ndarray:
     """The 21-element simulator state at t = 0."""
     ini = scenario["initial"]
-    body = model.body_state(ini["position_m"], ini["velocity_m_s"], np.radians(ini["euler_deg"]))
+    body = model.body_state(
+        ini["position_m"], ini["velocity_m_s"], np.radians(ini["euler_deg"]), np.radians(ini["rates_deg_s"])
+    )
     rotors = model.hover_rotor_speeds(vehicle) if ini["rotors"] == "hover" else np.zeros(5)
     fan = math.radians(scenario["controller"]["fan_angle_deg"])
     return np.concatenate([body, rotors, [fan] * 3])
@@ -107,6 +109,9 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     cfg.controller_user = ffi.NULL
     cfg.reference = ffi.from_buffer("double[]", ref_rows)
     cfg.n_reference = n_ref
+    cfg.flipped_limit_s = scenario["checks"]["flipped_s"]
+    cfg.stuck_limit_s = scenario["checks"]["stuck_s"]
+    cfg.position_limit_m = scenario["checks"]["position_error_m"]
     return cfg, (dist, ref_rows, wind)
 
 
@@ -271,13 +276,18 @@ METRIC_NAMES = (
 #: The failure checks by their C codes (core/sim/oc_block.h OC_FAIL_*): name, what the value is.
 FAILURES = {
     1: ("non_finite", "z (m)", "the state became non-finite or |z| >= 1e6 m"),
-    2: ("position_error", "tracking error (m)", "tracking error beyond max(20 m, 5 x the reference's extent)"),
-    3: ("attitude", "tilt (deg)", "tilted 90 deg or more for 1 s: no law here recovers"),
+    2: (
+        "position_error",
+        "tracking error (m)",
+        "tracking error beyond checks.position_error_m (default max(20 m, 5 x the reference's extent))",
+    ),
+    3: ("attitude", "tilt (deg)", "tilted 90 deg or more for checks.flipped_s on end (default 1 s)"),
     4: ("ground_strike", "downward speed (m/s)", "hit the ground faster than 2 m/s"),
     5: (
         "stuck_saturated",
         "tracking error (m)",
-        "saturated (thrust or attitude) or resting on the ground 2 s on end, 0.5 m or more from the reference",
+        "saturated (thrust or attitude) or resting on the ground checks.stuck_s on end (default 2 s), 0.5 m or "
+        "more from the reference",
     ),
     6: ("controller", "its return value", "the external controller raised an error or asked to stop"),
 }
