@@ -15,12 +15,15 @@
    the executed instructions between its markers (QEMU counts instructions, not cycles), checked on a loop
    of known length.
 4. Does all of this for the paper's fixed fans (M1) and for the tilting fans (M2: the servos' pulses compared
-   too), and prints a table, or with --json one object:
+   too) with the paper's PD law, and for M1 with the quaternion-error law (no Euler angles), and prints a table,
+   or with --json one object:
    {"atmega2560": {"cycles_min", "cycles_max", "flash_bytes", "ram_bytes", ...},
     "cortex_m4f": {"instructions_min", "instructions_max", "flash_bytes", "ram_bytes", ...},
-    "atmega2560_m2": {...}, "cortex_m4f_m2": {...}, "host_build", "host_build_m2", "bound", "bound_m2"}.
+    "atmega2560_m2": {...}, "cortex_m4f_m2": {...}, "atmega2560_quaternion": {...}, "cortex_m4f_quaternion": {...},
+    "host_build", "host_build_m2", "host_build_quaternion", "bound", "bound_m2", "bound_quaternion"}.
    Exits 1 if the chain check fails, the AVR's or the host build's commands differ from the simulator's, or
-   M1's slowest unsaturated step no longer fits the generated attitude-loop period (M2's is reported).
+   M1's slowest unsaturated PD step no longer fits the generated attitude-loop period (M2's and the quaternion
+   law's are reported).
 """
 
 from __future__ import annotations
@@ -41,14 +44,17 @@ F_CPU_HZ = 16_000_000
 AVR_CALIBRATION_CYCLES = 4001  # 1000-pass SBIW/BRNE loop with its two LDI (firmware/bench/avr/target.h)
 M4F_CALIBRATION_INSTRUCTIONS = 2001  # MOV + 1000 x (SUBS, BNE) (firmware/bench/m4f/target.h)
 PWM_TOLERANCE_US = 1
+#: What is recorded, built and replayed: (mode, law, suffix of its JSON keys). The paper's PD law in M1 and M2,
+#: and the quaternion law (no Euler angles: no atan2 or asin on the AVR) in M1.
+CONFIGURATIONS = (("m1", "pd", ""), ("m2", "pd", "_m2"), ("m1", "quaternion", "_quaternion"))
 
 
-def record(ticks: int, gen: Path, mode: str) -> dict:
+def record(ticks: int, gen: Path, mode: str, law: str = "pd") -> dict:
     from omnicopter import load_scenario, simulate
     from omnicopter.export import flight_params_header, recorded_flight_header
 
     sc = load_scenario("point-to-point").replace(sensors={"attitude": "imu"}, actuators={"model": "esc"})
-    res = simulate("stevens2012", sc, "pd", seed=1, record_ticks=ticks, mode=mode)
+    res = simulate("stevens2012", sc, law, seed=1, record_ticks=ticks, mode=mode)
     gen.mkdir(parents=True, exist_ok=True)
     cmd = "python benchmarks/firmware_cycles.py"
     (gen / "oc_params_generated.h").write_text(flight_params_header(res.controller, cmd))
@@ -137,10 +143,10 @@ def run_m4f(build: Path) -> dict:
     return {"raw_steps": counts, "raw_calibration": calib}
 
 
-def measure(build_dir: Path, ticks: int, mode: str) -> tuple[dict, list[str]]:
-    """Record, build and replay one mode's flight code; its result objects and failed checks."""
+def measure(build_dir: Path, ticks: int, mode: str, law: str = "pd") -> tuple[dict, list[str]]:
+    """Record, build and replay one mode's and law's flight code; its result objects and failed checks."""
     gen = build_dir / "gen"
-    rec = record(ticks, gen, mode)
+    rec = record(ticks, gen, mode, law)
     build(build_dir, gen)
 
     avr = run_avr(build_dir)
@@ -197,8 +203,9 @@ def measure(build_dir: Path, ticks: int, mode: str) -> tuple[dict, list[str]]:
         failures.append(f"host build of core/fc differs from the simulator's by {host_diff} us")
     fits = bool(unsat.size == 0 or unsat.max() <= period_cycles)
     result["bound"]["unsaturated_fit"] = fits
-    # M1's bound is enforced (CI fails); M2's is measured and reported (docs/firmware.md: not met yet)
-    if mode == "m1" and not fits:
+    # M1's bound with the paper's PD law is enforced (CI fails); M2's and the quaternion law's are measured and
+    # reported (docs/firmware.md: the issue of the firmware that never misses a tick)
+    if mode == "m1" and law == "pd" and not fits:
         failures.append(
             f"slowest unsaturated AVR step {unsat.max()} cycles exceeds the {rec['attitude_hz']:g} Hz period "
             f"({period_cycles:.0f})"
@@ -217,16 +224,17 @@ def main() -> int:
             print(f"firmware_cycles: {tool} not found; install the toolchains (README, 'Firmware')", file=sys.stderr)
             return 2
     result, failures = {}, []
-    for mode, suffix in (("m1", ""), ("m2", "_m2")):
-        part, fails = measure(Path(args.build + ("" if mode == "m1" else "-m2")), args.ticks, mode)
+    for mode, law, suffix in CONFIGURATIONS:
+        part, fails = measure(Path(args.build + suffix.replace("_", "-")), args.ticks, mode, law)
         result.update({f"{k}{suffix}": v for k, v in part.items()})
-        failures += [f"{mode}: {f}" for f in fails]
+        failures += [f"{mode} {law}: {f}" for f in fails]
     result["failures"] = failures
     if args.json:
         print(json.dumps(result))
     else:
         print(f"{'target':<15}{'min':>10}{'median':>10}{'max':>10}{'flash B':>10}{'RAM B':>8}  notes")
-        for suffix, label in (("", "M1"), ("_m2", "M2")):
+        for _, law, suffix in CONFIGURATIONS:
+            label = {"": "M1", "_m2": "M2"}.get(suffix, "M1 " + law[:4])
             a, m = result["atmega2560" + suffix], result["cortex_m4f" + suffix]
             host = result["host_build" + suffix]
             print(
@@ -244,11 +252,13 @@ def main() -> int:
                 f"AVR vs simulator commands (ESCs and servos): max {a['pwm_max_difference_us']} us over "
                 f"{a['ticks']} ticks; host build vs simulator: max {host['pwm_max_difference_us']} us"
             )
-        if not result["bound_m2"]["unsaturated_fit"]:
-            print(
-                f"NOTE: M2's slowest unsaturated AVR step ({result['atmega2560_m2']['cycles_max_unsaturated']} "
-                f"cycles) exceeds the {result['bound_m2']['period_cycles']:.0f}-cycle period (reported, not enforced)"
-            )
+        for suffix, label in (("_m2", "M2"), ("_quaternion", "the quaternion law")):
+            if not result["bound" + suffix]["unsaturated_fit"]:
+                print(
+                    f"NOTE: {label}'s slowest unsaturated AVR step "
+                    f"({result['atmega2560' + suffix]['cycles_max_unsaturated']} cycles) exceeds the "
+                    f"{result['bound' + suffix]['period_cycles']:.0f}-cycle period (reported, not enforced)"
+                )
         for f in failures:
             print("FAIL:", f)
     return 1 if failures else 0

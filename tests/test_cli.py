@@ -170,11 +170,15 @@ def test_bad_arguments_exit_2_with_one_line(tmp_path, args, fragment):
 
 def test_reproduce_writes_report_and_figures(tmp_path):
     out = tmp_path / "rep"
-    res = run_cli("reproduce", "--out", str(out))
+    # the region-of-attraction study at 500 upsets per law (the default 10,000 takes most of a minute)
+    res = run_cli("reproduce", "--out", str(out), "--roa-runs", "500")
     assert res.returncode == 0, res.stderr
     for name in (
         "report.md",
         "metrics.json",
+        "nl_region_of_attraction.png",
+        "nl_upset_position.png",
+        "nl_min_snap_position.png",
         "fig3_point_to_point.png",
         "fig4_position.png",
         "fig4_attitude.png",
@@ -187,6 +191,9 @@ def test_reproduce_writes_report_and_figures(tmp_path):
     assert "![Fig. 3](fig3_point_to_point.png)" in report
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["kc"]["match_4_decimals"] is True
+    assert "### Region of attraction" in report and "500 initial attitudes per law" in report
+    rows = {r["law"]: r for r in metrics["nonlinear"]["attraction"]["table"]}
+    assert rows["quaternion"]["recovered"] > rows["pd"]["recovered"]
 
 
 def test_scenarios_show_full_lists_every_field_and_runs_the_same(capsys, tmp_path):

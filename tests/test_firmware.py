@@ -107,3 +107,15 @@ def test_m2_flight_code_on_the_chips_commands_what_the_simulator_commanded(firmw
     assert result["host_build_m2"]["ticks"] == 250 and result["host_build_m2"]["pwm_max_difference_us"] == 0
     assert 0 < a["cycles_min"] <= a["cycles_median"] <= a["cycles_max"]
     assert a["flash_bytes"] < 256 * 1024 and a["ram_bytes"] < 8 * 1024
+
+
+def test_quaternion_law_on_the_chips_commands_what_the_simulator_commanded(firmware):
+    """The quaternion-error law (no Euler angles in the flight step) builds for both chips and replays its
+    recorded flight with the simulator's commands, reported with the same keys as the paper's PD law."""
+    result = firmware[0]
+    for target in ("atmega2560", "cortex_m4f", "host_build", "bound"):
+        assert set(result[target + "_quaternion"]) == set(result[target]), target
+    a = result["atmega2560_quaternion"]
+    assert a["ticks"] == 250 and a["pwm_max_difference_us"] <= 1
+    assert result["host_build_quaternion"]["pwm_max_difference_us"] == 0
+    assert 0 < a["cycles_min"] <= a["cycles_median"] <= a["cycles_max"]

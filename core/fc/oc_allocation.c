@@ -302,8 +302,10 @@ static oc_real preferred_s(const oc_alloc_cache *c, const oc_real w[5])
     return s;
 }
 
-/* Bisection steps of the attitude share: the share found is within 2^-10 below the largest that fits. */
-#define OC_ALLOC_SHARE_STEPS 10
+/* Bisection steps of the attitude share: the share found is within 2^-8 below the largest that fits (each step
+ * is one thrust_range, about 6,000 cycles on the ATmega2560: eight keep a saturated tick's extra cost near
+ * 50,000 cycles). */
+#define OC_ALLOC_SHARE_STEPS 8
 
 /*
  * The largest share lam in [0, 1] of the attitude demand a for which some thrust fits, within 2^-10 below it,

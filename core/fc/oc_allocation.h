@@ -16,7 +16,7 @@
  * (Fourier-Motzkin elimination of s over the ten limit constraints; rotors with parallel limits in the
  * (U1, s) plane are grouped at init, so a call takes one bound per pair of groups, multiplications only); when no U1
  * fits either, the attitude controls U2..U4 are scaled down together, keeping their direction, by the largest factor
- * that some thrust lets through (ten bisection steps on the same elimination: bounded, multiplications only), and U1
+ * that some thrust lets through (eight bisection steps on the same elimination: bounded, multiplications only), and U1
  * goes to the thrust nearest its demand for that share; as a last resort the speeds are clipped. Each case sets a
  * flag.
  */

@@ -110,9 +110,13 @@ void oc_est_rotation(const oc_est_state *s, oc_real R[3][3])
 
 void oc_est_attitude(oc_est_state *s, oc_real q[4], oc_real R[3][3], oc_real *tilt_cos)
 {
+    /* R's third column: the body z axis (thrust) in NED */
+    const oc_real w = s->q[0], x = s->q[1], y = s->q[2], z = s->q[3];
     int k;
     for (k = 0; k < 4; ++k) q[k] = s->q[k];
-    oc_nl_rotation_from_quat(s->q, R);
+    R[0][2] = OC_R(2.0) * (x * z + w * y);
+    R[1][2] = OC_R(2.0) * (y * z - w * x);
+    R[2][2] = OC_R(1.0) - OC_R(2.0) * (x * x + y * y);
     *tilt_cos = R[2][2];
     s->yaw_rad = yaw_of(s->q); /* the next update's heading error */
 }

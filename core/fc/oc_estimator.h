@@ -38,8 +38,9 @@ void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B
 void oc_est_euler(oc_est_state *s, oc_real euler_rad[3], oc_real *tilt_cos);
 /* R (body -> NED) of the estimate, from the quaternion (no trigonometry). */
 void oc_est_rotation(const oc_est_state *s, oc_real R[3][3]);
-/* The quaternion, its rotation and cos(roll) cos(pitch) = R33, for the laws on the rotation: no Euler angles
- * (the yaw the heading correction needs is still kept, one atan2). */
+/* The quaternion, the third column of its rotation (the body z axis in NED) and cos(roll) cos(pitch) = R33, for
+ * the laws on the rotation: no Euler angles (the yaw the heading correction needs is still kept, one atan2); the
+ * whole rotation, where needed, from oc_est_rotation. */
 void oc_est_attitude(oc_est_state *s, oc_real q[4], oc_real R[3][3], oc_real *tilt_cos);
 void oc_est_rates(const oc_est_state *s, const oc_real gyro_B[3], oc_real omega_B[3]);
 

@@ -10,8 +10,23 @@ oc_real oc_fc_wrap_pi(oc_real a)
 
 int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c)
 {
+    int i;
     if (oc_alloc_init(&p->alloc, &c->alloc) != 0) return -1;
     c->tan_tilt_max = OC_TAN(p->tilt_max_rad);
+    for (i = 0; i < 3; ++i) {
+        const oc_real inv_b = OC_R(1.0) / p->b[i], a = p->nl_accel_max[i];
+        c->nl_angle_u[i] = p->nl_k_angle[i] * inv_b;
+        c->nl_rate_u[i] = p->nl_k_rate[i] * inv_b;
+        c->nl_coupling_u[i] = p->inertia_coupling[i] * inv_b;
+        c->nl_shape_2a[i] = OC_R(2.0) * a;
+        c->nl_shape_lin[i] = OC_R(0.0);
+        if (a > OC_R(0.0) && p->nl_k_angle[i] > OC_R(0.0) && p->nl_k_rate[i] > OC_R(0.0)) {
+            const oc_real k = p->nl_k_angle[i] / p->nl_k_rate[i];
+            c->nl_shape_lin[i] = a / (k * k);
+        } else {
+            c->nl_shape_2a[i] = OC_R(0.0); /* no shaping */
+        }
+    }
     if (p->mode == OC_MODE_M2) {
         const int tilt = oc_tilt_init(&p->tilt, &p->alloc, &c->tilt);
         if (tilt != 0) return tilt == -3 ? -3 : -2;
@@ -112,9 +127,17 @@ static void integrate_position(const oc_fc_params *p, const oc_fc_reference *ref
  */
 static void m2_position(const oc_fc_params *p, oc_real a1, oc_real a2, oc_real cy, oc_real sy, oc_fc_state *s)
 {
-    const oc_real inv_g = OC_R(1.0) / p->gravity_m_s2, cap = p->lateral_accel_max_m_s2;
-    const oc_real h2 = a1 * a1 + a2 * a2;
-    oc_real f1 = a1, f2 = a2, t1, t2;
+    const oc_real g = p->gravity_m_s2, inv_g = OC_R(1.0) / g, cap = p->lateral_accel_max_m_s2;
+    /* the commanded attitude's own thrust tilt accelerates the vehicle sideways (the small-angle model of the
+     * M1 inverse below): the fans hold it back as part of their share */
+    const oc_real phc = p->attitude_cmd_rad[0], thc = p->attitude_cmd_rad[1];
+    const oc_real c1 = -g * (cy * thc + sy * phc), c2 = -g * (sy * thc - cy * phc);
+    oc_real h2, f1, f2, t1, t2;
+    a1 -= c1;
+    a2 -= c2;
+    h2 = a1 * a1 + a2 * a2;
+    f1 = a1;
+    f2 = a2;
     if (h2 > cap * cap) {
         const oc_real k = cap / OC_SQRT(h2);
         f1 *= k;
@@ -228,15 +251,16 @@ void oc_fc_attitude_law(const oc_fc_params *p, const oc_real euler_des[3], const
     }
 }
 
-void oc_fc_rotation_law(const oc_fc_params *p, const oc_fc_state *s, const oc_fc_measurement *m, oc_real U234[3])
+void oc_fc_rotation_law(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_state *s, const oc_fc_measurement *m,
+                        oc_real U234[3])
 {
     const oc_real *w = m->omega_B;
-    oc_real e[3], ew[3], coupling[3];
+    oc_real e[3], ew[3], ww[3];
     int i;
     if (p->law == OC_LAW_GEOMETRIC) {
         /* e_W = W - E^T W_d with E = R_d^T R: the desired rates carried into the body axes */
         oc_real E[3][3];
-        oc_nl_so3_error(s->R_des, m->rot, e, E);
+        oc_nl_so3_error((const oc_real(*)[3])s->R_des, (const oc_real(*)[3])m->rot, e, E);
         for (i = 0; i < 3; ++i)
             ew[i] = w[i] - (E[0][i] * s->omega_des_B[0] + E[1][i] * s->omega_des_B[1] + E[2][i] * s->omega_des_B[2]);
     } else {
@@ -250,21 +274,22 @@ void oc_fc_rotation_law(const oc_fc_params *p, const oc_fc_state *s, const oc_fc
          * (k = k_angle / k_rate), linear -k e within |e| <= a / k^2 where it is exactly the law above (the
          * square-root controller of ArduPilot's attitude loop); without it a vehicle of little torque (the
          * fans: about 2 rad/s^2 here) spins through the target from a large upset. */
-        const oc_real a = p->nl_accel_max[i];
-        if (a > OC_R(0.0)) {
-            const oc_real k = p->nl_k_angle[i] / p->nl_k_rate[i], ae = OC_FABS(e[i]), lin = a / (k * k);
-            if (ae > lin) {
-                const oc_real wd = OC_SQRT(OC_R(2.0) * a * (ae - OC_R(0.5) * lin));
-                /* k_rate (e_W - w_d) replaces k_angle e + k_rate e_W */
-                ew[i] -= e[i] < OC_R(0.0) ? wd : -wd;
-                e[i] = OC_R(0.0);
-            }
+        const oc_real lin = c->nl_shape_lin[i], ae = OC_FABS(e[i]);
+        if (c->nl_shape_2a[i] > OC_R(0.0) && ae > lin) {
+            const oc_real wd = OC_SQRT(c->nl_shape_2a[i] * (ae - OC_R(0.5) * lin));
+            /* k_rate (e_W - w_d) replaces k_angle e + k_rate e_W */
+            ew[i] -= e[i] < OC_R(0.0) ? wd : -wd;
+            e[i] = OC_R(0.0);
         }
     }
-    coupling[0] = p->inertia_coupling[0] * w[1] * w[2];
-    coupling[1] = p->inertia_coupling[1] * w[0] * w[2];
-    coupling[2] = p->inertia_coupling[2] * w[0] * w[1];
-    for (i = 0; i < 3; ++i) U234[i] = (-p->nl_k_angle[i] * e[i] - p->nl_k_rate[i] * ew[i] + coupling[i]) / p->b[i];
+    ww[0] = w[1] * w[2];
+    ww[1] = w[0] * w[2];
+    ww[2] = w[0] * w[1];
+    /* U = (-k_angle e - k_rate e_W + J^-1 (W x J W)) / b, the divisions folded into the cache */
+    for (i = 0; i < 3; ++i) U234[i] = -c->nl_angle_u[i] * e[i] - c->nl_rate_u[i] * ew[i] + c->nl_coupling_u[i] * ww[i];
+    /* Tilt before heading: the yaw torque comes from the central rotors' speed difference, whose thrust pushes an
+     * upset vehicle further down; it fades with the tilt, cos(tilt) = R33, to nothing at and beyond 90 deg. */
+    U234[2] *= oc_clamp_r(m->rot[2][2], OC_R(0.0), OC_R(1.0));
 }
 
 /* U1 of the laws on the rotation (M1 and M2): the force demand's part along the body's thrust axis. */
@@ -295,7 +320,7 @@ void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc
     oc_alloc_result r;
     int i;
     if (OC_LAW_ON_ROTATION(p->law)) {
-        oc_fc_rotation_law(p, s, m, s->U + 1);
+        oc_fc_rotation_law(p, c, s, m, s->U + 1);
         if (p->mode == OC_MODE_M1) s->U[0] = thrust_on_body_axis(m, s);
     } else {
         oc_fc_attitude_law(p, s->euler_des_rad, m->euler_rad, m->omega_B, s->U + 1);

@@ -84,6 +84,10 @@ typedef struct {
     oc_alloc_cache alloc;
     oc_tilt_cache tilt;
     oc_real tan_tilt_max; /* laws on the rotation: the thrust direction's limit, tan(tilt_max) */
+    /* laws on the rotation, per axis, folded at init so that a tick multiplies only (divisions are dear on
+     * the AVR): k_angle/b, k_rate/b, coupling/b; the rate shaping's k = k_angle/k_rate, a/k^2 and 2a */
+    oc_real nl_angle_u[3], nl_rate_u[3], nl_coupling_u[3];
+    oc_real nl_shape_lin[3], nl_shape_2a[3];
 } oc_fc_cache;
 
 /* Measured (or estimated) state handed to the controller. */
@@ -93,7 +97,8 @@ typedef struct {
     oc_real euler_rad[3]; /* roll, pitch, yaw (ZYX) */
     oc_real omega_B[3];   /* body rates p, q, r */
     oc_real tilt_cos;     /* cos(roll) cos(pitch): R33, from the estimator's quaternion or the sensor */
-    oc_real rot[3][3];    /* R (body -> NED) of the same attitude (filled in M2 and for laws on the rotation) */
+    oc_real rot[3][3];    /* R (body -> NED) of the same attitude (filled in M2 and for the geometric law; the
+                             quaternion law in M1 needs its third column only, which is all its flight step fills) */
     oc_real q[4];         /* its quaternion, w first (filled for laws on the rotation) */
 } oc_fc_measurement;
 
@@ -143,7 +148,8 @@ void oc_fc_position_update(const oc_fc_params *p, const oc_fc_cache *c, const oc
 void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m, oc_fc_state *s);
 /* The laws on the rotation alone: U2..U4 from the desired rotation (geometric) or quaternion (quaternion law),
  * the feed-forward rates, and the measurement's rot, q and body rates; for tests. */
-void oc_fc_rotation_law(const oc_fc_params *p, const oc_fc_state *s, const oc_fc_measurement *m, oc_real U234[3]);
+void oc_fc_rotation_law(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_state *s, const oc_fc_measurement *m,
+                        oc_real U234[3]);
 /* The attitude law alone (U2..U4 from attitude error and rates), for tests and parity checks. */
 void oc_fc_attitude_law(const oc_fc_params *p, const oc_real euler_des[3], const oc_real euler[3],
                         const oc_real omega_B[3], oc_real U234[3]);

@@ -29,6 +29,7 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
     if (OC_LAW_ON_ROTATION(p->fc.law)) {
         /* the laws on the rotation need no Euler angles: the quaternion and its matrix (no trigonometry) */
         oc_est_attitude(&s->est, s->meas.q, s->meas.rot, &s->meas.tilt_cos);
+        if (p->fc.law == OC_LAW_GEOMETRIC || p->fc.mode == OC_MODE_M2) oc_est_rotation(&s->est, s->meas.rot);
     } else {
         oc_est_euler(&s->est, s->meas.euler_rad, &s->meas.tilt_cos);
         if (p->fc.mode == OC_MODE_M2) oc_est_rotation(&s->est, s->meas.rot);

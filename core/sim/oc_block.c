@@ -323,8 +323,9 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, co
     st->fc = st->flight.fc;
     if (st->rotation_law) {
         /* the flight step kept no Euler angles: the estimate's, for the log */
-        double e[3];
-        euler_of_rotation((const oc_real(*)[3])st->flight.meas.rot, e);
+        double e[3], q[4];
+        for (k = 0; k < 4; ++k) q[k] = (double)st->flight.meas.q[k];
+        oc_euler_from_quat(q, e);
         for (k = 0; k < 3; ++k) st->flight.meas.euler_rad[k] = (oc_real)e[k];
     }
     for (k = 0; k < 3; ++k) {

@@ -135,9 +135,39 @@ static void test_tilt_angle_approximation(void)
     OC_CHECK_NEAR(oc_tilt_angle(0.0f, 0.0f), 0.0, 0.0);
 }
 
+/* The rotation errors of a turn of angle th about x from the identity: e_R = sin(th) x, e_q = 2 sin(th/2) x;
+ * Shepperd's quaternion of that turn, and back. */
+static void test_rotation_errors(void)
+{
+    const double th = 2.5; /* beyond 90 deg: the geometric error's magnitude is no longer the angle's */
+    const oc_real I[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const oc_real qd[4] = {1, 0, 0, 0};
+    const oc_real q[4] = {(oc_real)cos(th / 2), (oc_real)sin(th / 2), 0, 0};
+    oc_real R[3][3], e[3], E[3][3], q2[4];
+    oc_nl_rotation_from_quat(q, R);
+    oc_nl_so3_error(I, (const oc_real(*)[3])R, e, E);
+    OC_CHECK_NEAR(e[0], sin(th), 1e-6);
+    OC_CHECK_NEAR(e[1], 0.0, 1e-6);
+    OC_CHECK_NEAR(e[2], 0.0, 1e-6);
+    oc_nl_quat_error(qd, q, e);
+    OC_CHECK_NEAR(e[0], 2.0 * sin(th / 2), 1e-6);
+    oc_nl_quat_from_rotation((const oc_real(*)[3])R, q2);
+    OC_CHECK_NEAR(q2[0], q[0], 1e-6);
+    OC_CHECK_NEAR(q2[1], q[1], 1e-6);
+    /* a thrust axis straight down with heading 0 gives the identity */
+    {
+        const oc_real b3[3] = {0, 0, 1};
+        OC_CHECK(oc_nl_rotation_from_axis(b3, 1.0f, 0.0f, R) == 0);
+        OC_CHECK_NEAR(R[0][0], 1.0, 1e-7);
+        OC_CHECK_NEAR(R[1][1], 1.0, 1e-7);
+        OC_CHECK_NEAR(R[2][2], 1.0, 1e-7);
+    }
+}
+
 int main(void)
 {
     test_tilt_angle_approximation();
+    test_rotation_errors();
     oc_flight_params p;
     oc_flight_cache c;
     make_params(&p);

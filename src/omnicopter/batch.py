@@ -307,6 +307,7 @@ def simulate_batch(
     workers: int | None = None,
     chunk_runs: int | None = None,
     client=None,
+    initial_states=None,
 ) -> BatchResult:
     """Fly ``n`` runs of ``scenario``.
 
@@ -334,6 +335,10 @@ def simulate_batch(
         (``address``: an existing scheduler; else a local cluster of ``workers`` processes), gathered in order:
         the same results, bit for bit, as ``"local"`` whatever the workers or chunks (docs/montecarlo.md); or on
         ``client``, an open ``distributed.Client``. Needs the ``dask`` extra.
+    initial_states : array (n, 21), optional
+        Each run's own initial simulator state (position, velocity, quaternion w-first, body rates, rotor
+        speeds, fan angles: :func:`omnicopter.simulate.initial_state`'s layout); by default the scenario's for
+        all. The reference and failure checks stay the scenario's.
     """
     v = load_vehicle(vehicle)
     sc = load_scenario(scenario)
@@ -372,6 +377,14 @@ def simulate_batch(
         perturb = Perturbation(dict(perturb))
     rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([int(seed), 1])))
     drawn = (perturb or Perturbation()).draw(n, rng)
+    if initial_states is not None:
+        x0s = np.ascontiguousarray(initial_states, dtype=np.float64)
+        if x0s.shape != (n, lib.OC_NX_PLANT) or not np.all(np.isfinite(x0s)):
+            raise ValueError(f"initial_states must be finite, of shape ({n}, {lib.OC_NX_PLANT}), got {x0s.shape}")
+        q = x0s[:, 6:10]
+        if np.any(np.abs(np.linalg.norm(q, axis=1) - 1.0) > 1e-9):
+            raise ValueError("initial_states: columns 6..9 must be unit quaternions (w, x, y, z)")
+        drawn["initial_states"] = x0s
     options: dict[str, Any] = {
         "controller": controller,
         "log_every": log_every,
@@ -429,7 +442,8 @@ def fly(
     check_vehicle(v, sc)
     fc = sc.flight_controller(v, controller, mode=mode)
     cfg, keep = run_config(sc, 0, noise, disturbance)
-    x0 = initial_state(v, sc)
+    x0s = drawn.get("initial_states")
+    x0 = initial_state(v, sc) if x0s is None else np.ascontiguousarray(x0s)
 
     b = ffi.new("oc_batch *")
     b.n = n
@@ -454,7 +468,7 @@ def fly(
     b.wind_scale = ffi.from_buffer("double[]", wind_scale)
     b.turbulence_scale = ffi.from_buffer("double[]", turbulence_scale)
     b.reference, b.reference_stride = cfg.reference, 0
-    b.x0, b.x0_stride = ffi.from_buffer("double[]", x0), 0
+    b.x0, b.x0_stride = ffi.from_buffer("double[]", x0), (0 if x0s is None else lib.OC_NX_PLANT)
     stop = ffi.new("int *")
     b.stop = stop
 

@@ -341,12 +341,16 @@ def _cmd_reproduce(args) -> int:
     from . import reproduce
     from .results import output_directory
 
+    if args.roa_runs < 1:
+        raise ValueError(f"--roa-runs must be a positive integer, got {args.roa_runs}")
     out = Path(args.out)
     with output_directory(out) as d:  # written whole, or the folder left as it was
-        metrics = reproduce.run(d, vehicle=args.vehicle, seed=args.seed, log=lambda *_: None)
+        metrics = reproduce.run(d, vehicle=args.vehicle, seed=args.seed, log=lambda *_: None, roa_runs=args.roa_runs)
     print(f"K_c matches the paper to 4 decimals: {metrics['kc']['match_4_decimals']}")
     for law, m in metrics["point_to_point"].items():
         print(f"point-to-point {law:>8}: final error {m['final_error_m']:.3f} m, settling {m['settling_time_s']:.2f} s")
+    for row in metrics["nonlinear"]["attraction"]["table"]:
+        print(f"recovered from random upsets {row['law']:>10}: {100 * row['recovered']:.1f} % of {row['n']}")
     print(f"wrote {out / 'report.md'} and figures in {metrics['wall_time_s']:.1f} s")
     return 0
 
@@ -549,11 +553,18 @@ def build_parser() -> argparse.ArgumentParser:
         "reproduce",
         help="reproduce the paper's simulations and write report.md",
         description="Run the paper's simulations (K_c table, Fig. 3 with the three controllers, "
-        "Figs. 4-6) and write the figures and report.md.",
+        "Figs. 4-6), then what lies beyond them (M2, wind, the nonlinear laws' region of attraction and "
+        "aggressive trajectories, integral action), and write the figures and report.md.",
     )
     s.add_argument("--out", default="results/reproduce", help="output folder (default: %(default)s)")
     s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
     s.add_argument("--seed", type=int, default=2012, help="seed of the measurement noise (default: %(default)s)")
+    s.add_argument(
+        "--roa-runs",
+        type=int,
+        default=10_000,
+        help="random upsets per law in the region-of-attraction study (default: %(default)s)",
+    )
     s.set_defaults(func=_cmd_reproduce)
     return p
 

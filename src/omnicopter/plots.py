@@ -231,6 +231,34 @@ def histograms(
     return fig
 
 
+def attraction(result, title: str = "Region of attraction") -> Figure:
+    """Recovery from random upsets (:func:`omnicopter.attraction.region_of_attraction`): the fraction recovered
+    per band of initial tilt, each law a line (left), and the recovery times of the recovered runs (right)."""
+    from .laws import TITLES
+
+    fig, (ax, ax2) = _subplots(1, 2, figsize=(11, 4), sharex=False)
+    edges = np.arange(0.0, 181.0, 15.0)
+    mid = 0.5 * (edges[:-1] + edges[1:])
+    for i, (law, r) in enumerate(result.laws.items()):
+        band = np.clip(np.digitize(r.tilt_deg, edges) - 1, 0, len(mid) - 1)
+        frac = [np.mean(r.recovered[band == k]) if np.any(band == k) else np.nan for k in range(len(mid))]
+        ax.plot(mid, frac, _STYLES[i % 4], marker="o", ms=3, label=f"{TITLES[law]} ({100 * r.fraction:.0f} %)")
+        t = r.recovery_time_s[r.recovered & np.isfinite(r.recovery_time_s)]
+        if t.size:
+            ax2.hist(t, bins=30, range=(0.0, result.duration_s), histtype="step", lw=1.3, label=TITLES[law])
+    ax.set_xlabel("initial tilt [deg]")
+    ax.set_ylabel("fraction recovered")
+    ax.set_ylim(-0.02, 1.02)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax2.set_xlabel("recovery time (within 1 cm for good) [s]")
+    ax2.set_ylabel("runs")
+    ax2.grid(alpha=0.3)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
 def standard_set(result: SimResult) -> dict[str, Figure]:
     """The figures of one run by file stem: position, attitude, controls, 3D path, and in M2 the actuators (fan
     angles, rotor speeds, the lateral share)."""

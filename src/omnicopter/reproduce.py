@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import design, m2_comparison, plots, wind_comparison
+from . import design, m2_comparison, nonlinear_comparison, plots, wind_comparison
 from .laws import PAPER_LAWS, TITLES
 from .params import load_vehicle
 from .results import atomic_write, json_safe, versions
@@ -30,10 +30,13 @@ def _fmt(v, nd=3):
     return f"{v:.{nd}f}"
 
 
-def run(out_dir, vehicle="stevens2012", seed: int = 2012, log=print, m2_seeds: int = 100) -> dict:
+def run(
+    out_dir, vehicle="stevens2012", seed: int = 2012, log=print, m2_seeds: int = 100, roa_runs: int = 10_000
+) -> dict:
     """Run everything, write figures, ``metrics.json`` and ``report.md`` into ``out_dir``; returns the metrics.
-    ``m2_seeds``: noisy runs per mode in each M1-M2 comparison (:mod:`omnicopter.m2_comparison`) and each wind case
-    (:mod:`omnicopter.wind_comparison`)."""
+    ``m2_seeds``: noisy runs per mode in each M1-M2 comparison (:mod:`omnicopter.m2_comparison`), each wind case
+    (:mod:`omnicopter.wind_comparison`) and per law in the nonlinear laws' comparisons
+    (:mod:`omnicopter.nonlinear_comparison`); ``roa_runs``: upsets per law in the region-of-attraction study."""
     t0 = time.perf_counter()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -86,6 +89,8 @@ def run(out_dir, vehicle="stevens2012", seed: int = 2012, log=print, m2_seeds: i
     log("M2 done")
     wind = wind_comparison.run(out, v, seed=seed, seeds=m2_seeds)
     log("wind done")
+    nonlinear = nonlinear_comparison.run(out, v, seed=seed, seeds=m2_seeds, roa_runs=roa_runs)
+    log("nonlinear laws done")
 
     metrics = {
         "kc": {
@@ -118,6 +123,7 @@ def run(out_dir, vehicle="stevens2012", seed: int = 2012, log=print, m2_seeds: i
         },
         "m2": m2,
         "wind": wind,
+        "nonlinear": nonlinear,
         "seed": seed,
         "vehicle": v.name,
         "versions": versions(),
@@ -269,6 +275,7 @@ def _report(m: dict, v) -> str:
         "",
         *m2_comparison.report_lines(m["m2"]),
         *wind_comparison.report_lines(m["wind"]),
+        *nonlinear_comparison.report_lines(m["nonlinear"]),
         "## Errata applied",
         "",
         "The printed altitude laws (8) and (12) do not stabilise the vehicle in NED: with the altitude gains used "
