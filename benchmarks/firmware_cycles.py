@@ -22,8 +22,10 @@
     "atmega2560_m2": {...}, "cortex_m4f_m2": {...}, "atmega2560_quaternion": {...}, "cortex_m4f_quaternion": {...},
     "host_build", "host_build_m2", "host_build_quaternion", "bound", "bound_m2", "bound_quaternion"}.
    Exits 1 if the chain check fails, the AVR's or the host build's commands differ from the simulator's, or
-   M1's slowest unsaturated PD step no longer fits the generated attitude-loop period (M2's and the quaternion
-   law's are reported).
+   M1's slowest unsaturated PD step of the point-to-point flight no longer fits the generated attitude-loop period
+   (M2's, the quaternion law's and the supervisor flight's are reported). The supervisor flight (400 ticks): on
+   the ground disarmed, armed, a climb, the IMU stuck, the failsafe's descent, touchdown, disarm; its keys end in
+   "_supervisor", and "flight_supervisor" counts its ticks by state.
 """
 
 from __future__ import annotations
@@ -44,21 +46,48 @@ F_CPU_HZ = 16_000_000
 AVR_CALIBRATION_CYCLES = 4001  # 1000-pass SBIW/BRNE loop with its two LDI (firmware/bench/avr/target.h)
 M4F_CALIBRATION_INSTRUCTIONS = 2001  # MOV + 1000 x (SUBS, BNE) (firmware/bench/m4f/target.h)
 PWM_TOLERANCE_US = 1
-#: What is recorded, built and replayed: (mode, law, suffix of its JSON keys). The paper's PD law in M1 and M2,
-#: and the quaternion law (no Euler angles: no atan2 or asin on the AVR) in M1.
-CONFIGURATIONS = (("m1", "pd", ""), ("m2", "pd", "_m2"), ("m1", "quaternion", "_quaternion"))
+#: What is recorded, built and replayed: (mode, law, suffix of its JSON keys, flight, ticks). The paper's PD law
+#: in M1 and M2, the quaternion law (no Euler angles: no atan2 or asin on the AVR) in M1, and the supervisor's
+#: paths (arming on the ground, the IMU failsafe, touchdown, disarm) in 400 ticks (1.6 s: the recording stays
+#: in the AVR's first 64 KiB of flash, where memcpy_P reads).
+CONFIGURATIONS = (
+    ("m1", "pd", "", "point-to-point", 250),
+    ("m2", "pd", "_m2", "point-to-point", 250),
+    ("m1", "quaternion", "_quaternion", "point-to-point", 250),
+    ("m1", "pd", "_supervisor", "supervisor", 400),
+)
 
 
-def record(ticks: int, gen: Path, mode: str, law: str = "pd") -> dict:
-    from omnicopter import load_scenario, simulate
+def flight_scenario(flight: str):
+    """The recorded flight: the paper's point-to-point step, or the supervisor's paths (``"supervisor"``): on the
+    ground disarmed, armed at 0.1 s, a climb, the IMU stuck at 0.5 s, the failsafe's descent, touchdown and the
+    disarm after it."""
+    from omnicopter import load_scenario
+
+    if flight == "supervisor":
+        return load_scenario("takeoff-land").replace(
+            sensors={"attitude": "imu"},
+            actuators={"model": "esc"},
+            initial={"armed": False, "arm_at_s": 0.1, "position_m": [0.0, 0.0, 0.0]},
+            reference={"waypoints": [[0.3, 0.0, 0.0, -0.25, 0.0]], "interpolation": "min-jerk", "disarm_at_s": -1.0},
+            faults={"imu_at_s": 0.5, "imu_kind": "stuck"},
+            checks={"stuck_s": 100.0},
+        )
+    return load_scenario("point-to-point").replace(sensors={"attitude": "imu"}, actuators={"model": "esc"})
+
+
+def record(ticks: int, gen: Path, mode: str, law: str = "pd", flight: str = "point-to-point") -> dict:
+    from omnicopter import simulate
     from omnicopter.export import flight_params_header, recorded_flight_header
 
-    sc = load_scenario("point-to-point").replace(sensors={"attitude": "imu"}, actuators={"model": "esc"})
+    sc = flight_scenario(flight)
     res = simulate("stevens2012", sc, law, seed=1, record_ticks=ticks, mode=mode)
     gen.mkdir(parents=True, exist_ok=True)
     cmd = "python benchmarks/firmware_cycles.py"
     (gen / "oc_params_generated.h").write_text(flight_params_header(res.controller, cmd))
-    (gen / "oc_recorded_flight.h").write_text(recorded_flight_header(res.flight_record, res.flight_record_count, cmd))
+    (gen / "oc_recorded_flight.h").write_text(
+        recorded_flight_header(res.flight_record, res.flight_record_count, cmd, armed=sc["initial"]["armed"])
+    )
     rec = res.flight_record
     n = res.flight_record_count
     return {
@@ -66,6 +95,7 @@ def record(ticks: int, gen: Path, mode: str, law: str = "pd") -> dict:
             [[*(rec[i].out.pwm_us[k] for k in range(5)), *(rec[i].out.servo_us[k] for k in range(3))] for i in range(n)]
         ),
         "saturated": np.array([rec[i].out.saturation != 0 for i in range(n)]),
+        "states": np.array([rec[i].out.flight_state for i in range(n)]),
         "attitude_hz": res.controller.attitude_hz,
     }
 
@@ -143,10 +173,12 @@ def run_m4f(build: Path) -> dict:
     return {"raw_steps": counts, "raw_calibration": calib}
 
 
-def measure(build_dir: Path, ticks: int, mode: str, law: str = "pd") -> tuple[dict, list[str]]:
+def measure(
+    build_dir: Path, ticks: int, mode: str, law: str = "pd", flight: str = "point-to-point"
+) -> tuple[dict, list[str]]:
     """Record, build and replay one mode's and law's flight code; its result objects and failed checks."""
     gen = build_dir / "gen"
-    rec = record(ticks, gen, mode, law)
+    rec = record(ticks, gen, mode, law, flight)
     build(build_dir, gen)
 
     avr = run_avr(build_dir)
@@ -189,6 +221,13 @@ def measure(build_dir: Path, ticks: int, mode: str, law: str = "pd") -> tuple[di
             **sizes_arm(build_dir / "m4f" / "omnicopter_m4f.elf"),
         },
         "host_build": {"ticks": int(len(host_pwm)), "pwm_max_difference_us": host_diff},
+        "flight": {
+            "scenario": flight,
+            "ticks_by_state": {
+                name: int(np.sum(rec["states"] == code))
+                for code, name in ((0, "disarmed"), (1, "armed"), (2, "failsafe"))
+            },
+        },
         "bound": {"attitude_hz": rec["attitude_hz"], "period_cycles": period_cycles},
     }
     failures = []
@@ -203,9 +242,10 @@ def measure(build_dir: Path, ticks: int, mode: str, law: str = "pd") -> tuple[di
         failures.append(f"host build of core/fc differs from the simulator's by {host_diff} us")
     fits = bool(unsat.size == 0 or unsat.max() <= period_cycles)
     result["bound"]["unsaturated_fit"] = fits
-    # M1's bound with the paper's PD law is enforced (CI fails); M2's and the quaternion law's are measured and
-    # reported (docs/firmware.md: the issue of the firmware that never misses a tick)
-    if mode == "m1" and law == "pd" and not fits:
+    # M1's bound with the paper's PD law on the point-to-point flight is enforced (CI fails); M2's, the quaternion
+    # law's and the supervisor flight's (a climb from stopped rotors) are measured and reported (docs/firmware.md:
+    # the issue of the firmware that never misses a tick)
+    if mode == "m1" and law == "pd" and flight == "point-to-point" and not fits:
         failures.append(
             f"slowest unsaturated AVR step {unsat.max()} cycles exceeds the {rec['attitude_hz']:g} Hz period "
             f"({period_cycles:.0f})"
@@ -224,8 +264,9 @@ def main() -> int:
             print(f"firmware_cycles: {tool} not found; install the toolchains (README, 'Firmware')", file=sys.stderr)
             return 2
     result, failures = {}, []
-    for mode, law, suffix in CONFIGURATIONS:
-        part, fails = measure(Path(args.build + suffix.replace("_", "-")), args.ticks, mode, law)
+    for mode, law, suffix, flight, ticks in CONFIGURATIONS:
+        n_ticks = args.ticks if flight == "point-to-point" else ticks
+        part, fails = measure(Path(args.build + suffix.replace("_", "-")), n_ticks, mode, law, flight)
         result.update({f"{k}{suffix}": v for k, v in part.items()})
         failures += [f"{mode} {law}: {f}" for f in fails]
     result["failures"] = failures
@@ -233,8 +274,8 @@ def main() -> int:
         print(json.dumps(result))
     else:
         print(f"{'target':<15}{'min':>10}{'median':>10}{'max':>10}{'flash B':>10}{'RAM B':>8}  notes")
-        for _, law, suffix in CONFIGURATIONS:
-            label = {"": "M1", "_m2": "M2"}.get(suffix, "M1 " + law[:4])
+        for _, law, suffix, _, _ in CONFIGURATIONS:
+            label = {"": "M1", "_m2": "M2", "_supervisor": "M1 sup."}.get(suffix, "M1 " + law[:4])
             a, m = result["atmega2560" + suffix], result["cortex_m4f" + suffix]
             host = result["host_build" + suffix]
             print(
@@ -252,7 +293,11 @@ def main() -> int:
                 f"AVR vs simulator commands (ESCs and servos): max {a['pwm_max_difference_us']} us over "
                 f"{a['ticks']} ticks; host build vs simulator: max {host['pwm_max_difference_us']} us"
             )
-        for suffix, label in (("_m2", "M2"), ("_quaternion", "the quaternion law")):
+        for suffix, label in (
+            ("_m2", "M2"),
+            ("_quaternion", "the quaternion law"),
+            ("_supervisor", "the supervisor flight"),
+        ):
             if not result["bound" + suffix]["unsaturated_fit"]:
                 print(
                     f"NOTE: {label}'s slowest unsaturated AVR step "

@@ -46,5 +46,5 @@ echo "== the tests that drive the C core, against the core built with ASan and U
 bash scripts/test_sanitized.sh tests/test_dynamics.py tests/test_wrench.py tests/test_lanes.py tests/test_block.py \
   tests/test_batch.py tests/test_rng.py tests/test_sensors.py tests/test_failures.py tests/test_allocation.py \
   tests/test_tilt_allocation.py tests/test_stepping.py tests/test_gym.py tests/test_wind.py tests/test_properties.py \
-  tests/test_nonlinear.py \
+  tests/test_nonlinear.py tests/test_supervisor.py \
   tests/test_fuzz_files.py tests/test_memory.py tests/test_api_strict.py

@@ -119,3 +119,15 @@ def test_quaternion_law_on_the_chips_commands_what_the_simulator_commanded(firmw
     assert a["ticks"] == 250 and a["pwm_max_difference_us"] <= 1
     assert result["host_build_quaternion"]["pwm_max_difference_us"] == 0
     assert 0 < a["cycles_min"] <= a["cycles_median"] <= a["cycles_max"]
+
+
+def test_supervisor_paths_on_the_chips_command_what_the_simulator_commanded(firmware):
+    """The supervisor's paths replayed on the AVR and the host build: disarmed on the ground (the stop pulse),
+    armed, the IMU stuck, the failsafe's descent, touchdown and the disarm after it, commands equal tick by
+    tick."""
+    result = firmware[0]
+    ticks = result["flight_supervisor"]["ticks_by_state"]
+    assert ticks["disarmed"] > 0 and ticks["armed"] > 0 and ticks["failsafe"] > 0
+    a = result["atmega2560_supervisor"]
+    assert a["ticks"] == sum(ticks.values()) and a["pwm_max_difference_us"] <= 1
+    assert result["host_build_supervisor"]["pwm_max_difference_us"] == 0

@@ -46,7 +46,10 @@ void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B
     const oc_real fn = OC_SQRT(accel_B[0] * accel_B[0] + accel_B[1] * accel_B[1] + accel_B[2] * accel_B[2]);
     int k;
     if (!s->initialised) {
-        if (fn > OC_R(0.0)) align(s, accel_B, heading_rad, heading_valid);
+        /* align only on a sample that looks like gravity alone: in free fall (a vehicle dropping onto its gear at
+         * power-up) or under a shock the direction of f says nothing about the attitude */
+        if (fn > OC_R(0.0) && OC_FABS(fn - p->gravity_m_s2) < p->accel_reject_m_s2)
+            align(s, accel_B, heading_rad, heading_valid);
         s->yaw_rad = yaw_of(s->q);
         return;
     }

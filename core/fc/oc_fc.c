@@ -13,6 +13,7 @@ int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c)
     int i;
     if (oc_alloc_init(&p->alloc, &c->alloc) != 0) return -1;
     c->tan_tilt_max = OC_TAN(p->tilt_max_rad);
+    c->inv_g = OC_R(1.0) / p->gravity_m_s2;
     for (i = 0; i < 3; ++i) {
         const oc_real inv_b = OC_R(1.0) / p->b[i], a = p->nl_accel_max[i];
         c->nl_angle_u[i] = p->nl_k_angle[i] * inv_b;
@@ -125,9 +126,10 @@ static void integrate_position(const oc_fc_params *p, const oc_fc_reference *ref
  * small-angle inverse as M1) on top of the commanded attitude. The force demand m (a_des - g e3) goes to the
  * attitude tick, which turns it into body axes with the attitude of that tick.
  */
-static void m2_position(const oc_fc_params *p, oc_real a1, oc_real a2, oc_real cy, oc_real sy, oc_fc_state *s)
+static void m2_position(const oc_fc_params *p, const oc_fc_cache *c, oc_real a1, oc_real a2, oc_real cy, oc_real sy,
+                        oc_fc_state *s)
 {
-    const oc_real g = p->gravity_m_s2, inv_g = OC_R(1.0) / g, cap = p->lateral_accel_max_m_s2;
+    const oc_real g = p->gravity_m_s2, inv_g = c->inv_g, cap = p->lateral_accel_max_m_s2;
     /* the commanded attitude's own thrust tilt accelerates the vehicle sideways (the small-angle model of the
      * M1 inverse below): the fans hold it back as part of their share */
     const oc_real phc = p->attitude_cmd_rad[0], thc = p->attitude_cmd_rad[1];
@@ -185,13 +187,13 @@ void oc_fc_position_update(const oc_fc_params *p, const oc_fc_cache *c, const oc
     a2 = s->a_des_N[1];
     /* Small-angle inverse of eps1'' = -g (cos psi theta + sin psi phi), eps2'' = -g (sin psi theta - cos psi phi). */
     {
-        const oc_real inv_g = OC_R(1.0) / g;
+        const oc_real inv_g = c->inv_g;
         s->euler_des_rad[0] = oc_clamp_r((-sy * a1 + cy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
         s->euler_des_rad[1] = oc_clamp_r(-(cy * a1 + sy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
     }
     s->euler_des_rad[2] = ref->yaw_rad;
     if (p->mode == OC_MODE_M2) {
-        m2_position(p, a1, a2, cy, sy, s);
+        m2_position(p, c, a1, a2, cy, sy, s);
         if (OC_LAW_ON_ROTATION(p->law)) {
             /* the held attitude plus the tilt's share, as a rotation; no feed-forward rates in M2 */
             oc_nl_rotation_from_euler(s->euler_des_rad[0], s->euler_des_rad[1], cy, sy, s->R_des);

@@ -84,6 +84,7 @@ typedef struct {
     oc_alloc_cache alloc;
     oc_tilt_cache tilt;
     oc_real tan_tilt_max; /* laws on the rotation: the thrust direction's limit, tan(tilt_max) */
+    oc_real inv_g;        /* 1 / g (a division saved at every position update) */
     /* laws on the rotation, per axis, folded at init so that a tick multiplies only (divisions are dear on
      * the AVR): k_angle/b, k_rate/b, coupling/b; the rate shaping's k = k_angle/k_rate, a/k^2 and 2a */
     oc_real nl_angle_u[3], nl_rate_u[3], nl_coupling_u[3];

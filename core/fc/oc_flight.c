@@ -5,7 +5,7 @@ int oc_flight_init(const oc_flight_params *p, oc_flight_cache *c)
     return oc_fc_init(&p->fc, &c->fc);
 }
 
-void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s)
+void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s, int armed)
 {
     int k;
     oc_fc_reset(&p->fc, &s->fc);
@@ -17,6 +17,37 @@ void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s)
     s->meas.q[1] = s->meas.q[2] = s->meas.q[3] = OC_R(0.0);
     oc_nl_rotation_from_quat(s->meas.q, s->meas.rot);
     s->tick = 0;
+    oc_supervisor_reset(&s->sv, armed);
+}
+
+/* The failsafe's control: no torque (the IMU failed: there is no attitude to close a loop on, so the attitude
+ * the vehicle has is held open loop) and the thrust that descends at descent_rate, closed on the position fix's
+ * vertical velocity with the position loop's vertical damping, divided by the last good tilt as M1's loop does;
+ * the fans, in M2, asked for no lateral force. */
+static void failsafe_control(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s)
+{
+    const oc_fc_params *f = &p->fc;
+    const oc_real a_down = f->pos_kd[2] * (p->sv.descent_rate_m_s - s->meas.v_N[2]);
+    oc_real tilt = s->meas.tilt_cos < OC_R(0.5) ? OC_R(0.5) : s->meas.tilt_cos;
+    oc_real U[4];
+    int k;
+    U[0] = f->mass_kg * (f->gravity_m_s2 - a_down) / tilt;
+    if (U[0] < OC_R(0.0)) U[0] = OC_R(0.0);
+    U[1] = U[2] = U[3] = OC_R(0.0);
+    for (k = 0; k < 4; ++k) s->fc.U[k] = U[k];
+    if (f->mode == OC_MODE_M2) {
+        const oc_real none[2] = {OC_R(0.0), OC_R(0.0)};
+        oc_tilt_result r;
+        oc_tilt_solve(&f->tilt, &c->fc.tilt, &f->alloc, &c->fc.alloc, &s->fc.tilt, U, none, &r);
+        for (k = 0; k < 5; ++k) s->fc.rotor_speed_rad_s[k] = r.rotor_speed_rad_s[k];
+        for (k = 0; k < 3; ++k) s->fc.fan_angle_rad[k] = r.fan_angle_rad[k];
+        s->fc.saturation = r.saturation;
+    } else {
+        oc_alloc_result r;
+        oc_alloc_solve(&f->alloc, &c->fc.alloc, U, &r);
+        for (k = 0; k < 5; ++k) s->fc.rotor_speed_rad_s[k] = r.rotor_speed_rad_s[k];
+        s->fc.saturation = r.saturation;
+    }
 }
 
 void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
@@ -24,25 +55,61 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
 {
     /* An overrun (missed ticks) lengthens the interval the estimator integrates over. */
     const oc_real dt = in->periods > 1 ? p->dt_s * (oc_real)in->periods : p->dt_s;
+    const int32_t bad = oc_supervisor_check_imu(&p->sv, &s->sv, in->imu_valid, in->gyro_B, in->accel_B);
     int k;
-    oc_est_update(&p->est, &s->est, in->gyro_B, in->accel_B, in->heading_rad, in->heading_valid, dt);
-    if (OC_LAW_ON_ROTATION(p->fc.law)) {
-        /* the laws on the rotation need no Euler angles: the quaternion and its matrix (no trigonometry) */
-        oc_est_attitude(&s->est, s->meas.q, s->meas.rot, &s->meas.tilt_cos);
-        if (p->fc.law == OC_LAW_GEOMETRIC || p->fc.mode == OC_MODE_M2) oc_est_rotation(&s->est, s->meas.rot);
-    } else {
-        oc_est_euler(&s->est, s->meas.euler_rad, &s->meas.tilt_cos);
-        if (p->fc.mode == OC_MODE_M2) oc_est_rotation(&s->est, s->meas.rot);
+    if (in->periods > 1) s->sv.overruns += in->periods - 1;
+    if (bad && s->sv.state == OC_STATE_ARMED) {
+        s->sv.state = OC_STATE_FAILSAFE; /* latched until touchdown */
+        s->sv.cause = bad;
     }
-    oc_est_rates(&s->est, in->gyro_B, s->meas.omega_B);
+    if (!bad) {
+        oc_est_update(&p->est, &s->est, in->gyro_B, in->accel_B, in->heading_rad, in->heading_valid, dt);
+        if (OC_LAW_ON_ROTATION(p->fc.law)) {
+            /* the laws on the rotation need no Euler angles: the quaternion and its matrix (no trigonometry) */
+            oc_est_attitude(&s->est, s->meas.q, s->meas.rot, &s->meas.tilt_cos);
+            if (p->fc.law == OC_LAW_GEOMETRIC || p->fc.mode == OC_MODE_M2) oc_est_rotation(&s->est, s->meas.rot);
+        } else {
+            oc_est_euler(&s->est, s->meas.euler_rad, &s->meas.tilt_cos);
+            if (p->fc.mode == OC_MODE_M2) oc_est_rotation(&s->est, s->meas.rot);
+        }
+        oc_est_rates(&s->est, in->gyro_B, s->meas.omega_B);
+    }
     if (s->tick % p->position_every == 0) {
         for (k = 0; k < 3; ++k) {
             s->meas.p_N[k] = in->p_N[k];
             s->meas.v_N[k] = in->v_N[k];
         }
-        oc_fc_position_update(&p->fc, &c->fc, ref, &s->meas, &s->fc);
+        if (s->sv.state == OC_STATE_ARMED) oc_fc_position_update(&p->fc, &c->fc, ref, &s->meas, &s->fc);
     }
-    oc_fc_attitude_update(&p->fc, &c->fc, &s->meas, &s->fc);
+    switch (s->sv.state) {
+    case OC_STATE_ARMED:
+        if (in->arm_command == OC_DISARM_REQUEST) {
+            s->sv.state = OC_STATE_DISARMED;
+            break;
+        }
+        oc_fc_attitude_update(&p->fc, &c->fc, &s->meas, &s->fc);
+        if (oc_supervisor_landed(&p->sv, &s->sv, s->meas.v_N[2], ref->p_N[2] - s->meas.p_N[2], 0))
+            s->sv.state = OC_STATE_DISARMED;
+        break;
+    case OC_STATE_FAILSAFE:
+        failsafe_control(p, c, s);
+        if (oc_supervisor_landed(&p->sv, &s->sv, s->meas.v_N[2], OC_R(0.0), 1)) s->sv.state = OC_STATE_DISARMED;
+        break;
+    default: /* disarmed */
+        if (in->arm_command == OC_ARM_REQUEST && !bad && s->est.initialised &&
+            oc_supervisor_may_arm(&p->sv, s->meas.tilt_cos, s->meas.omega_B, in->throttle)) {
+            /* the flight starts from the controller's own reset: no integral, no saturation history */
+            oc_fc_reset(&p->fc, &s->fc);
+            oc_supervisor_reset(&s->sv, 0);
+            s->sv.state = OC_STATE_ARMED;
+            s->tick = 0; /* the position loop runs at this very tick */
+            oc_fc_position_update(&p->fc, &c->fc, ref, &s->meas, &s->fc);
+            oc_fc_attitude_update(&p->fc, &c->fc, &s->meas, &s->fc);
+        }
+        break;
+    }
+    if (s->sv.state == OC_STATE_DISARMED)
+        for (k = 0; k < 5; ++k) s->fc.rotor_speed_rad_s[k] = OC_R(0.0); /* the ESCs' stop pulse */
     oc_motor_commands(&p->motor, s->fc.rotor_speed_rad_s, in->battery_v, out->pwm_us);
     /* M1's servos hold one angle: their pulses are computed once, at reset (soft-float costs on the AVR) */
     if (p->fc.mode == OC_MODE_M2) oc_servo_commands(&p->motor, s->fc.fan_angle_rad, s->servo_us);
@@ -50,5 +117,7 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
     for (k = 0; k < 5; ++k) out->rotor_speed_rad_s[k] = s->fc.rotor_speed_rad_s[k];
     for (k = 0; k < 3; ++k) out->fan_angle_rad[k] = s->fc.fan_angle_rad[k];
     out->saturation = s->fc.saturation;
+    out->flight_state = s->sv.state;
+    out->cause = s->sv.cause;
     ++s->tick;
 }

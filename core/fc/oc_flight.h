@@ -1,7 +1,9 @@
 /*
  * The whole control step as the vehicle runs it, one call per attitude-loop tick:
- *   estimator update (gyro, accelerometer, heading)  ->  position loop every position_every ticks
- *   (position and velocity measurements, reference)  ->  attitude law  ->  allocation  ->  motor commands.
+ *   supervisor (the IMU sample's plausibility, arming, oc_supervisor.h)  ->  estimator update (gyro,
+ *   accelerometer, heading)  ->  position loop every position_every ticks (position and velocity
+ *   measurements, reference)  ->  attitude law  ->  allocation  ->  motor commands;
+ *   disarmed: the stop pulse; failsafe: no torque, a controlled descent, disarmed on touchdown.
  * The simulator calls the same function in its IMU mode, and the firmware images call it from their
  * fixed-rate loops (firmware/).
  */
@@ -12,11 +14,13 @@
 #include "oc_estimator.h"
 #include "oc_fc.h"
 #include "oc_motor.h"
+#include "oc_supervisor.h"
 
 typedef struct {
     oc_fc_params fc;
     oc_est_params est;
     oc_motor_params motor;
+    oc_supervisor_params sv;
     oc_real dt_s;           /* attitude-loop period */
     int32_t position_every; /* attitude ticks per position-loop update */
 } oc_flight_params;
@@ -31,6 +35,7 @@ typedef struct {
     oc_fc_measurement meas;
     uint16_t servo_us[3]; /* the tilt servos' pulses */
     int32_t tick;
+    oc_supervisor_state sv;
 } oc_flight_state;
 
 typedef struct {
@@ -41,8 +46,11 @@ typedef struct {
     oc_real p_N[3]; /* position and velocity (motion capture, GPS) */
     oc_real v_N[3];
     oc_real battery_v;
-    int32_t periods; /* attitude periods since the previous step: 1, or more after an overrun (the
-                        estimator then integrates the gyro over all of them) */
+    int32_t periods;     /* attitude periods since the previous step: 1, or more after an overrun (the
+                            estimator then integrates the gyro over all of them) */
+    int32_t imu_valid;   /* 1: the board read gyro and accelerometer; 0: the read failed */
+    int32_t arm_command; /* OC_ARM_NONE, OC_ARM_REQUEST, OC_DISARM_REQUEST (from the pilot or the link) */
+    oc_real throttle;    /* the pilot's throttle, 0..1 (arming needs it low; autonomous boards give 0) */
 } oc_flight_sensors;
 
 typedef struct {
@@ -51,10 +59,14 @@ typedef struct {
     oc_real rotor_speed_rad_s[5];
     oc_real fan_angle_rad[3];
     int32_t saturation;
+    int32_t flight_state; /* OC_STATE_* after this step */
+    int32_t cause;        /* OC_CAUSE_* of the last failsafe */
 } oc_flight_output;
 
 int oc_flight_init(const oc_flight_params *p, oc_flight_cache *c);
-void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s);
+/* Before a flight: disarmed (the board at power-up), or armed (armed = 1: a simulation that starts in the air, and
+ * the replay of one). */
+void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s, int armed);
 void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
                     const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out);
 

@@ -112,6 +112,8 @@ static void log_row(double *row, double t, const double x[OC_NX_PLANT], const do
         row[OC_LOG_ROTOR_CMD + k] = cmd->rotor_speed_rad_s[k];
     }
     row[OC_LOG_SAT] = (double)s->saturation;
+    row[OC_LOG_FLIGHT_STATE] = (double)st->flight_state;
+    row[OC_LOG_FAILSAFE_CAUSE] = (double)st->failsafe_cause;
 }
 
 /* The failure checks of one sample (OC_FAIL_*); err: the tracking error of the sample. */
@@ -218,7 +220,11 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
                                                                                     : OC_FAIL_POSITION_MIN_M;
         if (cfg->position_limit_m > 0.0) st->fail_error_m = cfg->position_limit_m;
     }
-    oc_flight_reset(fp, &st->flight);
+    oc_flight_reset(fp, &st->flight, !(cfg->sensors == OC_SENSORS_IMU && cfg->start_disarmed));
+    st->armed_once = 0;
+    st->stuck.imu_valid = 0;
+    st->flight_state = st->flight.sv.state;
+    st->failsafe_cause = OC_CAUSE_NONE;
     if (fp->fc.mode == OC_MODE_M2 &&
         (fabs(x[OC_X_FAN] - OC_HALF_PI) > 1e-12 || fabs(x[OC_X_FAN + 1] - OC_HALF_PI) > 1e-12 ||
          fabs(x[OC_X_FAN + 2] - OC_HALF_PI) > 1e-12)) {
@@ -301,6 +307,29 @@ static void imu_sensors(const oc_vehicle_params *vp, const oc_vehicle_cache *vc,
     sensors->heading_valid = 1;
     sensors->battery_v = (oc_real)st->battery_v;
     sensors->periods = 1; /* the simulated loop never overruns */
+    sensors->imu_valid = 1;
+    sensors->throttle = OC_R(0.0);
+    sensors->arm_command = OC_ARM_NONE;
+    if (cfg->start_disarmed && !st->armed_once && t - (double)st->k0 * cfg->dt_s >= cfg->arm_at_s - 1e-12)
+        sensors->arm_command = OC_ARM_REQUEST;
+    if (cfg->imu_fault && t - (double)st->k0 * cfg->dt_s >= cfg->imu_fault_at_s - 1e-12) {
+        switch (cfg->imu_fault) {
+        case OC_IMU_FAULT_READ:
+            sensors->imu_valid = 0;
+            for (k = 0; k < 3; ++k) sensors->gyro_B[k] = sensors->accel_B[k] = OC_R(0.0);
+            break;
+        case OC_IMU_FAULT_STUCK:
+            if (!st->stuck.imu_valid) st->stuck = *sensors; /* the first faulty sample freezes */
+            for (k = 0; k < 3; ++k) {
+                sensors->gyro_B[k] = st->stuck.gyro_B[k];
+                sensors->accel_B[k] = st->stuck.accel_B[k];
+            }
+            break;
+        default:                             /* OC_IMU_FAULT_RANGE */
+            sensors->gyro_B[0] = OC_R(40.0); /* beyond the MPU-6000's 2000 deg/s */
+            break;
+        }
+    }
 }
 
 /* IMU mode: one tick of the vehicle's own flight step on simulated IMU samples. */
@@ -314,6 +343,9 @@ static void imu_tick(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, co
     imu_sensors(vp, vc, cfg, t, x, st, &sensors);
     st->flight.fc = st->fc;
     oc_flight_step(fp, fcache, &st->flight, &sensors, &st->ref, &out);
+    if (out.flight_state != OC_STATE_DISARMED) st->armed_once = 1;
+    st->flight_state = out.flight_state;
+    st->failsafe_cause = out.cause;
     if (st->record && st->record_count < st->record_capacity) {
         oc_flight_record *r = st->record + st->record_count++;
         r->sensors = sensors;

@@ -62,6 +62,12 @@ typedef int (*oc_controller_fn)(void *user, const oc_observation *obs, double cm
 
 /* Reference rows (OC_REF_NCOL, oc_metrics.h): one per position update. */
 
+/* Injected IMU faults (IMU mode): the flight code's supervisor should catch each. */
+#define OC_IMU_FAULT_NONE 0
+#define OC_IMU_FAULT_READ 1  /* the board's read fails (sensors.imu_valid = 0) */
+#define OC_IMU_FAULT_STUCK 2 /* the samples freeze at their last values */
+#define OC_IMU_FAULT_RANGE 3 /* the gyro's x axis reads beyond its full scale */
+
 /* The turbulence's random stream: the run's seed with these bits flipped ("WIND"), through splitmix64 like the
  * noise, so that wind does not shift the sensor noise's draws. */
 #define OC_WIND_STREAM 0x57494E44
@@ -91,9 +97,11 @@ typedef int (*oc_controller_fn)(void *user, const oc_observation *obs, double cm
 #define OC_LOG_F_LAT 64         /* M2: lateral body force asked of the fans (x, y) */
 #define OC_LOG_LATERAL_SCALE 66 /* M2: the share of it the allocation gave */
 #define OC_LOG_BATTERY_A 67
-#define OC_LOG_WIND 68   /* air velocity at the vehicle, NED (m/s; 0 without wind) */
-#define OC_LOG_AERO_F 71 /* aerodynamic force, body axes (N; 0 without wind) */
-#define OC_LOG_NCOL 74
+#define OC_LOG_WIND 68           /* air velocity at the vehicle, NED (m/s; 0 without wind) */
+#define OC_LOG_AERO_F 71         /* aerodynamic force, body axes (N; 0 without wind) */
+#define OC_LOG_FLIGHT_STATE 74   /* the supervisor's OC_STATE_* (the paper's sensors: always armed) */
+#define OC_LOG_FAILSAFE_CAUSE 75 /* OC_CAUSE_* of the last failsafe */
+#define OC_LOG_NCOL 76
 
 /* Where the attitude loop's attitude comes from. */
 #define OC_SENSORS_PAPER 0 /* true Euler angles and rates plus white noise (section V) */
@@ -131,6 +139,11 @@ typedef struct {
     double stuck_limit_s;    /* OC_FAIL_STUCK: how long saturated or grounded (0: OC_FAIL_STUCK_S) */
     double position_limit_m; /* OC_FAIL_POSITION: the tracking error limit (0: max(OC_FAIL_POSITION_MIN_M,
                                 OC_FAIL_POSITION_SCALE x the reference's extent)) */
+    /* IMU mode: the flight code's supervisor (oc_supervisor.h) */
+    int start_disarmed; /* 0: the flight code starts armed, in flight; 1: disarmed until arm_at_s */
+    double arm_at_s;    /* start_disarmed: the arm command is sent from then until the vehicle arms */
+    int imu_fault;      /* OC_IMU_FAULT_*: what the IMU does from imu_fault_at_s on */
+    double imu_fault_at_s;
 } oc_run_config;
 
 typedef struct {
@@ -204,6 +217,10 @@ typedef struct {
     long sensed_step;   /* the step whose observation obs holds (-1: none) */
     long k0;            /* the block's step at which this run started (a lane reset mid-flight: oc_block_reset_lane) */
     int rotation_law;   /* the flight code's law works on the rotation (its Euler angles are the log's, from R) */
+    int armed_once;     /* start_disarmed: the vehicle has armed (the arm command stops) */
+    int flight_state;   /* OC_STATE_* and OC_CAUSE_* of the last flight step (the paper's sensors: armed) */
+    int failsafe_cause;
+    oc_flight_sensors stuck; /* OC_IMU_FAULT_STUCK: the samples it froze at */
 } oc_run_state;
 
 /* A block of runs flown together. Lanes [0, n_lanes) are runs; the rest repeat lane 0 (never reported). */

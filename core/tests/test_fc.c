@@ -3,11 +3,25 @@
 #include "oc_flight.h"
 #include "oc_tilt_allocation.h"
 #include "oc_test.h"
+#include <string.h>
 
 static void make_params(oc_flight_params *p)
 {
     const float k1 = 2e-5f, k2 = 1e-7f, km = 5e-7f;
     int i, j;
+    memset(p, 0, sizeof *p);
+    p->sv.arm_tilt_cos_min = 0.985f;
+    p->sv.arm_rate_max_rad_s = 0.2f;
+    p->sv.arm_throttle_max = 0.1f;
+    p->sv.gyro_max_rad_s = 34.9f;
+    p->sv.accel_max_m_s2 = 78.4f;
+    p->sv.stuck_ticks = 25;
+    p->sv.descent_rate_m_s = 0.5f;
+    p->sv.landed_speed_m_s = 0.1f;
+    p->sv.speed_filter_gain = 0.016f;
+    p->sv.landed_depth_m = 0.05f;
+    p->sv.landed_ticks = 250;
+
     const float E[4][5] = {
         {k1, k1, k2, k2, k2}, {0, 0, 0, -k2, k2}, {0, 0, -k2, 0.5f * k2, 0.5f * k2}, {km, -km, 0, 0, 0}};
     for (i = 0; i < 4; ++i)
@@ -104,9 +118,13 @@ static void test_overrun_integrates_missed_periods(const oc_flight_params *p, co
     in.heading_valid = 0;
     in.battery_v = 11.1f;
     in.periods = 1;
+    in.imu_valid = 1;
+    in.arm_command = OC_ARM_NONE;
+    in.throttle = 0.0f;
     ref.yaw_rad = 0.0f;
-    oc_flight_reset(p, &a);
-    oc_flight_reset(p, &b);
+    for (k = 0; k < 3; ++k) ref.j_N[k] = 0.0f;
+    oc_flight_reset(p, &a, 1);
+    oc_flight_reset(p, &b, 1);
     oc_flight_step(p, c, &a, &in, &ref, &out); /* alignment */
     oc_flight_step(p, c, &b, &in, &ref, &out);
     in.gyro_B[0] = 0.5f;    /* 0.5 rad/s of roll */

@@ -1,7 +1,8 @@
 /*
  * Board layer of the ArduPilotMega 2.x (ATmega2560 at 16 MHz): everything that touches hardware, kept
  * apart from the flight code (core/fc), which it only calls. The main loop (main.c) is:
- *   board_wait_tick -> board_read_sensors -> oc_flight_step -> board_write_pwm, board_write_servos.
+ *   board_wait_tick -> board_read_sensors, board_read_command -> oc_flight_step -> board_write_pwm,
+ *   board_write_servos, one byte of telemetry.
  */
 #ifndef OC_BOARD_H
 #define OC_BOARD_H
@@ -13,8 +14,14 @@
 void board_init(uint16_t rate_hz);
 /* Blocks until the next loop tick; returns the ticks missed since the last call (0 when on time). */
 uint8_t board_wait_tick(void);
-/* IMU (MPU-6000 over SPI), magnetometer heading (not read: heading_valid = 0), battery voltage (ADC). */
+/* IMU (MPU-6000 over SPI; imu_valid = 0 when its identity register does not answer), magnetometer heading (not
+ * read: heading_valid = 0), battery voltage (ADC). */
 void board_read_sensors(oc_flight_sensors *s);
+/* The ground station's command on the telemetry port, if a byte has come: OC_ARM_REQUEST ('A'), OC_DISARM_REQUEST
+ * ('D'), else OC_ARM_NONE. */
+int32_t board_read_command(void);
+/* One byte out on the telemetry port if its transmit register is free (never waits). */
+void board_send_byte(uint8_t b);
 /* Pulse widths of the five ESC outputs, microseconds. */
 void board_write_pwm(const uint16_t pwm_us[5]);
 /* Pulse widths of the three fan tilt servos, microseconds (M1: the fixed angle; M2: the commanded tilt). */

@@ -17,6 +17,8 @@
 #define MPU_REG_GYRO_CONFIG 0x1B
 #define MPU_REG_ACCEL_CONFIG 0x1C
 #define MPU_REG_ACCEL_XOUT_H 0x3B
+#define MPU_REG_WHO_AM_I 0x75
+#define MPU_WHO_AM_I 0x68
 #define MPU_GYRO_2000DPS 0x18
 #define MPU_ACCEL_8G 0x10
 /* Scale factors of those ranges: 16.4 LSB per deg/s, 4096 LSB per g. */
@@ -24,6 +26,9 @@
 #define ACCEL_M_S2_PER_LSB (9.80665f / 4096.0f)
 /* Power module: 10.1 : 1 divider, 5 V reference, 10-bit ADC. */
 #define BATTERY_V_PER_LSB (5.0f / 1023.0f * 10.1f)
+/* Telemetry: USART2, the APM2's telemetry port (where the prototype's XBee plugs), 57,600 baud (U2X: UBRR =
+ * 16 MHz / (8 x 57,600) - 1 = 33.7 -> 34, 2.1 % fast, within the 8N1 receiver's tolerance). */
+#define TELEMETRY_UBRR 34
 /* PWM timers: clk/8 = 0.5 us per count, 400 Hz frame. */
 #define PWM_COUNTS_PER_US 2
 #define PWM_FRAME_COUNTS 5000
@@ -90,6 +95,10 @@ void board_init(uint16_t rate_hz)
     ADCSRA = (1 << ADEN) | (1 << ADPS2) | (1 << ADPS1) | (1 << ADPS0);
     pwm_init();
     board_write_pwm(disarmed);
+    UBRR2 = TELEMETRY_UBRR;
+    UCSR2A = (1 << U2X2);
+    UCSR2B = (1 << RXEN2) | (1 << TXEN2);
+    UCSR2C = (1 << UCSZ21) | (1 << UCSZ20); /* 8N1 */
     /* Loop timer: Timer5 CTC at rate_hz, clk/64 (4 us per count). */
     TCCR5A = 0;
     TCCR5B = (1 << WGM52) | (1 << CS51) | (1 << CS50);
@@ -120,7 +129,13 @@ static int16_t read16(void)
 void board_read_sensors(oc_flight_sensors *s)
 {
     int16_t raw[7];
-    uint8_t i;
+    uint8_t i, who;
+    /* a read the IMU does not answer (wiring, a brown-out reset of the chip) shows in its identity register */
+    MPU_CS_PORT &= (uint8_t) ~(1 << MPU_CS_BIT);
+    spi_transfer(MPU_REG_WHO_AM_I | 0x80);
+    who = spi_transfer(0);
+    MPU_CS_PORT |= (1 << MPU_CS_BIT);
+    s->imu_valid = who == MPU_WHO_AM_I;
     MPU_CS_PORT &= (uint8_t) ~(1 << MPU_CS_BIT);
     spi_transfer(MPU_REG_ACCEL_XOUT_H | 0x80);
     for (i = 0; i < 7; ++i) raw[i] = read16(); /* accel x, y, z, temperature, gyro x, y, z */
@@ -152,4 +167,20 @@ void board_write_servos(const uint16_t servo_us[3])
     OCR3A = servo_us[0] * PWM_COUNTS_PER_US;
     OCR3B = servo_us[1] * PWM_COUNTS_PER_US;
     OCR3C = servo_us[2] * PWM_COUNTS_PER_US;
+}
+
+int32_t board_read_command(void)
+{
+    /* one byte per command from the ground station: 'A' arm, 'D' disarm (anything else is ignored) */
+    if (UCSR2A & (1 << RXC2)) {
+        const uint8_t b = UDR2;
+        if (b == 'A') return OC_ARM_REQUEST;
+        if (b == 'D') return OC_DISARM_REQUEST;
+    }
+    return OC_ARM_NONE;
+}
+
+void board_send_byte(uint8_t b)
+{
+    if (UCSR2A & (1 << UDRE2)) UDR2 = b; /* never waits: the caller sends one byte per tick */
 }

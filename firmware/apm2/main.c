@@ -5,6 +5,10 @@
  * prototype has none on board ("manual remote control of the lift propellers and robot position"), so the
  * reference follows the measured state (zero position error) and the loop stabilises attitude and holds
  * thrust at hover; a position source (motion capture over the XBee link) would fill sensors.p_N, v_N.
+ * The board powers up disarmed (the ESCs get the stop pulse); the ground station arms and disarms over the
+ * telemetry port ('A', 'D'), and the flight code's supervisor decides (level, still, throttle low) and runs the
+ * IMU failsafe. Every tenth of a second the telemetry packet (oc_telemetry_pack: state, failsafe cause, loop
+ * overruns, battery) goes out, one byte per tick so that the loop never waits for the UART.
  */
 #include "board.h"
 #include "oc_flight.h"
@@ -19,25 +23,35 @@ int main(void)
     oc_flight_sensors sensors;
     oc_fc_reference ref;
     oc_flight_output out;
-    uint8_t k;
+    uint8_t k, telemetry[OC_TELEMETRY_BYTES], sent = OC_TELEMETRY_BYTES, seq = 0;
+    uint8_t since_packet = 0;
 
     board_init(OC_GEN_ATTITUDE_HZ);
     if (oc_flight_init(p, &cache) != 0) {
         for (;;) {
         } /* invalid parameter block: never arm */
     }
-    oc_flight_reset(p, &state);
+    oc_flight_reset(p, &state, 0); /* disarmed at power-up */
     for (k = 0; k < 3; ++k) {
         sensors.p_N[k] = sensors.v_N[k] = 0.0f;
-        ref.p_N[k] = ref.v_N[k] = ref.a_N[k] = 0.0f;
+        ref.p_N[k] = ref.v_N[k] = ref.a_N[k] = ref.j_N[k] = 0.0f;
     }
     ref.yaw_rad = 0.0f;
     for (;;) {
         /* A step that overran the period makes the next one cover the ticks it missed. */
         sensors.periods = 1 + board_wait_tick();
         board_read_sensors(&sensors);
+        sensors.arm_command = board_read_command();
+        sensors.throttle = 0.0f; /* no pilot stick: the ground station's arm command stands for it */
         oc_flight_step(p, &cache, &state, &sensors, &ref, &out);
         board_write_pwm(out.pwm_us);
         board_write_servos(out.servo_us);
+        if (sent < OC_TELEMETRY_BYTES) {
+            board_send_byte(telemetry[sent++]);
+        } else if (++since_packet >= OC_GEN_ATTITUDE_HZ / 10) {
+            oc_telemetry_pack(&state.sv, (uint32_t)state.tick, sensors.battery_v, out.saturation, seq++, telemetry);
+            sent = 0;
+            since_packet = 0;
+        }
     }
 }

@@ -20,7 +20,7 @@ int main(void)
     target_init();
     target_calibrate();
     if (oc_flight_init(&OC_FLIGHT_PARAMS, &cache) != 0) target_exit(1);
-    oc_flight_reset(&OC_FLIGHT_PARAMS, &state);
+    oc_flight_reset(&OC_FLIGHT_PARAMS, &state, OC_REC_ARMED);
     for (i = 0; i < OC_REC_N; ++i) {
         target_read_input(&in, i);
         OC_MARK_START();

@@ -151,6 +151,7 @@ class FlightController(CoreStructs):
         f.motor.servo_us_per_rad = (v.servo_pwm_max_us - v.servo_pwm_min_us) / math.radians(
             v.servo_angle_max_deg - v.servo_angle_min_deg
         )
+        Supervisor().fill(f.sv, v, self.attitude_hz)
         f.dt_s = 1.0 / self.attitude_hz
         f.position_every = int(round(self.attitude_hz / self.position_hz))
         return f
@@ -233,6 +234,49 @@ class FlightController(CoreStructs):
     def null_vector(self) -> np.ndarray:
         """Unit null vector n of the normalised effectiveness, from the C cache."""
         return np.array(list(self.c_cache.fc.alloc.n), dtype=np.float32)
+
+
+@dataclass(frozen=True)
+class Supervisor:
+    """Settings of the flight code's supervisor (``core/fc/oc_supervisor.h``: arming, landing, the IMU failsafe).
+
+    ``arm_tilt_max_deg``, ``arm_rate_max_rad_s``, ``arm_throttle_max``: arming needs the vehicle level, still and
+    the pilot's throttle low. ``gyro_max_deg_s``, ``accel_max_g``: the full scale the APM2 board layer sets on its
+    MPU-6000 (2000 deg/s, 8 g; InvenSense PS-MPU-6000A-00 rev. 3.4, sec. 6.1-6.2): a sample at or beyond it is
+    implausible. ``stuck_s``: gyro and accelerometer unchanged on every axis this long means a stuck sensor (a
+    live MPU-6000's noise, 0.005 deg/s/sqrt(Hz), never repeats six 16-bit samples exactly). ``descent_rate_m_s``:
+    the failsafe's. Landed: the vertical speed (low-passed with time constant ``speed_filter_s``: the position
+    fix's velocity is noisy) below ``landed_speed_m_s`` for ``landed_s`` while asked to go down: in the failsafe's
+    descent, or with the reference ``landed_depth_m`` or more below the vehicle (low-passed too), once the
+    reference has been as far above it since arming (airborne).
+    """
+
+    arm_tilt_max_deg: float = 10.0
+    arm_rate_max_rad_s: float = 0.2
+    arm_throttle_max: float = 0.1
+    gyro_max_deg_s: float = 2000.0
+    accel_max_g: float = 8.0
+    stuck_s: float = 0.1
+    descent_rate_m_s: float = 0.5
+    landed_speed_m_s: float = 0.1
+    speed_filter_s: float = 0.25
+    landed_depth_m: float = 0.05
+    landed_s: float = 0.5
+
+    def fill(self, sv, vehicle: Vehicle, attitude_hz: float) -> None:
+        """The C ``oc_supervisor_params`` for ``vehicle`` at the attitude-loop rate."""
+        sv.arm_tilt_cos_min = math.cos(math.radians(self.arm_tilt_max_deg))
+        sv.arm_rate_max_rad_s = self.arm_rate_max_rad_s
+        sv.arm_throttle_max = self.arm_throttle_max
+        sv.gyro_max_rad_s = math.radians(self.gyro_max_deg_s)
+        sv.accel_max_m_s2 = self.accel_max_g * vehicle.gravity_m_s2
+        sv.stuck_ticks = max(1, int(round(self.stuck_s * attitude_hz)))
+        sv.descent_rate_m_s = self.descent_rate_m_s
+        sv.landed_speed_m_s = self.landed_speed_m_s
+        dt = 1.0 / attitude_hz
+        sv.speed_filter_gain = dt / (self.speed_filter_s + dt)
+        sv.landed_depth_m = self.landed_depth_m
+        sv.landed_ticks = max(1, int(round(self.landed_s * attitude_hz)))
 
 
 @dataclass(frozen=True)

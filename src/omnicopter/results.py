@@ -59,6 +59,8 @@ for _names, _start, _unit in (
     (["battery_a"], _L.OC_LOG_BATTERY_A, "A"),
     (["wind_n", "wind_e", "wind_d"], _L.OC_LOG_WIND, "m/s (air velocity at the vehicle, NED)"),
     (["aero_fx", "aero_fy", "aero_fz"], _L.OC_LOG_AERO_F, "N (aerodynamic drag, body axes)"),
+    (["flight_state"], _L.OC_LOG_FLIGHT_STATE, "the supervisor's state: 0 disarmed, 1 armed, 2 failsafe"),
+    (["failsafe_cause"], _L.OC_LOG_FAILSAFE_CAUSE, "last failsafe cause: 0 none, 1 IMU read, 2 range, 3 stuck"),
 ):
     for _n, _i in _cols(_names, _start).items():
         COLUMNS[_n] = (_i, _unit)

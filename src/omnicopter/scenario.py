@@ -45,6 +45,14 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
         "rotors": F(
             "str", "", "initial rotor speeds: hover trim or stopped", choices=("hover", "off"), default="hover"
         ),
+        "armed": F(
+            "bool",
+            "",
+            "imu sensors: the flight code starts armed, in flight (true), or disarmed until arm_at_s (the "
+            "supervisor then arms only level, still and with the throttle low)",
+            default=True,
+        ),
+        "arm_at_s": F("float", "s", "armed = false: when the arm command is sent", min=0.0, max=1e5, default=0.0),
     },
     "reference": {
         "kind": F(
@@ -222,6 +230,23 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
                     ),
                 ),
             ),
+        ),
+    },
+    "faults": {
+        "imu_at_s": F(
+            "float",
+            "s",
+            "imu sensors: when the IMU fails (-1: never); the flight code's supervisor enters its failsafe",
+            min=-1.0,
+            max=1e5,
+            default=-1.0,
+        ),
+        "imu_kind": F(
+            "str",
+            "",
+            "read: the board's read fails; stuck: the samples freeze; range: the gyro reads beyond full scale",
+            choices=("read", "stuck", "range"),
+            default="stuck",
         ),
     },
     "checks": {
@@ -502,6 +527,18 @@ def _from_dict(data: dict, file: str) -> Scenario:
                 "z <= 0.5 m (NED: up is negative)",
             )
     _check_wind(data, v, file)
+    if v["sensors"]["attitude"] != "imu":
+        if not v["initial"]["armed"]:
+            raise InputFileError(
+                file,
+                "initial.armed",
+                "arming is the flight code's supervisor: it needs the IMU path",
+                'true, or [sensors] attitude = "imu"',
+            )
+        if v["faults"]["imu_at_s"] >= 0:
+            raise InputFileError(
+                file, "faults.imu_at_s", "an IMU fault needs the IMU path", '-1, or [sensors] attitude = "imu"'
+            )
     rates = v["rates"]
     for name in ("attitude_hz", "position_hz", "log_hz"):
         ratio = rates["physics_hz"] / rates[name]

@@ -112,6 +112,11 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     cfg.flipped_limit_s = scenario["checks"]["flipped_s"]
     cfg.stuck_limit_s = scenario["checks"]["stuck_s"]
     cfg.position_limit_m = scenario["checks"]["position_error_m"]
+    cfg.start_disarmed = int(not scenario["initial"]["armed"])
+    cfg.arm_at_s = scenario["initial"]["arm_at_s"]
+    faults = scenario["faults"]
+    cfg.imu_fault = 0 if faults["imu_at_s"] < 0 else IMU_FAULTS[faults["imu_kind"]]
+    cfg.imu_fault_at_s = max(faults["imu_at_s"], 0.0)
     return cfg, (dist, ref_rows, wind)
 
 
@@ -272,6 +277,25 @@ METRIC_NAMES = (
     "battery_empty_s",
 )
 
+
+#: Injected IMU faults ([faults] imu_kind) by their C codes (core/sim/oc_block.h OC_IMU_FAULT_*).
+IMU_FAULTS = {
+    "read": _core.lib.OC_IMU_FAULT_READ,
+    "stuck": _core.lib.OC_IMU_FAULT_STUCK,
+    "range": _core.lib.OC_IMU_FAULT_RANGE,
+}
+#: The flight code's supervisor states and failsafe causes (core/fc/oc_supervisor.h), as logged.
+FLIGHT_STATES = {
+    _core.lib.OC_STATE_DISARMED: "disarmed",
+    _core.lib.OC_STATE_ARMED: "armed",
+    _core.lib.OC_STATE_FAILSAFE: "failsafe",
+}
+FAILSAFE_CAUSES = {
+    _core.lib.OC_CAUSE_NONE: "none",
+    _core.lib.OC_CAUSE_IMU_READ: "imu_read",
+    _core.lib.OC_CAUSE_IMU_RANGE: "imu_range",
+    _core.lib.OC_CAUSE_IMU_STUCK: "imu_stuck",
+}
 
 #: The failure checks by their C codes (core/sim/oc_block.h OC_FAIL_*): name, what the value is.
 FAILURES = {

@@ -47,7 +47,7 @@ static void target_calibrate(void)
     OC_MARK(6);
 }
 
-#define target_read_input(dst, i) memcpy_P((dst), &OC_REC_INPUTS[(i)], sizeof(OC_REC_INPUTS[0]))
+#define target_read_input(dst, i) memcpy_P((dst), OC_REC_INPUT(i), sizeof(oc_rec_input))
 
 /* The tick's commands: five ESC pulses, then three servo pulses, little-endian. */
 static void target_emit(const uint16_t pwm_us[5], const uint16_t servo_us[3])

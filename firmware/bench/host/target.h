@@ -22,7 +22,7 @@ static void target_calibrate(void)
 {
 }
 
-#define target_read_input(dst, i) memcpy((dst), &OC_REC_INPUTS[(i)], sizeof(OC_REC_INPUTS[0]))
+#define target_read_input(dst, i) memcpy((dst), OC_REC_INPUT(i), sizeof(oc_rec_input))
 
 static void target_emit(const uint16_t pwm_us[5], const uint16_t servo_us[3])
 {

@@ -32,7 +32,7 @@ static void target_calibrate(void)
     oc_mark_calib_stop();
 }
 
-#define target_read_input(dst, i) memcpy((dst), &OC_REC_INPUTS[(i)], sizeof(OC_REC_INPUTS[0]))
+#define target_read_input(dst, i) memcpy((dst), OC_REC_INPUT(i), sizeof(oc_rec_input))
 
 static volatile uint16_t oc_sink[8];
 

@@ -1,0 +1,143 @@
+"""The flight code's supervisor (core/fc/oc_supervisor.h): arming, landing, the IMU failsafe and the telemetry
+packet, on the host build through the C functions and in closed-loop simulations of the flight step (the AVR
+replays the same paths in tests/test_firmware.py)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from omnicopter._core import ffi, lib
+
+import omnicopter as oc
+from omnicopter.controllers import FlightController
+from omnicopter.errors import InputFileError
+
+FC = FlightController.create("stevens2012", "pd")
+SV = ffi.addressof(FC.c_params, "sv")
+
+
+def _state():
+    s = ffi.new("oc_supervisor_state *")
+    lib.oc_supervisor_reset(s, 1)
+    return s
+
+
+def test_imu_checks_catch_a_failed_read_an_out_of_range_or_nan_sample_and_a_stuck_sensor():
+    s = _state()
+    ok_g, ok_a = [0.01, -0.02, 0.03], [0.1, -0.2, -9.8]
+    assert lib.oc_supervisor_check_imu(SV, s, 0, ok_g, ok_a) == lib.OC_CAUSE_IMU_READ
+    assert lib.oc_supervisor_check_imu(SV, s, 1, [math.radians(2000.0), 0.0, 0.0], ok_a) == lib.OC_CAUSE_IMU_RANGE
+    assert lib.oc_supervisor_check_imu(SV, s, 1, ok_g, [0.0, 0.0, -8.1 * 9.80665]) == lib.OC_CAUSE_IMU_RANGE
+    assert lib.oc_supervisor_check_imu(SV, s, 1, [float("nan"), 0.0, 0.0], ok_a) == lib.OC_CAUSE_IMU_RANGE
+    assert lib.oc_supervisor_check_imu(SV, s, 1, [-math.radians(1999.0), 0.0, 0.0], ok_a) == lib.OC_CAUSE_NONE
+    # stuck: stuck_ticks identical samples in a row (0.1 s at 250 Hz), not one fewer; a change resets the count
+    s = _state()
+    n = SV.stuck_ticks
+    assert n == 25
+    causes = [lib.oc_supervisor_check_imu(SV, s, 1, ok_g, ok_a) for _ in range(n + 1)]
+    assert causes[:n] == [0] * n and causes[n] == lib.OC_CAUSE_IMU_STUCK
+    assert lib.oc_supervisor_check_imu(SV, s, 1, [0.0100001, -0.02, 0.03], ok_a) == lib.OC_CAUSE_NONE
+
+
+def test_arming_needs_level_still_and_throttle_low():
+    level, still = math.cos(math.radians(5.0)), [0.01, 0.0, -0.01]
+    assert lib.oc_supervisor_may_arm(SV, level, still, 0.0)
+    assert not lib.oc_supervisor_may_arm(SV, math.cos(math.radians(15.0)), still, 0.0)
+    assert not lib.oc_supervisor_may_arm(SV, level, [0.0, 0.3, 0.0], 0.0)
+    assert not lib.oc_supervisor_may_arm(SV, level, still, 0.5)
+    assert not lib.oc_supervisor_may_arm(SV, float("nan"), still, 0.0)
+
+
+def test_telemetry_packet_frames_as_mavlink_v1_with_an_independent_crc():
+    s = _state()
+    s.state, s.cause, s.overruns = lib.OC_STATE_FAILSAFE, lib.OC_CAUSE_IMU_STUCK, 7
+    out = ffi.new("uint8_t[]", lib.OC_TELEMETRY_BYTES)
+    lib.oc_telemetry_pack(s, 123456, 11.1, 3, 9, out)
+    b = bytes(out)
+    assert b[0] == 0xFE and b[1] == 12 and b[2] == 9 and b[5] == lib.OC_TELEMETRY_MSG_ID
+    tick = int.from_bytes(b[6:10], "little")
+    overruns, mv = int.from_bytes(b[10:12], "little"), int.from_bytes(b[12:14], "little")
+    assert (tick, overruns, mv, b[14], b[15], int.from_bytes(b[16:18], "little")) == (123456, 7, 11100, 2, 3, 3)
+
+    def crc_mcrf4xx(data: bytes) -> int:  # bitwise, reflected polynomial 0x8408, init 0xFFFF (the X.25 CRC)
+        crc = 0xFFFF
+        for byte in data:
+            crc ^= byte
+            for _ in range(8):
+                crc = (crc >> 1) ^ 0x8408 if crc & 1 else crc >> 1
+        return crc
+
+    assert crc_mcrf4xx(b"123456789") == 0x6F91  # the CRC catalogue's check value for CRC-16/MCRF4XX
+    assert int.from_bytes(b[18:20], "little") == crc_mcrf4xx(b[1:18] + bytes([lib.OC_TELEMETRY_CRC_EXTRA]))
+
+
+HOVER = oc.load_scenario("hover").replace(sensors={"attitude": "imu"}, duration_s=12.0, checks={"stuck_s": 30.0})
+
+
+@pytest.mark.parametrize("kind, cause", [("read", 1), ("range", 2), ("stuck", 3)])
+@pytest.mark.parametrize("mode", ["m1", "m2"])
+def test_an_imu_fault_in_flight_descends_at_the_set_rate_and_disarms_on_touchdown(kind, cause, mode):
+    """Hover at 1 m, the IMU fails at 5 s: the failsafe within 0.1 s (stuck: its 0.1 s of identical samples),
+    descending at 0.5 m/s, level within a few degrees, touchdown at well under 2 m/s, disarmed (rotors stopped)
+    within 1.5 s of it."""
+    sc = HOVER.replace(faults={"imu_at_s": 5.0, "imu_kind": kind})
+    r = oc.simulate("stevens2012", sc, "pd", seed=1, mode=mode)
+    d = r.data
+    state = d["flight_state"].astype(int)
+    t_fs = d["t"][np.argmax(state == 2)]
+    assert 5.0 <= t_fs <= 5.11
+    assert set(state[d["t"] < 5.0]) == {1}
+    assert int(d["failsafe_cause"][-1]) == cause
+    descending = (d["t"] > t_fs + 0.8) & (d["z"] < -0.1)
+    assert np.median(d["vz"][descending]) == pytest.approx(0.5, abs=0.05)
+    assert np.degrees(np.maximum(np.abs(d["roll"]), np.abs(d["pitch"]))).max() < 5.0
+    touchdown = d["t"][np.argmax(d["z"] > -0.005)]
+    t_off = d["t"][np.argmax(state == 0)]
+    assert 0.0 < t_off - touchdown < 1.5
+    assert d["omega1_cmd"][-1] == 0.0 and d["pwm1"][-1] == 1000
+    assert r.metadata.get("failure") is None
+
+
+def test_a_vehicle_armed_on_the_ground_flies_lands_and_disarms_itself():
+    base = oc.load_scenario("takeoff-land")
+    wp = [list(w) for w in base["reference"]["waypoints"]]
+    wp[-1][3] = 0.1  # the landing's reference ends 10 cm under the ground: the vehicle is pressed down
+    sc = base.replace(
+        sensors={"attitude": "imu"},
+        initial={"armed": False, "arm_at_s": 0.5},
+        reference={"disarm_at_s": -1.0, "waypoints": wp},
+    )
+    d = oc.simulate("stevens2012", sc, "pd", seed=2).data
+    state = d["flight_state"].astype(int)
+    before = d["t"] < 0.5
+    assert set(state[before]) == {0} and set(d["pwm1"][before]) == {1000}  # the stop pulse until armed
+    changes = [(round(float(d["t"][i + 1]), 2), int(state[i + 1])) for i in np.nonzero(np.diff(state))[0]]
+    assert changes[0] == (0.5, 1) and changes[-1][1] == 0 and len(changes) == 2
+    assert 12.5 < changes[-1][0] < 14.0  # after the reference reaches the ground at 13 s
+    assert d["z"].min() < -0.9  # it flew
+
+
+def test_a_tilted_vehicle_does_not_arm():
+    sc = oc.load_scenario("takeoff-land").replace(
+        sensors={"attitude": "imu"},
+        initial={"armed": False, "arm_at_s": 0.2, "euler_deg": [20.0, 0.0, 0.0], "position_m": [0.0, 0.0, -2.0]},
+        reference={"disarm_at_s": -1.0},
+        duration_s=1.0,
+        checks={"stuck_s": 30.0, "flipped_s": 30.0},
+    )
+    d = oc.simulate("stevens2012", sc, "pd", seed=1).data
+    assert set(d["flight_state"].astype(int)) == {0}
+
+
+def test_supervisor_needs_the_imu_path(tmp_path):
+    text = oc.scenario.builtin_scenario_text("hover")
+    for edited, field in (
+        (text.replace("[initial]\n", "[initial]\narmed = false\n"), "initial.armed"),
+        (text + "\n[faults]\nimu_at_s = 1.0\n", "faults.imu_at_s"),
+    ):
+        f = tmp_path / "s.toml"
+        f.write_text(edited)
+        with pytest.raises(InputFileError, match=field.replace(".", r"\.")):
+            oc.load_scenario(f)
