@@ -97,6 +97,7 @@ def record(ticks: int, gen: Path, mode: str, law: str = "pd", flight: str = "poi
         "saturated": np.array([rec[i].out.saturation != 0 for i in range(n)]),
         "states": np.array([rec[i].out.flight_state for i in range(n)]),
         "attitude_hz": res.controller.attitude_hz,
+        "position_every": int(round(res.controller.attitude_hz / res.controller.position_hz)),
     }
 
 
@@ -121,9 +122,13 @@ def sizes_arm(elf: Path) -> dict:
     return {"flash_bytes": text + data, "ram_bytes": data + bss}
 
 
-def run_avr(build: Path) -> dict:
+#: The flight step's parts (core/fc/oc_fc_trace.h OC_PART_*), as the parts image times them.
+PARTS = ("supervisor", "estimator", "position_loop", "attitude_law", "allocation", "landing_and_outputs")
+
+
+def run_avr(build: Path, image: str = "replay_avr.elf") -> dict:
     out = subprocess.run(
-        [str(build / "host" / "simavr_cycles"), str(build / "avr" / "replay_avr.elf")], capture_output=True, text=True
+        [str(build / "host" / "simavr_cycles"), str(build / "avr" / image)], capture_output=True, text=True
     )
     line = [l for l in out.stdout.splitlines() if l.startswith("{")][-1]
     d = json.loads(line)
@@ -183,6 +188,16 @@ def measure(
 
     avr = run_avr(build_dir)
     steps = np.array(avr["steps"])
+    parts = np.array(run_avr(build_dir, "replay_avr_parts.elf")["parts"])[:, 1 : 1 + len(PARTS)]
+    position = np.arange(len(parts)) % rec["position_every"] == 0
+    part_costs = {
+        name: {
+            "median": float(np.median(parts[:, k][parts[:, k] > 0])) if np.any(parts[:, k] > 0) else 0.0,
+            "max": int(parts[:, k].max()),
+            "max_position_tick": int(parts[position, k].max()) if position.any() else 0,
+        }
+        for k, name in enumerate(PARTS)
+    }
     n = min(len(steps), len(rec["pwm"]), len(avr["pwm"]))
     pwm_diff = int(np.abs(avr["pwm"][:n].astype(int) - rec["pwm"][:n].astype(int)).max()) if n else 10**6
     unsat = steps[:n][~rec["saturated"][:n]]
@@ -209,6 +224,7 @@ def measure(
             "marker_overhead_cycles": avr["overhead"],
             "ticks": int(n),
             "pwm_max_difference_us": pwm_diff,
+            "parts_cycles": part_costs,
             **sizes_avr(build_dir / "avr" / "omnicopter_apm2.elf"),
         },
         "cortex_m4f": {
@@ -293,6 +309,11 @@ def main() -> int:
                 f"AVR vs simulator commands (ESCs and servos): max {a['pwm_max_difference_us']} us over "
                 f"{a['ticks']} ticks; host build vs simulator: max {host['pwm_max_difference_us']} us"
             )
+        print("ATmega2560 cycles per part of the step (median where it runs / largest):")
+        for _, _, suffix, _, _ in CONFIGURATIONS:
+            pc = result["atmega2560" + suffix]["parts_cycles"]
+            row = "  ".join(f"{k} {v['median']:.0f}/{v['max']}" for k, v in pc.items())
+            print(f"  {suffix.lstrip('_') or 'm1':<11}{row}")
         for suffix, label in (
             ("_m2", "M2"),
             ("_quaternion", "the quaternion law"),

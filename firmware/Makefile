@@ -24,7 +24,8 @@ ARM_LD := -T$(ROOT)/firmware/m4f/link.ld -nostartfiles --specs=nano.specs --spec
 # The flight images (needs only the parameter block).
 all images: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/m4f/omnicopter_m4f.elf
 # The replay images, the simavr harness and the host replay (need oc_recorded_flight.h in GEN too).
-bench: $(BUILD)/avr/replay_avr.elf $(BUILD)/m4f/replay_m4f.elf $(BUILD)/host/simavr_cycles $(BUILD)/host/replay_host
+bench: $(BUILD)/avr/replay_avr.elf $(BUILD)/avr/replay_avr_parts.elf $(BUILD)/m4f/replay_m4f.elf \
+	$(BUILD)/host/simavr_cycles $(BUILD)/host/replay_host
 
 $(BUILD)/avr/omnicopter_apm2.elf: $(FC_SRC) $(wildcard apm2/*.c apm2/*.h) $(GEN)/oc_params_generated.h
 	@mkdir -p $(@D)
@@ -35,6 +36,12 @@ $(BUILD)/avr/replay_avr.elf: $(FC_SRC) bench/replay.c bench/avr/target.h $(GEN)/
 	@mkdir -p $(@D)
 	$(AVR_CC) $(AVR_FLAGS) -Ibench/avr -I/usr/include/simavr/avr $(FC_SRC) bench/replay.c -o $@ $(AVR_LD) \
 		-Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
+
+# The same replay with the flight step's part markers (per-part cycles; its step totals carry the markers).
+$(BUILD)/avr/replay_avr_parts.elf: $(FC_SRC) bench/replay.c bench/avr/target.h bench/avr/parts.h $(GEN)/oc_params_generated.h $(GEN)/oc_recorded_flight.h
+	@mkdir -p $(@D)
+	$(AVR_CC) $(AVR_FLAGS) -include bench/avr/parts.h -Ibench/avr -I/usr/include/simavr/avr $(FC_SRC) bench/replay.c -o $@ \
+		$(AVR_LD) -Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
 
 $(BUILD)/m4f/omnicopter_m4f.elf: $(FC_SRC) m4f/main.c m4f/startup.c m4f/link.ld $(GEN)/oc_params_generated.h
 	@mkdir -p $(@D)

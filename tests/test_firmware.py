@@ -131,3 +131,16 @@ def test_supervisor_paths_on_the_chips_command_what_the_simulator_commanded(firm
     a = result["atmega2560_supervisor"]
     assert a["ticks"] == sum(ticks.values()) and a["pwm_max_difference_us"] <= 1
     assert result["host_build_supervisor"]["pwm_max_difference_us"] == 0
+
+
+def test_per_part_cycles_add_up_to_the_step(firmware):
+    """The parts image times each part of the flight step (core/fc/oc_fc_trace.h): every part runs, and the
+    parts' medians add up to the step's median within 10 % (the parts image carries its markers; a median of
+    sums is not a sum of medians)."""
+    for suffix in ("", "_m2", "_quaternion"):
+        a = firmware[0]["atmega2560" + suffix]
+        parts = a["parts_cycles"]
+        assert all(parts[k]["max"] > 0 for k in parts), (suffix, parts)
+        assert parts["position_loop"]["max_position_tick"] == parts["position_loop"]["max"]
+        total = sum(p["median"] for k, p in parts.items() if k != "position_loop")
+        assert total == pytest.approx(a["cycles_median"], rel=0.1), (suffix, total, a["cycles_median"])

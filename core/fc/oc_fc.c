@@ -1,4 +1,5 @@
 #include "oc_fc.h"
+#include "oc_fc_trace.h"
 #include <math.h>
 
 oc_real oc_fc_wrap_pi(oc_real a)
@@ -321,12 +322,14 @@ void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc
 {
     oc_alloc_result r;
     int i;
+    OC_FC_PART(OC_PART_LAW);
     if (OC_LAW_ON_ROTATION(p->law)) {
         oc_fc_rotation_law(p, c, s, m, s->U + 1);
         if (p->mode == OC_MODE_M1) s->U[0] = thrust_on_body_axis(m, s);
     } else {
         oc_fc_attitude_law(p, s->euler_des_rad, m->euler_rad, m->omega_B, s->U + 1);
     }
+    OC_FC_PART(OC_PART_ALLOCATION);
     if (p->mode == OC_MODE_M2) {
         m2_attitude(p, c, m, s);
         return;

@@ -1,4 +1,5 @@
 #include "oc_flight.h"
+#include "oc_fc_trace.h"
 
 int oc_flight_init(const oc_flight_params *p, oc_flight_cache *c)
 {
@@ -55,13 +56,16 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
 {
     /* An overrun (missed ticks) lengthens the interval the estimator integrates over. */
     const oc_real dt = in->periods > 1 ? p->dt_s * (oc_real)in->periods : p->dt_s;
-    const int32_t bad = oc_supervisor_check_imu(&p->sv, &s->sv, in->imu_valid, in->gyro_B, in->accel_B);
-    int k;
+    int32_t bad;
+    int k, position_tick, landing_tick;
+    OC_FC_PART(OC_PART_SUPERVISOR);
+    bad = oc_supervisor_check_imu(&p->sv, &s->sv, in->imu_valid, in->gyro_B, in->accel_B);
     if (in->periods > 1) s->sv.overruns += in->periods - 1;
     if (bad && s->sv.state == OC_STATE_ARMED) {
         s->sv.state = OC_STATE_FAILSAFE; /* latched until touchdown */
         s->sv.cause = bad;
     }
+    OC_FC_PART(OC_PART_ESTIMATOR);
     if (!bad) {
         oc_est_update(&p->est, &s->est, in->gyro_B, in->accel_B, in->heading_rad, in->heading_valid, dt);
         if (OC_LAW_ON_ROTATION(p->fc.law)) {
@@ -74,11 +78,16 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
         }
         oc_est_rates(&s->est, in->gyro_B, s->meas.omega_B);
     }
-    if (s->tick % p->position_every == 0) {
+    position_tick = s->tick % p->position_every == 0;
+    /* the landing detector reads the position fix; it runs at the tick after the position loop's (the fix is the
+     * same), so that the position tick, the longest, does not grow */
+    landing_tick = s->tick % p->position_every == (p->position_every > 1 ? 1 : 0);
+    if (position_tick) {
         for (k = 0; k < 3; ++k) {
             s->meas.p_N[k] = in->p_N[k];
             s->meas.v_N[k] = in->v_N[k];
         }
+        OC_FC_PART(OC_PART_POSITION);
         if (s->sv.state == OC_STATE_ARMED) oc_fc_position_update(&p->fc, &c->fc, ref, &s->meas, &s->fc);
     }
     switch (s->sv.state) {
@@ -88,12 +97,16 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
             break;
         }
         oc_fc_attitude_update(&p->fc, &c->fc, &s->meas, &s->fc);
-        if (oc_supervisor_landed(&p->sv, &s->sv, s->meas.v_N[2], ref->p_N[2] - s->meas.p_N[2], 0))
+        OC_FC_PART(OC_PART_OUTPUTS);
+        if (landing_tick && oc_supervisor_landed(&p->sv, &s->sv, s->meas.v_N[2], ref->p_N[2] - s->meas.p_N[2], 0))
             s->sv.state = OC_STATE_DISARMED;
         break;
     case OC_STATE_FAILSAFE:
+        OC_FC_PART(OC_PART_ALLOCATION);
         failsafe_control(p, c, s);
-        if (oc_supervisor_landed(&p->sv, &s->sv, s->meas.v_N[2], OC_R(0.0), 1)) s->sv.state = OC_STATE_DISARMED;
+        OC_FC_PART(OC_PART_OUTPUTS);
+        if (landing_tick && oc_supervisor_landed(&p->sv, &s->sv, s->meas.v_N[2], OC_R(0.0), 1))
+            s->sv.state = OC_STATE_DISARMED;
         break;
     default: /* disarmed */
         if (in->arm_command == OC_ARM_REQUEST && !bad && s->est.initialised &&

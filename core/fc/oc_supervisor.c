@@ -82,8 +82,7 @@ int oc_supervisor_landed(const oc_supervisor_params *p, oc_supervisor_state *s, 
     if (s->airborne && OC_FABS(s->v_down_filtered) < p->landed_speed_m_s &&
         (descending || s->depth_filtered > p->landed_depth_m))
         ++s->landed_count;
-    else
-        s->landed_count = 0;
+    else s->landed_count = 0;
     return s->landed_count >= p->landed_ticks;
 }
 

@@ -56,8 +56,8 @@ typedef struct {
     int32_t airborne;
     oc_real v_down_filtered; /* the landing detector's vertical speed and reference depth, low-passed */
     oc_real depth_filtered;
-    oc_real last_gyro[3];        /* the last gyro sample (the double build compares it) */
-    uint32_t last_gyro_bits[3];  /* its bit patterns (the float build compares these) */
+    oc_real last_gyro[3];       /* the last gyro sample (the double build compares it) */
+    uint32_t last_gyro_bits[3]; /* its bit patterns (the float build compares these) */
 } oc_supervisor_state;
 
 /* Disarmed (armed: a simulation that starts in flight), no cause, counters zero. */

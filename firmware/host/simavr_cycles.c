@@ -2,7 +2,9 @@
  * Host harness: runs an ATmega2560 ELF under simavr and reads simavr's own cycle counter at each write to
  * GPIOR0 (the firmware's markers, firmware/bench/avr/target.h), collects the raw UART0 bytes, and prints one
  * JSON object: cycles of each measured step (marker overhead subtracted), of the known-length loop, the
- * overhead itself, and the bytes as hex.  Usage: simavr_cycles FIRMWARE.elf [MAX_CYCLES]
+ * overhead itself, and the bytes as hex; with part markers (16 + part, core/fc/oc_fc_trace.h) inside the steps,
+ * each step's cycles per part too (a part runs from its marker to the next marker or the step's end, each
+ * marker's two cycles subtracted).  Usage: simavr_cycles FIRMWARE.elf [MAX_CYCLES]
  */
 #include <simavr/avr_uart.h>
 #include <simavr/sim_avr.h>
@@ -13,6 +15,7 @@
 #define GPIOR0_DATA_ADDR 0x3E
 #define MAX_STEPS 4096
 #define MAX_BYTES 65536
+#define N_PARTS 8
 
 static avr_cycle_count_t step_start, calib_start, empty_start;
 static long step_cycles[MAX_STEPS];
@@ -21,6 +24,15 @@ static long calib_cycles = -1, overhead = -1;
 static int ended;
 static unsigned char uart[MAX_BYTES];
 static int n_uart;
+static long part_cycles[MAX_STEPS][N_PARTS];
+static int open_part = -1, any_parts;
+static avr_cycle_count_t part_start;
+
+static void close_part(avr_cycle_count_t now)
+{
+    if (open_part >= 0 && n_steps < MAX_STEPS) part_cycles[n_steps][open_part] += (long)(now - part_start) - 2;
+    open_part = -1;
+}
 
 static void marker(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param)
 {
@@ -29,8 +41,10 @@ static void marker(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param
     switch (v) {
     case 1:
         step_start = avr->cycle;
+        open_part = -1;
         break;
     case 2:
+        close_part(avr->cycle);
         if (n_steps < MAX_STEPS) step_cycles[n_steps++] = (long)(avr->cycle - step_start);
         break;
     case 3:
@@ -49,6 +63,12 @@ static void marker(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param
         ended = 1;
         break;
     default:
+        if (v >= 16 && v < 16 + N_PARTS) {
+            close_part(avr->cycle);
+            open_part = v - 16;
+            part_start = avr->cycle;
+            any_parts = 1;
+        }
         break;
     }
 }
@@ -87,6 +107,13 @@ int main(int argc, char **argv)
     printf("{\"mcu\": \"%s\", \"f_cpu\": %u, \"ended\": %s, \"overhead\": %ld, \"calibration\": %ld, \"steps\": [",
            fw.mmcu, fw.frequency, ended ? "true" : "false", overhead, calib_cycles - overhead);
     for (i = 0; i < n_steps; ++i) printf("%s%ld", i ? ", " : "", step_cycles[i] - overhead);
+    printf("], \"parts\": [");
+    for (i = 0; any_parts && i < n_steps; ++i) {
+        int k;
+        printf("%s[", i ? ", " : "");
+        for (k = 0; k < N_PARTS; ++k) printf("%s%ld", k ? ", " : "", part_cycles[i][k]);
+        printf("]");
+    }
     printf("], \"uart_hex\": \"");
     for (i = 0; i < n_uart; ++i) printf("%02x", uart[i]);
     printf("\"}\n");

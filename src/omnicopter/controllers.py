@@ -151,7 +151,7 @@ class FlightController(CoreStructs):
         f.motor.servo_us_per_rad = (v.servo_pwm_max_us - v.servo_pwm_min_us) / math.radians(
             v.servo_angle_max_deg - v.servo_angle_min_deg
         )
-        Supervisor().fill(f.sv, v, self.attitude_hz)
+        Supervisor().fill(f.sv, v, self.attitude_hz, self.position_hz)
         f.dt_s = 1.0 / self.attitude_hz
         f.position_every = int(round(self.attitude_hz / self.position_hz))
         return f
@@ -263,8 +263,9 @@ class Supervisor:
     landed_depth_m: float = 0.05
     landed_s: float = 0.5
 
-    def fill(self, sv, vehicle: Vehicle, attitude_hz: float) -> None:
-        """The C ``oc_supervisor_params`` for ``vehicle`` at the attitude-loop rate."""
+    def fill(self, sv, vehicle: Vehicle, attitude_hz: float, position_hz: float) -> None:
+        """The C ``oc_supervisor_params`` for ``vehicle`` at the loop rates (the landing detector runs once per
+        position update, when the position fix is new)."""
         sv.arm_tilt_cos_min = math.cos(math.radians(self.arm_tilt_max_deg))
         sv.arm_rate_max_rad_s = self.arm_rate_max_rad_s
         sv.arm_throttle_max = self.arm_throttle_max
@@ -273,10 +274,10 @@ class Supervisor:
         sv.stuck_ticks = max(1, int(round(self.stuck_s * attitude_hz)))
         sv.descent_rate_m_s = self.descent_rate_m_s
         sv.landed_speed_m_s = self.landed_speed_m_s
-        dt = 1.0 / attitude_hz
+        dt = 1.0 / position_hz
         sv.speed_filter_gain = dt / (self.speed_filter_s + dt)
         sv.landed_depth_m = self.landed_depth_m
-        sv.landed_ticks = max(1, int(round(self.landed_s * attitude_hz)))
+        sv.landed_ticks = max(1, int(round(self.landed_s * position_hz)))
 
 
 @dataclass(frozen=True)

@@ -134,6 +134,22 @@ def _time(x: float, duration_s: float) -> str:
     return f"> {duration_s:g}" if x == math.inf else fmt_num(x, 2)
 
 
+def _attraction_rows(table: list[dict], duration_s: float) -> list[str]:
+    """A region-of-attraction table (:meth:`AttractionResult.table` rows) as Markdown."""
+    lines = [
+        "| law | recovered | tilt 0-30 | 30-60 | 60-90 | 90-120 | 120-150 | 150-180 | median recovery (s) |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for row in table:
+        bands = [row[k] for k in row if k.startswith("tilt_")]
+        lines.append(
+            f"| {row['title']} | {100 * row['recovered']:.1f} % | "
+            + " | ".join(f"{100 * x:.0f} %" for x in bands)
+            + f" | {_time(row['median_recovery_s'], duration_s)} |"
+        )
+    return lines
+
+
 def report_lines(m: dict) -> list[str]:
     """The report's Markdown section."""
     a = m["attraction"]
@@ -171,16 +187,8 @@ def report_lines(m: dict) -> list[str]:
         f"{100 * a['tolerance_m']:g} cm of the hover point at the end, never farther from it than the height "
         f"(so never at the ground). {len(a['table']) * a['n']:,} runs in {a['c_seconds']:.1f} s of C time.",
         "",
-        "| law | recovered | tilt 0-30 | 30-60 | 60-90 | 90-120 | 120-150 | 150-180 | median recovery (s) |",
-        "|---|---|---|---|---|---|---|---|---|",
+        *_attraction_rows(a["table"], a["duration_s"]),
     ]
-    for row in a["table"]:
-        bands = [row[k] for k in row if k.startswith("tilt_")]
-        lines.append(
-            f"| {row['title']} | {100 * row['recovered']:.1f} % | "
-            + " | ".join(f"{100 * x:.0f} %" for x in bands)
-            + f" | {_time(row['median_recovery_s'], a['duration_s'])} |"
-        )
     z = m["attraction_no_heading_error"]
     lines += [
         "",
@@ -189,16 +197,8 @@ def report_lines(m: dict) -> list[str]:
         f"The same study without a heading error ({z['n']:,} per law: each attitude's roll and pitch, yaw set to the "
         "reference's):",
         "",
-        "| law | recovered | tilt 0-30 | 30-60 | 60-90 | 90-120 | 120-150 | 150-180 | median recovery (s) |",
-        "|---|---|---|---|---|---|---|---|---|",
+        *_attraction_rows(z["table"], a["duration_s"]),
     ]
-    for row in z["table"]:
-        bands = [row[k] for k in row if k.startswith("tilt_")]
-        lines.append(
-            f"| {row['title']} | {100 * row['recovered']:.1f} % | "
-            + " | ".join(f"{100 * x:.0f} %" for x in bands)
-            + f" | {_time(row['median_recovery_s'], a['duration_s'])} |"
-        )
     ms = m["min_snap"]
     lines += [
         "",
