@@ -220,6 +220,9 @@ def measure(
             "us_max": float(steps.max() / F_CPU_HZ * 1e6),
             "loop_rate_max_hz": float(F_CPU_HZ / steps.max()),
             "loop_rate_max_unsaturated_hz": float(F_CPU_HZ / unsat.max()) if unsat.size else None,
+            # what a 400 Hz loop (40,000 cycles a tick) would still need taken out of the worst tick
+            "cycles_over_400hz": int(max(0, steps.max() - F_CPU_HZ // 400)),
+            "cycles_over_400hz_unsaturated": int(max(0, unsat.max() - F_CPU_HZ // 400)) if unsat.size else None,
             "calibration_cycles": avr["calibration"],
             "marker_overhead_cycles": avr["overhead"],
             "ticks": int(n),
@@ -228,6 +231,8 @@ def measure(
             **sizes_avr(build_dir / "avr" / "omnicopter_apm2.elf"),
         },
         "cortex_m4f": {
+            # QEMU counts instructions: at 168 MHz and at least one cycle each, the loop rate is at most this
+            "loop_rate_bound_168mhz_hz": float(168e6 / instr.max()),
             "instructions_min": int(instr.min()),
             "instructions_max": int(instr.max()),
             "instructions_median": float(np.median(instr)),
