@@ -5,5 +5,6 @@
 #ifndef OC_BENCH_PARTS_H
 #define OC_BENCH_PARTS_H
 #include <avr/io.h>
-#define OC_FC_PART(id) __asm__ __volatile__("ldi r24, %0\n\tout %1, r24" ::"M"(16 + (id)), "I"(_SFR_IO_ADDR(GPIOR0)) : "r24")
+#define OC_FC_PART(id)                                                                                                 \
+    __asm__ __volatile__("ldi r24, %0\n\tout %1, r24" ::"M"(16 + (id)), "I"(_SFR_IO_ADDR(GPIOR0)) : "r24")
 #endif
