@@ -20,7 +20,10 @@ benchmarks/.peers-venv with PyPI's rotorpy and crazyflow):
   attitude-loop rate (one tick per step) and at its default 50 Hz (five ticks, 20 physics steps per step), beside
   crazyflow's ``DroneReachPos-v0`` vector environment (50 Hz) with --peers; and the overhead per call of a Python
   controller in ``simulate`` (a controller that returns a constant, against the built-in law's run).
-- `omnicopter reproduce` end to end, wall seconds (a subprocess: imports, design, seven runs, figures, report).
+- memory (issue "Speed"): a 100,000-run Monte Carlo without time series (--quick: 10,000; 2 s runs) in a fresh
+  process: its peak resident memory, and what it adds per run over the process after its imports.
+- `omnicopter reproduce` end to end, wall seconds (a subprocess: imports, design, the paper's runs, M2, wind, the
+  nonlinear laws' 50,000-run region of attraction, figures, report).
 The peers' quadrotors are not our vehicle: a speed ratio compares simulators at the same step rate and
 duration, not the same physics.
 """
@@ -133,6 +136,27 @@ def python_controller_overhead_us() -> float:
     return (ours - builtin) / calls * 1e6
 
 
+MC_MEMORY_SCRIPT = """
+import resource, sys
+from omnicopter import load_scenario
+from omnicopter.batch import simulate_batch
+base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+n = int(sys.argv[1])
+simulate_batch("stevens2012", load_scenario("point-to-point").replace(duration_s=2.0), n=n, seed=1)
+print(base, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+"""
+
+
+def monte_carlo_memory(n: int) -> tuple[float, float]:
+    """Peak resident memory (MB) of a fresh process that flies an ``n``-run Monte Carlo without time series, and
+    what it adds per run (bytes) over the process after its imports."""
+    out = subprocess.run(
+        [sys.executable, "-c", MC_MEMORY_SCRIPT, str(n)], check=True, capture_output=True, text=True
+    ).stdout.split()
+    base_kb, peak_kb = int(out[0]), int(out[1])  # ru_maxrss is in KiB on Linux
+    return peak_kb / 1024.0, (peak_kb - base_kb) * 1024.0 / n
+
+
 def reproduce_wall() -> float:
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
@@ -237,8 +261,19 @@ def main() -> None:
             "target": 1.0,
         }
     )
+    n_mc = 10_000 if args.quick else 100_000
+    peak_mb, per_run = monte_carlo_memory(n_mc)
+    rows.append(
+        {
+            "row": f"Monte Carlo of {n_mc:,} runs without time series: peak resident memory",
+            "unit": "MB",
+            "ours": peak_mb,
+            "target": 200.0,
+        }
+    )
+    rows.append({"row": "... of which per run, over the imports", "unit": "B", "ours": per_run, "target": 1024.0})
     if not args.quick:
-        rows.append({"row": "omnicopter reproduce, end to end", "unit": "s", "ours": reproduce_wall(), "target": 5.0})
+        rows.append({"row": "omnicopter reproduce, end to end", "unit": "s", "ours": reproduce_wall(), "target": 60.0})
     if args.peers and not args.quick:
         py = peers_python()
         rp = run_peer(py, "rotorpy_p2p.py", "20")[0]
