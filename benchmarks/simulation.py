@@ -21,7 +21,7 @@ benchmarks/.peers-venv with PyPI's rotorpy and crazyflow):
   crazyflow's ``DroneReachPos-v0`` vector environment (50 Hz) with --peers; and the overhead per call of a Python
   controller in ``simulate`` (a controller that returns a constant, against the built-in law's run).
 - memory (issue "Speed"): a 100,000-run Monte Carlo without time series (--quick: 10,000; 2 s runs) in a fresh
-  process: its peak resident memory, and what it adds per run over the process after its imports.
+  process: its peak resident memory, and what each run adds (against a 1,000-run batch's peak).
 - `omnicopter reproduce` end to end, wall seconds (a subprocess: imports, design, the paper's runs, M2, wind, the
   nonlinear laws' 50,000-run region of attraction, figures, report).
 The peers' quadrotors are not our vehicle: a speed ratio compares simulators at the same step rate and
@@ -147,14 +147,19 @@ print(base, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
 """
 
 
-def monte_carlo_memory(n: int) -> tuple[float, float]:
+def monte_carlo_memory(n: int, small: int = 1_000) -> tuple[float, float]:
     """Peak resident memory (MB) of a fresh process that flies an ``n``-run Monte Carlo without time series, and
-    what it adds per run (bytes) over the process after its imports."""
-    out = subprocess.run(
-        [sys.executable, "-c", MC_MEMORY_SCRIPT, str(n)], check=True, capture_output=True, text=True
-    ).stdout.split()
-    base_kb, peak_kb = int(out[0]), int(out[1])  # ru_maxrss is in KiB on Linux
-    return peak_kb / 1024.0, (peak_kb - base_kb) * 1024.0 / n
+    what each run adds (bytes): the peaks of ``n`` and of ``small`` runs, each in its own process, apart (the
+    process's own peak after its imports can be above a small batch's, so a difference of peaks is the measure)."""
+
+    def peak_kb(runs: int) -> int:
+        out = subprocess.run(
+            [sys.executable, "-c", MC_MEMORY_SCRIPT, str(runs)], check=True, capture_output=True, text=True
+        ).stdout.split()
+        return int(out[1])  # ru_maxrss is in KiB on Linux
+
+    big, little = peak_kb(n), peak_kb(small)
+    return big / 1024.0, (big - little) * 1024.0 / (n - small)
 
 
 def reproduce_wall() -> float:
@@ -271,7 +276,7 @@ def main() -> None:
             "target": 200.0,
         }
     )
-    rows.append({"row": "... of which per run, over the imports", "unit": "B", "ours": per_run, "target": 1024.0})
+    rows.append({"row": "... what each run adds", "unit": "B", "ours": per_run, "target": 1024.0})
     if not args.quick:
         rows.append({"row": "omnicopter reproduce, end to end", "unit": "s", "ours": reproduce_wall(), "target": 60.0})
     if args.peers and not args.quick:
@@ -300,9 +305,14 @@ def main() -> None:
         target = (
             ""
             if r.get("target") is None
-            else (f"{r['target']:.0f} s" if r["unit"] == "s" else f"{r['target'] / 1e6:g}M")
+            else (f"{r['target']:.0f} {r['unit']}" if r["unit"] in ("s", "MB", "B") else f"{r['target'] / 1e6:g}M")
         )
-        ours_s = {"s": f"{r['ours']:.2f} s", "us": f"{r['ours']:.1f} us"}.get(r["unit"], f"{r['ours']:,.0f}")
+        ours_s = {
+            "s": f"{r['ours']:.2f} s",
+            "us": f"{r['ours']:.1f} us",
+            "MB": f"{r['ours']:.0f} MB",
+            "B": f"{r['ours']:.0f} B",
+        }.get(r["unit"], f"{r['ours']:,.0f}")
         ref = r.get("peer") or r.get("baseline")
         ratio = f"{r['ours'] / ref:.1f}" if ref else ""
         vs = r.get("peer_name") or r.get("baseline_name") or ""
