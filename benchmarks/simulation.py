@@ -140,10 +140,18 @@ MC_MEMORY_SCRIPT = """
 import resource, sys
 from omnicopter import load_scenario
 from omnicopter.batch import simulate_batch
-base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+
+def peak_kib():
+    # VmHWM: this process's own high-water mark (ru_maxrss would start from the parent's at fork on Linux)
+    try:
+        with open("/proc/self/status") as fh:
+            return int(next(line for line in fh if line.startswith("VmHWM")).split()[1])
+    except (OSError, StopIteration):
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+
 n = int(sys.argv[1])
 simulate_batch("stevens2012", load_scenario("point-to-point").replace(duration_s=2.0), n=n, seed=1)
-print(base, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+print(peak_kib(), peak_kib())
 """
 
 
@@ -156,7 +164,7 @@ def monte_carlo_memory(n: int, small: int = 1_000) -> tuple[float, float]:
         out = subprocess.run(
             [sys.executable, "-c", MC_MEMORY_SCRIPT, str(runs)], check=True, capture_output=True, text=True
         ).stdout.split()
-        return int(out[1])  # ru_maxrss is in KiB on Linux
+        return int(out[1])  # KiB
 
     big, little = peak_kb(n), peak_kb(small)
     return big / 1024.0, (big - little) * 1024.0 / (n - small)
