@@ -186,12 +186,6 @@ void oc_fc_position_update(const oc_fc_params *p, const oc_fc_cache *c, const oc
                         p->pos_kp[i] * (ref->p_N[i] - m->p_N[i]) + s->integral_m_s2[i];
     a1 = s->a_des_N[0];
     a2 = s->a_des_N[1];
-    /* Small-angle inverse of eps1'' = -g (cos psi theta + sin psi phi), eps2'' = -g (sin psi theta - cos psi phi). */
-    {
-        const oc_real inv_g = c->inv_g;
-        s->euler_des_rad[0] = oc_clamp_r((-sy * a1 + cy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
-        s->euler_des_rad[1] = oc_clamp_r(-(cy * a1 + sy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
-    }
     s->euler_des_rad[2] = ref->yaw_rad;
     if (p->mode == OC_MODE_M2) {
         m2_position(p, c, a1, a2, cy, sy, s);
@@ -206,6 +200,13 @@ void oc_fc_position_update(const oc_fc_params *p, const oc_fc_cache *c, const oc
         rotation_position(p, c, ref, cy, sy, s);
         if (p->law == OC_LAW_QUATERNION) oc_nl_quat_from_rotation((const oc_real(*)[3])s->R_des, s->q_des);
         return;
+    }
+    /* Small-angle inverse of eps1'' = -g (cos psi theta + sin psi phi), eps2'' = -g (sin psi theta - cos psi phi)
+     * (M2 sets its own angles, the laws on the rotation a rotation). */
+    {
+        const oc_real inv_g = c->inv_g;
+        s->euler_des_rad[0] = oc_clamp_r((-sy * a1 + cy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
+        s->euler_des_rad[1] = oc_clamp_r(-(cy * a1 + sy * a2) * inv_g, -p->tilt_max_rad, p->tilt_max_rad);
     }
     /* eps3'' = g - U1 cos(phi) cos(theta) / m  (NED: positive a_des,z is downwards). */
     thrust = p->mass_kg * (g - s->a_des_N[2]);

@@ -284,19 +284,6 @@ IMU_FAULTS = {
     "stuck": _core.lib.OC_IMU_FAULT_STUCK,
     "range": _core.lib.OC_IMU_FAULT_RANGE,
 }
-#: The flight code's supervisor states and failsafe causes (core/fc/oc_supervisor.h), as logged.
-FLIGHT_STATES = {
-    _core.lib.OC_STATE_DISARMED: "disarmed",
-    _core.lib.OC_STATE_ARMED: "armed",
-    _core.lib.OC_STATE_FAILSAFE: "failsafe",
-}
-FAILSAFE_CAUSES = {
-    _core.lib.OC_CAUSE_NONE: "none",
-    _core.lib.OC_CAUSE_IMU_READ: "imu_read",
-    _core.lib.OC_CAUSE_IMU_RANGE: "imu_range",
-    _core.lib.OC_CAUSE_IMU_STUCK: "imu_stuck",
-}
-
 #: The failure checks by their C codes (core/sim/oc_block.h OC_FAIL_*): name, what the value is.
 FAILURES = {
     1: ("non_finite", "z (m)", "the state became non-finite or |z| >= 1e6 m"),
