@@ -110,11 +110,9 @@ def test_attitude_scaling_leaves_a_rotor_exactly_at_its_limit():
         scaled += 1
         w = (r.rotor_speeds_rad_s.astype(float) / hi) ** 2
         margin = np.minimum(w - (lo / hi) ** 2, 1.0 - w)
-        # within 2^-8 of the largest share any thrust lets through (tests/test_nonlinear.py checks it against an
-        # LP): some rotor is within 2^-8 of the demand's own attitude part a = P (0, U2, U3, U4) of a limit
-        P = np.array([list(row) for row in fc.c_cache.fc.alloc.P])
-        a = P[:, 1:] @ np.array(U[1:])
-        assert margin.min() <= np.abs(a).max() / 256 + 2e-6, (U, r)
+        # the largest share any thrust lets through (tests/test_nonlinear.py checks it against an LP): some rotor
+        # is at a limit, to float rounding (and to the 8-bit ESC-free speeds' own rounding)
+        assert margin.min() <= 2e-6, (U, r)
         assert margin.min() >= -2e-6, (U, r)  # and every rotor within its limits
         # and the attitude direction kept
         got = r.U_achieved[1:].astype(float)

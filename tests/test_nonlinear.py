@@ -275,8 +275,8 @@ def test_integral_gains_follow_ziegler_nichols_ratio_and_keep_the_loop_stable():
 # ---- the allocation's attitude share -------------------------------------------------------------
 def test_allocation_gives_the_largest_attitude_share_any_thrust_allows():
     """When no thrust fits the whole attitude demand, the share given is the largest feasible one (an LP over
-    the squared speeds and the share, HiGHS as the oracle) within 2^-8 and float rounding, and the rotors get
-    thrust even when none was asked (an inverted vehicle must still turn)."""
+    the squared speeds and the share, HiGHS as the oracle) to float rounding, and the rotors get thrust even when
+    none was asked (an inverted vehicle must still turn)."""
     fc = FlightController.create("stevens2012", "pd")
     v = fc.vehicle
     E = design.allocation_effectiveness(v)
@@ -294,8 +294,9 @@ def test_allocation_gives_the_largest_attitude_share_any_thrust_allows():
         res = linprog(c, A_eq=A_eq, b_eq=np.zeros(3), bounds=[*zip(np.zeros(5), w_max, strict=True), (0, 1)])
         lam_opt = res.x[5]
         lam = np.dot(a.U_achieved[1:], U[1:]) / np.dot(U[1:], U[1:])
-        assert lam == pytest.approx(lam_opt, abs=5e-3 + 2e-3 * lam_opt)
-        assert lam <= lam_opt + 2e-3  # never more than fits
+        # exact to float rounding (the bisection it replaced was within 2^-8 below)
+        assert lam == pytest.approx(lam_opt, abs=2e-4)
+        assert lam <= lam_opt + 2e-4  # never more than fits
         assert a.U_achieved[0] > 0.0
         checked += 1
     assert checked > 50

@@ -184,6 +184,13 @@ static void limit_groups(oc_alloc_cache *c)
         c->group[j] = (unsigned char)g;
     }
     group_bounds(c);
+    c->n_share_pairs = 0;
+    for (i = 0; i < 5; ++i)
+        for (k = 0; k < 5; ++k)
+            if (i != k && c->group[i] != 255 && c->group[i] == c->group[k]) {
+                c->share_cap[c->n_share_pairs] = (unsigned char)i;
+                c->share_floor[c->n_share_pairs++] = (unsigned char)k;
+            }
     c->n_pairs = 0;
     for (i = 0; i < c->n_groups; ++i)
         for (k = 0; k < c->n_groups; ++k) {
@@ -302,21 +309,45 @@ static oc_real preferred_s(const oc_alloc_cache *c, const oc_real w[5])
     return s;
 }
 
-/* Bisection steps of the attitude share: the share found is within 2^-8 below the largest that fits (each step
- * is one thrust_range, about 6,000 cycles on the ATmega2560: eight keep a saturated tick's extra cost near
- * 50,000 cycles). */
+/* Bisection steps of the attitude share, for geometries where the pairs of one group do not bound it alone: the
+ * share found is within 2^-8 below the largest that fits (each step is one thrust_range). */
 #define OC_ALLOC_SHARE_STEPS 8
+#define OC_ALLOC_SHARE_BACKOFF OC_R(0.99993896484375) /* 1 - 2^-14 */
 
 /*
- * The largest share lam in [0, 1] of the attitude demand a for which some thrust fits, within 2^-10 below it,
- * with that thrust range. The feasible (U1, s, lam) form a convex set that holds lam = 0 (when zero_ok), so the
- * feasible shares are an interval [0, lam_max] and bisection on thrust_range finds its end in a bounded number
- * of steps (OC_ALLOC_SHARE_STEPS calls, multiplications and comparisons only).
+ * The largest share lam in [0, 1] of the attitude demand a for which some thrust fits, with that thrust range.
+ * Rotor j allows s in [c_lo_j - lam t_j - U1 rho_j, c_hi_j - lam t_j - U1 rho_j] (t_j = a_j / n_j). Eliminating s
+ * pairs every cap with every floor. Two rotors of one group (the same rho) leave U1 out:
+ *     lam (t_cap - t_floor) <= c_hi_cap - c_lo_floor,                                               (1)
+ * a bound on lam wherever t_cap > t_floor. Two rotors of different groups bound U1; eliminating U1 then adds the sum
+ * of a cap-floor pair across groups A, B and one across B, A, which with two groups is the sum of a pair within A
+ * and one within B: implied by (1). So with two groups (the three fans, the two central rotors) lam_max is the
+ * smallest bound (1) exactly, found by cross-multiplication (no division until the end). A thrust_range at lam_max
+ * confirms it (and gives the U1 range); where it does not (more groups, rotors with n_j = 0), eight bisection steps
+ * on [0, lam_max] do. Cost on the ATmega2560: one or two thrust_range instead of eight.
  */
 static oc_real attitude_share(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_lo, oc_real *u_hi)
 {
-    oc_real lo = OC_R(0.0), hi = OC_R(1.0), b[5];
+    oc_real t[5], b[5], num = OC_R(1.0), den = OC_R(1.0), lo = OC_R(0.0), hi;
     int k, j;
+    for (j = 0; j < 5; ++j) t[j] = a[j] * c->inv_n[j];
+    for (k = 0; k < c->n_share_pairs; ++k) {
+        const int i = c->share_cap[k], m = c->share_floor[k];
+        const oc_real q = t[i] - t[m];
+        if (q > OC_R(0.0)) {
+            const oc_real room = c->c_hi[i] - c->c_lo[m];
+            /* room / q < num / den, both denominators positive */
+            if (room * den < num * q) num = room, den = q;
+        }
+    }
+    hi = num < OC_R(0.0) ? OC_R(0.0) : num / den;
+    /* When a pair of each group is tight at once the U1 range is a single point, which rounding can empty: the
+     * share 2^-14 below it then has room. */
+    for (k = 0; k < 2; ++k) {
+        for (j = 0; j < 5; ++j) b[j] = hi * a[j];
+        if (thrust_range(c, b, u_lo, u_hi)) return hi;
+        hi *= OC_ALLOC_SHARE_BACKOFF;
+    }
     *u_lo = c->zero_u_lo;
     *u_hi = c->zero_u_hi;
     for (k = 0; k < OC_ALLOC_SHARE_STEPS; ++k) {

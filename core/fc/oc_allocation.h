@@ -16,9 +16,10 @@
  * (Fourier-Motzkin elimination of s over the ten limit constraints; rotors with parallel limits in the
  * (U1, s) plane are grouped at init, so a call takes one bound per pair of groups, multiplications only); when no U1
  * fits either, the attitude controls U2..U4 are scaled down together, keeping their direction, by the largest factor
- * that some thrust lets through (eight bisection steps on the same elimination: bounded, multiplications only), and U1
- * goes to the thrust nearest its demand for that share; as a last resort the speeds are clipped. Each case sets a
- * flag.
+ * that some thrust lets through, and U1 goes to the thrust nearest its demand for that share; as a last resort the
+ * speeds are clipped. Each case sets a flag. The largest factor is exact and costs one division: eliminating s and
+ * then U1 from the limits, with two groups (the Omnicopter's) only the pairs of rotors of one group bound it (see
+ * attitude_share); for other geometries a check of that factor falls back to eight bisection steps.
  */
 #ifndef OC_ALLOCATION_H
 #define OC_ALLOCATION_H
@@ -62,6 +63,10 @@ typedef struct {
     int n_pairs;                          /* (capping group, flooring group) pairs */
     unsigned char pair_cap[OC_ALLOC_MAX_PAIRS], pair_floor[OC_ALLOC_MAX_PAIRS];
     oc_real pair_inv_ca[OC_ALLOC_MAX_PAIRS]; /* 1 / (rho_cap - rho_floor); 0: parallel */
+    /* Ordered pairs (cap rotor, floor rotor) of one group: with the attitude part scaled by lam, each gives
+     * lam (t_cap - t_floor) <= c_hi_cap - c_lo_floor (t_j = a_j / n_j), the bounds on the attitude share. */
+    int n_share_pairs;
+    unsigned char share_cap[OC_ALLOC_MAX_PAIRS], share_floor[OC_ALLOC_MAX_PAIRS];
     int zero_ok;                             /* the U1 range with no attitude demand is not empty: */
     oc_real zero_u_lo, zero_u_hi;
     oc_real w_max[5];  /* squared speed limits */
