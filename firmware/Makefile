@@ -20,12 +20,15 @@ ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -std
 	-ffunction-sections -fdata-sections -fsingle-precision-constant -I$(ROOT)/core/fc -I$(GEN)
 ARM_LD := -T$(ROOT)/firmware/m4f/link.ld -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm
 
-.PHONY: all images bench clean
+.PHONY: all images bench sitl clean
 # The flight images (needs only the parameter block).
 all images: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/m4f/omnicopter_m4f.elf
 # The replay images, the simavr harness and the host replay (need oc_recorded_flight.h in GEN too).
 bench: $(BUILD)/avr/replay_avr.elf $(BUILD)/avr/replay_avr_parts.elf $(BUILD)/m4f/replay_m4f.elf \
 	$(BUILD)/host/simavr_cycles $(BUILD)/host/replay_host
+
+# The flight image in the loop: the APM2 image and the simavr bridge that omnicopter.sitl drives.
+sitl: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/host/libomnicopter_sitl.so
 
 $(BUILD)/avr/omnicopter_apm2.elf: $(FC_SRC) $(wildcard apm2/*.c apm2/*.h) $(GEN)/oc_params_generated.h
 	@mkdir -p $(@D)
@@ -54,6 +57,10 @@ $(BUILD)/m4f/replay_m4f.elf: $(FC_SRC) bench/replay.c bench/m4f/target.h m4f/sta
 $(BUILD)/host/simavr_cycles: host/simavr_cycles.c
 	@mkdir -p $(@D)
 	cc -O2 -std=c99 -Wall $< -o $@ $$(pkg-config --cflags --libs simavr) -lelf
+
+$(BUILD)/host/libomnicopter_sitl.so: host/sitl_bridge.c
+	@mkdir -p $(@D)
+	cc -O2 -std=c99 -Wall -Wextra -fPIC -shared $< -o $@ $$(pkg-config --cflags --libs simavr) -lelf
 
 # The same replay built natively with the host's C compiler (parity with the simulator's build).
 $(BUILD)/host/replay_host: $(FC_SRC) bench/replay.c bench/host/target.h $(GEN)/oc_params_generated.h $(GEN)/oc_recorded_flight.h

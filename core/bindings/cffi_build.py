@@ -36,6 +36,7 @@ HEADERS = [
     "fc/oc_fc.h",
     "fc/oc_estimator.h",
     "fc/oc_motor.h",
+    "fc/oc_link.h",
     "fc/oc_supervisor.h",
     "fc/oc_flight.h",
     "sim/oc_rng.h",

@@ -1,5 +1,7 @@
 #include "oc_supervisor.h"
 
+#include "oc_link.h"
+
 void oc_supervisor_reset(oc_supervisor_state *s, int armed)
 {
     int k;
@@ -84,17 +86,6 @@ int oc_supervisor_landed(const oc_supervisor_params *p, oc_supervisor_state *s, 
         ++s->landed_count;
     else s->landed_count = 0;
     return s->landed_count >= p->landed_ticks;
-}
-
-uint16_t oc_crc_x25(uint16_t crc, const uint8_t *b, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        uint8_t t = (uint8_t)(b[i] ^ (uint8_t)(crc & 0xFF));
-        t = (uint8_t)(t ^ (uint8_t)(t << 4));
-        crc = (uint16_t)((crc >> 8) ^ ((uint16_t)t << 8) ^ ((uint16_t)t << 3) ^ ((uint16_t)t >> 4));
-    }
-    return crc;
 }
 
 static void put16(uint8_t *b, uint16_t v)

@@ -83,7 +83,5 @@ void oc_telemetry_pack(const oc_supervisor_state *s, uint32_t tick, oc_real batt
                        uint8_t out[OC_TELEMETRY_BYTES]);
 /* The CRC_EXTRA of the message, a fixed byte as MAVLink derives one per message from its fields. */
 #define OC_TELEMETRY_CRC_EXTRA 79 /* 0x4F */
-/* CRC-16/MCRF4XX (poly 0x1021 reflected, init 0xFFFF) of n bytes, continuing from crc. */
-uint16_t oc_crc_x25(uint16_t crc, const uint8_t *b, int n);
 
 #endif

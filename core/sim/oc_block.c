@@ -587,6 +587,21 @@ static void external_tick(oc_block *b, int l, double t)
         for (i = 0; i < 5; ++i) st->fc.rotor_speed_rad_s[i] = r.rotor_speed_rad_s[i];
         for (i = 0; i < 3; ++i) st->fc.fan_angle_rad[i] = (oc_real)cfg->fan_angle_cmd_rad[i];
         st->fc.saturation = r.saturation;
+    } else if (cfg->command_kind == OC_COMMAND_PULSES) {
+        for (i = 0; i < 5; ++i) st->pwm_us[i] = (uint16_t)oc_clamp(st->command[i], 0.0, 65535.0);
+        for (i = 0; i < 3; ++i) st->servo_us[i] = (uint16_t)oc_clamp(st->command[5 + i], 0.0, 65535.0);
+        oc_esc_speeds(b->vp[l], st->pwm_us, st->battery_v, st->cmd.rotor_speed_rad_s);
+        if (fp->fc.mode == OC_MODE_M2) oc_servo_angles(b->vp[l], st->servo_us, st->cmd.fan_angle_rad);
+        else
+            for (i = 0; i < 3; ++i) st->cmd.fan_angle_rad[i] = cfg->fan_angle_cmd_rad[i];
+        for (i = 0; i < 5; ++i) st->fc.rotor_speed_rad_s[i] = (oc_real)st->cmd.rotor_speed_rad_s[i];
+        for (i = 0; i < 3; ++i) st->fc.fan_angle_rad[i] = (oc_real)st->cmd.fan_angle_rad[i];
+        st->fc.saturation = OC_SAT_NONE;
+        oc_alloc_achieved(&fp->fc.alloc, st->fc.rotor_speed_rad_s, st->U_achieved);
+        for (i = 0; i < 4; ++i) st->fc.U[i] = st->U_achieved[i];
+        ++st->summary.attitude_updates;
+        hold_commands(b, l);
+        return;
     } else {
         for (i = 0; i < 5; ++i) st->fc.rotor_speed_rad_s[i] = (oc_real)st->command[i];
         for (i = 0; i < 3; ++i) st->fc.fan_angle_rad[i] = (oc_real)st->command[5 + i];

@@ -42,6 +42,10 @@
 /* What st.command holds in OC_CONTROL_COMMANDS (and what a callback writes): */
 #define OC_COMMAND_ROTORS 0   /* five rotor speeds (rad/s), three fan angles (rad) */
 #define OC_COMMAND_CONTROLS 1 /* U1 (N), U2, U3 (N), U4 (N m) through the flight code's M1 allocation */
+/* five ESC pulse widths, three servo pulse widths (us): a flight computer's outputs, through the ESC and servo
+ * models (omnicopter.sitl: the APM2 image under simavr); M1 keeps the fans at the scenario's angle, as the flight
+ * code's own M1 runs do */
+#define OC_COMMAND_PULSES 2
 
 /* What the sensors give at an attitude tick. Paper sensors: the noisy position fix, Euler angles and rates of
  * section V (q from those angles); IMU: the fix, the flight code's estimator (q, bias-corrected rates) and the raw

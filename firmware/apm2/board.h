@@ -1,7 +1,7 @@
 /*
  * Board layer of the ArduPilotMega 2.x (ATmega2560 at 16 MHz): everything that touches hardware, kept
  * apart from the flight code (core/fc), which it only calls. The main loop (main.c) is:
- *   board_wait_tick -> board_read_sensors, board_read_command -> oc_flight_step -> board_write_pwm,
+ *   board_wait_tick -> board_read_sensors, board_read_byte (the uplink) -> oc_flight_step -> board_write_pwm,
  *   board_write_servos, one byte of telemetry.
  */
 #ifndef OC_BOARD_H
@@ -17,9 +17,9 @@ uint8_t board_wait_tick(void);
 /* IMU (MPU-6000 over SPI; imu_valid = 0 when its identity register does not answer), magnetometer heading (not
  * read: heading_valid = 0), battery voltage (ADC). */
 void board_read_sensors(oc_flight_sensors *s);
-/* The ground station's command on the telemetry port, if a byte has come: OC_ARM_REQUEST ('A'), OC_DISARM_REQUEST
- * ('D'), else OC_ARM_NONE. */
-int32_t board_read_command(void);
+/* The next byte the telemetry port has received (its interrupt keeps the last 64), or -1 when none is waiting: the
+ * ground station's uplink (core/fc/oc_link.h: arm commands, position fixes, setpoints). */
+int16_t board_read_byte(void);
 /* One byte out on the telemetry port if its transmit register is free (never waits). */
 void board_send_byte(uint8_t b);
 /* Pulse widths of the five ESC outputs, microseconds. */

@@ -39,10 +39,25 @@
 static const int8_t AXIS_SIGN[3] = {1, -1, -1};
 
 static volatile uint8_t tick_pending;
+/* The telemetry port's receive ring: the interrupt writes, board_read_byte reads (one writer, one reader, 8-bit
+ * indices: no lock needed). 64 bytes hold what 57,600 baud brings in 11 ms. */
+#define RX_RING 64
+static volatile uint8_t rx_ring[RX_RING];
+static volatile uint8_t rx_head, rx_tail;
 
 ISR(TIMER5_COMPA_vect)
 {
     if (tick_pending < 255) ++tick_pending;
+}
+
+ISR(USART2_RX_vect)
+{
+    const uint8_t b = UDR2;
+    const uint8_t next = (uint8_t)((rx_head + 1) & (RX_RING - 1));
+    if (next != rx_tail) { /* full: the byte is lost, and the parser's CRC drops its frame */
+        rx_ring[rx_head] = b;
+        rx_head = next;
+    }
 }
 
 static uint8_t spi_transfer(uint8_t b)
@@ -97,7 +112,8 @@ void board_init(uint16_t rate_hz)
     board_write_pwm(disarmed);
     UBRR2 = TELEMETRY_UBRR;
     UCSR2A = (1 << U2X2);
-    UCSR2B = (1 << RXEN2) | (1 << TXEN2);
+    UCSR2B = (1 << RXEN2) | (1 << TXEN2) | (1 << RXCIE2);
+    rx_head = rx_tail = 0;
     UCSR2C = (1 << UCSZ21) | (1 << UCSZ20); /* 8N1 */
     /* Loop timer: Timer5 CTC at rate_hz, clk/64 (4 us per count). */
     TCCR5A = 0;
@@ -169,15 +185,13 @@ void board_write_servos(const uint16_t servo_us[3])
     OCR3C = servo_us[2] * PWM_COUNTS_PER_US;
 }
 
-int32_t board_read_command(void)
+int16_t board_read_byte(void)
 {
-    /* one byte per command from the ground station: 'A' arm, 'D' disarm (anything else is ignored) */
-    if (UCSR2A & (1 << RXC2)) {
-        const uint8_t b = UDR2;
-        if (b == 'A') return OC_ARM_REQUEST;
-        if (b == 'D') return OC_DISARM_REQUEST;
-    }
-    return OC_ARM_NONE;
+    uint8_t b;
+    if (rx_tail == rx_head) return -1;
+    b = rx_ring[rx_tail];
+    rx_tail = (uint8_t)((rx_tail + 1) & (RX_RING - 1));
+    return b;
 }
 
 void board_send_byte(uint8_t b)

@@ -337,6 +337,26 @@ def _cmd_export_gains(args) -> int:
     return 0
 
 
+def _cmd_sitl(args) -> int:
+    from .sitl import fly
+
+    res = fly(args.vehicle, args.scenario, duration_s=args.duration, build_dir=args.build)
+    summary = res.summary()
+    if args.json:
+        print(json.dumps(summary))
+        return 0
+    print(f"APM2 image under simavr (ATmega2560, 16 MHz) flying {summary['scenario']} for {summary['duration_s']:g} s")
+    print(f"  telemetry reports it armed at {summary['armed_reported_s']} s; last state {summary['last_state']}")
+    print(f"  final position   {summary['final_position_m']} m (the simulator's own flight of the same code:")
+    print(f"                   {summary['simulator_final_position_m']} m)")
+    print(f"  difference       {summary['final_difference_m']} m at the end, {summary['rms_difference_m']} m RMS")
+    print(
+        f"  loop ticks       {summary['ticks']}, {summary['ticks_late']} late (longest {summary['longest_tick_cycles']}"
+        f" cycles), overrun counter {summary['loop_overruns']}"
+    )
+    return 0
+
+
 def _cmd_reproduce(args) -> int:
     from . import reproduce
     from .results import output_directory
@@ -548,6 +568,25 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--speed", type=float, default=1.0, help="with --video: simulated s per video s (default: 1)")
     s.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     s.set_defaults(func=_cmd_replay)
+
+    s = sub.add_parser(
+        "sitl",
+        help="fly the APM2 firmware image under simavr in closed loop with the simulator",
+        description="Build the ArduPilotMega 2 image with the scenario's flight parameters and fly it on simavr's "
+        "ATmega2560 against the simulated vehicle: IMU samples through its MPU-6000 SPI registers, the battery on "
+        "its ADC, arm command, setpoint and position fixes over its telemetry port, ESC pulses read from its timers "
+        "(docs/firmware.md 'The image in the loop'). Prints how far its flight ends from the simulator's own "
+        "flight of the same code, and its loop timing. Needs avr-gcc and libsimavr-dev, and a clone of the "
+        "repository (firmware/).",
+    )
+    s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
+    s.add_argument(
+        "--scenario", default="point-to-point", help="its last waypoint is the setpoint (default: %(default)s)"
+    )
+    s.add_argument("--duration", type=float, default=10.0, help="simulated seconds (default: %(default)s)")
+    s.add_argument("--build", default="build/sitl", help="build folder (default: %(default)s)")
+    s.add_argument("--json", action="store_true", help="print one JSON object")
+    s.set_defaults(func=_cmd_sitl)
 
     s = sub.add_parser(
         "reproduce",

@@ -7,7 +7,10 @@ failure checks. A controller sees an :class:`Observation` and returns
 
 - five rotor speeds (rad/s; the fans keep the scenario's fixed angle), or
 - a pair (five rotor speeds, three fan angles in rad), or, with ``command="controls"``,
-- U1 (N), U2, U3 (N), U4 (N m), allocated to the rotors by the flight code's M1 allocation (in C).
+- U1 (N), U2, U3 (N), U4 (N m), allocated to the rotors by the flight code's M1 allocation (in C), or, with
+  ``command="pulses"``,
+- five ESC and three servo pulse widths (us) through the ESC and servo models: a flight computer's outputs
+  (:mod:`omnicopter.sitl` flies the APM2 image this way).
 
 :func:`omnicopter.simulate` takes such a controller (``controller=fn``) and calls it in the loop;
 :class:`Simulator` and :class:`BatchSimulator` (N vehicles on the SIMD core) are stepped by the caller.
@@ -44,7 +47,7 @@ for _name, _n in OBS_FIELDS:
     OBS_INDEX[_name] = _i if _n == 1 else slice(_i, _i + _n)
     _i += _n
 assert _i == lib.OC_OBS_N
-COMMANDS = {"rotors": lib.OC_COMMAND_ROTORS, "controls": lib.OC_COMMAND_CONTROLS}
+COMMANDS = {"rotors": lib.OC_COMMAND_ROTORS, "controls": lib.OC_COMMAND_CONTROLS, "pulses": lib.OC_COMMAND_PULSES}
 #: A run's steps when it has no end of its own (stepping, Gymnasium): 3,000 years at 1 kHz.
 UNBOUNDED_STEPS = 10**14
 
@@ -95,6 +98,13 @@ class Observation:
 def command_row(out, fan_angles_rad, kind: str) -> np.ndarray:
     """A controller's output as the 8 doubles of a C command (OC_COMMAND_*)."""
     cmd = np.empty(8)
+    if kind == "pulses":
+        u = np.concatenate([np.asarray(a, dtype=float).reshape(-1) for a in out]) if isinstance(out, tuple) else out
+        u = np.asarray(u, dtype=float).reshape(-1)
+        if u.shape != (8,) or not np.all(np.isfinite(u)):
+            raise ValueError(f"a pulses command is 5 ESC and 3 servo pulse widths (us, 8 numbers), got {u}")
+        cmd[:] = u
+        return cmd
     if kind == "controls":
         u = np.asarray(out, dtype=float).reshape(-1)
         if u.shape != (4,):
@@ -145,6 +155,11 @@ def _c_setup(vehicle, scenario, mode, command: str, duration_s):
         raise ValueError(f"command must be one of {sorted(COMMANDS)}, got {command!r}")
     v, sc = load_vehicle(vehicle), load_scenario(scenario)
     check_vehicle(v, sc)
+    if command == "pulses" and sc["actuators"]["model"] != "esc":
+        raise ValueError(
+            f"{sc.name}: command='pulses' needs actuators.model = \"esc\" (pulses go through the ESC model),"
+            f" got {sc['actuators']['model']!r}"
+        )
     fc = sc.flight_controller(v, mode=mode)
     cfg, keep = run_config(sc, 0)
     cfg.control = lib.OC_CONTROL_COMMANDS
@@ -166,8 +181,9 @@ class BatchSimulator:
         Master seed: run i's noise and turbulence seed is ``omnicopter.batch.run_seeds(seed, n)[i]``.
     mode : {"m1", "m2"}, optional
         Whose flight-code parameters (estimator, motor layer, allocation) the runs use; the scenario's by default.
-    command : {"rotors", "controls"}
-        What :meth:`step` takes: rotor speeds and fan angles, or U1..U4 through the M1 allocation.
+    command : {"rotors", "controls", "pulses"}
+        What :meth:`step` takes: rotor speeds and fan angles, U1..U4 through the M1 allocation, or ESC and servo
+        pulse widths (us; needs ``actuators.model = "esc"``).
     duration_s : float or None
         Run length; None (default): no end (the caller truncates).
     threads : int, optional
@@ -254,13 +270,14 @@ class BatchSimulator:
 
     def step(self, commands, ticks: int = 1, observe: bool = True) -> np.ndarray | None:
         """Apply ``commands`` (n x 8 rotor speeds and fan angles, n x 5 rotor speeds with the fans at the scenario's
-        angle, or with ``command="controls"`` n x 4 U1..U4) for ``ticks`` attitude periods (the same command at each
+        angle, with ``command="controls"`` n x 4 U1..U4, with ``command="pulses"`` n x 8 ESC and servo pulse widths
+        in us) for ``ticks`` attitude periods (the same command at each
         tick, as a slower controller would hold it); returns the observations of the tick after (``observe=False``:
         nothing; call :meth:`observe` when they are wanted)."""
         c = np.asarray(commands, dtype=float)
         if c.ndim == 1:
             c = c[None, :]
-        want = {"rotors": (5, 8), "controls": (4,)}[self.command]
+        want = {"rotors": (5, 8), "controls": (4,), "pulses": (8,)}[self.command]
         if c.shape[0] != self.n or c.shape[1] not in want:
             raise ValueError(f"commands must have shape ({self.n}, {' or '.join(map(str, want))}), got {c.shape}")
         full = np.empty((self.n, 8))

@@ -1,0 +1,183 @@
+"""The ground-station link (core/fc/oc_link.c) on the host build, the pulses command of the stepping API, and the
+APM2 image flying the simulated vehicle under simavr (omnicopter.sitl) against the simulator's own flight."""
+
+import os
+import shutil
+import struct
+from pathlib import Path
+
+import numpy as np
+import pytest
+from omnicopter._core import ffi, lib
+
+from omnicopter import load_scenario, sitl
+from omnicopter.cli import main
+from omnicopter.stepping import Simulator
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def crc_mcrf4xx(data: bytes) -> int:
+    """Bitwise CRC-16/MCRF4XX (reflected 0x1021 = 0x8408, init 0xFFFF): an oracle independent of both the C code's
+    and omnicopter.sitl's byte-wise forms."""
+    crc = 0xFFFF
+    for byte in data:
+        crc ^= byte
+        for _ in range(8):
+            crc = (crc >> 1) ^ 0x8408 if crc & 1 else crc >> 1
+    return crc
+
+
+def frame(msg_id: int, payload: bytes, extra: int, seq: int = 3) -> bytes:
+    head = bytes([len(payload), seq, 255, 0, msg_id])
+    return b"\xfe" + head + payload + struct.pack("<H", crc_mcrf4xx(head + payload + bytes([extra])))
+
+
+def feed(data: bytes, parser=None):
+    """Every byte through oc_link_feed: the list of (result, message copy) for results other than NONE."""
+    p = parser if parser is not None else ffi.new("oc_link_parser *")
+    if parser is None:
+        lib.oc_link_reset(p)
+    m = ffi.new("oc_link_message *")
+    out = []
+    for b in data:
+        r = lib.oc_link_feed(p, b, m)
+        if r != lib.OC_LINK_NONE:
+            out.append((r, list(m.p_N), list(m.v_N), m.yaw_rad))
+    return out, p
+
+
+def test_link_frames_decode_and_match_the_python_ground_station():
+    pos = frame(lib.OC_LINK_MSG_POSITION, struct.pack("<6f", 0.5, -1.25, -0.8, 0.1, 0.2, -0.3), 93)
+    sp = frame(lib.OC_LINK_MSG_SETPOINT, struct.pack("<4f", 1.0, 2.0, -3.0, 0.5), 151)
+    assert pos == sitl.position_frame((0.5, -1.25, -0.8), (0.1, 0.2, -0.3), seq=3)
+    assert sp == sitl.setpoint_frame((1.0, 2.0, -3.0), 0.5, seq=3)
+    assert lib.OC_LINK_POSITION_CRC_EXTRA == 93 and lib.OC_LINK_SETPOINT_CRC_EXTRA == 151
+    got, p = feed(b"xA" + pos + b"D" + sp)
+    assert [g[0] for g in got] == [lib.OC_LINK_ARM, lib.OC_LINK_POSITION, lib.OC_LINK_DISARM, lib.OC_LINK_SETPOINT]
+    assert got[1][1] == pytest.approx([0.5, -1.25, -0.8]) and got[1][2] == pytest.approx([0.1, 0.2, -0.3], rel=1e-6)
+    assert got[3][1] == pytest.approx([1.0, 2.0, -3.0]) and got[3][3] == pytest.approx(0.5)
+    assert p.bad_frames == 0
+
+
+def test_link_drops_corrupt_and_unknown_frames_and_resynchronises():
+    pos = frame(lib.OC_LINK_MSG_POSITION, struct.pack("<6f", *range(6)), 93)
+    corrupt = bytearray(pos)
+    corrupt[10] ^= 0x01  # one payload bit
+    unknown = frame(77, b"\x01\x02\x03", 0)
+    short = frame(lib.OC_LINK_MSG_POSITION, struct.pack("<4f", 1, 2, 3, 4), 93)  # wrong length for its id
+    wrong_extra = frame(lib.OC_LINK_MSG_SETPOINT, struct.pack("<4f", 1, 2, 3, 4), 93)
+    got, p = feed(bytes(corrupt) + unknown + short + wrong_extra + pos)
+    assert [g[0] for g in got] == [lib.OC_LINK_BAD_FRAME] * 4 + [lib.OC_LINK_POSITION]
+    assert p.bad_frames == 4 and got[-1][1] == pytest.approx([0.0, 1.0, 2.0])
+    # a frame split anywhere across calls decodes the same
+    p2 = ffi.new("oc_link_parser *")
+    lib.oc_link_reset(p2)
+    first, _ = feed(pos[:13], p2)
+    rest, _ = feed(pos[13:], p2)
+    assert first == [] and [g[0] for g in rest] == [lib.OC_LINK_POSITION]
+    # a length beyond any message of ours is not a frame of ours: the parser is back between frames at once
+    got, p3 = feed(b"\xfe\xff" + b"A")
+    assert [g[0] for g in got] == [lib.OC_LINK_BAD_FRAME, lib.OC_LINK_ARM] and p3.bad_frames == 1
+
+
+def test_telemetry_decoder_reads_the_flight_codes_packets():
+    s = ffi.new("oc_supervisor_state *")
+    lib.oc_supervisor_reset(s, 1)
+    s.overruns = 5
+    out = ffi.new("uint8_t[]", lib.OC_TELEMETRY_BYTES)
+    lib.oc_telemetry_pack(s, 70000, 11.5, 2, 1, out)
+    pkt = bytes(out)
+    noisy = b"\x00\xfe" + pkt[:7] + pkt + bytes([pkt[0]]) + pkt[1:-1] + bytes([pkt[-1] ^ 0xFF])
+    got = sitl.decode_telemetry(noisy)
+    assert len(got) == 1  # the truncated copy and the one with a bad CRC are skipped
+    assert got[0] | {"battery_v": round(got[0]["battery_v"], 3)} == {
+        "tick": 70000,
+        "overruns": 5,
+        "battery_v": 11.5,
+        "state": "armed",
+        "cause": 0,
+        "saturation": 2,
+    }
+
+
+def test_pulses_command_drives_the_esc_model_like_the_flight_codes_own_pulses():
+    """A vehicle given, as pulses, what the flight code's motor layer sends for hover speeds holds its height
+    (ESC model, battery sag) as closely as the same speeds given directly; the pulses kind needs the ESC model."""
+    sc = load_scenario("hover").replace(actuators={"model": "esc"}, noise={"enabled": False}, duration_s=2.0)
+    sc = sc.replace(disturbance={"enabled": False})
+    from omnicopter import model
+
+    v = sitl.load_vehicle("stevens2012")
+    speeds = np.asarray(model.hover_rotor_speeds(v), dtype=float)
+    rotors = Simulator(v, sc, command="rotors")
+    pulses_sim = Simulator(v, sc, command="pulses")
+    pwm = ffi.new("uint16_t[5]")
+    servo = ffi.new("uint16_t[3]")
+    fp = pulses_sim._batch.fc.c_params
+    for _ in range(250):
+        obs = pulses_sim.observation
+        lib.oc_motor_commands(ffi.addressof(fp.motor), speeds.tolist(), obs.battery_v, pwm)
+        lib.oc_servo_commands(ffi.addressof(fp.motor), list(rotors._batch.fan_angles_rad), servo)
+        pulses_sim.step([*pwm, *servo])
+        rotors.step(speeds)
+    assert abs(pulses_sim.state[2] - rotors.state[2]) < 0.05
+    assert np.all(np.abs(pulses_sim.state[13:18] - rotors.state[13:18]) < 0.01 * speeds)
+    with pytest.raises(ValueError, match="pulses"):
+        Simulator(v, "hover", command="pulses")
+    with pytest.raises(ValueError, match="8 numbers"):
+        pulses_sim.step([1500.0] * 5)
+
+
+# ---- the image in the loop ---------------------------------------------------------------------
+def _sitl_tools_missing():
+    missing = [t for t in ("avr-gcc", "make", "cc", "pkg-config") if not shutil.which(t)]
+    if not Path("/usr/include/simavr/sim_avr.h").is_file():
+        missing.append("libsimavr-dev")
+    return missing
+
+
+@pytest.fixture(scope="module")
+def flight(tmp_path_factory):
+    missing = _sitl_tools_missing()
+    if missing:
+        if os.environ.get("CI"):
+            pytest.fail(f"CI must have the firmware toolchains (.ci/run installs them); missing: {missing}")
+        pytest.skip(f"firmware toolchains not installed: {missing}")
+    return sitl.fly("stevens2012", "point-to-point", duration_s=6.0, build_dir=tmp_path_factory.mktemp("sitl"))
+
+
+def test_the_image_flies_the_point_to_point_move_like_the_simulator(flight):
+    s = flight.summary()
+    target = np.array([0.5, 0.5, -0.8])
+    # both flights: from the ground to near the target (PD without integral: a few cm of steady error)
+    assert np.linalg.norm(flight.p_N[-1] - target) < 0.12 and np.linalg.norm(flight.sim_p_N[-1] - target) < 0.12
+    assert flight.p_N[0] == pytest.approx([0.0, 0.0, 0.0], abs=1e-3)
+    # the stated tolerance: within 5 cm of the simulator's own flight of the same code, at the end and in RMS
+    assert s["final_difference_m"] < 0.05 and s["rms_difference_m"] < 0.05, s
+    # armed over the link ('A' at 0.1 s), reported by telemetry within its 0.18 s packet period
+    assert 0.1 < s["armed_reported_s"] < 0.35 and s["last_state"] == "armed"
+
+
+def test_the_images_loop_keeps_its_period_but_for_the_saturated_climb(flight):
+    """The loop's ticks start one period (64,000 cycles) apart; the late ones are the very first (alignment) and the
+    saturated ticks of the climb from the ground, which the replay benchmark also shows over the period."""
+    sp, period = flight.tick_spacing_cycles, flight.period_cycles
+    # the ticks fill the flight (6 s from the first, a few ms after reset), a late step covering the periods it took
+    assert sp.sum() / period == pytest.approx(6.0 * 250 - 1, abs=1.0)
+    assert 6.0 * 250 - 10 <= len(sp) + 1 < 6.0 * 250
+    late = np.flatnonzero(sp > 1.01 * period)
+    t_late = late * flight.period_cycles / sitl.F_CPU_HZ
+    assert len(late) > 0 and np.all(t_late < 0.5), t_late  # none after the climb's first 0.4 s
+    assert np.median(sp) == pytest.approx(64_000, abs=10)
+    assert flight.overruns >= 1  # the overrun counter the telemetry carries saw them
+
+
+def test_sitl_command_prints_its_summary(flight, tmp_path, capsys):
+    assert main(["sitl", "--duration", "0.5", "--build", str(tmp_path / "b"), "--json"]) == 0
+    import json
+
+    s = json.loads(capsys.readouterr().out)
+    assert 115 <= s["ticks"] < 125 and s["scenario"] == "point-to-point"
+    assert main(["sitl", "--duration", "-1"]) == 2
+    assert "duration_s must be in (0, 600]" in capsys.readouterr().err
