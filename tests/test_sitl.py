@@ -181,3 +181,15 @@ def test_sitl_command_prints_its_summary(flight, tmp_path, capsys):
     assert 115 <= s["ticks"] < 125 and s["scenario"] == "point-to-point"
     assert main(["sitl", "--duration", "-1"]) == 2
     assert "duration_s must be in (0, 600]" in capsys.readouterr().err
+
+
+def test_the_m2_image_flies_the_move_with_its_fans_though_its_loop_runs_late(tmp_path):
+    """The M2 image drives the three tilt servos too; its step does not fit the ATmega2560's 250 Hz period, so its
+    loop runs slower (docs/firmware.md), and the estimator's integration over missed periods keeps it flying: the
+    move ends where the simulator's flight of the same code does, nearly level."""
+    if _sitl_tools_missing():
+        pytest.skip("firmware toolchains not installed")  # the fixture above fails CI when they are missing
+    r = sitl.fly("stevens2012", "point-to-point", duration_s=5.0, build_dir=tmp_path / "b", mode="m2")
+    s = r.summary()
+    assert s["mode"] == "m2" and s["final_difference_m"] < 0.05 and s["rms_difference_m"] < 0.06, s
+    assert r.peak_tilt_deg < 3.0 and r.sim_peak_tilt_deg < 3.0, s

@@ -340,16 +340,22 @@ def _cmd_export_gains(args) -> int:
 def _cmd_sitl(args) -> int:
     from .sitl import fly
 
-    res = fly(args.vehicle, args.scenario, duration_s=args.duration, build_dir=args.build)
+    res = fly(args.vehicle, args.scenario, duration_s=args.duration, build_dir=args.build, mode=args.mode)
     summary = res.summary()
     if args.json:
         print(json.dumps(summary))
         return 0
-    print(f"APM2 image under simavr (ATmega2560, 16 MHz) flying {summary['scenario']} for {summary['duration_s']:g} s")
+    print(
+        f"APM2 image ({summary['mode'].upper()}) under simavr (ATmega2560, 16 MHz) flying {summary['scenario']}"
+        f" for {summary['duration_s']:g} s"
+    )
     print(f"  telemetry reports it armed at {summary['armed_reported_s']} s; last state {summary['last_state']}")
     print(f"  final position   {summary['final_position_m']} m (the simulator's own flight of the same code:")
     print(f"                   {summary['simulator_final_position_m']} m)")
     print(f"  difference       {summary['final_difference_m']} m at the end, {summary['rms_difference_m']} m RMS")
+    print(
+        f"  peak tilt        {summary['peak_tilt_deg']} deg (the simulator's: {summary['simulator_peak_tilt_deg']} deg)"
+    )
     print(
         f"  loop ticks       {summary['ticks']}, {summary['ticks_late']} late (longest {summary['longest_tick_cycles']}"
         f" cycles), overrun counter {summary['loop_overruns']}"
@@ -584,6 +590,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--scenario", default="point-to-point", help="its last waypoint is the setpoint (default: %(default)s)"
     )
     s.add_argument("--duration", type=float, default=10.0, help="simulated seconds (default: %(default)s)")
+    s.add_argument("--mode", choices=MODES, help="m1 or m2 (default: the scenario's)")
     s.add_argument("--build", default="build/sitl", help="build folder (default: %(default)s)")
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.set_defaults(func=_cmd_sitl)

@@ -125,7 +125,8 @@ class SitlResult:
     ``rms_difference_m``: RMS of the distance over the flight (on the simulator's log times); ``telemetry``: the
     packets the image sent; ``overruns``: the loop-overrun counter of the last packet (it restarts at arming);
     ``cycles``: the chip's cycles run; ``tick_spacing_cycles``: cycles between the starts of successive loop ticks
-    (one period when on time; a step that overran shows as the spacing after it: its own length)."""
+    (one period when on time; a step that overran shows as the spacing after it: its own length);
+    ``peak_tilt_deg``, ``sim_peak_tilt_deg``: the largest angle of body z from down in each flight."""
 
     t_s: np.ndarray
     p_N: np.ndarray
@@ -138,17 +139,23 @@ class SitlResult:
     cycles: int = 0
     tick_spacing_cycles: np.ndarray = field(default_factory=lambda: np.zeros(0))
     period_cycles: float = 64_000.0
+    peak_tilt_deg: float = 0.0
+    sim_peak_tilt_deg: float = 0.0
+    mode: str = "m1"
     scenario: str = ""
 
     def summary(self) -> dict:
         states = [p["state"] for p in self.telemetry]
         return {
             "scenario": self.scenario,
+            "mode": self.mode,
             "duration_s": float(self.t_s[-1]) if len(self.t_s) else 0.0,
             "final_position_m": [round(float(x), 4) for x in self.p_N[-1]],
             "simulator_final_position_m": [round(float(x), 4) for x in self.sim_p_N[-1]],
             "final_difference_m": round(self.final_difference_m, 4),
             "rms_difference_m": round(self.rms_difference_m, 4),
+            "peak_tilt_deg": round(self.peak_tilt_deg, 2),
+            "simulator_peak_tilt_deg": round(self.sim_peak_tilt_deg, 2),
             "telemetry_packets": len(self.telemetry),
             "armed_reported_s": _first_armed(self.telemetry),
             "last_state": states[-1] if states else None,
@@ -238,6 +245,12 @@ def _bridge(lib_path: Path) -> ctypes.CDLL:
     return lib
 
 
+def tilt_deg(q_wxyz) -> float:
+    """Angle between body z and NED down (deg) of a unit quaternion: acos(R33), R33 = 1 - 2 (x^2 + y^2)."""
+    w, x, y, z = q_wxyz
+    return float(np.degrees(np.arccos(np.clip(1.0 - 2.0 * (x * x + y * y), -1.0, 1.0))))
+
+
 def imu_counts(gyro_B, accel_B) -> np.ndarray:
     """The MPU-6000's seven sample registers (accel x y z, temperature, gyro x y z) for body-frame samples."""
     acc = np.clip(np.rint(np.asarray(accel_B) * CHIP_AXES * ACCEL_COUNTS_PER_M_S2), -32768, 32767)
@@ -252,6 +265,7 @@ def fly(
     build_dir: Path | str = ROOT / "build" / "sitl",
     fix_period_s: float = 0.02,
     firmware_dir: Path | str | None = None,
+    mode: str | None = None,
 ) -> SitlResult:
     """Fly ``scenario`` (see :func:`sitl_scenario`) with the APM2 image under simavr, and with the simulator.
 
@@ -264,6 +278,8 @@ def fly(
     duration_s : float
     build_dir : path
         Where the image, the bridge and the generated parameter block go.
+    mode : {"m1", "m2"}, optional
+        The image's mode (default: the scenario's); M2 drives the three tilt servos.
     fix_period_s : float
         Period of the position fixes on the link (32 bytes each: 12.4 ms on simavr's link, 5.6 ms on the real
         57,600 baud port); the default is the position loop's own period.
@@ -286,9 +302,11 @@ def fly(
         )
     v = load_vehicle(vehicle)
     sc = sitl_scenario(scenario, duration_s)
+    if mode is not None:
+        if mode not in ("m1", "m2"):
+            raise ValueError(f"mode must be 'm1' or 'm2', got {mode!r}")
+        sc = sc.replace(controller={"mode": mode})
     fc = sc.flight_controller(v)
-    if fc.mode != "m1":
-        raise ValueError(f"{sc.name}: omnicopter sitl flies the M1 image (the scenario's mode is {fc.mode!r})")
     elf, lib_path = build(fc, Path(build_dir), None if firmware_dir is None else Path(firmware_dir))
     lib = _bridge(lib_path)
 
@@ -305,7 +323,7 @@ def fly(
         raise SitlUnavailable(f"simavr could not load {elf}")
     cycles_per_step = int(round(F_CPU_HZ / physics_hz))
     n = int(round(duration_s * physics_hz))
-    t, p = np.empty(n + 1), np.empty((n + 1, 3))
+    t, p, tilt = np.empty(n + 1), np.empty((n + 1, 3)), np.empty(n + 1)
     raw = (ctypes.c_int16 * 7)()
     pulses = (ctypes.c_uint16 * 8)()
     buf = ctypes.create_string_buffer(4096)
@@ -315,7 +333,8 @@ def fly(
     try:
         obs = plant.observation
         for k in range(n + 1):
-            t[k], p[k] = k / physics_hz, plant.state[:3]
+            x = plant.state
+            t[k], p[k], tilt[k] = k / physics_hz, x[:3], tilt_deg(x[6:10])
             if k == n:
                 break
             now = k / physics_hz
@@ -346,6 +365,7 @@ def fly(
 
     sim = simulate(v, sc, seed=1)
     sim_t, sim_p = sim.t, sim.position()
+    sim_tilt = np.degrees(np.arccos(np.clip(np.cos(sim.data["roll"]) * np.cos(sim.data["pitch"]), -1.0, 1.0)))
     mine = np.column_stack([np.interp(sim_t, t, p[:, i]) for i in range(3)])
     dist = np.linalg.norm(mine - sim_p, axis=1)
     telemetry = decode_telemetry(bytes(down), down_t)
@@ -361,6 +381,9 @@ def fly(
         overruns=telemetry[-1]["overruns"] if telemetry else 0,
         cycles=cycles,
         tick_spacing_cycles=spacing,
+        peak_tilt_deg=float(tilt.max()),
+        sim_peak_tilt_deg=float(sim_tilt.max()),
+        mode=fc.mode,
         period_cycles=F_CPU_HZ / fc.attitude_hz,
         scenario=sc.name,
     )
