@@ -193,3 +193,20 @@ def test_the_m2_image_flies_the_move_with_its_fans_though_its_loop_runs_late(tmp
     s = r.summary()
     assert s["mode"] == "m2" and s["final_difference_m"] < 0.05 and s["rms_difference_m"] < 0.06, s
     assert r.peak_tilt_deg < 3.0 and r.sim_peak_tilt_deg < 3.0, s
+
+
+def test_the_images_imu_failsafe_descends_and_disarms_like_the_simulators(tmp_path):
+    """The MPU-6000 stops answering in flight: the real image's board layer sees its WHO_AM_I fail, the supervisor
+    enters the failsafe, descends at 0.5 m/s and disarms after touchdown, and its telemetry says so, when the
+    simulator's flight of the same code does (within the telemetry's 0.18 s packet period and the landing
+    detector's filters)."""
+    if _sitl_tools_missing():
+        pytest.skip("firmware toolchains not installed")  # the fixture above fails CI when they are missing
+    r = sitl.fly("stevens2012", "point-to-point", duration_s=7.0, build_dir=tmp_path / "b", imu_fault_at_s=3.0)
+    s = r.summary()
+    sim = s["simulator_state_times_s"]
+    assert sim["failsafe"] == pytest.approx(3.0, abs=0.01) and sim["disarmed after failsafe"] is not None, s
+    assert 3.0 < s["failsafe_reported_s"] < 3.0 + 0.2, s
+    assert sim["disarmed after failsafe"] - 0.1 < s["disarmed_reported_s"] < sim["disarmed after failsafe"] + 0.6, s
+    assert s["last_state"] == "disarmed" and s["last_cause"] == "imu read"
+    assert r.p_N[-1][2] > -0.01 and r.sim_p_N[-1][2] > -0.01  # both on the ground

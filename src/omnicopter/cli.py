@@ -340,7 +340,15 @@ def _cmd_export_gains(args) -> int:
 def _cmd_sitl(args) -> int:
     from .sitl import fly
 
-    res = fly(args.vehicle, args.scenario, duration_s=args.duration, build_dir=args.build, mode=args.mode)
+    res = fly(
+        args.vehicle,
+        args.scenario,
+        duration_s=args.duration,
+        build_dir=args.build,
+        mode=args.mode,
+        imu_fault_at_s=args.imu_fault_at,
+        imu_fault=args.imu_fault,
+    )
     summary = res.summary()
     if args.json:
         print(json.dumps(summary))
@@ -350,6 +358,13 @@ def _cmd_sitl(args) -> int:
         f" for {summary['duration_s']:g} s"
     )
     print(f"  telemetry reports it armed at {summary['armed_reported_s']} s; last state {summary['last_state']}")
+    if summary["failsafe_reported_s"] is not None:
+        sim = summary["simulator_state_times_s"]
+        print(
+            f"  failsafe         reported at {summary['failsafe_reported_s']} s ({summary['last_cause']}), disarmed at"
+            f" {summary['disarmed_reported_s']} s"
+            f" (the simulator's: {sim['failsafe']} s, {sim['disarmed after failsafe']} s)"
+        )
     print(f"  final position   {summary['final_position_m']} m (the simulator's own flight of the same code:")
     print(f"                   {summary['simulator_final_position_m']} m)")
     print(f"  difference       {summary['final_difference_m']} m at the end, {summary['rms_difference_m']} m RMS")
@@ -591,6 +606,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--duration", type=float, default=10.0, help="simulated seconds (default: %(default)s)")
     s.add_argument("--mode", choices=MODES, help="m1 or m2 (default: the scenario's)")
+    s.add_argument("--imu-fault-at", type=float, metavar="S", help="the IMU fails at S seconds (both flights)")
+    s.add_argument(
+        "--imu-fault",
+        choices=["read", "stuck"],
+        default="read",
+        help="read: the MPU-6000 stops answering; stuck: its samples freeze (default: %(default)s)",
+    )
     s.add_argument("--build", default="build/sitl", help="build folder (default: %(default)s)")
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.set_defaults(func=_cmd_sitl)

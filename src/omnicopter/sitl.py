@@ -54,8 +54,11 @@ LINK_BYTES_PER_S = 16_000_000 / 6_200
 MSG_POSITION, POSITION_CRC_EXTRA = 181, 93
 MSG_SETPOINT, SETPOINT_CRC_EXTRA = 182, 151
 MSG_TELEMETRY, TELEMETRY_CRC_EXTRA, TELEMETRY_BYTES = 180, 79, 20
-#: Flight states of the supervisor (core/fc/oc_supervisor.h OC_STATE_*).
+#: Flight states of the supervisor (core/fc/oc_supervisor.h OC_STATE_*) and failsafe causes (OC_CAUSE_*).
 STATES = {0: "disarmed", 1: "armed", 2: "failsafe"}
+CAUSES = {0: "none", 1: "imu read", 2: "imu range", 3: "imu stuck"}
+#: The MPU-6000's identity register.
+MPU_WHO_AM_I = 0x75
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -142,6 +145,7 @@ class SitlResult:
     peak_tilt_deg: float = 0.0
     sim_peak_tilt_deg: float = 0.0
     mode: str = "m1"
+    sim_state_times_s: dict = field(default_factory=dict)
     scenario: str = ""
 
     def summary(self) -> dict:
@@ -158,7 +162,11 @@ class SitlResult:
             "simulator_peak_tilt_deg": round(self.sim_peak_tilt_deg, 2),
             "telemetry_packets": len(self.telemetry),
             "armed_reported_s": _first_armed(self.telemetry),
+            "failsafe_reported_s": (fs := _first_armed(self.telemetry, "failsafe")),
+            "disarmed_reported_s": None if fs is None else _first_armed(self.telemetry, "disarmed", fs),
+            "simulator_state_times_s": self.sim_state_times_s,
             "last_state": states[-1] if states else None,
+            "last_cause": CAUSES.get(self.telemetry[-1]["cause"]) if self.telemetry else None,
             "loop_overruns": self.overruns,
             "ticks": int(len(self.tick_spacing_cycles) + 1),
             "ticks_late": int(np.sum(self.tick_spacing_cycles > 1.01 * self.period_cycles)),
@@ -167,11 +175,16 @@ class SitlResult:
         }
 
 
-def _first_armed(telemetry: list[dict]) -> float | None:
+def _first_armed(telemetry: list[dict], state: str = "armed", after_s: float = -1.0) -> float | None:
     for p in telemetry:
-        if p["state"] == "armed":
+        if p["state"] == state and p.get("t_s", 0.0) > after_s:
             return p.get("t_s")
     return None
+
+
+def _first_time(t: np.ndarray, mask: np.ndarray) -> float | None:
+    i = np.flatnonzero(mask)
+    return round(float(t[i[0]]), 4) if len(i) else None
 
 
 def sitl_scenario(scenario: Scenario | str = "point-to-point", duration_s: float = 10.0) -> Scenario:
@@ -266,6 +279,8 @@ def fly(
     fix_period_s: float = 0.02,
     firmware_dir: Path | str | None = None,
     mode: str | None = None,
+    imu_fault_at_s: float | None = None,
+    imu_fault: str = "read",
 ) -> SitlResult:
     """Fly ``scenario`` (see :func:`sitl_scenario`) with the APM2 image under simavr, and with the simulator.
 
@@ -280,6 +295,11 @@ def fly(
         Where the image, the bridge and the generated parameter block go.
     mode : {"m1", "m2"}, optional
         The image's mode (default: the scenario's); M2 drives the three tilt servos.
+    imu_fault_at_s : float, optional
+        When the IMU fails (both flights): ``imu_fault = "read"`` makes the MPU-6000 stop answering (its WHO_AM_I
+        register reads 0, as a chip that has lost power or its bus does), ``"stuck"`` freezes its sample registers;
+        the image's supervisor enters the failsafe, descends and disarms after touchdown, the simulator's flight
+        runs the same code on its ``[faults]``.
     fix_period_s : float
         Period of the position fixes on the link (32 bytes each: 12.4 ms on simavr's link, 5.6 ms on the real
         57,600 baud port); the default is the position loop's own period.
@@ -306,6 +326,13 @@ def fly(
         if mode not in ("m1", "m2"):
             raise ValueError(f"mode must be 'm1' or 'm2', got {mode!r}")
         sc = sc.replace(controller={"mode": mode})
+    if imu_fault_at_s is not None:
+        if imu_fault not in ("read", "stuck"):
+            raise ValueError(f"imu_fault must be 'read' or 'stuck', got {imu_fault!r}")
+        if not 0.0 < imu_fault_at_s < duration_s:
+            raise ValueError(f"imu_fault_at_s must be in (0, duration_s = {duration_s}) s, got {imu_fault_at_s}")
+        # on the ground after the failsafe, far from the setpoint: not a failure of the run
+        sc = sc.replace(faults={"imu_at_s": imu_fault_at_s, "imu_kind": imu_fault}, checks={"stuck_s": 600.0})
     fc = sc.flight_controller(v)
     elf, lib_path = build(fc, Path(build_dir), None if firmware_dir is None else Path(firmware_dir))
     lib = _bridge(lib_path)
@@ -338,8 +365,12 @@ def fly(
             if k == n:
                 break
             now = k / physics_hz
-            raw[:] = imu_counts(obs.gyro_B, obs.accel_B).tolist()
-            lib.oc_sitl_set_imu(handle, raw)
+            failed = imu_fault_at_s is not None and now >= imu_fault_at_s - 1e-12
+            if failed and imu_fault == "read":
+                lib.oc_sitl_set_imu_register(handle, MPU_WHO_AM_I, 0x00)
+            if not (failed and imu_fault == "stuck"):
+                raw[:] = imu_counts(obs.gyro_B, obs.accel_B).tolist()
+                lib.oc_sitl_set_imu(handle, raw)
             lib.oc_sitl_set_battery_pin_mv(handle, int(round(obs.battery_v / BATTERY_DIVIDER * 1000.0)))
             if k == int(round(0.05 * physics_hz)):
                 lib.oc_sitl_send(handle, setpoint, len(setpoint))
@@ -366,6 +397,13 @@ def fly(
     sim = simulate(v, sc, seed=1)
     sim_t, sim_p = sim.t, sim.position()
     sim_tilt = np.degrees(np.arccos(np.clip(np.cos(sim.data["roll"]) * np.cos(sim.data["pitch"]), -1.0, 1.0)))
+    sim_states = {
+        name: _first_time(sim_t, sim.data["flight_state"] == code)
+        for code, name in STATES.items()
+        if name != "disarmed"
+    }
+    after = sim_t >= (sim_states["failsafe"] if sim_states["failsafe"] is not None else np.inf)
+    sim_states["disarmed after failsafe"] = _first_time(sim_t, after & (sim.data["flight_state"] == 0))
     mine = np.column_stack([np.interp(sim_t, t, p[:, i]) for i in range(3)])
     dist = np.linalg.norm(mine - sim_p, axis=1)
     telemetry = decode_telemetry(bytes(down), down_t)
@@ -384,6 +422,7 @@ def fly(
         peak_tilt_deg=float(tilt.max()),
         sim_peak_tilt_deg=float(sim_tilt.max()),
         mode=fc.mode,
+        sim_state_times_s=sim_states,
         period_cycles=F_CPU_HZ / fc.attitude_hz,
         scenario=sc.name,
     )
