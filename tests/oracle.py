@@ -66,3 +66,14 @@ def paper_controls(v, W):
             km * (W2[0] - W2[1]),
         ]
     )
+
+
+def crc_mcrf4xx(data: bytes) -> int:
+    """CRC-16/MCRF4XX, MAVLink's X.25 checksum, bit by bit (reflected polynomial 0x8408, init 0xFFFF): independent
+    of the byte-wise forms in core/fc/oc_link.c and omnicopter.sitl."""
+    crc = 0xFFFF
+    for byte in data:
+        crc ^= byte
+        for _ in range(8):
+            crc = (crc >> 1) ^ 0x8408 if crc & 1 else crc >> 1
+    return crc

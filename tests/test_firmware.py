@@ -2,14 +2,13 @@
 and AVR builds of core/fc against the simulator's, and the cycle budget on the ATmega2560."""
 
 import json
-import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+import toolchains
 
 from omnicopter import simulate
 from omnicopter.cli import main
@@ -49,16 +48,12 @@ def test_float32_flight_code_flies_like_float64(scenario):
 
 
 def _toolchains_missing():
-    return [t for t in TOOLS if not shutil.which(t)]
+    return toolchains.missing(TOOLS)
 
 
 @pytest.fixture(scope="module")
 def firmware(tmp_path_factory):
-    missing = _toolchains_missing()
-    if missing:
-        if os.environ.get("CI"):
-            pytest.fail(f"CI must have the firmware toolchains (.ci/run installs them); missing: {missing}")
-        pytest.skip(f"firmware toolchains not installed: {missing}")
+    toolchains.require(_toolchains_missing())
     build = tmp_path_factory.mktemp("firmware")
     res = subprocess.run(
         [sys.executable, str(ROOT / "benchmarks" / "firmware_cycles.py"), "--json", "--build", str(build)],

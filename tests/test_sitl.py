@@ -1,31 +1,17 @@
 """The ground-station link (core/fc/oc_link.c) on the host build, the pulses command of the stepping API, and the
 APM2 image flying the simulated vehicle under simavr (omnicopter.sitl) against the simulator's own flight."""
 
-import os
-import shutil
 import struct
-from pathlib import Path
 
 import numpy as np
 import pytest
+import toolchains
 from omnicopter._core import ffi, lib
+from oracle import crc_mcrf4xx
 
 from omnicopter import load_scenario, sitl
 from omnicopter.cli import main
 from omnicopter.stepping import Simulator
-
-ROOT = Path(__file__).resolve().parent.parent
-
-
-def crc_mcrf4xx(data: bytes) -> int:
-    """Bitwise CRC-16/MCRF4XX (reflected 0x1021 = 0x8408, init 0xFFFF): an oracle independent of both the C code's
-    and omnicopter.sitl's byte-wise forms."""
-    crc = 0xFFFF
-    for byte in data:
-        crc ^= byte
-        for _ in range(8):
-            crc = (crc >> 1) ^ 0x8408 if crc & 1 else crc >> 1
-    return crc
 
 
 def frame(msg_id: int, payload: bytes, extra: int, seq: int = 3) -> bytes:
@@ -131,19 +117,12 @@ def test_pulses_command_drives_the_esc_model_like_the_flight_codes_own_pulses():
 
 # ---- the image in the loop ---------------------------------------------------------------------
 def _sitl_tools_missing():
-    missing = [t for t in ("avr-gcc", "make", "cc", "pkg-config") if not shutil.which(t)]
-    if not Path("/usr/include/simavr/sim_avr.h").is_file():
-        missing.append("libsimavr-dev")
-    return missing
+    return toolchains.missing(("avr-gcc", "make", "cc", "pkg-config"), ("/usr/include/simavr/sim_avr.h",))
 
 
 @pytest.fixture(scope="module")
 def flight(tmp_path_factory):
-    missing = _sitl_tools_missing()
-    if missing:
-        if os.environ.get("CI"):
-            pytest.fail(f"CI must have the firmware toolchains (.ci/run installs them); missing: {missing}")
-        pytest.skip(f"firmware toolchains not installed: {missing}")
+    toolchains.require(_sitl_tools_missing())
     return sitl.fly("stevens2012", "point-to-point", duration_s=6.0, build_dir=tmp_path_factory.mktemp("sitl"))
 
 
@@ -187,8 +166,7 @@ def test_the_m2_image_flies_the_move_with_its_fans_though_its_loop_runs_late(tmp
     """The M2 image drives the three tilt servos too; its step does not fit the ATmega2560's 250 Hz period, so its
     loop runs slower (docs/firmware.md), and the estimator's integration over missed periods keeps it flying: the
     move ends where the simulator's flight of the same code does, nearly level."""
-    if _sitl_tools_missing():
-        pytest.skip("firmware toolchains not installed")  # the fixture above fails CI when they are missing
+    toolchains.require(_sitl_tools_missing())
     r = sitl.fly("stevens2012", "point-to-point", duration_s=5.0, build_dir=tmp_path / "b", mode="m2")
     s = r.summary()
     assert s["mode"] == "m2" and s["final_difference_m"] < 0.05 and s["rms_difference_m"] < 0.06, s
@@ -200,8 +178,7 @@ def test_the_images_imu_failsafe_descends_and_disarms_like_the_simulators(tmp_pa
     enters the failsafe, descends at 0.5 m/s and disarms after touchdown, and its telemetry says so, when the
     simulator's flight of the same code does (within the telemetry's 0.18 s packet period and the landing
     detector's filters)."""
-    if _sitl_tools_missing():
-        pytest.skip("firmware toolchains not installed")  # the fixture above fails CI when they are missing
+    toolchains.require(_sitl_tools_missing())
     r = sitl.fly("stevens2012", "point-to-point", duration_s=7.0, build_dir=tmp_path / "b", imu_fault_at_s=3.0)
     s = r.summary()
     sim = s["simulator_state_times_s"]

@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 from omnicopter._core import ffi, lib
+from oracle import crc_mcrf4xx
 
 import omnicopter as oc
 from omnicopter.controllers import FlightController
@@ -60,14 +61,6 @@ def test_telemetry_packet_frames_as_mavlink_v1_with_an_independent_crc():
     tick = int.from_bytes(b[6:10], "little")
     overruns, mv = int.from_bytes(b[10:12], "little"), int.from_bytes(b[12:14], "little")
     assert (tick, overruns, mv, b[14], b[15], int.from_bytes(b[16:18], "little")) == (123456, 7, 11100, 2, 3, 3)
-
-    def crc_mcrf4xx(data: bytes) -> int:  # bitwise, reflected polynomial 0x8408, init 0xFFFF (the X.25 CRC)
-        crc = 0xFFFF
-        for byte in data:
-            crc ^= byte
-            for _ in range(8):
-                crc = (crc >> 1) ^ 0x8408 if crc & 1 else crc >> 1
-        return crc
 
     assert crc_mcrf4xx(b"123456789") == 0x6F91  # the CRC catalogue's check value for CRC-16/MCRF4XX
     assert int.from_bytes(b[18:20], "little") == crc_mcrf4xx(b[1:18] + bytes([lib.OC_TELEMETRY_CRC_EXTRA]))

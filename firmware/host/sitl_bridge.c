@@ -1,14 +1,15 @@
 /*
  * The APM2 flight image in the loop (omnicopter.sitl): a shared library around simavr that runs the unmodified
- * firmware (build/firmware/avr/omnicopter_apm2.elf) on a simulated ATmega2560 at 16 MHz and gives the plant
+ * firmware image (omnicopter_apm2.elf, firmware/Makefile) on a simulated ATmega2560 at 16 MHz and gives the plant
  * simulator the board's wires:
  *   - an MPU-6000 on SPI (chip select PB0): WHO_AM_I, the configuration writes, and the burst read from
  *     ACCEL_XOUT_H of the 14 sample bytes the caller set last (chip frame, raw counts, big-endian);
  *   - the battery divider on ADC1 (millivolts at the pin);
- *   - the telemetry port USART2 both ways, the uplink's bytes one per byte time at 57,600 baud;
+ *   - the telemetry port USART2 both ways, the uplink's bytes one at a time as the port's receiver takes them
+ *     (wire() below);
  *   - the pulse widths on the ESC (Timer1 A/B, Timer4 A/B/C) and servo (Timer3 A/B/C) outputs, as the ESCs and
- *     servos see them: latched once a PWM frame (400 Hz, 40,000 cycles; servos 50 Hz, 320,000 cycles), because
- *     a pulse that has started keeps the width it started with.
+ *     servos see them: latched every PWM frame's length (400 Hz, 40,000 cycles; servos 50 Hz, 320,000 cycles),
+ *     because a pulse that has started keeps the width it started with.
  * Nothing here knows the flight code: the loop's real timing (its Timer5 interrupt, the step's own cycles, a
  * missed tick) decides when a command appears on the outputs; the cycle each tick starts reading the IMU is
  * recorded (oc_sitl_tick_starts), which shows every overrun and how long the step that caused it took.
@@ -30,7 +31,7 @@
 
 /* ATmega2560 data-space addresses of the output compare registers (low byte; the high byte follows). */
 static const uint16_t OCR_ADDR[8] = {0x88, 0x8A, 0xA8, 0xAA, 0xAC, 0x98, 0x9A, 0x9C};
-#define PWM_FRAME_CYCLES 40000   /* 5,000 counts of clk/8 */
+#define PWM_FRAME_CYCLES 40000    /* 5,000 counts of clk/8 */
 #define SERVO_FRAME_CYCLES 320000 /* 40,000 counts of clk/8 */
 #define COUNTS_PER_US 2
 #define MPU_WHO_AM_I_REG 0x75
@@ -121,8 +122,7 @@ static void spdr_written(avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param)
         if (t->when == simavr_end) {
             const avr_cycle_timer_t fn = t->timer;
             void *fn_param = t->param;
-            const uint16_t cycles =
-                (uint16_t)(8U * (divider[avr->data[SPCR_ADDR] & 3] >> (avr->data[SPSR_ADDR] & 1)));
+            const uint16_t cycles = (uint16_t)(8U * (divider[avr->data[SPCR_ADDR] & 3] >> (avr->data[SPSR_ADDR] & 1)));
             avr_cycle_timer_cancel(avr, fn, fn_param);
             avr_cycle_timer_register(avr, cycles, fn, fn_param);
             return;

@@ -59,6 +59,10 @@ STATES = {0: "disarmed", 1: "armed", 2: "failsafe"}
 CAUSES = {0: "none", 1: "imu read", 2: "imu range", 3: "imu stuck"}
 #: The MPU-6000's identity register.
 MPU_WHO_AM_I = 0x75
+#: The ground station's schedule: the setpoint before the arm command, the position fixes once it is through
+#: (its 24 bytes take 9.3 ms on simavr's link).
+SETPOINT_AT_S = 0.05
+FIXES_FROM_S = 0.06
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -275,7 +279,7 @@ def fly(
     vehicle: Vehicle | str = "stevens2012",
     scenario: Scenario | str = "point-to-point",
     duration_s: float = 10.0,
-    build_dir: Path | str = ROOT / "build" / "sitl",
+    build_dir: Path | str = Path("build") / "sitl",
     fix_period_s: float = 0.02,
     firmware_dir: Path | str | None = None,
     mode: str | None = None,
@@ -292,7 +296,8 @@ def fly(
         stream, which the link does not carry yet).
     duration_s : float
     build_dir : path
-        Where the image, the bridge and the generated parameter block go.
+        Where the image, the bridge and the generated parameter block go (default: build/sitl under the current
+        folder).
     mode : {"m1", "m2"}, optional
         The image's mode (default: the scenario's); M2 drives the three tilt servos.
     imu_fault_at_s : float, optional
@@ -372,11 +377,11 @@ def fly(
                 raw[:] = imu_counts(obs.gyro_B, obs.accel_B).tolist()
                 lib.oc_sitl_set_imu(handle, raw)
             lib.oc_sitl_set_battery_pin_mv(handle, int(round(obs.battery_v / BATTERY_DIVIDER * 1000.0)))
-            if k == int(round(0.05 * physics_hz)):
+            if k == int(round(SETPOINT_AT_S * physics_hz)):
                 lib.oc_sitl_send(handle, setpoint, len(setpoint))
             if k == int(round(arm_at * physics_hz)):
                 lib.oc_sitl_send(handle, b"A", 1)
-            if k % fix_every == 0 and now > 0.06:
+            if k % fix_every == 0 and now > FIXES_FROM_S:
                 fix = position_frame(obs.p_N, obs.v_N, seq)
                 seq += 1
                 lib.oc_sitl_send(handle, fix, len(fix))
@@ -388,7 +393,7 @@ def fly(
             down += buf.raw[:got]
             down_t += [(k + 1) / physics_hz] * got
         cycles = int(lib.oc_sitl_cycle(handle))
-        starts = (ctypes.c_uint64 * (n // 2 + 16))()
+        starts = (ctypes.c_uint64 * (n + 16))()
         n_starts = lib.oc_sitl_tick_starts(handle, starts, len(starts))
         tick_starts = np.array(starts[:n_starts], dtype=np.int64)
     finally:
