@@ -153,11 +153,16 @@ def test_the_images_loop_keeps_its_period_but_for_the_saturated_climb(flight):
 
 
 def test_sitl_command_prints_its_summary(flight, tmp_path, capsys):
-    assert main(["sitl", "--duration", "0.5", "--build", str(tmp_path / "b"), "--json"]) == 0
+    out = tmp_path / "out"
+    assert main(["sitl", "--duration", "0.5", "--build", str(tmp_path / "b"), "--json", "--out", str(out)]) == 0
     import json
 
     s = json.loads(capsys.readouterr().out)
     assert 115 <= s["ticks"] < 125 and s["scenario"] == "point-to-point"
+    assert json.loads((out / "sitl.json").read_text()) == s
+    table = np.loadtxt(out / "sitl.csv", delimiter=",", skiprows=1)
+    assert table.shape[1] == 7 and table[-1, 0] == pytest.approx(0.5, abs=0.011)
+    assert (out / "sitl.png").stat().st_size > 10_000
     assert main(["sitl", "--duration", "-1"]) == 2
     assert "duration_s must be in (0, 600]" in capsys.readouterr().err
 

@@ -350,6 +350,11 @@ def _cmd_sitl(args) -> int:
         imu_fault=args.imu_fault,
     )
     summary = res.summary()
+    if args.out:
+        from .results import output_directory
+
+        with output_directory(args.out) as tmp:
+            res.save(tmp)
     if args.json:
         print(json.dumps(summary))
         return 0
@@ -615,6 +620,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--build", default="build/sitl", help="build folder (default: %(default)s)")
     s.add_argument("--json", action="store_true", help="print one JSON object")
+    s.add_argument("--out", metavar="DIR", help="also write DIR/sitl.json, sitl.csv (both flights) and sitl.png")
     s.set_defaults(func=_cmd_sitl)
 
     s = sub.add_parser(

@@ -259,6 +259,29 @@ def attraction(result, title: str = "Region of attraction") -> Figure:
     return fig
 
 
+def sitl(result, title: str = "The APM2 image under simavr and the simulator") -> Figure:
+    """An :class:`omnicopter.sitl.SitlResult`: x, y, z of both flights over time, and the cycles between the
+    image's loop ticks (its period dashed: a tick above it started late)."""
+    from .sitl import F_CPU_HZ
+
+    fig, axes = _subplots(4, figsize=(8, 9))
+    for i, ax in enumerate(axes[:3]):
+        ax.plot(result.sim_t_s, result.sim_p_N[:, i], "-", lw=1.3, label="simulator (same flight code)")
+        ax.plot(result.t_s, result.p_N[:, i], "--", lw=1.3, label="APM2 image under simavr")
+        ax.set_ylabel(f"{'xyz'[i]} [m]")
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="best", fontsize=8)
+    sp = result.tick_spacing_cycles
+    t_ticks = np.cumsum(sp) / F_CPU_HZ
+    axes[3].plot(t_ticks, sp, ".", ms=2)
+    axes[3].axhline(result.period_cycles, color="k", ls="--", lw=0.8)
+    axes[3].set_ylabel("cycles between ticks")
+    axes[3].grid(alpha=0.3)
+    axes[-1].set_xlabel("t [s]")
+    fig.suptitle(title)
+    return fig
+
+
 def standard_set(result: SimResult) -> dict[str, Figure]:
     """The figures of one run by file stem: position, attitude, controls, 3D path, and in M2 the actuators (fan
     angles, rotor speeds, the lateral share)."""

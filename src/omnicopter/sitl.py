@@ -152,6 +152,27 @@ class SitlResult:
     sim_state_times_s: dict = field(default_factory=dict)
     scenario: str = ""
 
+    def save(self, out_dir) -> list[Path]:
+        """Write ``sitl.json`` (:meth:`summary`), ``sitl.csv`` (both flights on the simulator's log times, m) and
+        ``sitl.png`` (:func:`omnicopter.plots.sitl`) into ``out_dir``; returns the paths."""
+        import json
+
+        from . import plots
+        from .results import atomic_write
+
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        mine = np.column_stack([np.interp(self.sim_t_s, self.t_s, self.p_N[:, i]) for i in range(3)])
+        table = np.column_stack([self.sim_t_s, mine, self.sim_p_N])
+        header = "t_s,x_image_m,y_image_m,z_image_m,x_sim_m,y_sim_m,z_sim_m"
+        paths = [out / "sitl.json", out / "sitl.csv", out / "sitl.png"]
+        atomic_write(paths[0], lambda tmp: tmp.write_text(json.dumps(self.summary(), indent=1) + "\n"))
+        atomic_write(
+            paths[1], lambda tmp: np.savetxt(tmp, table, delimiter=",", header=header, comments="", fmt="%.6f")
+        )
+        plots.save(plots.sitl(self), paths[2])
+        return paths
+
     def summary(self) -> dict:
         states = [p["state"] for p in self.telemetry]
         return {
