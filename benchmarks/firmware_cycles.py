@@ -26,6 +26,8 @@
    (M2's, the quaternion law's and the supervisor flight's are reported). The supervisor flight (400 ticks): on
    the ground disarmed, armed, a climb, the IMU stuck, the failsafe's descent, touchdown, disarm; its keys end in
    "_supervisor", and "flight_supervisor" counts its ticks by state.
+5. Times single operations on the ATmega2560 (firmware/bench/avr/ops.c): soft-float multiply, add, divide,
+   square root, atan2 against the integer forms a fixed-point flight code would use ("atmega2560_ops").
 """
 
 from __future__ import annotations
@@ -120,6 +122,28 @@ def sizes_arm(elf: Path) -> dict:
     out = subprocess.run(["arm-none-eabi-size", str(elf)], capture_output=True, text=True, check=True).stdout
     text, data, bss = (int(x) for x in out.splitlines()[1].split()[:3])
     return {"flash_bytes": text + data, "ram_bytes": data + bss}
+
+
+#: The operations the ops image (firmware/bench/avr/ops.c) times, in its order; each includes loading its operands
+#: from and storing its result to memory, which the last, a bare copy, is alone.
+OPS = (
+    "float_mul",
+    "float_add",
+    "float_div",
+    "float_sqrt",
+    "float_atan2",
+    "q16_16_mul_via_int64",
+    "int32_add",
+    "q15_mul_int16_to_int32",
+    "q16_16_div_via_int64",
+    "float_copy",
+)
+
+
+def op_costs(build: Path) -> dict:
+    """Cycles of one operation each on the ATmega2560 (the second of the image's two passes)."""
+    steps = run_avr(build, "ops_avr.elf")["steps"]
+    return dict(zip(OPS, steps[len(OPS) : 2 * len(OPS)], strict=True))
 
 
 #: The flight step's parts (core/fc/oc_fc_trace.h OC_PART_*), as the parts image times them.
@@ -290,6 +314,7 @@ def main() -> int:
         part, fails = measure(Path(args.build + suffix.replace("_", "-")), n_ticks, mode, law, flight)
         result.update({f"{k}{suffix}": v for k, v in part.items()})
         failures += [f"{mode} {law}: {f}" for f in fails]
+    result["atmega2560_ops"] = op_costs(Path(args.build))
     result["failures"] = failures
     if args.json:
         print(json.dumps(result))
@@ -330,6 +355,10 @@ def main() -> int:
                     f"({result['atmega2560' + suffix]['cycles_max_unsaturated']} cycles) exceeds the "
                     f"{result['bound' + suffix]['period_cycles']:.0f}-cycle period (reported, not enforced)"
                 )
+        print(
+            "ATmega2560 cycles per operation (with its operands' loads and stores): "
+            + ", ".join(f"{k} {v}" for k, v in result["atmega2560_ops"].items())
+        )
         for f in failures:
             print("FAIL:", f)
     return 1 if failures else 0

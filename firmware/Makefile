@@ -25,7 +25,7 @@ ARM_LD := -T$(ROOT)/firmware/m4f/link.ld -nostartfiles --specs=nano.specs --spec
 all images: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/m4f/omnicopter_m4f.elf
 # The replay images, the simavr harness and the host replay (need oc_recorded_flight.h in GEN too).
 bench: $(BUILD)/avr/replay_avr.elf $(BUILD)/avr/replay_avr_parts.elf $(BUILD)/m4f/replay_m4f.elf \
-	$(BUILD)/host/simavr_cycles $(BUILD)/host/replay_host
+	$(BUILD)/host/simavr_cycles $(BUILD)/host/replay_host $(BUILD)/avr/ops_avr.elf
 
 # The flight image in the loop: the APM2 image and the simavr bridge that omnicopter.sitl drives.
 sitl: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/host/libomnicopter_sitl.so
@@ -45,6 +45,12 @@ $(BUILD)/avr/replay_avr_parts.elf: $(FC_SRC) bench/replay.c bench/avr/target.h b
 	@mkdir -p $(@D)
 	$(AVR_CC) $(AVR_FLAGS) -include bench/avr/parts.h -Ibench/avr -I/usr/include/simavr/avr $(FC_SRC) bench/replay.c -o $@ \
 		$(AVR_LD) -Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
+
+# One arithmetic operation at a time: soft-float against fixed-point integer forms.
+$(BUILD)/avr/ops_avr.elf: bench/avr/ops.c bench/avr/target.h
+	@mkdir -p $(@D)
+	$(AVR_CC) $(AVR_FLAGS) -Ibench/avr -I/usr/include/simavr/avr bench/avr/ops.c -o $@ $(AVR_LD) \
+		-Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
 
 $(BUILD)/m4f/omnicopter_m4f.elf: $(FC_SRC) m4f/main.c m4f/startup.c m4f/link.ld $(GEN)/oc_params_generated.h
 	@mkdir -p $(@D)
