@@ -2,6 +2,7 @@
 APM2 image flying the simulated vehicle under simavr (omnicopter.sitl) against the simulator's own flight."""
 
 import struct
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,6 +13,9 @@ from oracle import crc_mcrf4xx
 from omnicopter import load_scenario, sitl
 from omnicopter.cli import main
 from omnicopter.stepping import Simulator
+
+#: The repository's firmware sources (the tests may run against an installed package, which carries none).
+FIRMWARE = Path(__file__).resolve().parent.parent / "firmware"
 
 
 def frame(msg_id: int, payload: bytes, extra: int, seq: int = 3) -> bytes:
@@ -123,7 +127,13 @@ def _sitl_tools_missing():
 @pytest.fixture(scope="module")
 def flight(tmp_path_factory):
     toolchains.require(_sitl_tools_missing())
-    return sitl.fly("stevens2012", "point-to-point", duration_s=6.0, build_dir=tmp_path_factory.mktemp("sitl"))
+    return sitl.fly(
+        "stevens2012",
+        "point-to-point",
+        duration_s=6.0,
+        build_dir=tmp_path_factory.mktemp("sitl"),
+        firmware_dir=FIRMWARE,
+    )
 
 
 def test_the_image_flies_the_point_to_point_move_like_the_simulator(flight):
@@ -154,7 +164,8 @@ def test_the_images_loop_keeps_its_period_but_for_the_saturated_climb(flight):
 
 def test_sitl_command_prints_its_summary(flight, tmp_path, capsys):
     out = tmp_path / "out"
-    assert main(["sitl", "--duration", "0.5", "--build", str(tmp_path / "b"), "--json", "--out", str(out)]) == 0
+    args = ["sitl", "--duration", "0.5", "--build", str(tmp_path / "b"), "--firmware", str(FIRMWARE)]
+    assert main([*args, "--json", "--out", str(out)]) == 0
     import json
 
     s = json.loads(capsys.readouterr().out)
@@ -165,6 +176,8 @@ def test_sitl_command_prints_its_summary(flight, tmp_path, capsys):
     assert (out / "sitl.png").stat().st_size > 10_000
     assert main(["sitl", "--duration", "-1"]) == 2
     assert "duration_s must be in (0, 600]" in capsys.readouterr().err
+    assert main(["sitl", "--duration", "1", "--firmware", str(tmp_path)]) == 2  # no firmware sources there
+    assert "no firmware/apm2 sources" in capsys.readouterr().err
 
 
 def test_the_m2_image_flies_the_move_with_its_fans_though_its_loop_runs_late(tmp_path):
@@ -172,7 +185,9 @@ def test_the_m2_image_flies_the_move_with_its_fans_though_its_loop_runs_late(tmp
     loop runs slower (docs/firmware.md), and the estimator's integration over missed periods keeps it flying: the
     move ends where the simulator's flight of the same code does, nearly level."""
     toolchains.require(_sitl_tools_missing())
-    r = sitl.fly("stevens2012", "point-to-point", duration_s=5.0, build_dir=tmp_path / "b", mode="m2")
+    r = sitl.fly(
+        "stevens2012", "point-to-point", duration_s=5.0, build_dir=tmp_path / "b", mode="m2", firmware_dir=FIRMWARE
+    )
     s = r.summary()
     assert s["mode"] == "m2" and s["final_difference_m"] < 0.05 and s["rms_difference_m"] < 0.06, s
     assert r.peak_tilt_deg < 3.0 and r.sim_peak_tilt_deg < 3.0, s
@@ -184,7 +199,14 @@ def test_the_images_imu_failsafe_descends_and_disarms_like_the_simulators(tmp_pa
     simulator's flight of the same code does (within the telemetry's 0.18 s packet period and the landing
     detector's filters)."""
     toolchains.require(_sitl_tools_missing())
-    r = sitl.fly("stevens2012", "point-to-point", duration_s=7.0, build_dir=tmp_path / "b", imu_fault_at_s=3.0)
+    r = sitl.fly(
+        "stevens2012",
+        "point-to-point",
+        duration_s=7.0,
+        build_dir=tmp_path / "b",
+        imu_fault_at_s=3.0,
+        firmware_dir=FIRMWARE,
+    )
     s = r.summary()
     sim = s["simulator_state_times_s"]
     assert sim["failsafe"] == pytest.approx(3.0, abs=0.01) and sim["disarmed after failsafe"] is not None, s

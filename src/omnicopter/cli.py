@@ -348,6 +348,7 @@ def _cmd_sitl(args) -> int:
         mode=args.mode,
         imu_fault_at_s=args.imu_fault_at,
         imu_fault=args.imu_fault,
+        firmware_dir=args.firmware,
     )
     summary = res.summary()
     if args.out:
@@ -619,6 +620,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="read: the MPU-6000 stops answering; stuck: its samples freeze (default: %(default)s)",
     )
     s.add_argument("--build", default="build/sitl", help="build folder (default: %(default)s)")
+    s.add_argument("--firmware", metavar="DIR", help="the repository's firmware folder (default: ./firmware)")
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--out", metavar="DIR", help="also write DIR/sitl.json, sitl.csv (both flights) and sitl.png")
     s.set_defaults(func=_cmd_sitl)

@@ -228,13 +228,24 @@ def sitl_scenario(scenario: Scenario | str = "point-to-point", duration_s: float
     )
 
 
+def firmware_sources(firmware_dir: Path | str | None = None) -> Path:
+    """The repository's ``firmware/`` folder: ``firmware_dir`` if given, else ``firmware/`` under the current folder
+    or beside the package's source tree (an editable install); an installed package carries no firmware sources."""
+    candidates = [Path(firmware_dir)] if firmware_dir is not None else [Path.cwd() / "firmware", ROOT / "firmware"]
+    for fw in candidates:
+        if (fw / "apm2" / "main.c").is_file():
+            return fw
+    raise SitlUnavailable(
+        f"{candidates[0]}: no firmware/apm2 sources (run omnicopter sitl in a clone of the repository, or give its"
+        " firmware folder)"
+    )
+
+
 def build(controller, build_dir: Path, firmware_dir: Path | None = None) -> tuple[Path, Path]:
     """The APM2 image with ``controller``'s parameters, and the bridge library: (elf, library)."""
     from .export import flight_params_header
 
-    fw = Path(firmware_dir) if firmware_dir is not None else ROOT / "firmware"
-    if not (fw / "apm2" / "main.c").is_file():
-        raise SitlUnavailable(f"{fw}: no firmware/apm2 sources (omnicopter sitl runs from a clone of the repository)")
+    fw = firmware_sources(firmware_dir)
     for tool in ("avr-gcc", "make", "cc", "pkg-config"):
         if shutil.which(tool) is None:
             raise SitlUnavailable(f"omnicopter sitl needs {tool} (scripts/test.sh installs the toolchain)")
@@ -319,6 +330,8 @@ def fly(
     build_dir : path
         Where the image, the bridge and the generated parameter block go (default: build/sitl under the current
         folder).
+    firmware_dir : path, optional
+        The repository's ``firmware/`` folder (default: :func:`firmware_sources`).
     mode : {"m1", "m2"}, optional
         The image's mode (default: the scenario's); M2 drives the three tilt servos.
     imu_fault_at_s : float, optional
