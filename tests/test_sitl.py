@@ -149,15 +149,17 @@ def test_the_image_flies_the_point_to_point_move_like_the_simulator(flight):
 
 
 def test_the_images_loop_keeps_its_period_but_for_the_saturated_climb(flight):
-    """The loop's ticks start one period (64,000 cycles) apart; the late ones are the very first (alignment) and the
-    saturated ticks of the climb from the ground, which the replay benchmark also shows over the period."""
+    """The loop's ticks start one period (64,000 cycles) apart; the late ones are the saturated ticks of the climb
+    from the ground, which the replay benchmark also shows over the period."""
     sp, period = flight.tick_spacing_cycles, flight.period_cycles
-    # the ticks fill the flight (6 s from the first, a few ms after reset), a late step covering the periods it took
-    assert sp.sum() / period == pytest.approx(6.0 * 250 - 1, abs=1.0)
+    # the ticks fill the flight from the first (after start-up and oc_flight_init, about 10 ms), a late step
+    # covering the periods it took
+    assert 6.0 * 250 - 6 <= sp.sum() / period <= 6.0 * 250 - 1
     assert 6.0 * 250 - 10 <= len(sp) + 1 < 6.0 * 250
     late = np.flatnonzero(sp > 1.01 * period)
     t_late = late * flight.period_cycles / sitl.F_CPU_HZ
     assert len(late) > 0 and np.all(t_late < 0.5), t_late  # none after the climb's first 0.4 s
+    assert sp.max() < 1.6 * period  # the worst, a saturated climb tick, within 1.6 periods
     assert np.median(sp) == pytest.approx(64_000, abs=10)
     assert flight.overruns >= 1  # the overrun counter the telemetry carries saw them
 

@@ -39,8 +39,6 @@ static const uint16_t OCR_ADDR[8] = {0x88, 0x8A, 0xA8, 0xAA, 0xAC, 0x98, 0x9A, 0
 #define UART_OUT_MAX 65536
 #define UPLINK_MAX 4096
 #define MAX_TICKS 262144
-/* A chip select after this long without one starts a loop tick (a tick's reads come within a few hundred cycles). */
-#define TICK_GAP_CYCLES 20000
 /* One byte on the wire: 8N1 at the port's 57,143 baud (UBRR 34, U2X) is 2,800 cycles, which simavr 1.6 counts as
  * 3,080 (it adds a parity bit); the wire offers one each 3,100 cycles (5,161 bytes/s). */
 #define BYTE_CYCLES 3100
@@ -135,12 +133,7 @@ static void chip_select(struct avr_irq_t *irq, uint32_t value, void *param)
     (void)irq;
     s->cs_low = value == 0;
     s->spi_index = 0;
-    if (s->cs_low) {
-        const avr_cycle_count_t now = s->avr->cycle;
-        if ((s->n_ticks == 0 || now - s->last_select > TICK_GAP_CYCLES) && s->n_ticks < MAX_TICKS)
-            s->tick_start[s->n_ticks++] = now;
-        s->last_select = now;
-    }
+    if (s->cs_low) s->last_select = s->avr->cycle;
 }
 
 /* One byte from the master: the first of a transaction is the register (bit 7: read), then data. The reply is
@@ -154,6 +147,9 @@ static void spi_byte(struct avr_irq_t *irq, uint32_t value, void *param)
     if (s->spi_index == 0) {
         s->spi_reg = (uint8_t)(value & 0x7F);
         s->spi_read = (uint8_t)(value & 0x80);
+        /* every tick's sensor read begins with WHO_AM_I (board_read_sensors); board_init's writes do not */
+        if (s->spi_read && s->spi_reg == MPU_WHO_AM_I_REG && s->n_ticks < MAX_TICKS)
+            s->tick_start[s->n_ticks++] = s->last_select;
     } else if (s->spi_read) {
         reply = s->regs[s->spi_reg & 0x7F];
         ++s->spi_reg;
@@ -312,8 +308,9 @@ int oc_sitl_uplink_waiting(const oc_sitl *s)
     return (s->up_head - s->up_tail + UPLINK_MAX) % UPLINK_MAX;
 }
 
-/* The cycle at which each loop tick began reading the IMU (its first chip select): on time, one period apart; after
- * a step that overran its period, the next begins as soon as it ends. Returns how many (at most max). */
+/* The cycle at which each loop tick began reading the IMU (the chip select of its WHO_AM_I read): on time, one
+ * period apart; after a step that overran its period, the next begins as soon as it ends. Returns how many (at most
+ * max). */
 int oc_sitl_tick_starts(const oc_sitl *s, uint64_t *out, int max)
 {
     const int n = s->n_ticks < max ? s->n_ticks : max;
