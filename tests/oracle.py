@@ -70,7 +70,7 @@ def paper_controls(v, W):
 
 def crc_mcrf4xx(data: bytes) -> int:
     """CRC-16/MCRF4XX, MAVLink's X.25 checksum, bit by bit (reflected polynomial 0x8408, init 0xFFFF): independent
-    of the byte-wise forms in core/fc/oc_link.c and omnicopter.sitl."""
+    of the byte-wise form in core/fc/oc_link.c (which omnicopter.sitl calls)."""
     crc = 0xFFFF
     for byte in data:
         crc ^= byte

@@ -250,13 +250,7 @@ void oc_sitl_set_imu(oc_sitl *s, const int16_t raw[7])
     }
 }
 
-/* A register of the MPU-6000 (the configuration the firmware wrote; WHO_AM_I set to another value fakes a dead
- * chip). */
-uint8_t oc_sitl_imu_register(const oc_sitl *s, uint8_t reg)
-{
-    return s->regs[reg & 0x7F];
-}
-
+/* A register of the MPU-6000 (WHO_AM_I set to another value fakes a dead chip). */
 void oc_sitl_set_imu_register(oc_sitl *s, uint8_t reg, uint8_t value)
 {
     s->regs[reg & 0x7F] = value;
@@ -294,18 +288,6 @@ int oc_sitl_receive(oc_sitl *s, uint8_t *out, int max)
 void oc_sitl_pulses_us(const oc_sitl *s, uint16_t out[8])
 {
     memcpy(out, s->latched_us, sizeof s->latched_us);
-}
-
-/* A byte of the chip's data space (registers, RAM): for checks of the board's configuration. */
-uint8_t oc_sitl_peek(const oc_sitl *s, uint16_t addr)
-{
-    return s->avr->data[addr];
-}
-
-/* Uplink bytes not yet on the wire. */
-int oc_sitl_uplink_waiting(const oc_sitl *s)
-{
-    return (s->up_head - s->up_tail + UPLINK_MAX) % UPLINK_MAX;
 }
 
 /* The cycle at which each loop tick began reading the IMU (the chip select of its WHO_AM_I read): on time, one

@@ -34,6 +34,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ._core import ffi
+from ._core import lib as core
 from .errors import OmnicopterError
 from .params import Vehicle, load_vehicle
 from .scenario import Scenario, load_scenario
@@ -50,13 +52,14 @@ BATTERY_DIVIDER = 10.1
 #: The uplink's bytes per second under simavr 1.6 (firmware/host/sitl_bridge.c: one byte in flight, RXC two byte
 #: times after it; the real port at 57,600 baud carries 5,714).
 LINK_BYTES_PER_S = 16_000_000 / 6_200
-#: Uplink messages (core/fc/oc_link.h) and the downlink's telemetry (core/fc/oc_supervisor.h).
-MSG_POSITION, POSITION_CRC_EXTRA = 181, 93
-MSG_SETPOINT, SETPOINT_CRC_EXTRA = 182, 151
-MSG_TELEMETRY, TELEMETRY_CRC_EXTRA, TELEMETRY_BYTES = 180, 79, 20
 #: Flight states of the supervisor (core/fc/oc_supervisor.h OC_STATE_*) and failsafe causes (OC_CAUSE_*).
-STATES = {0: "disarmed", 1: "armed", 2: "failsafe"}
-CAUSES = {0: "none", 1: "imu read", 2: "imu range", 3: "imu stuck"}
+STATES = {core.OC_STATE_DISARMED: "disarmed", core.OC_STATE_ARMED: "armed", core.OC_STATE_FAILSAFE: "failsafe"}
+CAUSES = {
+    core.OC_CAUSE_NONE: "none",
+    core.OC_CAUSE_IMU_READ: "imu read",
+    core.OC_CAUSE_IMU_RANGE: "imu range",
+    core.OC_CAUSE_IMU_STUCK: "imu stuck",
+}
 #: The MPU-6000's identity register.
 MPU_WHO_AM_I = 0x75
 #: The ground station's schedule: the setpoint before the arm command, the position fixes once it is through
@@ -72,12 +75,8 @@ class SitlUnavailable(OmnicopterError):
 
 
 def crc_x25(data: bytes, crc: int = 0xFFFF) -> int:
-    """CRC-16/MCRF4XX, MAVLink's checksum (an independent Python version of core/fc/oc_link.c's)."""
-    for b in data:
-        t = (b ^ (crc & 0xFF)) & 0xFF
-        t = (t ^ (t << 4)) & 0xFF
-        crc = ((crc >> 8) ^ (t << 8) ^ (t << 3) ^ (t >> 4)) & 0xFFFF
-    return crc
+    """CRC-16/MCRF4XX, MAVLink's checksum: the flight code's own (core/fc/oc_link.c), continuing from ``crc``."""
+    return int(core.oc_crc_x25(crc, ffi.from_buffer("uint8_t[]", data), len(data)))
 
 
 def frame(msg_id: int, payload: bytes, crc_extra: int, seq: int = 0) -> bytes:
@@ -88,23 +87,24 @@ def frame(msg_id: int, payload: bytes, crc_extra: int, seq: int = 0) -> bytes:
 
 
 def position_frame(p_N, v_N, seq: int = 0) -> bytes:
-    return frame(MSG_POSITION, struct.pack("<6f", *p_N, *v_N), POSITION_CRC_EXTRA, seq)
+    return frame(core.OC_LINK_MSG_POSITION, struct.pack("<6f", *p_N, *v_N), core.OC_LINK_POSITION_CRC_EXTRA, seq)
 
 
 def setpoint_frame(p_N, yaw_rad: float, seq: int = 0) -> bytes:
-    return frame(MSG_SETPOINT, struct.pack("<4f", *p_N, yaw_rad), SETPOINT_CRC_EXTRA, seq)
+    return frame(core.OC_LINK_MSG_SETPOINT, struct.pack("<4f", *p_N, yaw_rad), core.OC_LINK_SETPOINT_CRC_EXTRA, seq)
 
 
 def decode_telemetry(data: bytes, times_s=None) -> list[dict]:
     """The telemetry packets in a byte stream (bad CRCs skipped): tick, overruns, battery, state, cause, and with
     ``times_s`` (each byte's arrival) the time its last byte came."""
+    n, payload = core.OC_TELEMETRY_BYTES, core.OC_TELEMETRY_PAYLOAD
     out, i = [], 0
-    while i + TELEMETRY_BYTES <= len(data):
-        if data[i] != 0xFE or data[i + 1] != 12 or data[i + 5] != MSG_TELEMETRY:
+    while i + n <= len(data):
+        if data[i] != 0xFE or data[i + 1] != payload or data[i + 5] != core.OC_TELEMETRY_MSG_ID:
             i += 1
             continue
-        pkt = data[i : i + TELEMETRY_BYTES]
-        crc = crc_x25(bytes([TELEMETRY_CRC_EXTRA]), crc_x25(pkt[1:18]))
+        pkt = data[i : i + n]
+        crc = crc_x25(bytes([core.OC_TELEMETRY_CRC_EXTRA]), crc_x25(pkt[1:18]))
         if crc != struct.unpack("<H", pkt[18:20])[0]:
             i += 1
             continue
@@ -117,9 +117,9 @@ def decode_telemetry(data: bytes, times_s=None) -> list[dict]:
         }
         pkt_info |= {"cause": cause, "saturation": sat}
         if times_s is not None:
-            pkt_info["t_s"] = float(times_s[i + TELEMETRY_BYTES - 1])
+            pkt_info["t_s"] = float(times_s[i + n - 1])
         out.append(pkt_info)
-        i += TELEMETRY_BYTES
+        i += n
     return out
 
 
@@ -186,9 +186,9 @@ class SitlResult:
             "peak_tilt_deg": round(self.peak_tilt_deg, 2),
             "simulator_peak_tilt_deg": round(self.sim_peak_tilt_deg, 2),
             "telemetry_packets": len(self.telemetry),
-            "armed_reported_s": _first_armed(self.telemetry),
-            "failsafe_reported_s": (fs := _first_armed(self.telemetry, "failsafe")),
-            "disarmed_reported_s": None if fs is None else _first_armed(self.telemetry, "disarmed", fs),
+            "armed_reported_s": _first_reported(self.telemetry),
+            "failsafe_reported_s": (fs := _first_reported(self.telemetry, "failsafe")),
+            "disarmed_reported_s": None if fs is None else _first_reported(self.telemetry, "disarmed", fs),
             "simulator_state_times_s": self.sim_state_times_s,
             "last_state": states[-1] if states else None,
             "last_cause": CAUSES.get(self.telemetry[-1]["cause"]) if self.telemetry else None,
@@ -200,7 +200,8 @@ class SitlResult:
         }
 
 
-def _first_armed(telemetry: list[dict], state: str = "armed", after_s: float = -1.0) -> float | None:
+def _first_reported(telemetry: list[dict], state: str = "armed", after_s: float = -1.0) -> float | None:
+    """When the first telemetry packet after ``after_s`` reported ``state``."""
     for p in telemetry:
         if p["state"] == state and p.get("t_s", 0.0) > after_s:
             return p.get("t_s")
@@ -276,21 +277,15 @@ def _bridge(lib_path: Path) -> ctypes.CDLL:
     lib.oc_sitl_cycle.restype = ctypes.c_uint64
     lib.oc_sitl_cycle.argtypes = [ctypes.c_void_p]
     lib.oc_sitl_set_imu.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int16)]
-    lib.oc_sitl_imu_register.restype = ctypes.c_uint8
-    lib.oc_sitl_imu_register.argtypes = [ctypes.c_void_p, ctypes.c_uint8]
     lib.oc_sitl_set_imu_register.argtypes = [ctypes.c_void_p, ctypes.c_uint8, ctypes.c_uint8]
     lib.oc_sitl_set_battery_pin_mv.argtypes = [ctypes.c_void_p, ctypes.c_uint32]
     lib.oc_sitl_send.restype = ctypes.c_int
     lib.oc_sitl_send.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int]
-    lib.oc_sitl_peek.restype = ctypes.c_uint8
-    lib.oc_sitl_peek.argtypes = [ctypes.c_void_p, ctypes.c_uint16]
     lib.oc_sitl_receive.restype = ctypes.c_int
     lib.oc_sitl_receive.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int]
     lib.oc_sitl_pulses_us.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint16)]
     lib.oc_sitl_tick_starts.restype = ctypes.c_int
     lib.oc_sitl_tick_starts.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint64), ctypes.c_int]
-    lib.oc_sitl_uplink_waiting.restype = ctypes.c_int
-    lib.oc_sitl_uplink_waiting.argtypes = [ctypes.c_void_p]
     return lib
 
 
