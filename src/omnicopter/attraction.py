@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import model
 from .batch import simulate_batch
 from .laws import LAWS, TITLES
 from .params import Vehicle, load_vehicle
@@ -144,7 +145,7 @@ def region_of_attraction(
     x0 = np.tile(initial_state(v, sc), (int(n), 1))
     x0[:, 6:10] = q
     x0[:, 10:13] = rates
-    tilt = np.degrees(np.arccos(np.clip(1.0 - 2.0 * (q[:, 1] ** 2 + q[:, 2] ** 2), -1.0, 1.0)))
+    tilt = model.tilt_deg(q)
     out = {}
     for law in laws:
         b = simulate_batch(v, sc, n=int(n), seed=seed, controller=law, mode=mode, threads=threads, initial_states=x0)

@@ -128,6 +128,13 @@ def rotation_matrix(q) -> np.ndarray:
     return R
 
 
+def tilt_deg(q) -> np.ndarray:
+    """Angle between body z and NED down (deg) of unit quaternions (w, x, y, z), shape (..., 4):
+    acos(R33), R33 = 1 - 2 (x^2 + y^2)."""
+    q = np.asarray(q, dtype=float)
+    return np.degrees(np.arccos(np.clip(1.0 - 2.0 * (q[..., 1] ** 2 + q[..., 2] ** 2), -1.0, 1.0)))
+
+
 def body_state(
     position=(0.0, 0.0, 0.0), velocity=(0.0, 0.0, 0.0), euler=(0.0, 0.0, 0.0), body_rates=(0.0, 0.0, 0.0)
 ) -> np.ndarray:

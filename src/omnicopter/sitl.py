@@ -34,6 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import model
 from ._core import ffi
 from ._core import lib as core
 from .errors import OmnicopterError
@@ -289,12 +290,6 @@ def _bridge(lib_path: Path) -> ctypes.CDLL:
     return lib
 
 
-def tilt_deg(q_wxyz) -> float:
-    """Angle between body z and NED down (deg) of a unit quaternion: acos(R33), R33 = 1 - 2 (x^2 + y^2)."""
-    w, x, y, z = q_wxyz
-    return float(np.degrees(np.arccos(np.clip(1.0 - 2.0 * (x * x + y * y), -1.0, 1.0))))
-
-
 def imu_counts(gyro_B, accel_B) -> np.ndarray:
     """The MPU-6000's seven sample registers (accel x y z, temperature, gyro x y z) for body-frame samples."""
     acc = np.clip(np.rint(np.asarray(accel_B) * CHIP_AXES * ACCEL_COUNTS_PER_M_S2), -32768, 32767)
@@ -384,7 +379,7 @@ def fly(
         raise SitlUnavailable(f"simavr could not load {elf}")
     cycles_per_step = int(round(F_CPU_HZ / physics_hz))
     n = int(round(duration_s * physics_hz))
-    t, p, tilt = np.empty(n + 1), np.empty((n + 1, 3)), np.empty(n + 1)
+    t, p, q = np.empty(n + 1), np.empty((n + 1, 3)), np.empty((n + 1, 4))
     raw = (ctypes.c_int16 * 7)()
     pulses = (ctypes.c_uint16 * 8)()
     buf = ctypes.create_string_buffer(4096)
@@ -395,7 +390,7 @@ def fly(
         obs = plant.observation
         for k in range(n + 1):
             x = plant.state
-            t[k], p[k], tilt[k] = k / physics_hz, x[:3], tilt_deg(x[6:10])
+            t[k], p[k], q[k] = k / physics_hz, x[:3], x[6:10]
             if k == n:
                 break
             now = k / physics_hz
@@ -430,7 +425,7 @@ def fly(
 
     sim = simulate(v, sc, seed=1)
     sim_t, sim_p = sim.t, sim.position()
-    sim_tilt = np.degrees(np.arccos(np.clip(np.cos(sim.data["roll"]) * np.cos(sim.data["pitch"]), -1.0, 1.0)))
+    sim_tilt = model.tilt_deg(np.column_stack([sim.data[k] for k in ("qw", "qx", "qy", "qz")]))
     sim_states = {
         name: _first_time(sim_t, sim.data["flight_state"] == code)
         for code, name in STATES.items()
@@ -453,7 +448,7 @@ def fly(
         overruns=telemetry[-1]["overruns"] if telemetry else 0,
         cycles=cycles,
         tick_spacing_cycles=spacing,
-        peak_tilt_deg=float(tilt.max()),
+        peak_tilt_deg=float(model.tilt_deg(q).max()),
         sim_peak_tilt_deg=float(sim_tilt.max()),
         mode=fc.mode,
         sim_state_times_s=sim_states,
