@@ -2,17 +2,19 @@
 #include "oc_ground.h"
 #include <math.h>
 
-/* On x86-64 Linux the kernels are compiled for AVX-512, AVX2 and the baseline and the loader picks the best
- * the CPU has. The extension is built with -std=c99, so there is no FMA contraction and every variant gives
- * the same bits. */
+/* On x86-64 Linux the kernels are compiled for AVX-512, AVX2 with FMA (x86-64-v3) and the baseline, and the loader
+ * picks the best the CPU has. The products that feed a sum are written as C99 fma() calls: correctly rounded by
+ * definition, so every variant gives the same bits, one instruction where the CPU has FMA (both SIMD variants;
+ * AArch64 always) and the C library's exact software fma on the baseline (slower there, the same numbers). Nothing
+ * else is contracted: the extension is built with -ffp-contract=off. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(OC_NO_CLONES)
-#define OC_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#define OC_SIMD_CLONES __attribute__((target_clones("avx512f", "arch=x86-64-v3", "default")))
 #else
 #define OC_SIMD_CLONES
 #endif
 
 /* The kernels are written once over n lanes and instantiated for n = 1 (a single run) and n = OC_LANES (the
- * SIMD path): without FMA contraction a lane gives the same bits either way (tests/test_batch.py). */
+ * SIMD path): with every fused operation explicit a lane gives the same bits either way (tests/test_batch.py). */
 #if defined(__GNUC__)
 #define OC_INLINE static inline __attribute__((always_inline))
 #else
@@ -129,7 +131,7 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
         double normal, contact, vh, scale, load, g0, g1, g2;
         /* Rotor wrench, E Omega^2, and the rotors' angular momentum. */
 #define OC_WRENCH_ROW(k)                                                                                               \
-    (w->E[k][0][l] * s0 + w->E[k][1][l] * s1 + w->E[k][2][l] * s2 + w->E[k][3][l] * s3 + w->E[k][4][l] * s4)
+    fma(w->E[k][4][l], s4, fma(w->E[k][3][l], s3, fma(w->E[k][2][l], s2, fma(w->E[k][1][l], s1, w->E[k][0][l] * s0))))
         wr[0] = OC_WRENCH_ROW(0);
         wr[1] = OC_WRENCH_ROW(1);
         wr[2] = OC_WRENCH_ROW(2);
@@ -137,16 +139,19 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
         wr[4] = OC_WRENCH_ROW(4);
         wr[5] = OC_WRENCH_ROW(5);
 #undef OC_WRENCH_ROW
-        hx = w->h[0][0][l] * o0 + w->h[1][0][l] * o1 + w->h[2][0][l] * o2 + w->h[3][0][l] * o3 + w->h[4][0][l] * o4;
-        hy = w->h[0][1][l] * o0 + w->h[1][1][l] * o1 + w->h[2][1][l] * o2 + w->h[3][1][l] * o3 + w->h[4][1][l] * o4;
-        hz = w->h[0][2][l] * o0 + w->h[1][2][l] * o1 + w->h[2][2][l] * o2 + w->h[3][2][l] * o3 + w->h[4][2][l] * o4;
+#define OC_MOMENTUM(k)                                                                                                 \
+    fma(w->h[4][k][l], o4, fma(w->h[3][k][l], o3, fma(w->h[2][k][l], o2, fma(w->h[1][k][l], o1, w->h[0][k][l] * o0))))
+        hx = OC_MOMENTUM(0);
+        hy = OC_MOMENTUM(1);
+        hz = OC_MOMENTUM(2);
+#undef OC_MOMENTUM
         /* -omega x h: what spinning rotors on a turning body exert. */
         fB0 = wr[0];
         fB1 = wr[1];
         fB2 = wr[2];
-        tB0 = wr[3] - (wy * hz - wz * hy);
-        tB1 = wr[4] - (wz * hx - wx * hz);
-        tB2 = wr[5] - (wx * hy - wy * hx);
+        tB0 = wr[3] - fma(wy, hz, -(wz * hy));
+        tB1 = wr[4] - fma(wz, hx, -(wx * hz));
+        tB2 = wr[5] - fma(wx, hy, -(wy * hx));
         if (aero) {
             /* Drag (oc_aero.c): airspeed in body axes, R^T (v - w) = a - qw t + u x t with t = 2 u x a. */
             const double ax = vx - in->wind[0][l], ay = vy - in->wind[1][l], az = vz - in->wind[2][l];
@@ -186,9 +191,9 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
         }
 
         /* Ground contact (oc_ground.c), as a select: contact is the normal force, 0 off the ground. */
-        normal = lp->gear_k[l] * z + lp->gear_c[l] * vz;
+        normal = fma(lp->gear_k[l], z, lp->gear_c[l] * vz);
         contact = ((z > 0.0) & (normal > 0.0)) ? normal : 0.0;
-        vh = sqrt(vx * vx + vy * vy + OC_GROUND_FRICTION_REG_M_S * OC_GROUND_FRICTION_REG_M_S);
+        vh = sqrt(fma(vx, vx, fma(vy, vy, OC_GROUND_FRICTION_REG_M_S * OC_GROUND_FRICTION_REG_M_S)));
         scale = lp->gear_mu[l] * contact / vh;
         load = contact * lp->inv_weight[l];
         load = load > 1.0 ? 1.0 : load;
@@ -202,28 +207,28 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
 
         /* f_N = R(q) f_B: v + 2 w (u x v) + 2 u x (u x v). */
         {
-            const double tx = 2.0 * (qy * fB2 - qz * fB1);
-            const double ty = 2.0 * (qz * fB0 - qx * fB2);
-            const double tz = 2.0 * (qx * fB1 - qy * fB0);
-            fN0 = fB0 + qw * tx + (qy * tz - qz * ty);
-            fN1 = fB1 + qw * ty + (qz * tx - qx * tz);
-            fN2 = fB2 + qw * tz + (qx * ty - qy * tx);
+            const double tx = 2.0 * fma(qy, fB2, -(qz * fB1));
+            const double ty = 2.0 * fma(qz, fB0, -(qx * fB2));
+            const double tz = 2.0 * fma(qx, fB1, -(qy * fB0));
+            fN0 = fma(qw, tx, fB0) + fma(qy, tz, -(qz * ty));
+            fN1 = fma(qw, ty, fB1) + fma(qz, tx, -(qx * tz));
+            fN2 = fma(qw, tz, fB2) + fma(qx, ty, -(qy * tx));
         }
         xdot[OC_X_POS][l] = vx;
         xdot[OC_X_POS + 1][l] = vy;
         xdot[OC_X_POS + 2][l] = vz;
-        xdot[OC_X_VEL][l] = (fN0 + (-scale * vx + d[0][l])) * lp->inv_mass[l];
-        xdot[OC_X_VEL + 1][l] = (fN1 + (-scale * vy + d[1][l])) * lp->inv_mass[l];
-        xdot[OC_X_VEL + 2][l] = (fN2 + (-contact + d[2][l])) * lp->inv_mass[l] + lp->gravity[l];
+        xdot[OC_X_VEL][l] = (fN0 + fma(-scale, vx, d[0][l])) * lp->inv_mass[l];
+        xdot[OC_X_VEL + 1][l] = (fN1 + fma(-scale, vy, d[1][l])) * lp->inv_mass[l];
+        xdot[OC_X_VEL + 2][l] = fma(fN2 + (-contact + d[2][l]), lp->inv_mass[l], lp->gravity[l]);
 
-        xdot[OC_X_QUAT][l] = 0.5 * (-qx * wx - qy * wy - qz * wz);
-        xdot[OC_X_QUAT + 1][l] = 0.5 * (qw * wx + qy * wz - qz * wy);
-        xdot[OC_X_QUAT + 2][l] = 0.5 * (qw * wy + qz * wx - qx * wz);
-        xdot[OC_X_QUAT + 3][l] = 0.5 * (qw * wz + qx * wy - qy * wx);
+        xdot[OC_X_QUAT][l] = 0.5 * fma(-qz, wz, fma(-qy, wy, -(qx * wx)));
+        xdot[OC_X_QUAT + 1][l] = 0.5 * fma(-qz, wy, fma(qy, wz, qw * wx));
+        xdot[OC_X_QUAT + 2][l] = 0.5 * fma(-qx, wz, fma(qz, wx, qw * wy));
+        xdot[OC_X_QUAT + 3][l] = 0.5 * fma(-qy, wx, fma(qx, wy, qw * wz));
 
-        xdot[OC_X_RATE][l] = (tB0 + (g0 + d[3][l]) - lp->inertia_diff[0][l] * wy * wz) * lp->inv_inertia[0][l];
-        xdot[OC_X_RATE + 1][l] = (tB1 + (g1 + d[4][l]) - lp->inertia_diff[1][l] * wz * wx) * lp->inv_inertia[1][l];
-        xdot[OC_X_RATE + 2][l] = (tB2 + (g2 + d[5][l]) - lp->inertia_diff[2][l] * wx * wy) * lp->inv_inertia[2][l];
+        xdot[OC_X_RATE][l] = fma(-lp->inertia_diff[0][l] * wy, wz, tB0 + (g0 + d[3][l])) * lp->inv_inertia[0][l];
+        xdot[OC_X_RATE + 1][l] = fma(-lp->inertia_diff[1][l] * wz, wx, tB1 + (g1 + d[4][l])) * lp->inv_inertia[1][l];
+        xdot[OC_X_RATE + 2][l] = fma(-lp->inertia_diff[2][l] * wx, wy, tB2 + (g2 + d[5][l])) * lp->inv_inertia[2][l];
 
         xdot[OC_X_ROTOR][l] = (in->cmd[0][l] - o0) * lp->inv_motor_tau[0][l];
         xdot[OC_X_ROTOR + 1][l] = (in->cmd[1][l] - o1) * lp->inv_motor_tau[1][l];
@@ -259,7 +264,7 @@ OC_INLINE void stage_state(const double (*restrict x)[L], const double (*restric
 {
     int i, l;
     for (i = 0; i < OC_NX_PLANT; ++i)
-        for (l = 0; l < n; ++l) xs[i][l] = x[i][l] + h * k[i][l];
+        for (l = 0; l < n; ++l) xs[i][l] = fma(h, k[i][l], x[i][l]);
 }
 
 OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w,
@@ -283,10 +288,10 @@ OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *res
     if (moving) update_geometry(w, (const double(*)[L])xs, n);
     derivative_kernel(lp, w, in, 2, n, aero, (const double(*)[L])xs, k4);
     for (i = 0; i < OC_NX_PLANT; ++i)
-        for (l = 0; l < n; ++l) x[i][l] += h6 * (k1[i][l] + 2.0 * (k2[i][l] + k3[i][l]) + k4[i][l]);
+        for (l = 0; l < n; ++l) x[i][l] = fma(h6, k1[i][l] + 2.0 * (k2[i][l] + k3[i][l]) + k4[i][l], x[i][l]);
     for (l = 0; l < n; ++l) {
         const double q0 = x[OC_X_QUAT][l], q1 = x[OC_X_QUAT + 1][l], q2 = x[OC_X_QUAT + 2][l], q3 = x[OC_X_QUAT + 3][l];
-        const double inv = 1.0 / sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
+        const double inv = 1.0 / sqrt(fma(q3, q3, fma(q2, q2, fma(q1, q1, q0 * q0))));
         x[OC_X_QUAT][l] = q0 * inv;
         x[OC_X_QUAT + 1][l] = q1 * inv;
         x[OC_X_QUAT + 2][l] = q2 * inv;
