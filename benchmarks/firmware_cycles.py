@@ -27,7 +27,8 @@
    the ground disarmed, armed, a climb, the IMU stuck, the failsafe's descent, touchdown, disarm; its keys end in
    "_supervisor", and "flight_supervisor" counts its ticks by state.
 5. Times single operations on the ATmega2560 (firmware/bench/avr/ops.c): soft-float multiply, add, divide,
-   square root, atan2 against the integer forms a fixed-point flight code would use ("atmega2560_ops").
+   square root, atan2 (avr-libc's and the flight code's polynomial), asin against the integer forms a fixed-point
+   flight code would use ("atmega2560_ops").
 """
 
 from __future__ import annotations
@@ -132,6 +133,8 @@ OPS = (
     "float_div",
     "float_sqrt",
     "float_atan2",
+    "float_asin",
+    "atan2_polynomial",
     "q16_16_mul_via_int64",
     "int32_add",
     "q15_mul_int16_to_int32",
@@ -242,6 +245,9 @@ def measure(
             "cycles_max_unsaturated": int(unsat.max()) if unsat.size else None,
             "cycles_max_saturated": int(sat.max()) if sat.size else None,
             "us_max": float(steps.max() / F_CPU_HZ * 1e6),
+            # ticks longer than the loop period (each an overrun on the vehicle) and the longest after the first
+            "ticks_over_period": int(np.sum(steps > F_CPU_HZ / rec["attitude_hz"])),
+            "cycles_max_after_first_tick": int(steps[1:].max()) if steps.size > 1 else None,
             "loop_rate_max_hz": float(F_CPU_HZ / steps.max()),
             "loop_rate_max_unsaturated_hz": float(F_CPU_HZ / unsat.max()) if unsat.size else None,
             # what a 400 Hz loop (40,000 cycles a tick) would still need taken out of the worst tick

@@ -46,10 +46,12 @@ $(BUILD)/avr/replay_avr_parts.elf: $(FC_SRC) bench/replay.c bench/avr/target.h b
 	$(AVR_CC) $(AVR_FLAGS) -include bench/avr/parts.h -Ibench/avr -I/usr/include/simavr/avr $(FC_SRC) bench/replay.c -o $@ \
 		$(AVR_LD) -Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
 
-# One arithmetic operation at a time: soft-float against fixed-point integer forms.
-$(BUILD)/avr/ops_avr.elf: bench/avr/ops.c bench/avr/target.h
+# One arithmetic operation at a time: soft-float against fixed-point integer forms, avr-libc's inverse
+# trigonometry against the flight code's polynomials.
+$(BUILD)/avr/ops_avr.elf: bench/avr/ops.c bench/avr/target.h $(ROOT)/core/fc/oc_approx.c
 	@mkdir -p $(@D)
-	$(AVR_CC) $(AVR_FLAGS) -Ibench/avr -I/usr/include/simavr/avr bench/avr/ops.c -o $@ $(AVR_LD) \
+	$(AVR_CC) $(AVR_FLAGS) -Ibench/avr -I/usr/include/simavr/avr bench/avr/ops.c $(ROOT)/core/fc/oc_approx.c -o $@ \
+		$(AVR_LD) \
 		-Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
 
 $(BUILD)/m4f/omnicopter_m4f.elf: $(FC_SRC) m4f/main.c m4f/startup.c m4f/link.ld $(GEN)/oc_params_generated.h

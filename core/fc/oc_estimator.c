@@ -1,4 +1,5 @@
 #include "oc_estimator.h"
+#include "oc_approx.h"
 #include "oc_fc.h"
 
 void oc_est_reset(oc_est_state *s)
@@ -20,14 +21,15 @@ static void down_in_body(const oc_real q[4], oc_real v[3])
 
 static oc_real yaw_of(const oc_real q[4])
 {
-    return OC_ATAN2(OC_R(2.0) * (q[0] * q[3] + q[1] * q[2]), OC_R(1.0) - OC_R(2.0) * (q[2] * q[2] + q[3] * q[3]));
+    return oc_atan2_approx(OC_R(2.0) * (q[0] * q[3] + q[1] * q[2]),
+                           OC_R(1.0) - OC_R(2.0) * (q[2] * q[2] + q[3] * q[3]));
 }
 
 /* Level attitude from gravity alone (and the heading when given): the first sample's alignment. */
 static void align(oc_est_state *s, const oc_real accel_B[3], oc_real heading_rad, int heading_valid)
 {
-    const oc_real roll = OC_ATAN2(-accel_B[1], -accel_B[2]);
-    const oc_real pitch = OC_ATAN2(accel_B[0], OC_SQRT(accel_B[1] * accel_B[1] + accel_B[2] * accel_B[2]));
+    const oc_real roll = oc_atan2_approx(-accel_B[1], -accel_B[2]);
+    const oc_real pitch = oc_atan2_approx(accel_B[0], OC_SQRT(accel_B[1] * accel_B[1] + accel_B[2] * accel_B[2]));
     const oc_real yaw = heading_valid ? heading_rad : OC_R(0.0);
     const oc_real cr = OC_COS(OC_R(0.5) * roll), sr = OC_SIN(OC_R(0.5) * roll);
     const oc_real cp = OC_COS(OC_R(0.5) * pitch), sp = OC_SIN(OC_R(0.5) * pitch);
@@ -94,8 +96,8 @@ void oc_est_euler(oc_est_state *s, oc_real euler_rad[3], oc_real *tilt_cos)
     oc_real sp = OC_R(2.0) * (q[0] * q[2] - q[1] * q[3]);
     if (sp > OC_R(1.0)) sp = OC_R(1.0);
     if (sp < OC_R(-1.0)) sp = OC_R(-1.0);
-    euler_rad[0] = OC_ATAN2(OC_R(2.0) * (q[0] * q[1] + q[2] * q[3]), r33);
-    euler_rad[1] = OC_ASIN(sp);
+    euler_rad[0] = oc_atan2_approx(OC_R(2.0) * (q[0] * q[1] + q[2] * q[3]), r33);
+    euler_rad[1] = OC_ASIN(sp); /* avr-libc's asinf: 2,631 cycles, a float polynomial as exact 2,994 */
     euler_rad[2] = s->yaw_rad = yaw_of(q);
     *tilt_cos = r33;
 }

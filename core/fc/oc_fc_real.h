@@ -17,7 +17,6 @@ typedef double oc_real;
 #define OC_SIN sin
 #define OC_COS cos
 #define OC_TAN tan
-#define OC_ATAN2 atan2
 #define OC_ASIN asin
 #else
 typedef float oc_real;
@@ -27,7 +26,6 @@ typedef float oc_real;
 #define OC_SIN sinf
 #define OC_COS cosf
 #define OC_TAN tanf
-#define OC_ATAN2 atan2f
 #define OC_ASIN asinf
 #endif
 

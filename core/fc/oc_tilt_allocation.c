@@ -1,4 +1,5 @@
 #include "oc_tilt_allocation.h"
+#include "oc_approx.h"
 #include <math.h>
 
 /* Nearest a window may come to horizontal thrust (rad, 1 deg). */
@@ -439,11 +440,11 @@ void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_all
         if (r > OC_R(1.0) + OC_TILT_EPS) out->saturation |= OC_SAT_CLIPPED;
         if (r > OC_TILT_EPS) {
             const oc_real inv_r = OC_R(1.0) / r;
-            ang = oc_tilt_angle(x[i], y);
+            ang = oc_atan2_approx(x[i], y);
             st->cos_a[i] = y * inv_r;
             st->sin_a[i] = x[i] * inv_r;
         } else { /* a stopped fan keeps its angle */
-            ang = oc_tilt_angle(st->sin_a[i], st->cos_a[i]);
+            ang = oc_atan2_approx(st->sin_a[i], st->cos_a[i]);
         }
         if (r > OC_R(1.0)) r = OC_R(1.0);
         ang = oc_clamp_r(ang, p->angle_min_rad, p->angle_max_rad);
@@ -460,23 +461,6 @@ void oc_tilt_solve_wrench(const oc_tilt_params *p, const oc_tilt_cache *c, const
 {
     const oc_real U[4] = {-wrench_B[2], wrench_B[3] / p->arm_roll_m, wrench_B[4] / p->arm_pitch_m, wrench_B[5]};
     oc_tilt_solve(p, c, vp, vc, st, U, wrench_B, out);
-}
-
-/*
- * atan2(x, y) for x >= 0 (a fan's vertical component): its tilt angle in [0, pi]. A polynomial instead of the
- * C library's atan2, on every target alike (2,900 cycles for avr-libc's atan2f against ~1,600 here): the
- * minimax approximation of Abramowitz & Stegun 4.4.49, |error| <= 1e-5 rad on |z| <= 1 (1.2e-5 evaluated in float,
- * core/tests/test_fc.c), far below the servos' 1 us = 0.12 deg resolution.
- */
-oc_real oc_tilt_angle(oc_real x, oc_real y)
-{
-    const oc_real ay = OC_FABS(y);
-    const int steep = x > ay;
-    const oc_real z = steep ? ay / x : (ay > OC_R(0.0) ? x / ay : OC_R(0.0)), z2 = z * z;
-    oc_real a = z * (OC_R(0.9998660) +
-                     z2 * (OC_R(-0.3302995) + z2 * (OC_R(0.1801410) + z2 * (OC_R(-0.0851330) + z2 * OC_R(0.0208351)))));
-    if (steep) a = OC_PI_R / OC_R(2.0) - a; /* atan(x / |y|) = pi/2 - atan(|y| / x) */
-    return y < OC_R(0.0) ? OC_PI_R - a : a;
 }
 
 void oc_tilt_achieved(const oc_tilt_params *p, const oc_real rotor_speed_rad_s[5], const oc_real fan_angle_rad[3],

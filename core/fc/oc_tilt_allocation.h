@@ -31,12 +31,12 @@
  *     nearest 0 (least squeeze, fans nearest vertical); both closed form (Fourier-Motzkin over the fans'
  *     intervals; at lam = 1 no division at all). The lateral force achieved is lam times the demand (flag
  *     OC_SAT_LATERAL when lam < 1), which the position loop gives to the tilt.
- * Then Omega_i = Omega_max sqrt(hypot(x_i, y_i)), a_i = atan2(x_i, y_i); the commanded direction is kept for
- * the next call's rate window.
- * Cost: bounded, no open-ended iteration: M1's, plus the windows (no trigonometry: angle addition on the kept
- * direction), the lateral stage (at most 6 divisions, and a square root per fan whose speed limit cuts its wedge) and
- * an atan2 and two square roots per fan; a feasible demand that needs step 2's exception adds at most 2
- * (OC_TILT_SEARCH_STEPS + 1) evaluations of the lateral fit (multiplications, and the rare square roots).
+ * Then Omega_i = Omega_max sqrt(hypot(x_i, y_i)), a_i = atan2(x_i, y_i) (oc_atan2_approx); the commanded direction is
+ * kept for the next call's rate window. Cost: bounded, no open-ended iteration: M1's, plus the windows (no
+ * trigonometry: angle addition on the kept direction), the lateral stage (at most 6 divisions, and a square root per
+ * fan whose speed limit cuts its wedge) and an atan2 and two square roots per fan; a feasible demand that needs step
+ * 2's exception adds at most 2 (OC_TILT_SEARCH_STEPS + 1) evaluations of the lateral fit (multiplications, and the rare
+ * square roots).
  */
 #ifndef OC_TILT_ALLOCATION_H
 #define OC_TILT_ALLOCATION_H
@@ -95,9 +95,6 @@ void oc_tilt_solve_wrench(const oc_tilt_params *p, const oc_tilt_cache *c, const
 void oc_tilt_solve_many(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp,
                         const oc_alloc_cache *vc, const oc_tilt_state *start, long n, const oc_real (*wrench_B)[6],
                         oc_tilt_result *out);
-/* A fan's tilt angle atan2(x, y) in [0, pi] for x >= 0, by a polynomial (|error| <= 1.2e-5 rad in float; see the .c).
- */
-oc_real oc_tilt_angle(oc_real x, oc_real y);
 /* The body wrench (f, tau) of rotor speeds and fan angles (reporting; the flight step does not need it). */
 void oc_tilt_achieved(const oc_tilt_params *p, const oc_real rotor_speed_rad_s[5], const oc_real fan_angle_rad[3],
                       oc_real wrench_B[6]);

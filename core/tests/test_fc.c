@@ -1,5 +1,6 @@
 /* Host unit tests of core/fc (float): allocation round trip on a hand-computed effectiveness, the estimator's
  * alignment and rest, motor commands. Built with sanitizers in CI. */
+#include "oc_approx.h"
 #include "oc_flight.h"
 #include "oc_tilt_allocation.h"
 #include "oc_test.h"
@@ -137,20 +138,26 @@ static void test_overrun_integrates_missed_periods(const oc_flight_params *p, co
     OC_CHECK_NEAR(b.meas.euler_rad[0], a.meas.euler_rad[0], 1e-6);
 }
 
-/* The tilt angle's polynomial atan2 against the library's, on x >= 0 over every direction: within 1e-5 rad
- * (Abramowitz & Stegun 4.4.49's bound) plus float evaluation: 1.2e-5. */
-static void test_tilt_angle_approximation(void)
+/* The flight code's polynomial atan2 (oc_approx.h) against the library's in double over the whole circle: within
+ * Abramowitz & Stegun 4.4.49's 1e-5 rad plus float evaluation (1.2e-5); odd, and exact on the axes. */
+static void test_atan2_approximation(void)
 {
     double worst = 0.0;
     int k;
-    for (k = 0; k <= 20000; ++k) {
-        const double a = 3.14159265358979 * k / 20000.0;
-        const float x = (float)sin(a), y = (float)cos(a);
-        const double err = fabs((double)oc_tilt_angle(x, y) - atan2((double)x, (double)y));
-        if (err > worst) worst = err;
+    for (k = -40000; k <= 40000; ++k) {
+        const double a = 3.14159265358979 * k / 40000.0;
+        const float y = (float)sin(a), x = (float)cos(a);
+        const double err = fabs((double)oc_atan2_approx(y, x) - atan2((double)y, (double)x));
+        /* at the branch cut (y = +-0, x < 0) pi and -pi are the same direction */
+        if (err > worst && fabs(err - 2.0 * 3.14159265358979) > 1e-5) worst = err;
+        OC_CHECK_NEAR(oc_atan2_approx(-y, x), -oc_atan2_approx(y, x), 0.0);
     }
     OC_CHECK_NEAR(worst, 0.0, 1.2e-5); /* measured: 1.17e-5 */
-    OC_CHECK_NEAR(oc_tilt_angle(0.0f, 0.0f), 0.0, 0.0);
+    OC_CHECK_NEAR(oc_atan2_approx(0.0f, 0.0f), 0.0, 0.0);
+    OC_CHECK_NEAR(oc_atan2_approx(0.0f, 2.0f), 0.0, 0.0);
+    OC_CHECK_NEAR(oc_atan2_approx(3.0f, 0.0f), 1.5707963, 1e-7);
+    OC_CHECK_NEAR(oc_atan2_approx(-3.0f, 0.0f), -1.5707963, 1e-7);
+    OC_CHECK_NEAR(oc_atan2_approx(0.0f, -1.0f), 3.1415927, 1e-7);
 }
 
 /* The rotation errors of a turn of angle th about x from the identity: e_R = sin(th) x, e_q = 2 sin(th/2) x;
@@ -184,7 +191,7 @@ static void test_rotation_errors(void)
 
 int main(void)
 {
-    test_tilt_angle_approximation();
+    test_atan2_approximation();
     test_rotation_errors();
     oc_flight_params p;
     oc_flight_cache c;

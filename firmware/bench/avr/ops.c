@@ -1,11 +1,13 @@
 /*
  * What one arithmetic operation costs on the ATmega2560 (avr-gcc -Os, avr-libc): soft-float against the integer
- * forms a fixed-point flight code would use, each between the step markers of target.h, operands and result in
+ * forms a fixed-point flight code would use, avr-libc's atan2f against the flight code's polynomial (oc_approx.h)
+ * and its asinf, each between the step markers of target.h, operands and result in
  * volatile memory (the last row, a bare float copy, is that load and store alone). Two passes; the benchmark
  * (benchmarks/firmware_cycles.py, "atmega2560_ops") reads the second. The basis of docs/firmware.md "What would
  * make every tick fit".
  */
 #include <math.h>
+#include "oc_approx.h"
 #include "target.h" /* its markers, the counting-chain loop and the MCU section */
 
 static volatile float fa = 1.2345f, fb = 0.98765f, fr;
@@ -31,6 +33,12 @@ int main(void)
         OC_MARK_STOP();
         OC_MARK_START();
         fr = atan2f(fa, fb);
+        OC_MARK_STOP();
+        OC_MARK_START();
+        fr = asinf(fb);
+        OC_MARK_STOP();
+        OC_MARK_START();
+        fr = oc_atan2_approx(fa, fb);
         OC_MARK_STOP();
         OC_MARK_START();
         ir = (int32_t)(((int64_t)ia * ib) >> 16); /* Q16.16 product through avr-gcc's 64-bit multiply */

@@ -1,0 +1,14 @@
+#include "oc_approx.h"
+
+oc_real oc_atan2_approx(oc_real y, oc_real x)
+{
+    const oc_real ax = OC_FABS(x), ay = OC_FABS(y);
+    /* one division on the ratio below 1, the polynomial on it, then the octant back (no branch costs a float op) */
+    const int steep = ay > ax;
+    const oc_real z = steep ? ax / ay : (ax > OC_R(0.0) ? ay / ax : OC_R(0.0)), z2 = z * z;
+    oc_real a = z * (OC_R(0.9998660) +
+                     z2 * (OC_R(-0.3302995) + z2 * (OC_R(0.1801410) + z2 * (OC_R(-0.0851330) + z2 * OC_R(0.0208351)))));
+    if (steep) a = OC_PI_R / OC_R(2.0) - a; /* atan(ay / ax) = pi/2 - atan(ax / ay) */
+    if (x < OC_R(0.0)) a = OC_PI_R - a;
+    return y < OC_R(0.0) ? -a : a;
+}
