@@ -3,9 +3,10 @@
 oc_real oc_atan2_approx(oc_real y, oc_real x)
 {
     const oc_real ax = OC_FABS(x), ay = OC_FABS(y);
-    /* one division on the ratio below 1, the polynomial on it, then the octant back (no branch costs a float op) */
+    /* One division, for the ratio of the smaller to the larger (at most 1), the polynomial in it, then the octant
+     * back. z is ay itself when ay is 0 (the origin included) or not a number: a NaN comes out as a NaN. */
     const int steep = ay > ax;
-    const oc_real z = steep ? ax / ay : (ax > OC_R(0.0) ? ay / ax : OC_R(0.0)), z2 = z * z;
+    const oc_real z = steep ? ax / ay : (ay > OC_R(0.0) ? ay / ax : ay), z2 = z * z;
     oc_real a = z * (OC_R(0.9998660) +
                      z2 * (OC_R(-0.3302995) + z2 * (OC_R(0.1801410) + z2 * (OC_R(-0.0851330) + z2 * OC_R(0.0208351)))));
     if (steep) a = OC_PI_R / OC_R(2.0) - a; /* atan(ay / ax) = pi/2 - atan(ax / ay) */

@@ -158,6 +158,12 @@ static void test_atan2_approximation(void)
     OC_CHECK_NEAR(oc_atan2_approx(3.0f, 0.0f), 1.5707963, 1e-7);
     OC_CHECK_NEAR(oc_atan2_approx(-3.0f, 0.0f), -1.5707963, 1e-7);
     OC_CHECK_NEAR(oc_atan2_approx(0.0f, -1.0f), 3.1415927, 1e-7);
+    {
+        const volatile float zero = 0.0f;
+        const float nan = zero / zero;
+        OC_CHECK(oc_atan2_approx(nan, 1.0f) != oc_atan2_approx(nan, 1.0f)); /* a NaN estimate stays a NaN */
+        OC_CHECK(oc_atan2_approx(1.0f, nan) != oc_atan2_approx(1.0f, nan));
+    }
 }
 
 /* The rotation errors of a turn of angle th about x from the identity: e_R = sin(th) x, e_q = 2 sin(th/2) x;
