@@ -12,7 +12,7 @@
 
 #include "oc_fc_real.h"
 
-/* atan2(y, x) in [-pi, pi]; 0 at the origin. */
+/* atan2(y, x) in [-pi, pi]; 0 at the origin; a NaN for a NaN argument (except y = 0 with x a NaN: 0). */
 oc_real oc_atan2_approx(oc_real y, oc_real x);
 
 #endif
