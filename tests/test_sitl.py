@@ -200,8 +200,9 @@ def test_the_m2_image_flies_the_move_with_its_fans_though_its_loop_runs_late(tmp
 def test_the_images_imu_failsafe_descends_and_disarms_like_the_simulators(tmp_path):
     """The MPU-6000 stops answering in flight: the real image's board layer sees its WHO_AM_I fail, the supervisor
     enters the failsafe, descends at 0.5 m/s and disarms after touchdown, and its telemetry says so, when the
-    simulator's flight of the same code does (within the telemetry's 0.18 s packet period and the landing
-    detector's filters)."""
+    simulator's flight of the same code does (within what the telemetry can say it: a packet is packed every 45 ticks
+    and sent a byte a tick, 20 ticks, so a change is on the ground at most 65 ticks plus the detecting tick and the
+    last byte's 0.4 ms later, 0.265 s at 250 Hz; and the landing detector's filters)."""
     toolchains.require(_sitl_tools_missing())
     r = sitl.fly(
         "stevens2012",
@@ -214,7 +215,7 @@ def test_the_images_imu_failsafe_descends_and_disarms_like_the_simulators(tmp_pa
     s = r.summary()
     sim = s["simulator_state_times_s"]
     assert sim["failsafe"] == pytest.approx(3.0, abs=0.01) and sim["disarmed after failsafe"] is not None, s
-    assert 3.0 < s["failsafe_reported_s"] < 3.0 + 0.2, s
+    assert 3.0 < s["failsafe_reported_s"] < 3.0 + 0.265, s  # measured 3.259 (the bound was 0.2: a packet's phase)
     assert sim["disarmed after failsafe"] - 0.1 < s["disarmed_reported_s"] < sim["disarmed after failsafe"] + 0.6, s
     assert s["last_state"] == "disarmed" and s["last_cause"] == "imu read"
     assert r.p_N[-1][2] > -0.01 and r.sim_p_N[-1][2] > -0.01  # both on the ground
