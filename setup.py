@@ -5,5 +5,7 @@ from setuptools import setup
 
 setup(
     cffi_modules=["core/bindings/cffi_build.py:ffibuilder", "core/bindings/cffi_build.py:ffibuilder_fc64"],
-    options={"bdist_wheel": {"py_limited_api": "cp311"}},
+    # The two extensions compile side by side (setuptools' parallel build_ext, one thread each): a fresh install
+    # compiles the whole core twice, serially 4 minutes on two cores for the sanitized build of scripts/test.sh.
+    options={"bdist_wheel": {"py_limited_api": "cp311"}, "build_ext": {"parallel": 2}},
 )
