@@ -5,7 +5,8 @@ from setuptools import setup
 
 setup(
     cffi_modules=["core/bindings/cffi_build.py:ffibuilder", "core/bindings/cffi_build.py:ffibuilder_fc64"],
-    # The two extensions compile side by side (setuptools' parallel build_ext, one thread each): a fresh install
-    # compiles the whole core twice, serially 4 minutes on two cores for the sanitized build of scripts/test.sh.
-    options={"bdist_wheel": {"py_limited_api": "cp311"}, "build_ext": {"parallel": 2}},
+    # Not setuptools' parallel build_ext: both extensions compile the same sources into the same object paths of
+    # build_temp (one in float, one in double), so side by side they overwrite each other's objects (tried: the
+    # link of mixed objects failed under LTO, and without LTO it would not have noticed).
+    options={"bdist_wheel": {"py_limited_api": "cp311"}},
 )
