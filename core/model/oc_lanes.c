@@ -439,3 +439,120 @@ void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double
     if (n == 1) disturbance_lanes(ld, k, h, dist, 1);
     else disturbance_lanes(ld, k, h, dist, L);
 }
+
+/*
+ * The ZYX Euler angles of the lanes' attitudes, for the paper's attitude sensor (true angles plus noise): the
+ * arguments of oc_euler_from_quat, with atan2 and asin as polynomials (scripts/euler_poly.py fits them; each
+ * within 1.2e-16 relative of the exact function on its interval) instead of libm's scalar calls, which were 9 % of
+ * a batch's time. Written with plain operations (the compiler contracts none), so that every kernel version, the
+ * scalar entry and one lane or eight give the same bits. Measured against libm (tests/test_sensors.py): within
+ * 4.5e-16 rad.
+ */
+#define OC_PI 3.14159265358979323846
+/* -fno-trapping-math for these functions alone: GCC sinks the arms' arithmetic (1 - |s|, the square root) into
+ * branches, and with traps possible it will not turn them back into selects for AVX2 and the baseline (AVX-512
+ * masks them). The values are IEEE's either way; nothing here reads the floating-point exception flags. */
+#if defined(__GNUC__) && !defined(__clang__)
+#define OC_NO_TRAPS __attribute__((optimize("no-trapping-math")))
+#else
+#define OC_NO_TRAPS
+#endif
+#define OC_TAN_PI_8 0.41421356237309503 /* sqrt(2) - 1 */
+/* largest relative error 1.13e-16 */
+static const double OC_ATAN_P[11] = {-0.33333333333333331,  0.19999999999995652,   -0.14285714284691381,
+                                     0.11111111017100327,   -0.090909046476956523, 0.076921846993711324,
+                                     -0.066645313697958924, 0.058583118104217471,  -0.050862548854066145,
+                                     0.03925369630855937,   -0.019202529253615201};
+/* largest relative error 1.15e-16 */
+static const double OC_ASIN_P[13] = {
+    0.16666666666666669,  0.074999999999983399, 0.044642857146535229, 0.030381944125008747, 0.022372173467043642,
+    0.017352380709835333, 0.013971387083159613, 0.011477517004931055, 0.010333372156808013, 0.0054131844668463217,
+    0.017518834026417254, -0.01503216267393135, 0.028878362798404417};
+
+/* atan(t) for t in [0, 1]: above tan(pi/8), pi/4 + atan((t - 1)/(t + 1)). Both arms are computed (no division in
+ * a branch), so that a lane loop is a select. */
+OC_INLINE OC_NO_TRAPS double atan_unit(double t)
+{
+    const int high = t > OC_TAN_PI_8;
+    const double shifted = (t - 1.0) / (t + 1.0);
+    const double u = high ? shifted : t, z = u * u;
+    /* Horner written out: a loop here would keep the lane loop from vectorising */
+    const double *c = OC_ATAN_P;
+    const double p =
+        c[0] +
+        z * (c[1] +
+             z * (c[2] +
+                  z * (c[3] +
+                       z * (c[4] + z * (c[5] + z * (c[6] + z * (c[7] + z * (c[8] + z * (c[9] + z * c[10])))))))));
+    const double base = high ? 0.25 * OC_PI : 0.0;
+    return base + (u + u * z * p);
+}
+
+/* atan2(y, x) by octant: libm's values at the signed zeros and infinities of the axes, NaN for a NaN argument (the
+ * one difference: (+-0, -0) gives +-0 where libm gives +-pi). */
+OC_INLINE OC_NO_TRAPS double atan2_poly(double y, double x)
+{
+    const double ay = fabs(y), ax = fabs(x);
+    const int swap = ay > ax;
+    const double num = swap ? ax : ay, den = swap ? ay : ax;
+    /* every arm computed before its select (and & for and): an arm with arithmetic in it, or &&, is a branch that
+     * keeps the AVX2 and baseline kernels scalar */
+    const double a0 = atan_unit(num / (den > 0.0 ? den : 1.0)), a1c = 0.5 * OC_PI - a0;
+    const double a1 = swap ? a1c : a0, a2c = OC_PI - a1;
+    const double a2 = x < 0.0 ? a2c : a1, nan = x + y;
+    return copysign(((x == x) & (y == y)) ? a2 : nan, y);
+}
+
+/* asin(s) for s in [-1, 1]: above 1/2, pi/2 - 2 asin(sqrt((1 - |s|)/2)). */
+OC_INLINE OC_NO_TRAPS double asin_poly(double s)
+{
+    const double as = fabs(s);
+    const int high = as > 0.5;
+    const double zh = 0.5 * (1.0 - as), root = sqrt(zh);
+    const double u = high ? root : as, z = high ? zh : as * as;
+    const double *c = OC_ASIN_P;
+    const double p =
+        c[0] +
+        z * (c[1] +
+             z * (c[2] +
+                  z * (c[3] +
+                       z * (c[4] +
+                            z * (c[5] +
+                                 z * (c[6] + z * (c[7] + z * (c[8] + z * (c[9] + z * (c[10] +
+                                                                                      z * (c[11] + z * c[12])))))))))));
+    const double r = u + u * z * p;
+    const double reflected = 0.5 * OC_PI - 2.0 * r;
+    return copysign(high ? reflected : r, s);
+}
+
+OC_INLINE OC_NO_TRAPS void euler_of_quat(double w, double x, double y, double z, double *roll, double *pitch,
+                                         double *yaw)
+{
+    double s = 2.0 * (w * y - x * z);
+    s = s > 1.0 ? 1.0 : s;
+    s = s < -1.0 ? -1.0 : s;
+    *roll = atan2_poly(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+    *pitch = asin_poly(s);
+    *yaw = atan2_poly(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+}
+
+OC_INLINE OC_NO_TRAPS void euler_lanes(const double x[restrict OC_NX_PLANT][OC_LANES], double e[restrict 3][OC_LANES],
+                                       const int n)
+{
+    int l;
+    for (l = 0; l < n; ++l)
+        euler_of_quat(x[OC_X_QUAT][l], x[OC_X_QUAT + 1][l], x[OC_X_QUAT + 2][l], x[OC_X_QUAT + 3][l], &e[0][l],
+                      &e[1][l], &e[2][l]);
+}
+
+OC_SIMD_CLONES OC_NO_TRAPS void oc_lanes_euler(const double x[restrict OC_NX_PLANT][OC_LANES],
+                                               double e[restrict 3][OC_LANES], int n)
+{
+    if (n == 1) euler_lanes(x, e, 1);
+    else euler_lanes(x, e, L);
+}
+
+OC_NO_TRAPS void oc_euler_of_quat_poly(const double q[4], double euler_rad[3])
+{
+    euler_of_quat(q[0], q[1], q[2], q[3], &euler_rad[0], &euler_rad[1], &euler_rad[2]);
+}

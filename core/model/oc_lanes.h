@@ -114,4 +114,12 @@ void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[re
 void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w, const oc_lanes_inputs *restrict in,
                    double dt, double x[restrict OC_NX_PLANT][OC_LANES], int n);
 
+/* e[0..2][lane]: the ZYX Euler angles (roll, pitch, yaw; rad) of the first n lanes' quaternions (n: 1 or OC_LANES),
+ * oc_euler_from_quat's formulas with polynomial atan2 and asin (within 4.5e-16 rad of libm's; the paper's
+ * attitude sensor's true angles). */
+void oc_lanes_euler(const double x[restrict OC_NX_PLANT][OC_LANES], double e[restrict 3][OC_LANES], int n);
+
+/* The same for one quaternion (w, x, y, z), bit for bit what oc_lanes_euler gives its lane. */
+void oc_euler_of_quat_poly(const double q[4], double euler_rad[3]);
+
 #endif

@@ -21,12 +21,12 @@ static void measure_position(const double x[OC_NX_PLANT], const oc_run_config *c
     }
 }
 
-/* The paper's attitude sensor: true Euler angles and body rates plus white noise (section V). */
-static void measure_attitude(const double x[OC_NX_PLANT], const oc_run_config *cfg, oc_rng *rng, oc_fc_measurement *m)
+/* The paper's attitude sensor: true Euler angles e (oc_lanes_euler's) and body rates plus white noise (section V). */
+static void measure_attitude(const double x[OC_NX_PLANT], const double e[3], const oc_run_config *cfg, oc_rng *rng,
+                             oc_fc_measurement *m)
 {
-    double e[3], em[3];
+    double em[3];
     int k;
-    oc_euler_from_quat(x + OC_X_QUAT, e);
     for (k = 0; k < 3; ++k) {
         em[k] = e[k] + cfg->noise_std_att_rad * oc_rng_normal(rng);
         m->euler_rad[k] = (oc_real)em[k];
@@ -185,6 +185,7 @@ void oc_block_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_m
 static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, const oc_run_config *cfg,
                       const double x[OC_NX_PLANT], oc_run_state *st)
 {
+    double e[3];
     int i;
     oc_rng_seed(&st->rng, cfg->seed);
     oc_fc_reset(&fp->fc, &st->fc);
@@ -269,7 +270,8 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
                      vp->battery_cells * vp->battery_cell_empty_v);
     /* The position loop's tilt compensation reads the attitude measurement: take one before it runs. */
     st->rotation_law = OC_LAW_ON_ROTATION(fp->fc.law);
-    measure_attitude(x, cfg, &st->rng, &st->meas);
+    oc_euler_of_quat_poly(x + OC_X_QUAT, e);
+    measure_attitude(x, e, cfg, &st->rng, &st->meas);
     if (needs_rotation(&fp->fc)) measured_rotation(&st->meas);
 }
 
@@ -470,17 +472,30 @@ typedef struct {
     int position, attitude, logging, disarmed, any;
 } oc_due;
 
-static oc_due due_at(const oc_run_config *cfg, long k)
+/* What is due at step k, from each rate's phase (k modulo its period). */
+static oc_due due_of(const oc_run_config *cfg, long k, long position_phase, long attitude_phase, long log_phase)
 {
     oc_due d;
-    d.position = k % cfg->position_every == 0;
+    d.position = position_phase == 0;
     d.disarmed = cfg->disarm_step >= 0 && k >= cfg->disarm_step;
-    d.attitude = !d.disarmed && k % cfg->attitude_every == 0;
-    d.logging = k % cfg->log_every == 0;
+    d.attitude = !d.disarmed && attitude_phase == 0;
+    d.logging = log_phase == 0;
     /* Ideal actuators need nothing between ticks either: once put at their commands, the rotors' and fans'
      * derivatives are exactly zero, so the plant step leaves them there bit for bit. */
     d.any = d.position || d.attitude || d.logging || d.disarmed;
     return d;
+}
+
+static oc_due due_at(const oc_run_config *cfg, long k)
+{
+    return due_of(cfg, k, k % cfg->position_every, k % cfg->attitude_every, k % cfg->log_every);
+}
+
+/* The phase of the next step: the block's loop counts phases up instead of taking three 64-bit modulos a step
+ * (they were 1.9 % of a one-thread batch's profile). */
+static long next_phase(long phase, long every)
+{
+    return phase + 1 == every ? 0 : phase + 1;
 }
 
 /* A sample of lane l at time t: metrics always, and the next log row when this lane keeps a log. */
@@ -553,7 +568,8 @@ static void sense_attitude(oc_block *b, int l, double t, const double xl[OC_NX_P
         o->heading_rad = (double)in.heading_rad;
         return;
     }
-    measure_attitude(xl, cfg, &st->rng, &st->meas);
+    oc_euler_of_quat_poly(xl + OC_X_QUAT, e);
+    measure_attitude(xl, e, cfg, &st->rng, &st->meas);
     for (k = 0; k < 3; ++k) {
         e[k] = o->euler_rad[k] = (double)st->meas.euler_rad[k];
         o->omega_B[k] = (double)st->meas.omega_B[k];
@@ -637,7 +653,8 @@ static void attitude_tick(oc_block *b, int l, double t, const double xl[OC_NX_PL
     if (cfg->sensors == OC_SENSORS_IMU) {
         imu_tick(b->vp[l], b->vc[l], fp, b->fcache[l], cfg, t, xl, st);
     } else {
-        measure_attitude(xl, cfg, &st->rng, &st->meas);
+        const double e[3] = {b->euler[0][l], b->euler[1][l], b->euler[2][l]}; /* oc_block_advance's */
+        measure_attitude(xl, e, cfg, &st->rng, &st->meas);
         if (needs_rotation(&fp->fc)) measured_rotation(&st->meas);
         oc_fc_attitude_update(&fp->fc, &b->fcache[l]->fc, &st->meas, &st->fc);
         oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
@@ -768,19 +785,28 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
     const oc_run_config *cfg0 = &b->cfg[0];
     /* A block of one computes lane 0 alone; the others pad the SIMD width and are never read. */
     const int width = b->n_lanes == 1 ? 1 : OC_LANES;
-    long k = b->st[0].k, end;
+    long k = b->st[0].k, end, position_phase, attitude_phase, log_phase;
     int l, live;
     if (b->n_lanes == 0) return;
     for (l = 1; l < b->n_lanes; ++l)
         if (b->st[l].k > k) k = b->st[l].k;
     end = k + n_steps;
     if (end > cfg0->n_steps) end = cfg0->n_steps;
+    position_phase = k % cfg0->position_every;
+    attitude_phase = k % cfg0->attitude_every;
+    log_phase = k % cfg0->log_every;
     for (; k < end; ++k) {
-        const oc_due due = due_at(cfg0, k);
+        const oc_due due = due_of(cfg0, k, position_phase, attitude_phase, log_phase);
+        position_phase = next_phase(position_phase, cfg0->position_every);
+        attitude_phase = next_phase(attitude_phase, cfg0->attitude_every);
+        log_phase = next_phase(log_phase, cfg0->log_every);
         live = 0;
         for (l = 0; l < b->n_lanes; ++l) live += !b->st[l].summary.diverged;
         if (!live) break;
         if (cfg0->wind) wind_step(b, k);
+        /* The paper's attitude sensor: every lane's true Euler angles at once. */
+        if (due.attitude && cfg0->sensors == OC_SENSORS_PAPER)
+            oc_lanes_euler((const double(*)[OC_LANES])b->x, b->euler, width);
         /* Most steps have nothing due: the runs' own code is then skipped altogether. */
         if (due.any)
             for (l = 0; l < b->n_lanes; ++l)

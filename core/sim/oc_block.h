@@ -246,6 +246,7 @@ typedef struct {
     oc_lanes_battery battery;
     oc_lanes_disturbance disturbances;
     double x[OC_NX_PLANT][OC_LANES]; /* the plant states, structure of arrays */
+    double euler[3][OC_LANES];       /* the attitude tick's true Euler angles (the paper's sensor), rad */
     long wind_k;                     /* the step whose wind in.wind holds (-1: none yet) */
 } oc_block;
 
