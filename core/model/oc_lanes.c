@@ -469,6 +469,16 @@ static const double OC_ASIN_P[13] = {
     0.017352380709835333, 0.013971387083159613, 0.011477517004931055, 0.010333372156808013, 0.0054131844668463217,
     0.017518834026417254, -0.01503216267393135, 0.028878362798404417};
 
+/* c[0] + c[1] z + ... + c[n-1] z^(n-1) by Horner, unrolled: a loop left in would keep the lane loop scalar. */
+OC_INLINE OC_NO_TRAPS double horner(const double *c, const int n, double z)
+{
+    double p = c[n - 1];
+    int j;
+#pragma GCC unroll 16
+    for (j = n - 2; j >= 0; --j) p = p * z + c[j];
+    return p;
+}
+
 /* atan(t) for t in [0, 1]: above tan(pi/8), pi/4 + atan((t - 1)/(t + 1)). Both arms are computed (no division in
  * a branch), so that a lane loop is a select. */
 OC_INLINE OC_NO_TRAPS double atan_unit(double t)
@@ -476,14 +486,7 @@ OC_INLINE OC_NO_TRAPS double atan_unit(double t)
     const int high = t > OC_TAN_PI_8;
     const double shifted = (t - 1.0) / (t + 1.0);
     const double u = high ? shifted : t, z = u * u;
-    /* Horner written out: a loop here would keep the lane loop from vectorising */
-    const double *c = OC_ATAN_P;
-    const double p =
-        c[0] +
-        z * (c[1] +
-             z * (c[2] +
-                  z * (c[3] +
-                       z * (c[4] + z * (c[5] + z * (c[6] + z * (c[7] + z * (c[8] + z * (c[9] + z * c[10])))))))));
+    const double p = horner(OC_ATAN_P, 11, z);
     const double base = high ? 0.25 * OC_PI : 0.0;
     return base + (u + u * z * p);
 }
@@ -510,16 +513,7 @@ OC_INLINE OC_NO_TRAPS double asin_poly(double s)
     const int high = as > 0.5;
     const double zh = 0.5 * (1.0 - as), root = sqrt(zh);
     const double u = high ? root : as, z = high ? zh : as * as;
-    const double *c = OC_ASIN_P;
-    const double p =
-        c[0] +
-        z * (c[1] +
-             z * (c[2] +
-                  z * (c[3] +
-                       z * (c[4] +
-                            z * (c[5] +
-                                 z * (c[6] + z * (c[7] + z * (c[8] + z * (c[9] + z * (c[10] +
-                                                                                      z * (c[11] + z * c[12])))))))))));
+    const double p = horner(OC_ASIN_P, 13, z);
     const double r = u + u * z * p;
     const double reflected = 0.5 * OC_PI - 2.0 * r;
     return copysign(high ? reflected : r, s);
