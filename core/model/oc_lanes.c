@@ -445,7 +445,7 @@ void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double
  * arguments of oc_euler_from_quat, with atan2 and asin as polynomials (scripts/euler_poly.py fits them; each
  * within 1.2e-16 relative of the exact function on its interval) instead of libm's scalar calls, which were 9 % of
  * a batch's time. Written with plain operations (the compiler contracts none), so that every kernel version, the
- * scalar entry and one lane or eight give the same bits. Measured against libm (tests/test_sensors.py): within
+ * scalar entry and one lane or eight give the same bits. Measured against libm (tests/test_lanes.py): within
  * 4.5e-16 rad.
  */
 #define OC_PI 3.14159265358979323846

@@ -542,7 +542,7 @@ static void sense_attitude(oc_block *b, int l, double t, const double xl[OC_NX_P
     const oc_run_config *cfg = &b->cfg[l];
     oc_run_state *st = &b->st[l];
     oc_observation *o = &st->obs;
-    double e[3];
+    double truth[3], e[3]; /* the true angles, then the measured ones */
     int k;
     o->t_s = t - (double)st->k0 * cfg->dt_s;
     for (k = 0; k < 3; ++k) {
@@ -568,8 +568,8 @@ static void sense_attitude(oc_block *b, int l, double t, const double xl[OC_NX_P
         o->heading_rad = (double)in.heading_rad;
         return;
     }
-    oc_euler_of_quat_poly(xl + OC_X_QUAT, e);
-    measure_attitude(xl, e, cfg, &st->rng, &st->meas);
+    oc_euler_of_quat_poly(xl + OC_X_QUAT, truth);
+    measure_attitude(xl, truth, cfg, &st->rng, &st->meas);
     for (k = 0; k < 3; ++k) {
         e[k] = o->euler_rad[k] = (double)st->meas.euler_rad[k];
         o->omega_B[k] = (double)st->meas.omega_B[k];
