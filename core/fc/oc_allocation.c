@@ -119,6 +119,7 @@ static void sparse_attitude_columns(oc_alloc_cache *c)
     for (j = 0; j < 5; ++j)
         for (k = 1; k < 4; ++k)
             if (c->P[j][k] != OC_R(0.0)) {
+                c->pa_first[c->pa_nz] = c->pa_nz == 0 || c->pa_row[c->pa_nz - 1] != j;
                 c->pa_row[c->pa_nz] = (unsigned char)j;
                 c->pa_col[c->pa_nz] = (unsigned char)k;
                 c->pa_val[c->pa_nz++] = c->P[j][k];
@@ -161,6 +162,11 @@ static void group_bounds(oc_alloc_cache *c)
         if (c->c_lo[j] > c->group_c_lo[g]) c->group_c_lo[g] = c->c_lo[j];
         if (c->c_hi[j] < c->group_c_hi[g]) c->group_c_hi[g] = c->c_hi[j];
     }
+    for (j = 0; j < 5; ++j) {
+        g = c->group[j];
+        c->cap_at_zero[j] = g != 255 && c->c_hi[j] - c->group_c_hi[g] <= OC_ALLOC_TINY;
+        c->floor_at_zero[j] = g != 255 && c->group_c_lo[g] - c->c_lo[j] <= OC_ALLOC_TINY;
+    }
 }
 
 /* Groups of rotors with parallel limits in the (U1, s) plane (the same col_j / n_j), and the pairs of groups
@@ -184,6 +190,21 @@ static void limit_groups(oc_alloc_cache *c)
         c->group[j] = (unsigned char)g;
     }
     group_bounds(c);
+    {
+        int q = 0, g;
+        c->n_free = 0;
+        for (g = 0; g <= c->n_groups; ++g) {
+            const int want = g == c->n_groups ? 255 : g;
+            int first = 1;
+            for (j = 0; j < 5; ++j)
+                if (c->group[j] == want) {
+                    c->order[q] = (unsigned char)j;
+                    c->opens[q++] = (unsigned char)first;
+                    first = 0;
+                    c->n_free += want == 255;
+                }
+        }
+    }
     c->n_share_pairs = 0;
     for (i = 0; i < 5; ++i)
         for (k = 0; k < 5; ++k)
@@ -198,7 +219,10 @@ static void limit_groups(oc_alloc_cache *c)
             c->pair_cap[c->n_pairs] = (unsigned char)i;
             c->pair_floor[c->n_pairs] = (unsigned char)k;
             /* 0 marks parallel limits (the same group): feasible iff the cap is above the floor */
-            c->pair_inv_ca[c->n_pairs++] = (i == k || OC_FABS(ca) < OC_ALLOC_TINY) ? OC_R(0.0) : OC_R(1.0) / ca;
+            c->pair_inv_ca[c->n_pairs] = (i == k || OC_FABS(ca) < OC_ALLOC_TINY) ? OC_R(0.0) : OC_R(1.0) / ca;
+            /* the sign as a byte: a soft-float comparison at every call is dearer on the AVR */
+            c->pair_sign[c->n_pairs] = c->pair_inv_ca[c->n_pairs] == OC_R(0.0) ? 0 : (ca > OC_R(0.0) ? 1 : 2);
+            ++c->n_pairs;
         }
 }
 
@@ -223,7 +247,11 @@ static void attitude_part(const oc_alloc_cache *c, const oc_real U[4], oc_real a
 {
     int j, q;
     for (j = 0; j < 5; ++j) a[j] = OC_R(0.0);
-    for (q = 0; q < c->pa_nz; ++q) a[c->pa_row[q]] += c->pa_val[q] * U[c->pa_col[q]];
+    for (q = 0; q < c->pa_nz; ++q) {
+        const oc_real x = c->pa_val[q] * U[c->pa_col[q]];
+        /* a row's first entry is stored, not added to zero (one soft-float addition fewer a rotor) */
+        a[c->pa_row[q]] = c->pa_first[q] ? x : a[c->pa_row[q]] + x;
+    }
 }
 
 /* Interval of s keeping lo <= w + s n <= hi; returns 0 if empty. */
@@ -247,26 +275,26 @@ int oc_alloc_s_interval(const oc_alloc_cache *c, const oc_real w[5], oc_real *s_
 }
 
 /*
- * With w = a + U1 col + s n, the range [u_lo, u_hi] of U1 for which some s keeps every rotor in limits.
- * Rotor j allows s in [c_lo_j - t_j - U1 rho_j, c_hi_j - t_j - U1 rho_j] (t_j = a_j / n_j, rho_j = col_j / n_j);
- * a cap of one group and a floor of another cross where (rho_cap - rho_floor) U1 = cap - floor.
+ * With w = lam a + U1 col + s n, rotor j allows s in [c_lo_j - lam t_j - U1 rho_j, c_hi_j - lam t_j - U1 rho_j]
+ * (t_j = a_j / n_j, rho_j = col_j / n_j). Each group's tightest bounds: cap_g = min (c_hi_j - lam t_j) and
+ * floor_g = max (c_lo_j - lam t_j) over its rotors. The rotors with n_j = 0 leave s out and bound U1 alone:
+ * [*u_lo, *u_hi]; 0 when one of them is out of its limits whatever U1 is. lt: lam t, or t itself (lam = 1).
+ * jcap, jfloor: the rotor that gives each group's cap and floor.
  */
-static int thrust_range(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_lo, oc_real *u_hi)
+static int group_limits(const oc_alloc_cache *c, const oc_real a[5], const oc_real lt[5], oc_real lam, oc_real cap[5],
+                        oc_real floor_[5], unsigned char jcap[5], unsigned char jfloor[5], oc_real *u_lo, oc_real *u_hi)
 {
-    oc_real cap[5], floor_[5];
-    int j, q;
+    int q;
     *u_lo = -OC_R(1e30);
     *u_hi = OC_R(1e30);
-    for (q = 0; q < c->n_groups; ++q) {
-        cap[q] = OC_R(1e30);
-        floor_[q] = -OC_R(1e30);
-    }
-    for (j = 0; j < 5; ++j) {
-        if (c->inv_n[j] == OC_R(0.0)) {
-            /* lo - a_j <= U1 col_j <= 1 - a_j */
-            oc_real x = (c->hi[j] - a[j]) * c->inv_col[j], y = (c->lo[j] - a[j]) * c->inv_col[j];
+    for (q = 0; q < 5; ++q) {
+        const int j = c->order[q], g = c->group[j];
+        if (g == 255) {
+            /* lo - lam a_j <= U1 col_j <= 1 - lam a_j */
+            const oc_real aj = lam * a[j];
+            oc_real x = (c->hi[j] - aj) * c->inv_col[j], y = (c->lo[j] - aj) * c->inv_col[j];
             if (c->inv_col[j] == OC_R(0.0)) {
-                if (a[j] > c->hi[j] + OC_ALLOC_EPS || a[j] < c->lo_tol[j]) return 0;
+                if (aj > c->hi[j] + OC_ALLOC_EPS || aj < c->lo_tol[j]) return 0;
                 continue;
             }
             if (x < y) {
@@ -279,25 +307,71 @@ static int thrust_range(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_
             continue;
         }
         {
-            const oc_real t = a[j] * c->inv_n[j], h = c->c_hi[j] - t, l = c->c_lo[j] - t;
-            const int g = c->group[j];
-            if (h < cap[g]) cap[g] = h;
-            if (l > floor_[g]) floor_[g] = l;
+            const oc_real h = c->c_hi[j] - lt[j], l = c->c_lo[j] - lt[j];
+            if (c->opens[q] || h < cap[g]) cap[g] = h, jcap[g] = (unsigned char)j;
+            if (c->opens[q] || l > floor_[g]) floor_[g] = l, jfloor[g] = (unsigned char)j;
         }
     }
+    return 1;
+}
+
+/* The range of U1 for which some s keeps every rotor in limits: a cap of one group and a floor of another cross
+ * where (rho_cap - rho_floor) U1 = cap - floor; [*u_lo, *u_hi] narrowed to it (0 if it is empty). */
+static int pair_range(const oc_alloc_cache *c, const oc_real cap[5], const oc_real floor_[5], oc_real *u_lo,
+                      oc_real *u_hi)
+{
+    int q;
     for (q = 0; q < c->n_pairs; ++q) {
-        const oc_real inv_ca = c->pair_inv_ca[q];
         const oc_real room = cap[c->pair_cap[q]] - floor_[c->pair_floor[q]];
-        const oc_real bound = room * inv_ca;
-        if (inv_ca == OC_R(0.0)) {
+        switch (c->pair_sign[q]) {
+        case 0:
             if (room < -OC_ALLOC_EPS) return 0;
-        } else if (inv_ca > OC_R(0.0)) {
+            break;
+        case 1: {
+            const oc_real bound = room * c->pair_inv_ca[q];
             if (bound < *u_hi) *u_hi = bound;
-        } else if (bound > *u_lo) {
-            *u_lo = bound;
+            break;
+        }
+        default: {
+            const oc_real bound = room * c->pair_inv_ca[q];
+            if (bound > *u_lo) *u_lo = bound;
+            break;
+        }
         }
     }
     return *u_lo <= *u_hi;
+}
+
+/* The s interval at U1 from the groups' bounds: [max_g floor_g - U1 rho_g, min_g cap_g - U1 rho_g] (the rotors
+ * with n_j = 0 are in limits when U1 is in their range, which the caller's U1 range holds); 0 if empty. */
+static int s_range(const oc_alloc_cache *c, const oc_real cap[5], const oc_real floor_[5], oc_real U1, oc_real *s_lo,
+                   oc_real *s_hi)
+{
+    int g;
+    *s_lo = -OC_R(1e30);
+    *s_hi = OC_R(1e30);
+    for (g = 0; g < c->n_groups; ++g) {
+        const oc_real u = U1 * c->group_rho[g], l = floor_[g] - u, h = cap[g] - u;
+        if (l > *s_lo) *s_lo = l;
+        if (h < *s_hi) *s_hi = h;
+    }
+    return *s_lo <= *s_hi + OC_ALLOC_EPS;
+}
+
+/* t_j = a_j / n_j (0 for the rotors with n_j = 0, which group_limits treats apart). */
+static void s_slopes(const oc_alloc_cache *c, const oc_real a[5], oc_real t[5])
+{
+    int j;
+    for (j = 0; j < 5; ++j) t[j] = c->group[j] == 255 ? OC_R(0.0) : a[j] * c->inv_n[j];
+}
+
+/* The range [u_lo, u_hi] of U1 for which some s keeps every rotor of a + U1 col + s n within limits. */
+static int thrust_range(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_lo, oc_real *u_hi)
+{
+    oc_real t[5], cap[5], floor_[5];
+    unsigned char jc[5], jf[5];
+    s_slopes(c, a, t);
+    return group_limits(c, a, t, OC_R(1.0), cap, floor_, jc, jf, u_lo, u_hi) && pair_range(c, cap, floor_, u_lo, u_hi);
 }
 
 /* The least-squares s: rotors nearest the middle of their normalised ranges. */
@@ -307,6 +381,35 @@ static oc_real preferred_s(const oc_alloc_cache *c, const oc_real w[5])
     int j;
     for (j = 0; j < 5; ++j) s -= c->pref_coeff[j] * w[j];
     return s;
+}
+
+/* group_limits and pair_range at the attitude share lam. */
+static int scaled_limits(const oc_alloc_cache *c, const oc_real a[5], const oc_real t[5], oc_real lam, oc_real cap[5],
+                         oc_real floor_[5], oc_real *u_lo, oc_real *u_hi)
+{
+    oc_real lt[5];
+    unsigned char jc[5], jf[5];
+    int j;
+    for (j = 0; j < 5; ++j) lt[j] = lam * t[j];
+    return group_limits(c, a, lt, lam, cap, floor_, jc, jf, u_lo, u_hi) && pair_range(c, cap, floor_, u_lo, u_hi);
+}
+
+/* The same at a share lam in [0, 1] from the rotors that gave the groups' bounds with the whole demand (jc, jf), where
+ * each also gives them with none (cap_at_zero, floor_at_zero): then it does at every share between (the bounds are
+ * linear in lam, the cap the smallest of them), two products a group instead of a pass over the rotors. */
+static int share_limits(const oc_alloc_cache *c, const oc_real a[5], const oc_real t[5], const unsigned char jc[5],
+                        const unsigned char jf[5], int same, oc_real lam, oc_real cap[5], oc_real floor_[5],
+                        oc_real *u_lo, oc_real *u_hi)
+{
+    int g;
+    if (!same) return scaled_limits(c, a, t, lam, cap, floor_, u_lo, u_hi);
+    *u_lo = -OC_R(1e30);
+    *u_hi = OC_R(1e30);
+    for (g = 0; g < c->n_groups; ++g) {
+        cap[g] = c->c_hi[jc[g]] - lam * t[jc[g]];
+        floor_[g] = c->c_lo[jf[g]] - lam * t[jf[g]];
+    }
+    return pair_range(c, cap, floor_, u_lo, u_hi);
 }
 
 /* Bisection steps of the attitude share, for geometries where the pairs of one group do not bound it alone: the
@@ -324,13 +427,18 @@ static oc_real preferred_s(const oc_alloc_cache *c, const oc_real w[5])
  * and one within B: implied by (1). So with two groups (the three fans, the two central rotors) lam_max is the
  * smallest bound (1) exactly, found by cross-multiplication (no division until the end). A thrust_range at lam_max
  * confirms it (and gives the U1 range); where it does not (more groups, rotors with n_j = 0), eight bisection steps
- * on [0, lam_max] do. Cost on the ATmega2560: one or two thrust_range instead of eight.
+ * on [0, lam_max] do. Cost on the ATmega2560: one or two thrust ranges instead of eight. The groups' bounds at
+ * the share found are left in cap, floor_ (t: s_slopes of a).
  */
-static oc_real attitude_share(const oc_alloc_cache *c, const oc_real a[5], oc_real *u_lo, oc_real *u_hi)
+static oc_real attitude_share(const oc_alloc_cache *c, const oc_real a[5], const oc_real t[5],
+                              const unsigned char jc[5], const unsigned char jf[5], oc_real cap[5], oc_real floor_[5],
+                              oc_real *u_lo, oc_real *u_hi)
 {
-    oc_real t[5], b[5], num = OC_R(1.0), den = OC_R(1.0), lo = OC_R(0.0), hi;
-    int k, j;
-    for (j = 0; j < 5; ++j) t[j] = a[j] * c->inv_n[j];
+    oc_real num = OC_R(1.0), den = OC_R(1.0), lo = OC_R(0.0), hi;
+    int k, same = c->n_free == 0;
+    /* (jc, jf are set for every group when no rotor has n_j = 0) */
+    if (same)
+        for (k = 0; k < c->n_groups; ++k) same &= c->cap_at_zero[jc[k]] & c->floor_at_zero[jf[k]];
     for (k = 0; k < c->n_share_pairs; ++k) {
         const int i = c->share_cap[k], m = c->share_floor[k];
         const oc_real q = t[i] - t[m];
@@ -344,78 +452,91 @@ static oc_real attitude_share(const oc_alloc_cache *c, const oc_real a[5], oc_re
     /* When a pair of each group is tight at once the U1 range is a single point, which rounding can empty: the
      * share 2^-14 below it then has room. */
     for (k = 0; k < 2; ++k) {
-        for (j = 0; j < 5; ++j) b[j] = hi * a[j];
-        if (thrust_range(c, b, u_lo, u_hi)) return hi;
+        if (share_limits(c, a, t, jc, jf, same, hi, cap, floor_, u_lo, u_hi)) return hi;
         hi *= OC_ALLOC_SHARE_BACKOFF;
     }
-    *u_lo = c->zero_u_lo;
-    *u_hi = c->zero_u_hi;
     for (k = 0; k < OC_ALLOC_SHARE_STEPS; ++k) {
         const oc_real mid = OC_R(0.5) * (lo + hi);
-        oc_real l, h;
-        for (j = 0; j < 5; ++j) b[j] = mid * a[j];
-        if (thrust_range(c, b, &l, &h)) {
-            lo = mid;
-            *u_lo = l;
-            *u_hi = h;
-        } else {
-            hi = mid;
-        }
+        if (scaled_limits(c, a, t, mid, cap, floor_, u_lo, u_hi)) lo = mid;
+        else hi = mid;
     }
+    /* the bounds at the share found (at 0: the range with no attitude demand, not empty where this is called) */
+    scaled_limits(c, a, t, lo, cap, floor_, u_lo, u_hi);
     return lo;
 }
 
 int oc_alloc_solve_normalised(const oc_alloc_cache *c, const oc_real U[4], oc_alloc_solution *out)
 {
-    oc_real a[5], U1 = U[0], s_lo, s_hi, s;
+    oc_real a[5], t[5], cap[5], floor_[5], U1 = U[0], s_lo, s_hi, s, u_lo, u_hi, lam = OC_R(1.0);
+    unsigned char jc[5], jf[5];
     oc_real *w = out->w_base;
-    int j;
+    int j, limits_ok, moved = 0, scaled = 0;
     out->saturation = OC_SAT_NONE;
     attitude_part(c, U, a);
     for (j = 0; j < 5; ++j) w[j] = a[j] + U1 * c->col[j];
 
     /* Usual case: the least-squares s keeps every rotor within its limits; nothing to clamp or check. */
-    {
-        int inside = 1;
-        s = preferred_s(c, w);
-        for (j = 0; j < 5; ++j) {
-            out->w_hat[j] = w[j] + s * c->n[j];
-            inside &= (out->w_hat[j] >= c->lo[j]) & (out->w_hat[j] <= c->hi[j]);
-        }
-        out->s = s;
-        if (inside) return 1;
+    s = preferred_s(c, w);
+    for (j = 0; j < 5; ++j) {
+        const oc_real wj = w[j] + s * c->n[j];
+        if (!(wj >= c->lo[j] && wj <= c->hi[j])) break; /* a NaN is not inside either */
+        out->w_hat[j] = wj;
     }
+    out->s = s;
+    if (j == 5) return 1;
 
-    if (!oc_alloc_s_interval(c, w, &s_lo, &s_hi)) {
-        oc_real u_lo, u_hi;
-        if (thrust_range(c, a, &u_lo, &u_hi)) {
+    /* Otherwise the groups' bounds on s (one pass over the rotors), then: some s fits at U1 (clamp s), or U1 moves
+     * into its range (thrust), or the attitude demand is scaled down too. */
+    s_slopes(c, a, t);
+    /* the U1 range first: U1 inside it is exactly where the s interval at U1 is not empty */
+    limits_ok =
+        group_limits(c, a, t, OC_R(1.0), cap, floor_, jc, jf, &u_lo, &u_hi) && pair_range(c, cap, floor_, &u_lo, &u_hi);
+    if (!(limits_ok && U1 >= u_lo && U1 <= u_hi && s_range(c, cap, floor_, U1, &s_lo, &s_hi))) {
+        if (limits_ok) {
             U1 = oc_clamp_r(U1, u_lo, u_hi);
             out->saturation |= OC_SAT_THRUST;
         } else {
             /* Attitude before thrust, to the end: the largest share of the attitude demand that any thrust
              * lets through, then the thrust nearest the demand for it. (With every minimum speed zero, torque
              * needs thrust: an inverted vehicle, whose thrust demand is zero, gets the least thrust that gives
-             * it its largest torque.) */
-            oc_real lam;
-            lam = c->zero_ok ? attitude_share(c, a, &u_lo, &u_hi) : OC_R(0.0);
-            if (c->zero_ok) U1 = oc_clamp_r(U1, u_lo, u_hi);
-            for (j = 0; j < 5; ++j) a[j] *= lam;
+             * it its largest torque.) Where no thrust fits even without attitude, the speeds are clipped. */
+            if (c->zero_ok) {
+                lam = attitude_share(c, a, t, jc, jf, cap, floor_, &u_lo, &u_hi);
+                U1 = oc_clamp_r(U1, u_lo, u_hi);
+            } else {
+                lam = OC_R(0.0);
+                scaled_limits(c, a, t, lam, cap, floor_, &u_lo, &u_hi);
+            }
+            scaled = 1;
             out->saturation |= OC_SAT_ATTITUDE | OC_SAT_THRUST;
         }
-        for (j = 0; j < 5; ++j) w[j] = a[j] + U1 * c->col[j];
-        if (!oc_alloc_s_interval(c, w, &s_lo, &s_hi)) {
+        moved = 1;
+        if (!s_range(c, cap, floor_, U1, &s_lo, &s_hi)) {
             /* Rounding only: take the middle of the (nearly empty) interval, then clip. */
             const oc_real mid = OC_R(0.5) * (s_lo + s_hi);
             s_lo = s_hi = mid;
         }
     }
-    s = oc_clamp_r(preferred_s(c, w), s_lo, s_hi);
+    if (moved) {
+        /* the least-squares s of w = lam a + U1 col, from the one tried: s is linear in w, and the attitude part's
+         * share of it is pref_mid - s_tried - U1_demand pref_col */
+        const oc_real sa = c->pref_mid - s - U[0] * c->pref_col;
+        s = c->pref_mid - (scaled ? lam * sa : sa) - U1 * c->pref_col;
+        for (j = 0; j < 5; ++j) w[j] = (scaled ? lam * a[j] : a[j]) + U1 * c->col[j];
+    }
+    s = oc_clamp_r(s, s_lo, s_hi);
     out->s = s;
 
     for (j = 0; j < 5; ++j) {
         oc_real wj = w[j] + s * c->n[j];
-        if (wj < c->lo_tol[j] || wj > c->hi[j] + OC_ALLOC_EPS) out->saturation |= OC_SAT_CLIPPED;
-        out->w_hat[j] = oc_clamp_r(wj, c->lo[j], c->hi[j]);
+        if (wj < c->lo[j]) {
+            if (wj < c->lo_tol[j]) out->saturation |= OC_SAT_CLIPPED;
+            wj = c->lo[j];
+        } else if (wj > c->hi[j]) {
+            if (wj > c->hi[j] + OC_ALLOC_EPS) out->saturation |= OC_SAT_CLIPPED;
+            wj = c->hi[j];
+        }
+        out->w_hat[j] = wj;
     }
     return 0;
 }

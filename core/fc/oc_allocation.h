@@ -45,7 +45,7 @@ typedef struct {
 typedef struct {
     oc_real P[5][4]; /* pinv(E D) */
     int pa_nz;       /* P's nonzero entries outside its U1 column: P[pa_row[q]][pa_col[q]] = pa_val[q] */
-    unsigned char pa_row[15], pa_col[15];
+    unsigned char pa_row[15], pa_col[15], pa_first[15]; /* (row-major: pa_first marks a row's first entry) */
     oc_real pa_val[15];
     oc_real n[5];       /* unit null vector of E D */
     oc_real inv_n[5];   /* 1 / n_j, 0 where n_j is 0 */
@@ -60,9 +60,17 @@ typedef struct {
     unsigned char group[5];               /* rotor -> group; 255 for rotors with n_j = 0 */
     oc_real group_rho[5];                 /* col_j / n_j of the group */
     oc_real group_c_lo[5], group_c_hi[5]; /* the tightest c_lo (largest) and c_hi (smallest) of each group */
-    int n_pairs;                          /* (capping group, flooring group) pairs */
+    /* The rotors in group order (those with n_j = 0 last) and whether each opens its group, so that a pass over
+     * the limits starts each group's bounds from its first rotor instead of from infinity. */
+    unsigned char order[5], opens[5];
+    /* Whether rotor j's c_hi (c_lo) is its group's tightest at zero attitude demand (within OC_ALLOC_TINY): a rotor
+     * that gives its group's cap with the whole attitude demand and at none gives it at every share between. */
+    unsigned char cap_at_zero[5], floor_at_zero[5];
+    int n_free;  /* rotors with n_j = 0 */
+    int n_pairs; /* (capping group, flooring group) pairs */
     unsigned char pair_cap[OC_ALLOC_MAX_PAIRS], pair_floor[OC_ALLOC_MAX_PAIRS];
-    oc_real pair_inv_ca[OC_ALLOC_MAX_PAIRS]; /* 1 / (rho_cap - rho_floor); 0: parallel */
+    oc_real pair_inv_ca[OC_ALLOC_MAX_PAIRS];     /* 1 / (rho_cap - rho_floor); 0: parallel */
+    unsigned char pair_sign[OC_ALLOC_MAX_PAIRS]; /* 0: parallel, 1: rho_cap > rho_floor (an upper bound), 2 */
     /* Ordered pairs (cap rotor, floor rotor) of one group: with the attitude part scaled by lam, each gives
      * lam (t_cap - t_floor) <= c_hi_cap - c_lo_floor (t_j = a_j / n_j), the bounds on the attitude share. */
     int n_share_pairs;
