@@ -35,8 +35,10 @@
 /* Servo timer: the same counts, 50 Hz frame (20 ms), as standard hobby servos expect. */
 #define SERVO_FRAME_COUNTS 40000
 
-/* Chip axes -> body axes (x forward, y right, z down). */
-static const int8_t AXIS_SIGN[3] = {1, -1, -1};
+/* Chip axes -> body axes (x forward, y right, z down), folded into each axis' scale (one soft-float product a
+ * sample instead of two and a conversion). */
+static const float ACCEL_SCALE[3] = {ACCEL_M_S2_PER_LSB, -ACCEL_M_S2_PER_LSB, -ACCEL_M_S2_PER_LSB};
+static const float GYRO_SCALE[3] = {GYRO_RAD_S_PER_LSB, -GYRO_RAD_S_PER_LSB, -GYRO_RAD_S_PER_LSB};
 
 static volatile uint8_t tick_pending;
 /* The telemetry port's receive ring: the interrupt writes, board_read_byte reads (one writer, one reader, 8-bit
@@ -108,6 +110,10 @@ void board_init(uint16_t rate_hz)
     /* ADC: AVcc reference, clk/128. */
     ADMUX = (1 << REFS0) | 1;
     ADCSRA = (1 << ADEN) | (1 << ADPS2) | (1 << ADPS1) | (1 << ADPS0);
+    ADCSRA |= (1 << ADSC); /* the first conversion (25 ADC clocks), done before the first tick reads it */
+    while (ADCSRA & (1 << ADSC)) {
+    }
+    ADCSRA |= (1 << ADSC);
     pwm_init();
     board_write_pwm(disarmed);
     UBRR2 = TELEMETRY_UBRR;
@@ -152,21 +158,27 @@ void board_read_sensors(oc_flight_sensors *s)
     who = spi_transfer(0);
     MPU_CS_PORT |= (1 << MPU_CS_BIT);
     s->imu_valid = who == MPU_WHO_AM_I;
+    /* the sample registers at 8 MHz (clk/2), which the MPU-6000 allows for them (20 MHz), the rest at 1 MHz: the
+     * burst takes 14 x 16 cycles instead of 14 x 128 */
+    SPCR &= (uint8_t) ~(1 << SPR0);
+    SPSR |= (1 << SPI2X);
     MPU_CS_PORT &= (uint8_t) ~(1 << MPU_CS_BIT);
     spi_transfer(MPU_REG_ACCEL_XOUT_H | 0x80);
     for (i = 0; i < 7; ++i) raw[i] = read16(); /* accel x, y, z, temperature, gyro x, y, z */
     MPU_CS_PORT |= (1 << MPU_CS_BIT);
+    SPSR &= (uint8_t) ~(1 << SPI2X);
+    SPCR |= (1 << SPR0);
     for (i = 0; i < 3; ++i) {
         /* An accelerometer measures specific force: +1 g along its up axis at rest, i.e. -g on body z. */
-        s->accel_B[i] = (oc_real)AXIS_SIGN[i] * (oc_real)raw[i] * ACCEL_M_S2_PER_LSB;
-        s->gyro_B[i] = (oc_real)AXIS_SIGN[i] * (oc_real)raw[4 + i] * GYRO_RAD_S_PER_LSB;
+        s->accel_B[i] = (oc_real)raw[i] * ACCEL_SCALE[i];
+        s->gyro_B[i] = (oc_real)raw[4 + i] * GYRO_SCALE[i];
     }
     s->heading_valid = 0;
     s->heading_rad = 0.0f;
-    ADCSRA |= (1 << ADSC);
-    while (ADCSRA & (1 << ADSC)) {
-    }
+    /* the battery: the conversion started at the last read (13 ADC clocks, 1,664 cycles, not waited for), and the
+     * next one started now */
     s->battery_v = (oc_real)ADC * BATTERY_V_PER_LSB;
+    ADCSRA |= (1 << ADSC);
 }
 
 void board_write_pwm(const uint16_t pwm_us[5])
