@@ -21,11 +21,11 @@
     "cortex_m4f": {"instructions_min", "instructions_max", "flash_bytes", "ram_bytes", ...},
     "atmega2560_m2": {...}, "cortex_m4f_m2": {...}, "atmega2560_quaternion": {...}, "cortex_m4f_quaternion": {...},
     "host_build", "host_build_m2", "host_build_quaternion", "bound", "bound_m2", "bound_quaternion"}.
-   Exits 1 if the chain check fails, the AVR's or the host build's commands differ from the simulator's, or
-   M1's slowest unsaturated PD step of the point-to-point flight no longer fits the generated attitude-loop period
-   (M2's, the quaternion law's and the supervisor flight's are reported). The supervisor flight (400 ticks): on
-   the ground disarmed, armed, a climb, the IMU stuck, the failsafe's descent, touchdown, disarm; its keys end in
-   "_supervisor", and "flight_supervisor" counts its ticks by state.
+   Exits 1 if the chain check fails, the AVR's or the host build's commands differ from the simulator's, or any
+   M1 PD step of the point-to-point or the supervisor flight (first, saturated and position ticks included) does
+   not fit the generated attitude-loop period (M2's and the quaternion law's are reported). The supervisor flight
+   (400 ticks): on the ground disarmed, armed, a climb, the IMU stuck, the failsafe's descent, touchdown, disarm;
+   its keys end in "_supervisor", and "flight_supervisor" counts its ticks by state.
 5. Times single operations on the ATmega2560 (firmware/bench/avr/ops.c): soft-float multiply, add, divide,
    square root, atan2 (avr-libc's and the flight code's polynomial), asin against the integer forms a fixed-point
    flight code would use ("atmega2560_ops").
@@ -150,7 +150,15 @@ def op_costs(build: Path) -> dict:
 
 
 #: The flight step's parts (core/fc/oc_fc_trace.h OC_PART_*), as the parts image times them.
-PARTS = ("supervisor", "estimator", "position_loop", "attitude_law", "allocation", "landing_and_outputs")
+PARTS = (
+    "supervisor",
+    "estimator",
+    "position_loop",
+    "attitude_law",
+    "allocation",
+    "landing_and_outputs",
+    "estimator_correction",
+)
 
 
 def run_avr(build: Path, image: str = "replay_avr.elf") -> dict:
@@ -216,7 +224,9 @@ def measure(
     avr = run_avr(build_dir)
     steps = np.array(avr["steps"])
     parts = np.array(run_avr(build_dir, "replay_avr_parts.elf")["parts"])[:, 1 : 1 + len(PARTS)]
-    position = np.arange(len(parts)) % rec["position_every"] == 0
+    # the position ticks: where the position loop ran (the flight's tick 0 is the recording's second when its first
+    # tick aligns the estimator, which does not fly)
+    position = parts[:, PARTS.index("position_loop")] > 0
     part_costs = {
         name: {
             "median": float(np.median(parts[:, k][parts[:, k] > 0])) if np.any(parts[:, k] > 0) else 0.0,
@@ -225,6 +235,7 @@ def measure(
         }
         for k, name in enumerate(PARTS)
     }
+    part_costs["position_loop"]["spacing_ticks"] = sorted({int(d) for d in np.diff(np.flatnonzero(position))})
     n = min(len(steps), len(rec["pwm"]), len(avr["pwm"]))
     pwm_diff = int(np.abs(avr["pwm"][:n].astype(int) - rec["pwm"][:n].astype(int)).max()) if n else 10**6
     unsat = steps[:n][~rec["saturated"][:n]]
@@ -292,14 +303,17 @@ def measure(
     if host_diff != 0:
         failures.append(f"host build of core/fc differs from the simulator's by {host_diff} us")
     fits = bool(unsat.size == 0 or unsat.max() <= period_cycles)
+    every_fits = bool(steps.max() <= period_cycles)
     result["bound"]["unsaturated_fit"] = fits
-    # M1's bound with the paper's PD law on the point-to-point flight is enforced (CI fails); M2's, the quaternion
-    # law's and the supervisor flight's (a climb from stopped rotors) are measured and reported (docs/firmware.md:
-    # the issue of the firmware that never misses a tick)
-    if mode == "m1" and law == "pd" and flight == "point-to-point" and not fits:
+    result["bound"]["every_tick_fit"] = every_fits
+    result["bound"]["cycles_to_spare"] = int(period_cycles - steps.max())
+    # M1's bound with the paper's PD law is enforced (CI fails) on every tick of the point-to-point flight and of
+    # the supervisor flight (first, saturated and position ticks included); M2's and the quaternion law's are
+    # measured and reported (docs/firmware.md: the issue of the firmware that never misses a tick)
+    if mode == "m1" and law == "pd" and not every_fits:
         failures.append(
-            f"slowest unsaturated AVR step {unsat.max()} cycles exceeds the {rec['attitude_hz']:g} Hz period "
-            f"({period_cycles:.0f})"
+            f"slowest AVR step of the {flight} flight {steps.max()} cycles exceeds the {rec['attitude_hz']:g} Hz "
+            f"period ({period_cycles:.0f})"
         )
     return result, failures
 
@@ -350,16 +364,13 @@ def main() -> int:
             pc = result["atmega2560" + suffix]["parts_cycles"]
             row = "  ".join(f"{k} {v['median']:.0f}/{v['max']}" for k, v in pc.items())
             print(f"  {suffix.lstrip('_') or 'm1':<11}{row}")
-        for suffix, label in (
-            ("_m2", "M2"),
-            ("_quaternion", "the quaternion law"),
-            ("_supervisor", "the supervisor flight"),
-        ):
-            if not result["bound" + suffix]["unsaturated_fit"]:
+        for suffix, label in (("_m2", "M2"), ("_quaternion", "the quaternion law")):
+            if not result["bound" + suffix]["every_tick_fit"]:
+                a = result["atmega2560" + suffix]
                 print(
-                    f"NOTE: {label}'s slowest unsaturated AVR step "
-                    f"({result['atmega2560' + suffix]['cycles_max_unsaturated']} cycles) exceeds the "
-                    f"{result['bound' + suffix]['period_cycles']:.0f}-cycle period (reported, not enforced)"
+                    f"NOTE: {a['ticks_over_period']} of {label}'s {a['ticks']} AVR steps exceed the "
+                    f"{result['bound' + suffix]['period_cycles']:.0f}-cycle period, the slowest "
+                    f"{a['cycles_max']} cycles (reported, not enforced)"
                 )
         print(
             "ATmega2560 cycles per operation (with its operands' loads and stores): "

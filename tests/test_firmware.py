@@ -83,9 +83,15 @@ def test_avr_and_host_builds_command_what_the_simulator_commanded(firmware):
     assert result["host_build"]["ticks"] == 250 and result["host_build"]["pwm_max_difference_us"] == 0
 
 
-def test_step_fits_the_attitude_loop_on_the_atmega2560(firmware):
-    a, bound = firmware[0]["atmega2560"], firmware[0]["bound"]
-    assert a["cycles_max_unsaturated"] <= bound["period_cycles"]
+def test_every_tick_fits_the_attitude_loop_on_the_atmega2560(firmware):
+    """M1 with the paper's PD law: every tick of both recorded flights within the 250 Hz period, the worst paths
+    among them (the first tick, the saturated climb, position ticks, the supervisor's arming and failsafe)."""
+    for suffix in ("", "_supervisor"):
+        a, bound = firmware[0]["atmega2560" + suffix], firmware[0]["bound" + suffix]
+        assert a["cycles_max"] <= bound["period_cycles"] and a["ticks_over_period"] == 0, suffix
+        assert bound["every_tick_fit"] and bound["cycles_to_spare"] >= 0
+        assert a["cycles_max_saturated"] is not None  # the recording holds saturated ticks
+    a = firmware[0]["atmega2560"]
     assert 0 < a["cycles_min"] <= a["cycles_max"]
     assert a["flash_bytes"] < 256 * 1024 and a["ram_bytes"] < 8 * 1024
     m = firmware[0]["cortex_m4f"]
@@ -136,6 +142,7 @@ def test_per_part_cycles_add_up_to_the_step(firmware):
         a = firmware[0]["atmega2560" + suffix]
         parts = a["parts_cycles"]
         assert all(parts[k]["max"] > 0 for k in parts), (suffix, parts)
-        assert parts["position_loop"]["max_position_tick"] == parts["position_loop"]["max"]
-        total = sum(p["median"] for k, p in parts.items() if k != "position_loop")
+        assert parts["position_loop"]["spacing_ticks"] == [5]  # one tick in five, from the first flight tick
+        # the position loop and the estimator's correction run one tick in five: not in the median tick
+        total = sum(p["median"] for k, p in parts.items() if k not in ("position_loop", "estimator_correction"))
         assert total == pytest.approx(a["cycles_median"], rel=0.1), (suffix, total, a["cycles_median"])

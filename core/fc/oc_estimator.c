@@ -7,6 +7,7 @@ void oc_est_reset(oc_est_state *s)
     s->q[0] = OC_R(1.0);
     s->q[1] = s->q[2] = s->q[3] = OC_R(0.0);
     s->bias_rad_s[0] = s->bias_rad_s[1] = s->bias_rad_s[2] = OC_R(0.0);
+    s->gyro_offset_rad_s[0] = s->gyro_offset_rad_s[1] = s->gyro_offset_rad_s[2] = OC_R(0.0);
     s->yaw_rad = OC_R(0.0);
     s->initialised = 0;
 }
@@ -19,21 +20,49 @@ static void down_in_body(const oc_real q[4], oc_real v[3])
     v[2] = OC_R(1.0) - OC_R(2.0) * (q[1] * q[1] + q[2] * q[2]);
 }
 
+/* atan2(2 a, 1 - 2 b) as atan2(a, 1/2 - b): the same angle to the bit (scaling by 2 is exact), two products fewer */
 static oc_real yaw_of(const oc_real q[4])
 {
-    return oc_atan2_approx(OC_R(2.0) * (q[0] * q[3] + q[1] * q[2]),
-                           OC_R(1.0) - OC_R(2.0) * (q[2] * q[2] + q[3] * q[3]));
+    return oc_atan2_approx(q[0] * q[3] + q[1] * q[2], OC_R(0.5) - (q[2] * q[2] + q[3] * q[3]));
 }
 
-/* Level attitude from gravity alone (and the heading when given): the first sample's alignment. */
+/* cos(x/2) and sin(x/2) from cos x and sin x by square roots, each where it is well conditioned (no trigonometry:
+ * a sine costs about as much as four square roots on the ATmega2560). */
+static void half_angle(oc_real c, oc_real s, oc_real *ch, oc_real *sh)
+{
+    if (c >= OC_R(0.0)) {
+        *ch = OC_SQRT(OC_R(0.5) + OC_R(0.5) * c);
+        *sh = OC_R(0.5) * s / *ch;
+    } else {
+        /* beyond 90 degrees: sin(x/2) is the larger, its sign that of sin x (+ at x = pi) */
+        *sh = OC_SQRT(OC_R(0.5) - OC_R(0.5) * c);
+        if (s < OC_R(0.0)) *sh = -*sh;
+        *ch = OC_R(0.5) * s / *sh;
+    }
+}
+
+/* Level attitude from gravity alone (and the heading when given): the first sample's alignment. Roll and pitch are
+ * those of the measured down direction u = -f_B / |f_B| (phi = atan2(-f_y, -f_z), theta = atan2(f_x, |f_yz|)), taken
+ * as cosines and sines of the sample itself. */
 static void align(oc_est_state *s, const oc_real accel_B[3], oc_real heading_rad, int heading_valid)
 {
-    const oc_real roll = oc_atan2_approx(-accel_B[1], -accel_B[2]);
-    const oc_real pitch = oc_atan2_approx(accel_B[0], OC_SQRT(accel_B[1] * accel_B[1] + accel_B[2] * accel_B[2]));
-    const oc_real yaw = heading_valid ? heading_rad : OC_R(0.0);
-    const oc_real cr = OC_COS(OC_R(0.5) * roll), sr = OC_SIN(OC_R(0.5) * roll);
-    const oc_real cp = OC_COS(OC_R(0.5) * pitch), sp = OC_SIN(OC_R(0.5) * pitch);
-    const oc_real cy = OC_COS(OC_R(0.5) * yaw), sy = OC_SIN(OC_R(0.5) * yaw);
+    const oc_real yz2 = accel_B[1] * accel_B[1] + accel_B[2] * accel_B[2];
+    const oc_real r = OC_SQRT(yz2), f = OC_SQRT(accel_B[0] * accel_B[0] + yz2); /* f > 0: align's caller checks */
+    oc_real cr, sr, cp, sp, cy = OC_R(1.0), sy = OC_R(0.0);
+    if (r > OC_R(0.0)) {
+        const oc_real inv = OC_R(1.0) / r;
+        half_angle(-accel_B[2] * inv, -accel_B[1] * inv, &cr, &sr);
+    } else {
+        cr = OC_R(1.0), sr = OC_R(0.0); /* pitched +-90 degrees: the roll is the yaw's, taken as 0 */
+    }
+    {
+        const oc_real inv = OC_R(1.0) / f;
+        half_angle(r * inv, accel_B[0] * inv, &cp, &sp);
+    }
+    if (heading_valid) {
+        cy = OC_COS(OC_R(0.5) * heading_rad);
+        sy = OC_SIN(OC_R(0.5) * heading_rad);
+    }
     s->q[0] = cr * cp * cy + sr * sp * sy;
     s->q[1] = sr * cp * cy - cr * sp * sy;
     s->q[2] = cr * sp * cy + sr * cp * sy;
@@ -41,20 +70,15 @@ static void align(oc_est_state *s, const oc_real accel_B[3], oc_real heading_rad
     s->initialised = 1;
 }
 
-void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B[3], const oc_real accel_B[3],
-                   oc_real heading_rad, int heading_valid, oc_real dt_s)
+/* The correction from one sample, held until the next: e = e_g + k_heading e_h (docs above), and the bias
+ * integrated over dt_s, the time the correction stands for. */
+void oc_est_correct(const oc_est_params *p, oc_est_state *s, const oc_real accel_B[3], oc_real heading_rad,
+                    int heading_valid, oc_real dt_s)
 {
-    oc_real v[3], e[3] = {OC_R(0.0), OC_R(0.0), OC_R(0.0)}, w[3], dq[4], n2;
+    oc_real v[3], e[3] = {OC_R(0.0), OC_R(0.0), OC_R(0.0)};
     const oc_real fn = OC_SQRT(accel_B[0] * accel_B[0] + accel_B[1] * accel_B[1] + accel_B[2] * accel_B[2]);
     int k;
-    if (!s->initialised) {
-        /* align only on a sample that looks like gravity alone: in free fall (a vehicle dropping onto its gear at
-         * power-up) or under a shock the direction of f says nothing about the attitude */
-        if (fn > OC_R(0.0) && OC_FABS(fn - p->gravity_m_s2) < p->accel_reject_m_s2)
-            align(s, accel_B, heading_rad, heading_valid);
-        s->yaw_rad = yaw_of(s->q);
-        return;
-    }
+    if (!s->initialised) return;
     down_in_body(s->q, v);
     if (fn > OC_R(0.0) && OC_FABS(fn - p->gravity_m_s2) < p->accel_reject_m_s2) {
         const oc_real inv = OC_R(-1.0) / fn;
@@ -73,10 +97,30 @@ void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B
         if (b > p->bias_max_rad_s) b = p->bias_max_rad_s;
         if (b < -p->bias_max_rad_s) b = -p->bias_max_rad_s;
         s->bias_rad_s[k] = b;
-        w[k] = gyro_B[k] - b + p->kp * e[k];
+        s->gyro_offset_rad_s[k] = p->kp * e[k] - b;
     }
-    /* q += dt/2 q (x) (0, w), with dt/2 folded into w */
-    for (k = 0; k < 3; ++k) w[k] *= OC_R(0.5) * dt_s;
+}
+
+void oc_est_predict(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B[3], const oc_real accel_B[3],
+                    oc_real heading_rad, int heading_valid, oc_real dt_s)
+{
+    oc_real w[3], dq[4], n2;
+    int k;
+    if (!s->initialised) {
+        /* align only on a sample that looks like gravity alone: in free fall (a vehicle dropping onto its gear at
+         * power-up) or under a shock the direction of f says nothing about the attitude */
+        const oc_real fn = OC_SQRT(accel_B[0] * accel_B[0] + accel_B[1] * accel_B[1] + accel_B[2] * accel_B[2]);
+        if (fn > OC_R(0.0) && OC_FABS(fn - p->gravity_m_s2) < p->accel_reject_m_s2)
+            align(s, accel_B, heading_rad, heading_valid);
+        /* the yaw the alignment took (the heading correction's reference until the next oc_est_euler) */
+        s->yaw_rad = s->initialised && heading_valid ? oc_fc_wrap_pi(heading_rad) : OC_R(0.0);
+        return;
+    }
+    {
+        /* q += dt/2 q (x) (0, w), w = gyro - b + kp e, with dt/2 folded into w */
+        const oc_real h = OC_R(0.5) * dt_s;
+        for (k = 0; k < 3; ++k) w[k] = (gyro_B[k] + s->gyro_offset_rad_s[k]) * h;
+    }
     dq[0] = -s->q[1] * w[0] - s->q[2] * w[1] - s->q[3] * w[2];
     dq[1] = s->q[0] * w[0] + s->q[2] * w[2] - s->q[3] * w[1];
     dq[2] = s->q[0] * w[1] + s->q[3] * w[0] - s->q[1] * w[2];
@@ -89,17 +133,25 @@ void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B
     for (k = 0; k < 4; ++k) s->q[k] *= n2;
 }
 
+void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B[3], const oc_real accel_B[3],
+                   oc_real heading_rad, int heading_valid, oc_real dt_s)
+{
+    if (s->initialised) oc_est_correct(p, s, accel_B, heading_rad, heading_valid, dt_s);
+    oc_est_predict(p, s, gyro_B, accel_B, heading_rad, heading_valid, dt_s);
+}
+
 void oc_est_euler(oc_est_state *s, oc_real euler_rad[3], oc_real *tilt_cos)
 {
-    const oc_real *q = s->q;
-    const oc_real r33 = OC_R(1.0) - OC_R(2.0) * (q[1] * q[1] + q[2] * q[2]);
+    const oc_real *q = s->q, q22 = q[2] * q[2];
+    /* the atan2 arguments halved (the same angles to the bit, yaw_of): r33 / 2 = 1/2 - (q1^2 + q2^2) */
+    const oc_real half_r33 = OC_R(0.5) - (q[1] * q[1] + q22);
     oc_real sp = OC_R(2.0) * (q[0] * q[2] - q[1] * q[3]);
     if (sp > OC_R(1.0)) sp = OC_R(1.0);
     if (sp < OC_R(-1.0)) sp = OC_R(-1.0);
-    euler_rad[0] = oc_atan2_approx(OC_R(2.0) * (q[0] * q[1] + q[2] * q[3]), r33);
+    euler_rad[0] = oc_atan2_approx(q[0] * q[1] + q[2] * q[3], half_r33);
     euler_rad[1] = OC_ASIN(sp); /* avr-libc's asinf: 2,631 cycles, a float polynomial as exact 2,994 */
-    euler_rad[2] = s->yaw_rad = yaw_of(q);
-    *tilt_cos = r33;
+    euler_rad[2] = s->yaw_rad = oc_atan2_approx(q[0] * q[3] + q[1] * q[2], OC_R(0.5) - (q22 + q[3] * q[3]));
+    *tilt_cos = OC_R(2.0) * half_r33;
 }
 
 void oc_est_rates(const oc_est_state *s, const oc_real gyro_B[3], oc_real omega_B[3])

@@ -26,14 +26,24 @@ typedef struct {
 typedef struct {
     oc_real q[4]; /* w, x, y, z */
     oc_real bias_rad_s[3];
-    oc_real yaw_rad; /* yaw of q before the last update's correction (kept for the heading error) */
+    oc_real gyro_offset_rad_s[3]; /* kp e - b of the last correction, added to the gyro until the next */
+    oc_real yaw_rad;              /* yaw of q before the last update's correction (kept for the heading error) */
     int initialised;
 } oc_est_state;
 
 void oc_est_reset(oc_est_state *s);
-/* One update with a gyro and accelerometer sample (body frame) taken dt_s after the last. */
+/* One update with a gyro and accelerometer sample (body frame) taken dt_s after the last: the correction from this
+ * sample, then the prediction with it (the first sample that looks like gravity alone aligns the estimate). */
 void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B[3], const oc_real accel_B[3],
                    oc_real heading_rad, int heading_valid, oc_real dt_s);
+/* The two halves, for a flight loop that schedules the correction as a task of its own (oc_flight.c): the
+ * prediction integrates the gyro over dt_s with the correction held from the last oc_est_correct (aligning
+ * instead while the estimate is not initialised); the correction computes e from a sample and integrates the
+ * bias over dt_s, the time since the last correction. */
+void oc_est_predict(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B[3], const oc_real accel_B[3],
+                    oc_real heading_rad, int heading_valid, oc_real dt_s);
+void oc_est_correct(const oc_est_params *p, oc_est_state *s, const oc_real accel_B[3], oc_real heading_rad,
+                    int heading_valid, oc_real dt_s);
 /* Roll, pitch, yaw (ZYX) of the estimate and cos(roll) cos(pitch); the bias-corrected body rates. */
 void oc_est_euler(oc_est_state *s, oc_real euler_rad[3], oc_real *tilt_cos);
 /* R (body -> NED) of the estimate, from the quaternion (no trigonometry). */

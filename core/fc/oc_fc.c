@@ -15,6 +15,7 @@ int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c)
     if (oc_alloc_init(&p->alloc, &c->alloc) != 0) return -1;
     c->tan_tilt_max = OC_TAN(p->tilt_max_rad);
     c->inv_g = OC_R(1.0) / p->gravity_m_s2;
+    for (i = 0; i < 3; ++i) c->pos_ki_dt[i] = p->pos_ki[i] * p->position_dt_s;
     for (i = 0; i < 3; ++i) {
         const oc_real inv_b = OC_R(1.0) / p->b[i], a = p->nl_accel_max[i];
         c->nl_angle_u[i] = p->nl_k_angle[i] * inv_b;
@@ -44,6 +45,7 @@ void oc_fc_reset(const oc_fc_params *p, oc_fc_state *s)
     for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = OC_R(0.0);
     s->saturation = OC_SAT_NONE;
     s->yaw_cache_valid = 0;
+    s->heading_held = 0;
     for (i = 0; i < 3; ++i) s->force_N[i] = OC_R(0.0);
     s->fan_force_N[0] = s->fan_force_N[1] = OC_R(0.0);
     s->f_lat_B[0] = s->f_lat_B[1] = OC_R(0.0);
@@ -106,17 +108,16 @@ static void rotation_position(const oc_fc_params *p, const oc_fc_cache *c, const
 }
 
 /* Integral action: one update of each axis' integral acceleration, skipped on what saturated last tick. */
-static void integrate_position(const oc_fc_params *p, const oc_fc_reference *ref, const oc_fc_measurement *m,
-                               oc_fc_state *s)
+static void integrate_position(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_reference *ref,
+                               const oc_fc_measurement *m, oc_fc_state *s)
 {
     const int held = (s->saturation & (OC_SAT_THRUST | OC_SAT_ATTITUDE)) != 0;
     const int held_lateral = held || (p->mode == OC_MODE_M2 && (s->saturation & OC_SAT_LATERAL));
     int i;
     for (i = 0; i < 3; ++i) {
         if (i < 2 ? held_lateral : held) continue;
-        s->integral_m_s2[i] =
-            oc_clamp_r(s->integral_m_s2[i] + p->pos_ki[i] * (ref->p_N[i] - m->p_N[i]) * p->position_dt_s,
-                       -p->integral_max_m_s2, p->integral_max_m_s2);
+        s->integral_m_s2[i] = oc_clamp_r(s->integral_m_s2[i] + c->pos_ki_dt[i] * (ref->p_N[i] - m->p_N[i]),
+                                         -p->integral_max_m_s2, p->integral_max_m_s2);
     }
 }
 
@@ -165,28 +166,38 @@ static void m2_position(const oc_fc_params *p, const oc_fc_cache *c, oc_real a1,
     s->fan_force_N[1] += p->lateral_filter_gain * (p->mass_kg * f2 - s->fan_force_N[1]);
 }
 
+/* The reference yaw seldom changes: its sine and cosine are kept (trigonometry is dear on the AVR). */
+int oc_fc_heading_update(oc_real yaw_rad, oc_fc_state *s)
+{
+    if (s->yaw_cache_valid && s->yaw_ref_cached == yaw_rad) return 0;
+    s->yaw_ref_cached = yaw_rad;
+    s->cos_yaw_ref = OC_COS(yaw_rad);
+    s->sin_yaw_ref = OC_SIN(yaw_rad);
+    s->yaw_cache_valid = 1;
+    return 1;
+}
+
 void oc_fc_position_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_reference *ref,
                            const oc_fc_measurement *m, oc_fc_state *s)
 {
     const oc_real g = p->gravity_m_s2;
+    /* the flight loop's held heading (oc_fc_state.heading_held), else the reference's */
+    const oc_real yaw = s->heading_held && s->yaw_cache_valid ? s->yaw_ref_cached : ref->yaw_rad;
     oc_real a1, a2, thrust, cy, sy;
     int i;
-    /* The reference yaw seldom changes: its sine and cosine are kept (trigonometry is dear on the AVR). */
-    if (!s->yaw_cache_valid || s->yaw_ref_cached != ref->yaw_rad) {
-        s->yaw_ref_cached = ref->yaw_rad;
-        s->cos_yaw_ref = OC_COS(ref->yaw_rad);
-        s->sin_yaw_ref = OC_SIN(ref->yaw_rad);
-        s->yaw_cache_valid = 1;
-    }
+    oc_fc_heading_update(yaw, s);
     cy = s->cos_yaw_ref;
     sy = s->sin_yaw_ref;
-    if (p->integral) integrate_position(p, ref, m, s);
     for (i = 0; i < 3; ++i)
-        s->a_des_N[i] = ref->a_N[i] + p->pos_kd[i] * (ref->v_N[i] - m->v_N[i]) +
-                        p->pos_kp[i] * (ref->p_N[i] - m->p_N[i]) + s->integral_m_s2[i];
+        s->a_des_N[i] =
+            ref->a_N[i] + p->pos_kd[i] * (ref->v_N[i] - m->v_N[i]) + p->pos_kp[i] * (ref->p_N[i] - m->p_N[i]);
+    if (p->integral) {
+        integrate_position(p, c, ref, m, s);
+        for (i = 0; i < 3; ++i) s->a_des_N[i] += s->integral_m_s2[i];
+    }
     a1 = s->a_des_N[0];
     a2 = s->a_des_N[1];
-    s->euler_des_rad[2] = ref->yaw_rad;
+    s->euler_des_rad[2] = yaw;
     if (p->mode == OC_MODE_M2) {
         m2_position(p, c, a1, a2, cy, sy, s);
         if (OC_LAW_ON_ROTATION(p->law)) {

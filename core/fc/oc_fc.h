@@ -85,6 +85,7 @@ typedef struct {
     oc_tilt_cache tilt;
     oc_real tan_tilt_max; /* laws on the rotation: the thrust direction's limit, tan(tilt_max) */
     oc_real inv_g;        /* 1 / g (a division saved at every position update) */
+    oc_real pos_ki_dt[3]; /* pos_ki position_dt: the integral's gain a position update */
     /* laws on the rotation, per axis, folded at init so that a tick multiplies only (divisions are dear on
      * the AVR): k_angle/b, k_rate/b, coupling/b; the rate shaping's k = k_angle/k_rate, a/k^2 and 2a */
     oc_real nl_angle_u[3], nl_rate_u[3], nl_coupling_u[3];
@@ -120,6 +121,9 @@ typedef struct {
     int saturation;                                   /* OC_SAT_* of the last allocation */
     oc_real yaw_ref_cached, sin_yaw_ref, cos_yaw_ref; /* trigonometry of the last reference yaw */
     int yaw_cache_valid;
+    /* 1: the position loop flies the heading kept above, which the flight loop's heading task refreshes (so that a
+     * position tick takes no trigonometry); 0 (the reset's): the reference's own */
+    int heading_held;
     /* M2 */
     oc_real force_N[3];       /* the position loop's force demand m (a_des - g e3), NED */
     oc_real fan_force_N[2];   /* the fans' share of its horizontal part, NED */
@@ -141,6 +145,9 @@ typedef struct {
 int oc_fc_init(const oc_fc_params *p, oc_fc_cache *c);
 /* Zeroes the runtime state (before a flight); the fans start at p's fixed angle (M1) or vertical (M2). */
 void oc_fc_reset(const oc_fc_params *p, oc_fc_state *s);
+/* The sine and cosine of the reference yaw kept in s, taken again when yaw_rad is not the one kept (1: taken). The
+ * position update calls it; the flight loop calls it ahead, as a task of its own (oc_flight.c). */
+int oc_fc_heading_update(oc_real yaw_rad, oc_fc_state *s);
 /* Position loop: desired attitude and U1 (M1), or desired attitude and the force demand (M2). */
 void oc_fc_position_update(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_reference *ref,
                            const oc_fc_measurement *m, oc_fc_state *s);

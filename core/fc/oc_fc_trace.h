@@ -11,10 +11,11 @@
 #endif
 
 #define OC_PART_SUPERVISOR 1 /* the IMU sample's checks, the arming state */
-#define OC_PART_ESTIMATOR 2  /* estimator update, attitude (Euler angles or the quaternion's rotation), rates */
+#define OC_PART_ESTIMATOR 2  /* estimator prediction, attitude (Euler angles or the quaternion's rotation), rates */
 #define OC_PART_POSITION 3   /* the position loop (position ticks) */
 #define OC_PART_LAW 4        /* the attitude law */
 #define OC_PART_ALLOCATION 5 /* the allocation (M1 or M2) */
 #define OC_PART_OUTPUTS 6    /* the landing detector, motor and servo commands, outputs (disarmed: all of it) */
+#define OC_PART_CORRECTION 7 /* the estimator's correction (gravity, heading, bias), once a position period */
 
 #endif

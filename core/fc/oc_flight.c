@@ -10,6 +10,9 @@ void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s, int armed)
 {
     int k;
     oc_fc_reset(&p->fc, &s->fc);
+    /* the position loop flies the heading the heading task keeps (a heading change reaches it at most a position
+     * period late): no position tick takes trigonometry (2,900 cycles on the ATmega2560) */
+    s->fc.heading_held = 1;
     oc_servo_commands(&p->motor, s->fc.fan_angle_rad, s->servo_us);
     oc_est_reset(&s->est);
     for (k = 0; k < 3; ++k) s->meas.p_N[k] = s->meas.v_N[k] = s->meas.euler_rad[k] = s->meas.omega_B[k] = OC_R(0.0);
@@ -18,6 +21,9 @@ void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s, int armed)
     s->meas.q[1] = s->meas.q[2] = s->meas.q[3] = OC_R(0.0);
     oc_nl_rotation_from_quat(s->meas.q, s->meas.rot);
     s->tick = 0;
+    s->correction_wait = 0;
+    s->correction_dt_s = OC_R(0.0);
+    s->tasks = s->tasks_bad = 0;
     oc_supervisor_reset(&s->sv, armed);
 }
 
@@ -51,13 +57,14 @@ static void failsafe_control(const oc_flight_params *p, const oc_flight_cache *c
     }
 }
 
-void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
-                    const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out)
+void oc_flight_control(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
+                       const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out)
 {
     /* An overrun (missed ticks) lengthens the interval the estimator integrates over. */
     const oc_real dt = in->periods > 1 ? p->dt_s * (oc_real)in->periods : p->dt_s;
+    const int was_aligned = s->est.initialised;
     int32_t bad;
-    int k, position_tick, landing_tick;
+    int k, position_tick, landing_tick, aligning;
     OC_FC_PART(OC_PART_SUPERVISOR);
     bad = oc_supervisor_check_imu(&p->sv, &s->sv, in->imu_valid, in->gyro_B, in->accel_B);
     if (in->periods > 1) s->sv.overruns += in->periods - 1;
@@ -67,7 +74,7 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
     }
     OC_FC_PART(OC_PART_ESTIMATOR);
     if (!bad) {
-        oc_est_update(&p->est, &s->est, in->gyro_B, in->accel_B, in->heading_rad, in->heading_valid, dt);
+        oc_est_predict(&p->est, &s->est, in->gyro_B, in->accel_B, in->heading_rad, in->heading_valid, dt);
         if (OC_LAW_ON_ROTATION(p->fc.law)) {
             /* the laws on the rotation need no Euler angles: the quaternion and its matrix (no trigonometry) */
             oc_est_attitude(&s->est, s->meas.q, s->meas.rot, &s->meas.tilt_cos);
@@ -77,6 +84,14 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
             if (p->fc.mode == OC_MODE_M2) oc_est_rotation(&s->est, s->meas.rot);
         }
         oc_est_rates(&s->est, in->gyro_B, s->meas.omega_B);
+    }
+    /* The tick that aligns the estimator does not fly: it keeps the commands it had (the reset's: stopped rotors) and
+     * takes the reference heading's sine and cosine; the flight's tick 0, a position tick, is the next. (Aligning
+     * costs more than a tick's prediction; with a whole flight tick beside it the first tick would overrun.) */
+    aligning = !was_aligned && s->est.initialised;
+    if (aligning) {
+        oc_fc_heading_update(ref->yaw_rad, &s->fc);
+        goto outputs;
     }
     position_tick = s->tick % p->position_every == 0;
     /* the landing detector reads the position fix; it runs at the tick after the position loop's (the fix is the
@@ -111,8 +126,16 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
     default: /* disarmed */
         if (in->arm_command == OC_ARM_REQUEST && !bad && s->est.initialised &&
             oc_supervisor_may_arm(&p->sv, s->meas.tilt_cos, s->meas.omega_B, in->throttle)) {
-            /* the flight starts from the controller's own reset: no integral, no saturation history */
+            /* the flight starts from the controller's own reset: no integral, no saturation history (the heading's
+             * sine and cosine, which are no history, are kept) */
+            const int valid = s->fc.yaw_cache_valid;
+            const oc_real yaw = s->fc.yaw_ref_cached, cy = s->fc.cos_yaw_ref, sy = s->fc.sin_yaw_ref;
             oc_fc_reset(&p->fc, &s->fc);
+            s->fc.yaw_cache_valid = valid;
+            s->fc.yaw_ref_cached = yaw;
+            s->fc.cos_yaw_ref = cy;
+            s->fc.sin_yaw_ref = sy;
+            s->fc.heading_held = 1;
             oc_supervisor_reset(&s->sv, 0);
             s->sv.state = OC_STATE_ARMED;
             s->tick = 0; /* the position loop runs at this very tick */
@@ -121,6 +144,7 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
         }
         break;
     }
+outputs:
     if (s->sv.state == OC_STATE_DISARMED)
         for (k = 0; k < 5; ++k) s->fc.rotor_speed_rad_s[k] = OC_R(0.0); /* the ESCs' stop pulse */
     oc_motor_commands(&p->motor, s->fc.rotor_speed_rad_s, in->battery_v, out->pwm_us);
@@ -132,5 +156,41 @@ void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flig
     out->saturation = s->fc.saturation;
     out->flight_state = s->sv.state;
     out->cause = s->sv.cause;
+    if (aligning) {
+        s->tasks = 0; /* not a flight tick: the next is tick 0 */
+        return;
+    }
+    s->correction_dt_s += dt;
+    ++s->correction_wait;
+    /* a tick with time for the tasks: not the position tick, not one whose allocation saturated (the dearest part of
+     * a step; a disarmed vehicle's saturation is its last flight's) */
+    s->tasks = (!position_tick || p->position_every <= 1) &&
+               (s->fc.saturation == OC_SAT_NONE || s->sv.state == OC_STATE_DISARMED);
+    s->tasks_bad = bad != 0;
     ++s->tick;
+}
+
+void oc_flight_tasks(const oc_flight_params *p, oc_flight_state *s, const oc_flight_sensors *in,
+                     const oc_fc_reference *ref)
+{
+    if (!s->tasks) return;
+    /* The estimator's correction (gravity and heading: about 10,000 cycles on the ATmega2560), once a position
+     * period; it waits for the next tick with time otherwise. Its effect, a correction at kp = 1/s, does not mind
+     * being 20 ms old. */
+    if (s->correction_wait >= p->position_every && !s->tasks_bad) {
+        OC_FC_PART(OC_PART_CORRECTION);
+        oc_est_correct(&p->est, &s->est, in->accel_B, in->heading_rad, in->heading_valid, s->correction_dt_s);
+        s->correction_wait = 0;
+        s->correction_dt_s = OC_R(0.0);
+    }
+    /* the heading task: a new reference heading's sine and cosine, for the position ticks to come */
+    oc_fc_heading_update(ref->yaw_rad, &s->fc);
+    s->tasks = 0;
+}
+
+void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
+                    const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out)
+{
+    oc_flight_control(p, c, s, in, ref, out);
+    oc_flight_tasks(p, s, in, ref);
 }

@@ -35,6 +35,9 @@ typedef struct {
     oc_fc_measurement meas;
     uint16_t servo_us[3]; /* the tilt servos' pulses */
     int32_t tick;
+    int32_t correction_wait;  /* ticks since the estimator's last correction */
+    oc_real correction_dt_s;  /* the time they cover (overruns included) */
+    int32_t tasks, tasks_bad; /* the last control step left time for the tasks; its IMU sample was bad */
     oc_supervisor_state sv;
 } oc_flight_state;
 
@@ -67,7 +70,15 @@ int oc_flight_init(const oc_flight_params *p, oc_flight_cache *c);
 /* Before a flight: disarmed (the board at power-up), or armed (armed = 1: a simulation that starts in the air, and
  * the replay of one). */
 void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s, int armed);
+/* One tick: oc_flight_control, which computes the commands, then oc_flight_tasks, which runs what can wait for a
+ * tick with time once the commands are out (the estimator's correction, the reference heading's sine and cosine).
+ * A board writes the commands between the two; the simulator and the benches call oc_flight_step. */
 void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
                     const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out);
+void oc_flight_control(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
+                       const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out);
+/* The tasks after the commands of the control step before it, with the same sensors and reference. */
+void oc_flight_tasks(const oc_flight_params *p, oc_flight_state *s, const oc_flight_sensors *in,
+                     const oc_fc_reference *ref);
 
 #endif

@@ -4,6 +4,7 @@
 #include "oc_flight.h"
 #include "oc_tilt_allocation.h"
 #include "oc_test.h"
+#include <math.h>
 #include <string.h>
 
 static void make_params(oc_flight_params *p)
@@ -87,6 +88,106 @@ static void test_estimator_at_rest(const oc_flight_params *p)
     OC_CHECK_NEAR(e[1], 0.0, 1e-5);
     OC_CHECK_NEAR(e[2], 0.3, 1e-4);
     OC_CHECK_NEAR(tilt, 1.0, 1e-6);
+}
+
+/* The first sample aligns the estimate from gravity (half angles by square roots, no trigonometry): at any roll
+ * (beyond 90 degrees included), any pitch short of 90 and any heading its Euler angles are the sample's, to the
+ * flight atan2's 1.2e-5 rad. f_B = -g R^T e3 = -g (-sin theta, sin phi cos theta, cos phi cos theta). */
+static void test_alignment_at_any_attitude(const oc_flight_params *p)
+{
+    int i, j;
+    for (i = -17; i <= 17; ++i)
+        for (j = -8; j <= 8; ++j) {
+            const float roll = 0.17f * (float)i, pitch = 0.17f * (float)j,
+                        yaw = -3.0f + 0.35f * (float)((i + j + 25) % 18);
+            const float g = 9.81f, gyro[3] = {0, 0, 0};
+            const float accel[3] = {g * sinf(pitch), -g * sinf(roll) * cosf(pitch), -g * cosf(roll) * cosf(pitch)};
+            oc_est_state s;
+            float e[3], tilt;
+            oc_est_reset(&s);
+            oc_est_update(&p->est, &s, gyro, accel, yaw, 1, p->dt_s);
+            oc_est_euler(&s, e, &tilt);
+            OC_CHECK_NEAR(e[0], roll, 3e-5);
+            OC_CHECK_NEAR(e[1], pitch, 3e-5);
+            OC_CHECK_NEAR(e[2], yaw, 3e-5);
+            OC_CHECK_NEAR(tilt, cosf(roll) * cosf(pitch), 3e-6);
+        }
+}
+
+static void rest_sensors(oc_flight_sensors *in, oc_fc_reference *ref)
+{
+    int k;
+    memset(in, 0, sizeof *in);
+    memset(ref, 0, sizeof *ref);
+    in->accel_B[2] = -9.81f;
+    in->heading_valid = 1;
+    in->battery_v = 11.1f;
+    in->periods = 1;
+    in->imu_valid = 1;
+    in->arm_command = OC_ARM_NONE;
+    for (k = 0; k < 3; ++k) ref->p_N[k] = 0.0f;
+}
+
+/* The estimator's correction runs once a position period, never at the position tick, and waits while the
+ * allocation saturates; at rest it learns a gyro bias as the every-tick update does. The tick that aligns does not
+ * fly. */
+static void test_correction_schedule(const oc_flight_params *p, const oc_flight_cache *c)
+{
+    oc_flight_state a;
+    oc_est_state ref_est;
+    oc_flight_sensors in;
+    oc_fc_reference ref;
+    oc_flight_output out;
+    int k, corrections = 0, at_position = 0, waited = 0;
+    rest_sensors(&in, &ref);
+    in.gyro_B[0] = 0.05f;
+    in.gyro_B[1] = -0.04f;
+    oc_flight_reset(p, &a, 0); /* disarmed, at rest */
+    oc_est_reset(&ref_est);
+    for (k = 0; k < 250 * 120; ++k) {
+        const int32_t tick = a.tick;
+        in.gyro_B[2] = (k & 1) ? 1e-5f : -1e-5f; /* a live sensor's noise (a stuck one trips the IMU checks) */
+        oc_flight_step(p, c, &a, &in, &ref, &out);
+        oc_est_update(&p->est, &ref_est, in.gyro_B, in.accel_B, in.heading_rad, 1, p->dt_s);
+        if (a.correction_wait == 0 && k > 0) {
+            ++corrections;
+            at_position += tick % p->position_every == 0;
+        }
+    }
+    OC_CHECK_NEAR(corrections, 250 * 120 / p->position_every - 1, 1);
+    OC_CHECK_NEAR(at_position, 0, 0);
+    OC_CHECK_NEAR(a.est.bias_rad_s[0], 0.05, 2e-3);
+    OC_CHECK_NEAR(a.est.bias_rad_s[1], -0.04, 2e-3);
+    OC_CHECK_NEAR(a.est.bias_rad_s[0], ref_est.bias_rad_s[0], 1e-3);
+    OC_CHECK_NEAR(a.est.bias_rad_s[1], ref_est.bias_rad_s[1], 1e-3);
+    /* armed on the ground and asked 100 m up: the allocation saturates (thrust) at every tick, and the correction
+     * waits */
+    rest_sensors(&in, &ref);
+    ref.p_N[2] = -100.0f;
+    oc_flight_reset(p, &a, 1);
+    /* the first tick aligns and does not fly: the rotors stay stopped, and the flight's tick 0 is the next */
+    oc_flight_step(p, c, &a, &in, &ref, &out);
+    OC_CHECK_NEAR(a.est.initialised, 1, 0);
+    OC_CHECK_NEAR(a.tick, 0, 0);
+    OC_CHECK_NEAR(out.pwm_us[0], 1000, 0);
+    OC_CHECK_NEAR(out.pwm_us[4], 1000, 0);
+    for (k = 0; k < 20; ++k) {
+        in.gyro_B[2] = (k & 1) ? 1e-5f : -1e-5f;
+        oc_flight_step(p, c, &a, &in, &ref, &out);
+        waited += out.saturation != OC_SAT_NONE;
+    }
+    OC_CHECK_NEAR(waited, 20, 0);
+    OC_CHECK_NEAR(a.correction_wait, 20, 0);
+    /* back at the reference: the first unsaturated tick that is not a position tick corrects */
+    ref.p_N[2] = 0.0f;
+    for (k = 0; k < 10 && a.correction_wait != 0; ++k) {
+        in.gyro_B[2] = (k & 1) ? 1e-5f : -1e-5f;
+        oc_flight_step(p, c, &a, &in, &ref, &out);
+    }
+    OC_CHECK_NEAR(out.flight_state, OC_STATE_ARMED, 0);
+    OC_CHECK_NEAR(out.saturation, OC_SAT_NONE, 0);
+    OC_CHECK_NEAR(a.correction_wait, 0, 0);
+    OC_CHECK_NEAR((a.tick - 1) % p->position_every != 0, 1, 0);
 }
 
 static void test_motor_commands(const oc_flight_params *p)
@@ -207,5 +308,7 @@ int main(void)
     test_estimator_at_rest(&p);
     test_motor_commands(&p);
     test_overrun_integrates_missed_periods(&p, &c);
+    test_alignment_at_any_attitude(&p);
+    test_correction_schedule(&p, &c);
     return OC_TEST_RESULT();
 }

@@ -1,8 +1,8 @@
 /*
  * Board layer of the ArduPilotMega 2.x (ATmega2560 at 16 MHz): everything that touches hardware, kept
  * apart from the flight code (core/fc), which it only calls. The main loop (main.c) is:
- *   board_wait_tick -> board_read_sensors, board_read_byte (the uplink) -> oc_flight_step -> board_write_pwm,
- *   board_write_servos, one byte of telemetry.
+ *   board_wait_tick -> board_read_sensors, board_read_byte (the uplink) -> oc_flight_control -> board_write_pwm,
+ *   board_write_servos -> oc_flight_tasks, one byte of telemetry.
  */
 #ifndef OC_BOARD_H
 #define OC_BOARD_H

@@ -72,9 +72,10 @@ int main(void)
             }
         }
         sensors.throttle = 0.0f; /* no pilot stick: the ground station's arm command stands for it */
-        oc_flight_step(p, &cache, &state, &sensors, &ref, &out);
-        board_write_pwm(out.pwm_us);
+        oc_flight_control(p, &cache, &state, &sensors, &ref, &out);
+        board_write_pwm(out.pwm_us); /* the commands out first; then what can wait */
         board_write_servos(out.servo_us);
+        oc_flight_tasks(p, &state, &sensors, &ref);
         if (sent < OC_TELEMETRY_BYTES) {
             board_send_byte(telemetry[sent++]);
         } else if (++since_packet >= OC_GEN_ATTITUDE_HZ / 10) {
