@@ -229,14 +229,14 @@ static void limit_groups(oc_alloc_cache *c)
 int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c)
 {
     const oc_real zero[5] = {OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0)};
-    oc_real ED[4][5];
+    oc_real ED[4][5], u_lo, u_hi;
     normalised_limits(p, c, ED);
     if (pseudo_inverse((const oc_real(*)[5])ED, c) != 0) return -1;
     if (null_vector((const oc_real(*)[5])ED, c) != 0) return -1;
     sparse_attitude_columns(c);
     s_bounds(c);
     limit_groups(c);
-    c->zero_ok = thrust_range(c, zero, &c->zero_u_lo, &c->zero_u_hi);
+    c->zero_ok = thrust_range(c, zero, &u_lo, &u_hi);
     return 0;
 }
 
@@ -553,6 +553,7 @@ void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_
 void oc_alloc_cache_with_upper(const oc_alloc_cache *c, const oc_real hi[5], oc_alloc_cache *out)
 {
     const oc_real zero[5] = {OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0)};
+    oc_real u_lo, u_hi;
     int j;
     *out = *c;
     for (j = 0; j < 5; ++j) {
@@ -562,7 +563,7 @@ void oc_alloc_cache_with_upper(const oc_alloc_cache *c, const oc_real hi[5], oc_
         else out->c_lo[j] = hi[j] * out->inv_n[j];
     }
     group_bounds(out);
-    out->zero_ok = thrust_range(out, zero, &out->zero_u_lo, &out->zero_u_hi);
+    out->zero_ok = thrust_range(out, zero, &u_lo, &u_hi);
 }
 
 void oc_alloc_achieved(const oc_alloc_params *p, const oc_real rotor_speed_rad_s[5], oc_real U[4])

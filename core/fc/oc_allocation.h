@@ -75,8 +75,7 @@ typedef struct {
      * lam (t_cap - t_floor) <= c_hi_cap - c_lo_floor (t_j = a_j / n_j), the bounds on the attitude share. */
     int n_share_pairs;
     unsigned char share_cap[OC_ALLOC_MAX_PAIRS], share_floor[OC_ALLOC_MAX_PAIRS];
-    int zero_ok; /* the U1 range with no attitude demand is not empty: */
-    oc_real zero_u_lo, zero_u_hi;
+    int zero_ok;       /* the U1 range with no attitude demand is not empty */
     oc_real w_max[5];  /* squared speed limits */
     oc_real lo[5];     /* normalised lower limits w_min / w_max */
     oc_real hi[5];     /* normalised upper limits: 1 (oc_alloc_cache_with_upper lowers them) */
