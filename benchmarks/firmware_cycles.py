@@ -22,10 +22,11 @@
     "atmega2560_m2": {...}, "cortex_m4f_m2": {...}, "atmega2560_quaternion": {...}, "cortex_m4f_quaternion": {...},
     "host_build", "host_build_m2", "host_build_quaternion", "bound", "bound_m2", "bound_quaternion"}.
    Exits 1 if the chain check fails, the AVR's or the host build's commands differ from the simulator's, or any
-   M1 PD step of the point-to-point or the supervisor flight (first, saturated and position ticks included) does
-   not fit the generated attitude-loop period (M2's and the quaternion law's are reported). The supervisor flight
-   (400 ticks): on the ground disarmed, armed, a climb, the IMU stuck, the failsafe's descent, touchdown, disarm;
-   its keys end in "_supervisor", and "flight_supervisor" counts its ticks by state.
+   PD step, M1 or M2, of the point-to-point or the supervisor flight (first, saturated, position and M2's
+   frame-task ticks included) does not fit the generated attitude-loop period (the quaternion law's is reported).
+   The supervisor flight (400 ticks): on the ground disarmed, armed, a climb, the IMU stuck, the failsafe's
+   descent, touchdown, disarm; its keys end in "_supervisor" ("_m2_supervisor" in M2), and "flight_supervisor"
+   counts its ticks by state.
 5. Times single operations on the ATmega2560 (firmware/bench/avr/ops.c): soft-float multiply, add, divide,
    square root, atan2 (avr-libc's and the flight code's polynomial), asin against the integer forms a fixed-point
    flight code would use ("atmega2560_ops").
@@ -51,13 +52,14 @@ M4F_CALIBRATION_INSTRUCTIONS = 2001  # MOV + 1000 x (SUBS, BNE) (firmware/bench/
 PWM_TOLERANCE_US = 1
 #: What is recorded, built and replayed: (mode, law, suffix of its JSON keys, flight, ticks). The paper's PD law
 #: in M1 and M2, the quaternion law (no Euler angles: no atan2 or asin on the AVR) in M1, and the supervisor's
-#: paths (arming on the ground, the IMU failsafe, touchdown, disarm) in 400 ticks (1.6 s: the recording stays
-#: in the AVR's first 64 KiB of flash, where memcpy_P reads).
+#: paths (arming on the ground, the IMU failsafe, touchdown, disarm), M1 and M2, in 400 ticks (1.6 s: the
+#: recording stays in the AVR's first 64 KiB of flash, where memcpy_P reads).
 CONFIGURATIONS = (
     ("m1", "pd", "", "point-to-point", 250),
     ("m2", "pd", "_m2", "point-to-point", 250),
     ("m1", "quaternion", "_quaternion", "point-to-point", 250),
     ("m1", "pd", "_supervisor", "supervisor", 400),
+    ("m2", "pd", "_m2_supervisor", "supervisor", 400),
 )
 
 
@@ -158,6 +160,7 @@ PARTS = (
     "allocation",
     "landing_and_outputs",
     "estimator_correction",
+    "frame_task",
 )
 
 
@@ -307,10 +310,10 @@ def measure(
     result["bound"]["unsaturated_fit"] = fits
     result["bound"]["every_tick_fit"] = every_fits
     result["bound"]["cycles_to_spare"] = int(period_cycles - steps.max())
-    # M1's bound with the paper's PD law is enforced (CI fails) on every tick of the point-to-point flight and of
-    # the supervisor flight (first, saturated and position ticks included); M2's and the quaternion law's are
-    # measured and reported (docs/firmware.md: the issue of the firmware that never misses a tick)
-    if mode == "m1" and law == "pd" and not every_fits:
+    # The bound with the paper's PD law is enforced (CI fails), M1 and M2, on every tick of the point-to-point
+    # flight and of the supervisor flight (first, saturated, position and frame-task ticks included); the
+    # quaternion law's is measured and reported (docs/firmware.md: the firmware that never misses a tick)
+    if law == "pd" and not every_fits:
         failures.append(
             f"slowest AVR step of the {flight} flight {steps.max()} cycles exceeds the {rec['attitude_hz']:g} Hz "
             f"period ({period_cycles:.0f})"
@@ -341,7 +344,9 @@ def main() -> int:
     else:
         print(f"{'target':<15}{'min':>10}{'median':>10}{'max':>10}{'flash B':>10}{'RAM B':>8}  notes")
         for _, law, suffix, _, _ in CONFIGURATIONS:
-            label = {"": "M1", "_m2": "M2", "_supervisor": "M1 sup."}.get(suffix, "M1 " + law[:4])
+            label = {"": "M1", "_m2": "M2", "_supervisor": "M1 sup.", "_m2_supervisor": "M2 sup."}.get(
+                suffix, "M1 " + law[:4]
+            )
             a, m = result["atmega2560" + suffix], result["cortex_m4f" + suffix]
             host = result["host_build" + suffix]
             print(
@@ -364,7 +369,7 @@ def main() -> int:
             pc = result["atmega2560" + suffix]["parts_cycles"]
             row = "  ".join(f"{k} {v['median']:.0f}/{v['max']}" for k, v in pc.items())
             print(f"  {suffix.lstrip('_') or 'm1':<11}{row}")
-        for suffix, label in (("_m2", "M2"), ("_quaternion", "the quaternion law")):
+        for suffix, label in (("_quaternion", "the quaternion law"),):
             if not result["bound" + suffix]["every_tick_fit"]:
                 a = result["atmega2560" + suffix]
                 print(

@@ -122,3 +122,28 @@ def test_thrust_saturation_matches_a_linear_program(fc, vehicle, rng):
         np.testing.assert_allclose(a.U_achieved[1:], U[1:], atol=2e-4 * W)
         checked += 1
     assert checked > 150 and clamped > 50  # both sides of the range are reached
+
+
+def test_going_straight_to_the_bounds_is_the_same_allocation(fc, vehicle):
+    """After a saturated tick the flight step skips the least-squares try (oc_alloc_solve_try with try_first = 0):
+    the same flags and speeds (the try's s clamped into the bounds' interval, which holds it: the same bits but
+    where rounding puts s on an edge), on demands inside and beyond the limits; the return says whether the try
+    fitted (then nothing saturated)."""
+    from omnicopter._core import ffi, lib
+
+    rng = np.random.default_rng(31)
+    hover = vehicle.mass_kg * vehicle.gravity_m_s2
+    alloc, cache = ffi.addressof(fc.c_params, "fc", "alloc"), ffi.addressof(fc.c_cache, "fc", "alloc")
+    fitted_seen = same_bits = 0
+    for _ in range(3000):
+        U = [hover * rng.uniform(0.3, 2.0), *rng.normal(0.0, [0.6, 0.6, 0.05])]
+        a, b = ffi.new("oc_alloc_result *"), ffi.new("oc_alloc_result *")
+        fitted = lib.oc_alloc_solve_try(alloc, cache, U, 1, a)
+        assert lib.oc_alloc_solve_try(alloc, cache, U, 0, b) == 0
+        assert a.saturation == b.saturation, U
+        np.testing.assert_allclose(list(a.rotor_speed_rad_s), list(b.rotor_speed_rad_s), rtol=1e-6)
+        same_bits += list(a.rotor_speed_rad_s) == list(b.rotor_speed_rad_s)
+        assert not fitted or a.saturation == 0
+        fitted_seen += fitted
+    assert 300 < fitted_seen < 2700  # both kinds of demand were drawn
+    assert same_bits >= 2990  # measured: all 3,000 (s is clamped into an interval it already lies in)

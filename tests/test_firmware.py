@@ -84,9 +84,10 @@ def test_avr_and_host_builds_command_what_the_simulator_commanded(firmware):
 
 
 def test_every_tick_fits_the_attitude_loop_on_the_atmega2560(firmware):
-    """M1 with the paper's PD law: every tick of both recorded flights within the 250 Hz period, the worst paths
-    among them (the first tick, the saturated climb, position ticks, the supervisor's arming and failsafe)."""
-    for suffix in ("", "_supervisor"):
+    """The paper's PD law, M1 and M2: every tick of both recorded flights within the 250 Hz period, the worst paths
+    among them (the first tick, the saturated climb, position ticks, the supervisor's arming and failsafe, and in
+    M2 the frame task's stages beside the speeds at the held angles)."""
+    for suffix in ("", "_supervisor", "_m2", "_m2_supervisor"):
         a, bound = firmware[0]["atmega2560" + suffix], firmware[0]["bound" + suffix]
         assert a["cycles_max"] <= bound["period_cycles"] and a["ticks_over_period"] == 0, suffix
         assert bound["every_tick_fit"] and bound["cycles_to_spare"] >= 0
@@ -127,11 +128,12 @@ def test_supervisor_paths_on_the_chips_command_what_the_simulator_commanded(firm
     armed, the IMU stuck, the failsafe's descent, touchdown and the disarm after it, commands equal tick by
     tick."""
     result = firmware[0]
-    ticks = result["flight_supervisor"]["ticks_by_state"]
-    assert ticks["disarmed"] > 0 and ticks["armed"] > 0 and ticks["failsafe"] > 0
-    a = result["atmega2560_supervisor"]
-    assert a["ticks"] == sum(ticks.values()) and a["pwm_max_difference_us"] <= 1
-    assert result["host_build_supervisor"]["pwm_max_difference_us"] == 0
+    for suffix in ("_supervisor", "_m2_supervisor"):
+        ticks = result["flight" + suffix]["ticks_by_state"]
+        assert ticks["disarmed"] > 0 and ticks["armed"] > 0 and ticks["failsafe"] > 0, suffix
+        a = result["atmega2560" + suffix]
+        assert a["ticks"] == sum(ticks.values()) and a["pwm_max_difference_us"] <= 1, suffix
+        assert result["host_build" + suffix]["pwm_max_difference_us"] == 0, suffix
 
 
 def test_per_part_cycles_add_up_to_the_step(firmware):
@@ -141,7 +143,9 @@ def test_per_part_cycles_add_up_to_the_step(firmware):
     for suffix in ("", "_m2", "_quaternion"):
         a = firmware[0]["atmega2560" + suffix]
         parts = a["parts_cycles"]
-        assert all(parts[k]["max"] > 0 for k in parts), (suffix, parts)
+        runs = [k for k in parts if suffix == "_m2" or k != "frame_task"]  # M1's fans hold their angle
+        assert all(parts[k]["max"] > 0 for k in runs), (suffix, parts)
+        assert (parts["frame_task"]["max"] > 0) == (suffix == "_m2")
         assert parts["position_loop"]["spacing_ticks"] == [5]  # one tick in five, from the first flight tick
         # the position loop and the estimator's correction run one tick in five: not in the median tick
         total = sum(p["median"] for k, p in parts.items() if k not in ("position_loop", "estimator_correction"))

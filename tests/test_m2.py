@@ -124,3 +124,23 @@ def test_m2_is_refused_when_the_tilt_range_reaches_horizontal():
     with pytest.raises(oc.errors.InputFileError, match="fan_servos.angle_min_deg: M2 needs the tilt range"):
         fc.c_cache  # noqa: B018 - the cache's construction is the check
     assert controllers.FlightController.create(v, mode="m1").c_cache is not None  # M1 does not tilt: fine
+
+
+def test_the_flight_step_turns_the_fans_once_a_servo_frame():
+    """IMU mode flies the flight step, as the board does: the fans' angles change once a servo frame (5 ticks at
+    250 Hz and the standard 50 Hz servo frame; measured: 197 of 198 changes 5 ticks apart, one 6), never by more than
+    a frame's servo travel (12 deg at 600 deg/s: the Fig. 3 step reaches it), the servo pulses with them."""
+    v = oc.load_vehicle("stevens2012")
+    frame = round(250 / v.servo_frame_hz)
+    travel = math.radians(v.servo_rate_max_deg_s) * frame / 250
+    sc = oc.load_scenario("point-to-point").replace(sensors={"attitude": "imu"}, actuators={"model": "esc"})
+    r = oc.simulate("stevens2012", sc, mode="m2", seed=2, record_ticks=1000)
+    rec, n = r.flight_record, r.flight_record_count
+    angles = np.array([[rec[i].out.fan_angle_rad[k] for k in range(3)] for i in range(n)])
+    servo = np.array([[rec[i].out.servo_us[k] for k in range(3)] for i in range(n)])
+    changed = np.any(np.diff(angles, axis=0) != 0, axis=1)
+    gaps = np.diff(np.flatnonzero(changed))
+    assert changed.sum() > 150 and gaps.min() >= frame and np.median(gaps) == frame, np.bincount(gaps)
+    steps = np.abs(np.diff(angles, axis=0)).max(axis=1)
+    assert steps.max() <= travel + 1e-6 and steps.max() > 0.99 * travel
+    np.testing.assert_array_equal(np.any(np.diff(servo, axis=0) != 0, axis=1) & ~changed, False)

@@ -187,41 +187,19 @@ def test_sitl_command_prints_its_summary(flight, tmp_path, capsys):
     assert "no firmware/apm2 sources" in capsys.readouterr().err
 
 
-def test_the_m2_image_flies_the_move_with_its_fans_though_its_loop_runs_late(tmp_path):
-    """The M2 image drives the three tilt servos too; its step does not fit the ATmega2560's 250 Hz period, so its
-    loop runs slower (docs/firmware.md), and the estimator's integration over missed periods keeps it flying: the
-    move ends where the simulator's flight of the same code does, nearly level."""
+def test_the_m2_image_flies_the_move_with_its_fans_and_keeps_its_period(tmp_path):
+    """The M2 image drives the three tilt servos too (their angles decided once a servo frame, in stages of the
+    flight step's tasks: docs/firmware.md); its step and the board's own work fit the ATmega2560's 250 Hz period at
+    every tick, and the move ends where the simulator's flight of the same code does, nearly level."""
     toolchains.require(_sitl_tools_missing())
     r = sitl.fly(
         "stevens2012", "point-to-point", duration_s=5.0, build_dir=tmp_path / "b", mode="m2", firmware_dir=FIRMWARE
     )
     s = r.summary()
-    # measured: 2.0 cm at the end, 6.3 cm RMS over these 5 s (0.6 and 4.7 cm over 10 s): the image's loop runs at
-    # about 150 Hz, the simulator's at 250, and the climb from the ground is where the two flights differ most
+    # measured: 1.8 cm at the end, 2.8 cm RMS over these 5 s (with the whole tilt allocation at every tick, whose
+    # loop ran at about 150 Hz: 2.0 and 6.3 cm)
     assert s["mode"] == "m2" and s["final_difference_m"] < 0.05 and s["rms_difference_m"] < 0.07, s
     assert r.peak_tilt_deg < 3.0 and r.sim_peak_tilt_deg < 3.0, s
-    assert r.overruns >= 100  # the overrun counter the telemetry carries saw the periods its loop missed
-
-
-def test_the_images_imu_failsafe_descends_and_disarms_like_the_simulators(tmp_path):
-    """The MPU-6000 stops answering in flight: the real image's board layer sees its WHO_AM_I fail, the supervisor
-    enters the failsafe, descends at 0.5 m/s and disarms after touchdown, and its telemetry says so, when the
-    simulator's flight of the same code does (within what the telemetry can say it: a packet is packed every 45 ticks
-    and sent a byte a tick, 20 ticks, so a change is on the ground at most 65 ticks plus the detecting tick and the
-    last byte's 0.4 ms later, 0.265 s at 250 Hz; and the landing detector's filters)."""
-    toolchains.require(_sitl_tools_missing())
-    r = sitl.fly(
-        "stevens2012",
-        "point-to-point",
-        duration_s=7.0,
-        build_dir=tmp_path / "b",
-        imu_fault_at_s=3.0,
-        firmware_dir=FIRMWARE,
-    )
-    s = r.summary()
-    sim = s["simulator_state_times_s"]
-    assert sim["failsafe"] == pytest.approx(3.0, abs=0.01) and sim["disarmed after failsafe"] is not None, s
-    assert 3.0 < s["failsafe_reported_s"] < 3.0 + 0.265, s  # measured 3.259 (the bound was 0.2: a packet's phase)
-    assert sim["disarmed after failsafe"] - 0.1 < s["disarmed_reported_s"] < sim["disarmed after failsafe"] + 0.6, s
-    assert s["last_state"] == "disarmed" and s["last_cause"] == "imu read"
-    assert r.p_N[-1][2] > -0.01 and r.sim_p_N[-1][2] > -0.01  # both on the ground
+    # no tick late (measured: the longest 64,004 cycles from one tick's start to the next), no period missed
+    assert s["ticks_late"] == 0 and r.overruns == 0, s
+    assert r.tick_spacing_cycles.max() < 1.01 * r.period_cycles

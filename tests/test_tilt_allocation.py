@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 import scipy.optimize
+from omnicopter._core import ffi, lib
 
 from omnicopter import controllers, design, load_vehicle, model
 
@@ -271,3 +272,126 @@ def test_bad_input_is_refused():
         controllers.allocate(V, "abc", mode="m1")
     with pytest.raises(ValueError, match="3 finite angles"):
         controllers.allocate(V, [0, 0, -WEIGHT, 0, 0, 0], fan_angles_rad=[1.0, float("nan"), 1.0])
+
+
+# ---- the flight step's M2: speeds at the angles held, the fans' angles once a servo frame -------------------------
+FRAME_EVERY = max(1, round(FC.attitude_hz / V.servo_frame_hz))
+FRAME_STEP = math.radians(V.servo_rate_max_deg_s) * FRAME_EVERY / FC.attitude_hz
+
+
+def _frame_call(name, *args):
+    cache = FC.c_cache
+    tilt = ffi.addressof(FC.c_params, "fc", "tilt")
+    alloc = ffi.addressof(FC.c_params, "fc", "alloc")
+    c_tilt, c_alloc = ffi.addressof(cache, "fc", "tilt"), ffi.addressof(cache, "fc", "alloc")
+    if name == "speeds":
+        return lib.oc_tilt_speeds(alloc, c_alloc, *args)
+    if name == "frame":
+        return lib.oc_tilt_frame(tilt, c_tilt, *args)
+    if name in ("directions",):
+        return lib.oc_tilt_frame_directions(tilt, c_tilt, *args)
+    return getattr(lib, "oc_tilt_frame_" + name)(c_tilt, *args)
+
+
+def _state(a0):
+    st = ffi.new("oc_tilt_state *")
+    lib.oc_tilt_state_set(st, list(map(float, a0)))
+    return st
+
+
+def _speeds(st, U):
+    out = ffi.new("oc_tilt_result *")
+    _frame_call("speeds", st, list(map(float, U)), 1, out)
+    w = (np.array(list(out.rotor_speed_rad_s), dtype=float) / np.sqrt(W_MAX)) ** 2
+    return out, w
+
+
+def _frame_case(rng):
+    """Fans at random angles in range, a vertical demand near hover the rotors can meet, a lateral demand of up to
+    twice what the fans' window over a frame allows."""
+    a0 = rng.uniform(A_MIN, A_MAX, 3)
+    w = rng.uniform(0.2, 0.8, 2)
+    r = rng.uniform(0.2, 0.8, 3)
+    vertical = EV @ np.concatenate([w, r * np.sin(a0)])
+    U = [-vertical[0], vertical[1] / FC_ARMS[0], vertical[2] / FC_ARMS[1], vertical[3]]
+    a = np.clip(a0 + rng.uniform(-FRAME_STEP, FRAME_STEP, 3), A_MIN, A_MAX)
+    lateral = EL @ (r * np.cos(a)) * rng.uniform(0.0, 2.0)
+    return a0, np.array(U), vertical, lateral
+
+
+FC_ARMS = design.control_arms(V)
+
+
+def test_speeds_at_the_held_angles_meet_the_vertical_demand():
+    """oc_tilt_speeds: M1's solve of the vertical components, each fan's squared speed x / sin a at its held angle,
+    so the thrust and torques are met exactly at those angles (the plant's effectiveness, in double)."""
+    rng = np.random.default_rng(21)
+    exact = 0
+    for _ in range(2000):
+        a0, U, vertical, _ = _frame_case(rng)
+        st = _state(a0)
+        out, w = _speeds(st, U)
+        assert out.saturation & ~controllers.SAT_CLIPPED == 0
+        np.testing.assert_array_equal(np.array(list(out.fan_angle_rad)), np.float32(a0))
+        x = np.array(list(st.x), dtype=float)
+        if out.saturation & controllers.SAT_CLIPPED:
+            # a fan asked for more vertical thrust than its held angle gives at full speed: at full speed, flagged
+            assert np.any(x > np.sin(a0) * (1 + 1e-6)) and np.max(w[2:]) == pytest.approx(1.0, abs=1e-6)
+            continue
+        exact += 1
+        got = model.effectiveness(V, np.array(list(out.fan_angle_rad), dtype=float)) @ (w * W_MAX)
+        assert np.all(np.abs(got[2:] - vertical) <= 2e-4 + 2e-5 * np.abs(vertical)), (a0, U, got, vertical)
+        # the lateral force between frames is each fan's x cot a
+        np.testing.assert_allclose(got[:2], EL @ (x / np.tan(a0)), atol=2e-4)
+    assert exact > 1500
+
+
+def test_a_frame_gives_the_largest_lateral_share_its_window_allows():
+    """oc_tilt_frame at the speeds' vertical components: the angles within the tilt range and a frame's servo
+    travel of the last, lam the largest share in [0, 1] that fits (scipy's HiGHS at the same x and windows), and
+    at the next tick's speeds the lateral force lam times the demand, the vertical demand still met."""
+    rng = np.random.default_rng(22)
+    scaled = 0
+    for _ in range(1500):
+        a0, U, vertical, lateral = _frame_case(rng)
+        st = _state(a0)
+        _speeds(st, U)
+        x = np.array(list(st.x), dtype=float)
+        _frame_call("frame", st, list(map(float, lateral)))
+        angles = np.array(list(st.angle_rad), dtype=float)
+        assert np.all(angles >= A_MIN - 1e-6) and np.all(angles <= A_MAX + 1e-6)
+        assert np.all(np.abs(angles - np.float32(a0)) <= FRAME_STEP + 1e-6)
+        lo_a, hi_a = np.maximum(A_MIN, a0 - FRAME_STEP), np.minimum(A_MAX, a0 + FRAME_STEP)
+        lam = _lambda_lp(x, lateral, lo_a, hi_a)
+        if lam is None:
+            continue  # the windows force a lateral force of their own: clipped (the LP has no lam in [0, 1])
+        assert st.lateral_scale == pytest.approx(lam, abs=2e-4), (a0, lateral, lam)
+        assert bool(st.lateral_saturated) == (lam < 1 - 1e-4)
+        scaled += lam < 1 - 1e-4
+        out, w = _speeds(st, U)
+        got = model.effectiveness(V, np.array(list(out.fan_angle_rad), dtype=float)) @ (w * W_MAX)
+        assert np.all(np.abs(got[2:] - vertical) <= 2e-4 + 2e-5 * np.abs(vertical)), (a0, U, got, vertical)
+        # the angle approximation's 1.2e-5 rad at up to a fan's full thrust
+        np.testing.assert_allclose(got[:2], st.lateral_scale * lateral, atol=5e-4)
+    assert scaled > 100  # the reduction (lam < 1) ran and was checked
+
+
+def test_a_frame_in_stages_is_the_frame_in_one_call():
+    """The flight step runs a frame a stage a tick; the stages in a row give the one call's state bit for bit."""
+    rng = np.random.default_rng(23)
+    reduced = 0
+    for _ in range(300):
+        a0, U, _, lateral = _frame_case(rng)
+        one, staged = _state(a0), _state(a0)
+        _speeds(one, U), _speeds(staged, U)
+        _frame_call("frame", one, list(map(float, lateral)))
+        work = ffi.new("oc_tilt_frame_work *")
+        _frame_call("windows", staged, work)
+        if not _frame_call("lateral", staged, list(map(float, lateral)), work):
+            _frame_call("reduce", work)
+            reduced += 1
+        _frame_call("directions", staged, work, 0, 2)
+        _frame_call("directions", staged, work, 2, 3)
+        lib.oc_tilt_frame_commit(staged, work)
+        assert bytes(ffi.buffer(one)) == bytes(ffi.buffer(staged))
+    assert reduced > 20

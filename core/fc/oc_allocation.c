@@ -54,6 +54,8 @@ static void normalised_limits(const oc_alloc_params *p, oc_alloc_cache *c, oc_re
         c->mid[j] = OC_R(0.5) * (OC_R(1.0) + c->lo[j]);
         c->lo_tol[j] = c->lo[j] - OC_ALLOC_EPS;
         c->hi[j] = OC_R(1.0);
+        c->sqrt_lo[j] = OC_SQRT(c->lo[j]);
+        c->sqrt_hi[j] = OC_R(1.0);
         c->inv_range2[j] = OC_R(1.0) / ((OC_R(1.0) - c->lo[j]) * (OC_R(1.0) - c->lo[j]));
         for (i = 0; i < 4; ++i) ED[i][j] = p->E[i][j] * c->w_max[j];
     }
@@ -467,6 +469,11 @@ static oc_real attitude_share(const oc_alloc_cache *c, const oc_real a[5], const
 
 int oc_alloc_solve_normalised(const oc_alloc_cache *c, const oc_real U[4], oc_alloc_solution *out)
 {
+    return oc_alloc_solve_normalised_try(c, U, 1, out);
+}
+
+int oc_alloc_solve_normalised_try(const oc_alloc_cache *c, const oc_real U[4], int try_first, oc_alloc_solution *out)
+{
     oc_real a[5], t[5], cap[5], floor_[5], U1 = U[0], s_lo, s_hi, s, u_lo, u_hi, lam = OC_R(1.0);
     unsigned char jc[5], jf[5];
     oc_real *w = out->w_base;
@@ -477,13 +484,13 @@ int oc_alloc_solve_normalised(const oc_alloc_cache *c, const oc_real U[4], oc_al
 
     /* Usual case: the least-squares s keeps every rotor within its limits; nothing to clamp or check. */
     s = preferred_s(c, w);
-    for (j = 0; j < 5; ++j) {
+    for (j = 0; try_first && j < 5; ++j) {
         const oc_real wj = w[j] + s * c->n[j];
         if (!(wj >= c->lo[j] && wj <= c->hi[j])) break; /* a NaN is not inside either */
         out->w_hat[j] = wj;
     }
     out->s = s;
-    if (j == 5) return 1;
+    if (try_first && j == 5) return 1;
 
     /* Otherwise the groups' bounds on s (one pass over the rotors), then: some s fits at U1 (clamp s), or U1 moves
      * into its range (thrust), or the attitude demand is scaled down too. */
@@ -543,11 +550,26 @@ int oc_alloc_solve_normalised(const oc_alloc_cache *c, const oc_real U[4], oc_al
 
 void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_real U[4], oc_alloc_result *out)
 {
+    oc_alloc_solve_try(p, c, U, 1, out);
+}
+
+int oc_alloc_solve_try(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_real U[4], int try_first,
+                       oc_alloc_result *out)
+{
     oc_alloc_solution sol;
     int j;
-    oc_alloc_solve_normalised(c, U, &sol);
-    for (j = 0; j < 5; ++j) out->rotor_speed_rad_s[j] = p->speed_max_rad_s[j] * OC_SQRT(sol.w_hat[j]);
+    /* a solution the least-squares s fitted at once has no rotor at a limit: no comparisons then */
+    const int fitted = oc_alloc_solve_normalised_try(c, U, try_first, &sol);
+    for (j = 0; j < 5; ++j)
+        out->rotor_speed_rad_s[j] =
+            p->speed_max_rad_s[j] * (fitted ? OC_SQRT(sol.w_hat[j]) : oc_alloc_root(c, j, sol.w_hat[j]));
     out->saturation = sol.saturation;
+    return fitted;
+}
+
+oc_real oc_alloc_root(const oc_alloc_cache *c, int j, oc_real w)
+{
+    return w == c->hi[j] ? c->sqrt_hi[j] : w == c->lo[j] ? c->sqrt_lo[j] : OC_SQRT(w);
 }
 
 void oc_alloc_cache_with_upper(const oc_alloc_cache *c, const oc_real hi[5], oc_alloc_cache *out)
@@ -558,6 +580,7 @@ void oc_alloc_cache_with_upper(const oc_alloc_cache *c, const oc_real hi[5], oc_
     *out = *c;
     for (j = 0; j < 5; ++j) {
         out->hi[j] = hi[j];
+        out->sqrt_hi[j] = OC_SQRT(hi[j]);
         if (out->inv_n[j] == OC_R(0.0)) continue;
         if (out->n[j] > OC_R(0.0)) out->c_hi[j] = hi[j] * out->inv_n[j];
         else out->c_lo[j] = hi[j] * out->inv_n[j];

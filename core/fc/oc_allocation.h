@@ -75,11 +75,12 @@ typedef struct {
      * lam (t_cap - t_floor) <= c_hi_cap - c_lo_floor (t_j = a_j / n_j), the bounds on the attitude share. */
     int n_share_pairs;
     unsigned char share_cap[OC_ALLOC_MAX_PAIRS], share_floor[OC_ALLOC_MAX_PAIRS];
-    int zero_ok;       /* the U1 range with no attitude demand is not empty */
-    oc_real w_max[5];  /* squared speed limits */
-    oc_real lo[5];     /* normalised lower limits w_min / w_max */
-    oc_real hi[5];     /* normalised upper limits: 1 (oc_alloc_cache_with_upper lowers them) */
-    oc_real lo_tol[5]; /* lo - the tolerance: below it a rotor counts as clipped */
+    int zero_ok;                    /* the U1 range with no attitude demand is not empty */
+    oc_real w_max[5];               /* squared speed limits */
+    oc_real lo[5];                  /* normalised lower limits w_min / w_max */
+    oc_real hi[5];                  /* normalised upper limits: 1 (oc_alloc_cache_with_upper lowers them) */
+    oc_real sqrt_lo[5], sqrt_hi[5]; /* their square roots: the speed of a rotor at a limit without one */
+    oc_real lo_tol[5];              /* lo - the tolerance: below it a rotor counts as clipped */
     oc_real mid[5], inv_range2[5];
     oc_real n_weight; /* 1 / sum(n_i^2 inv_range2_i) */
     /* The least-squares s is pref_mid - sum pref_coeff_j w_j, pref_coeff_j = n_j inv_range2_j n_weight. */
@@ -94,6 +95,9 @@ typedef struct {
 /* 0 on success; -1 if E D does not have full row rank (the vehicle cannot produce every U independently). */
 int oc_alloc_init(const oc_alloc_params *p, oc_alloc_cache *c);
 void oc_alloc_solve(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_real U[4], oc_alloc_result *out);
+/* Returns oc_alloc_solve_normalised_try's: 1 where the least-squares try fitted. */
+int oc_alloc_solve_try(const oc_alloc_params *p, const oc_alloc_cache *c, const oc_real U[4], int try_first,
+                       oc_alloc_result *out);
 /*
  * The solve on normalised squared speeds, for callers that need more than the speeds (the tilt allocation,
  * oc_tilt_allocation.h): w_hat = w_base + s n, clipped to [lo, hi], with the flags. Returns 1 when the
@@ -106,6 +110,14 @@ typedef struct {
     int saturation;
 } oc_alloc_solution;
 int oc_alloc_solve_normalised(const oc_alloc_cache *c, const oc_real U[4], oc_alloc_solution *out);
+/* The same with try_first = 0: no least-squares try, straight to the bounds (the same solution up to the last bit
+ * of s: the try's s is clamped into the interval the bounds give). A flight loop skips the try after a saturated
+ * tick, when the next is likely saturated too: 2,000 cycles of a saturated tick on the ATmega2560; a tick that
+ * would have fitted pays the bounds instead (oc_fc_attitude_update). */
+int oc_alloc_solve_normalised_try(const oc_alloc_cache *c, const oc_real U[4], int try_first, oc_alloc_solution *out);
+/* sqrt(w) of rotor j's normalised squared speed, the cache's root where w is at one of its limits (a saturated
+ * solution clamps rotors there; the same bits as the square root). */
+oc_real oc_alloc_root(const oc_alloc_cache *c, int j, oc_real w);
 /* Interval of s keeping every rotor of w + s n within [lo, hi]; 0 if empty. */
 int oc_alloc_s_interval(const oc_alloc_cache *c, const oc_real w[5], oc_real *s_lo, oc_real *s_hi);
 /* A copy of c with the normalised upper limits hi (each <= 1): a fan whose tilt window keeps it off vertical

@@ -104,7 +104,7 @@ void oc_est_correct(const oc_est_params *p, oc_est_state *s, const oc_real accel
 void oc_est_predict(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B[3], const oc_real accel_B[3],
                     oc_real heading_rad, int heading_valid, oc_real dt_s)
 {
-    oc_real w[3], dq[4], n2;
+    oc_real w[3], dq[4];
     int k;
     if (!s->initialised) {
         /* align only on a sample that looks like gravity alone: in free fall (a vehicle dropping onto its gear at
@@ -126,9 +126,15 @@ void oc_est_predict(const oc_est_params *p, oc_est_state *s, const oc_real gyro_
     dq[2] = s->q[0] * w[1] + s->q[3] * w[0] - s->q[1] * w[2];
     dq[3] = s->q[0] * w[2] + s->q[1] * w[1] - s->q[2] * w[0];
     for (k = 0; k < 4; ++k) s->q[k] += dq[k];
-    /* Renormalise by one Newton step of 1/sqrt around 1: |q|^2 stays within 1e-6 of 1 between ticks, where
-     * (3 - |q|^2)/2 equals 1/|q| to float precision, without a square root or a division. */
-    n2 = s->q[0] * s->q[0] + s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3];
+}
+
+void oc_est_normalise(oc_est_state *s)
+{
+    /* (3 - e)/2 is 1/sqrt(e) to 3/8 (e - 1)^2: float precision while e = |q|^2 is within 1e-4 of 1 (every update),
+     * 6e-7 after 20 ticks at 4 rad/s without it (a saturated run between two of the flight loop's tasks); it
+     * converges from anywhere in (0, 3) */
+    oc_real n2 = s->q[0] * s->q[0] + s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3];
+    int k;
     n2 = OC_R(0.5) * (OC_R(3.0) - n2);
     for (k = 0; k < 4; ++k) s->q[k] *= n2;
 }
@@ -136,8 +142,10 @@ void oc_est_predict(const oc_est_params *p, oc_est_state *s, const oc_real gyro_
 void oc_est_update(const oc_est_params *p, oc_est_state *s, const oc_real gyro_B[3], const oc_real accel_B[3],
                    oc_real heading_rad, int heading_valid, oc_real dt_s)
 {
-    if (s->initialised) oc_est_correct(p, s, accel_B, heading_rad, heading_valid, dt_s);
+    const int initialised = s->initialised;
+    if (initialised) oc_est_correct(p, s, accel_B, heading_rad, heading_valid, dt_s);
     oc_est_predict(p, s, gyro_B, accel_B, heading_rad, heading_valid, dt_s);
+    if (initialised) oc_est_normalise(s);
 }
 
 void oc_est_euler(oc_est_state *s, oc_real euler_rad[3], oc_real *tilt_cos)
@@ -152,6 +160,33 @@ void oc_est_euler(oc_est_state *s, oc_real euler_rad[3], oc_real *tilt_cos)
     euler_rad[1] = OC_ASIN(sp); /* avr-libc's asinf: 2,631 cycles, a float polynomial as exact 2,994 */
     euler_rad[2] = s->yaw_rad = oc_atan2_approx(q[0] * q[3] + q[1] * q[2], OC_R(0.5) - (q22 + q[3] * q[3]));
     *tilt_cos = OC_R(2.0) * half_r33;
+}
+
+void oc_est_euler_rotation(oc_est_state *s, oc_real euler_rad[3], oc_real R[3][3], oc_real *tilt_cos)
+{
+    /* R = I + 2 [...] of oc_nl_rotation_from_quat, each entry the same expression (the same bits): the Euler angles
+     * take the same products (their atan2 arguments are R's entries halved, exactly) */
+    const oc_real *q = s->q;
+    const oc_real xx = q[1] * q[1], yy = q[2] * q[2], zz = q[3] * q[3];
+    const oc_real wx = q[0] * q[1], wy = q[0] * q[2], wz = q[0] * q[3];
+    const oc_real xy = q[1] * q[2], xz = q[1] * q[3], yz = q[2] * q[3];
+    const oc_real half_r33 = OC_R(0.5) - (xx + yy);
+    oc_real sp = OC_R(2.0) * (wy - xz);
+    if (sp > OC_R(1.0)) sp = OC_R(1.0);
+    if (sp < OC_R(-1.0)) sp = OC_R(-1.0);
+    euler_rad[0] = oc_atan2_approx(wx + yz, half_r33);
+    euler_rad[1] = OC_ASIN(sp);
+    euler_rad[2] = s->yaw_rad = oc_atan2_approx(wz + xy, OC_R(0.5) - (yy + zz));
+    *tilt_cos = OC_R(2.0) * half_r33;
+    R[0][0] = OC_R(1.0) - OC_R(2.0) * (yy + zz);
+    R[0][1] = OC_R(2.0) * (xy - wz);
+    R[0][2] = OC_R(2.0) * (xz + wy);
+    R[1][0] = OC_R(2.0) * (xy + wz);
+    R[1][1] = OC_R(1.0) - OC_R(2.0) * (xx + zz);
+    R[1][2] = OC_R(2.0) * (yz - wx);
+    R[2][0] = OC_R(2.0) * (xz - wy);
+    R[2][1] = OC_R(2.0) * (yz + wx);
+    R[2][2] = *tilt_cos;
 }
 
 void oc_est_rates(const oc_est_state *s, const oc_real gyro_B[3], oc_real omega_B[3])

@@ -44,10 +44,17 @@ void oc_est_predict(const oc_est_params *p, oc_est_state *s, const oc_real gyro_
                     oc_real heading_rad, int heading_valid, oc_real dt_s);
 void oc_est_correct(const oc_est_params *p, oc_est_state *s, const oc_real accel_B[3], oc_real heading_rad,
                     int heading_valid, oc_real dt_s);
+/* The prediction's renormalisation of q (oc_est_update does it at every update, after the prediction; the flight
+ * loop as a task: |q|^2 grows by |w dt/2|^2 a tick, 6e-5 at 4 rad/s and 250 Hz, and the Euler angles' atan2 do not
+ * see the scale). One Newton step of 1/sqrt around 1: no square root or division. */
+void oc_est_normalise(oc_est_state *s);
 /* Roll, pitch, yaw (ZYX) of the estimate and cos(roll) cos(pitch); the bias-corrected body rates. */
 void oc_est_euler(oc_est_state *s, oc_real euler_rad[3], oc_real *tilt_cos);
 /* R (body -> NED) of the estimate, from the quaternion (no trigonometry). */
 void oc_est_rotation(const oc_est_state *s, oc_real R[3][3]);
+/* Both, sharing the quaternion's products (M2 with the Euler-angle laws): the same bits as the two calls, about
+ * 2,000 cycles fewer on the ATmega2560. */
+void oc_est_euler_rotation(oc_est_state *s, oc_real euler_rad[3], oc_real R[3][3], oc_real *tilt_cos);
 /* The quaternion, the third column of its rotation (the body z axis in NED) and cos(roll) cos(pitch) = R33, for
  * the laws on the rotation: no Euler angles (the yaw the heading correction needs is still kept, one atan2); the
  * whole rotation, where needed, from oc_est_rotation. */

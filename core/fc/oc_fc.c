@@ -44,8 +44,10 @@ void oc_fc_reset(const oc_fc_params *p, oc_fc_state *s)
     for (i = 0; i < 4; ++i) s->U[i] = OC_R(0.0);
     for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = OC_R(0.0);
     s->saturation = OC_SAT_NONE;
+    s->allocation_fitted = 1;
     s->yaw_cache_valid = 0;
     s->heading_held = 0;
+    s->tilt_held = 0;
     for (i = 0; i < 3; ++i) s->force_N[i] = OC_R(0.0);
     s->fan_force_N[0] = s->fan_force_N[1] = OC_R(0.0);
     s->f_lat_B[0] = s->f_lat_B[1] = OC_R(0.0);
@@ -316,14 +318,21 @@ static oc_real thrust_on_body_axis(const oc_fc_measurement *m, const oc_fc_state
 
 /* M2 attitude tick, with the attitude of this tick: the thrust U1 is the body z part of the whole force demand
  * (R^T F_N, as M1's tilt compensation), the fans' lateral force the body x, y part of their share (R^T F_fan);
- * the tilt supplies the rest. Then the tilt allocation of the whole wrench. */
+ * the tilt supplies the rest. Then the tilt allocation of the whole wrench, or, in the flight step (tilt_held), the
+ * speeds at the angles of the last servo frame (the frame task gives the fans their lateral force). */
 static void m2_attitude(const oc_fc_params *p, const oc_fc_cache *c, const oc_fc_measurement *m, oc_fc_state *s)
 {
     oc_tilt_result r;
     int i;
     s->U[0] = thrust_on_body_axis(m, s);
     for (i = 0; i < 2; ++i) s->f_lat_B[i] = m->rot[0][i] * s->fan_force_N[0] + m->rot[1][i] * s->fan_force_N[1];
-    oc_tilt_solve(&p->tilt, &c->tilt, &p->alloc, &c->alloc, &s->tilt, s->U, s->f_lat_B, &r);
+    if (s->tilt_held) {
+        s->allocation_fitted = oc_tilt_speeds(&p->alloc, &c->alloc, &s->tilt, s->U,
+                                              !(s->saturation & (OC_SAT_THRUST | OC_SAT_ATTITUDE)), &r);
+    } else {
+        oc_tilt_solve(&p->tilt, &c->tilt, &p->alloc, &c->alloc, &s->tilt, s->U, s->f_lat_B, &r);
+        s->allocation_fitted = !(r.saturation & (OC_SAT_THRUST | OC_SAT_ATTITUDE));
+    }
     for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = r.rotor_speed_rad_s[i];
     for (i = 0; i < 3; ++i) s->fan_angle_rad[i] = r.fan_angle_rad[i];
     s->lateral_scale = r.lateral_scale;
@@ -346,7 +355,10 @@ void oc_fc_attitude_update(const oc_fc_params *p, const oc_fc_cache *c, const oc
         m2_attitude(p, c, m, s);
         return;
     }
-    oc_alloc_solve(&p->alloc, &c->alloc, s->U, &r);
+    /* after a tick saturated in thrust or attitude, straight to the allocation's bounds (the next is likely
+     * saturated too: oc_alloc_solve_normalised_try) */
+    s->allocation_fitted =
+        oc_alloc_solve_try(&p->alloc, &c->alloc, s->U, !(s->saturation & (OC_SAT_THRUST | OC_SAT_ATTITUDE)), &r);
     for (i = 0; i < 5; ++i) s->rotor_speed_rad_s[i] = r.rotor_speed_rad_s[i];
     s->saturation = r.saturation;
 }

@@ -118,7 +118,8 @@ typedef struct {
     oc_real euler_des_rad[3];
     oc_real U[4];
     oc_real rotor_speed_rad_s[5];
-    int saturation;                                   /* OC_SAT_* of the last allocation */
+    int saturation;        /* OC_SAT_* of the last allocation */
+    int allocation_fitted; /* 1: the last allocation's least-squares try fitted (its short path: nothing clamped) */
     oc_real yaw_ref_cached, sin_yaw_ref, cos_yaw_ref; /* trigonometry of the last reference yaw */
     int yaw_cache_valid;
     /* 1: the position loop flies the heading kept above, which the flight loop's heading task refreshes (so that a
@@ -131,6 +132,9 @@ typedef struct {
     oc_real lateral_scale;    /* the share of it they gave (1: all) */
     oc_real fan_angle_rad[3]; /* commanded fan angles (M1: the fixed angle) */
     oc_tilt_state tilt;
+    /* 1: the flight step's M2, the fans' angles kept from the last servo frame (oc_tilt_speeds; the flight loop's
+     * frame task decides them, oc_tilt_frame); 0 (the reset's): the whole tilt allocation at every tick */
+    int tilt_held;
     /* laws on the rotation */
     oc_real R_des[3][3];    /* desired rotation (body -> NED) */
     oc_real q_des[4];       /* its quaternion (quaternion law) */

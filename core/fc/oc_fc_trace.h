@@ -17,5 +17,6 @@
 #define OC_PART_ALLOCATION 5 /* the allocation (M1 or M2) */
 #define OC_PART_OUTPUTS 6    /* the landing detector, motor and servo commands, outputs (disarmed: all of it) */
 #define OC_PART_CORRECTION 7 /* the estimator's correction (gravity, heading, bias), once a position period */
+#define OC_PART_FRAME 8      /* M2's frame task: the fans' angles and servo pulses, once a servo frame */
 
 #endif

@@ -29,6 +29,12 @@ typedef struct {
     oc_fc_cache fc;
 } oc_flight_cache;
 
+/* The frame task's stages (oc_flight_state.frame_stage): none under way, then what runs at the next task tick. */
+#define OC_FRAME_IDLE 0
+#define OC_FRAME_REDUCE 1
+#define OC_FRAME_DIRECTIONS 2
+#define OC_FRAME_COMMIT 3
+
 typedef struct {
     oc_fc_state fc;
     oc_est_state est;
@@ -36,6 +42,10 @@ typedef struct {
     uint16_t servo_us[3]; /* the tilt servos' pulses */
     int32_t tick;
     int32_t correction_wait;  /* ticks since the estimator's last correction */
+    int32_t frame_wait;       /* M2: ticks since the last frame task began */
+    int32_t frame_stage;      /* the frame task's next stage (OC_FRAME_*) */
+    oc_tilt_frame_work frame; /* what its stages hand on */
+    oc_real us_per_v;         /* the battery's factor of the motor commands (a task refreshes it) */
     oc_real correction_dt_s;  /* the time they cover (overruns included) */
     int32_t tasks, tasks_bad; /* the last control step left time for the tasks; its IMU sample was bad */
     oc_supervisor_state sv;
@@ -71,14 +81,15 @@ int oc_flight_init(const oc_flight_params *p, oc_flight_cache *c);
  * the replay of one). */
 void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s, int armed);
 /* One tick: oc_flight_control, which computes the commands, then oc_flight_tasks, which runs what can wait for a
- * tick with time once the commands are out (the estimator's correction, the reference heading's sine and cosine).
+ * tick with time once the commands are out (M2's fan angles once a servo frame, the estimator's correction, the
+ * reference heading's sine and cosine).
  * A board writes the commands between the two; the simulator and the benches call oc_flight_step. */
 void oc_flight_step(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
                     const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out);
 void oc_flight_control(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
                        const oc_flight_sensors *in, const oc_fc_reference *ref, oc_flight_output *out);
 /* The tasks after the commands of the control step before it, with the same sensors and reference. */
-void oc_flight_tasks(const oc_flight_params *p, oc_flight_state *s, const oc_flight_sensors *in,
-                     const oc_fc_reference *ref);
+void oc_flight_tasks(const oc_flight_params *p, const oc_flight_cache *c, oc_flight_state *s,
+                     const oc_flight_sensors *in, const oc_fc_reference *ref);
 
 #endif

@@ -31,9 +31,9 @@ int oc_tilt_init(const oc_tilt_params *p, const oc_alloc_params *vp, oc_tilt_cac
     int i, r, col;
     /* The wedges y in [x cot a_hi, x cot a_lo] need every angle of a window strictly between 0 and pi (a fan
      * thrusting horizontally has no vertical component to scale its wedge by). */
-    if (!(p->angle_min_rad - p->rate_max_rad_s * p->dt_s > OC_TILT_MIN_ANGLE &&
-          p->angle_max_rad + p->rate_max_rad_s * p->dt_s < OC_PI_R - OC_TILT_MIN_ANGLE &&
-          p->angle_min_rad < p->angle_max_rad))
+    const oc_real frame_rad = p->rate_max_rad_s * p->dt_s * (oc_real)(p->frame_every > 1 ? p->frame_every : 1);
+    if (!(p->angle_min_rad - frame_rad > OC_TILT_MIN_ANGLE &&
+          p->angle_max_rad + frame_rad < OC_PI_R - OC_TILT_MIN_ANGLE && p->angle_min_rad < p->angle_max_rad))
         return -3;
     /* The parts separate: radial columns make only (fx, fy), all others no (fx, fy). */
     for (col = 0; col < 8; ++col) {
@@ -69,10 +69,14 @@ int oc_tilt_init(const oc_tilt_params *p, const oc_alloc_params *vp, oc_tilt_cac
     c->step_rad = p->rate_max_rad_s * p->dt_s;
     c->cos_step = OC_COS(p->rate_max_rad_s * p->dt_s);
     c->sin_step = OC_SIN(p->rate_max_rad_s * p->dt_s);
+    c->frame_rad = frame_rad;
+    c->cot_frame = OC_COS(frame_rad) / OC_SIN(frame_rad);
     c->cos_min = OC_COS(p->angle_min_rad);
     c->sin_min = OC_SIN(p->angle_min_rad);
     c->cos_max = OC_COS(p->angle_max_rad);
     c->sin_max = OC_SIN(p->angle_max_rad);
+    c->cot_min = c->cos_min / c->sin_min;
+    c->cot_max = c->cos_max / c->sin_max;
     return 0;
 }
 
@@ -83,17 +87,18 @@ void oc_tilt_state_set(oc_tilt_state *s, const oc_real angles_rad[3])
         s->cos_a[i] = angles_rad ? OC_COS(angles_rad[i]) : OC_R(0.0);
         s->sin_a[i] = angles_rad ? OC_SIN(angles_rad[i]) : OC_R(1.0);
         s->angle_rad[i] = angles_rad ? angles_rad[i] : OC_PI_R / OC_R(2.0);
+        s->inv_sin_a[i] = OC_R(1.0) / s->sin_a[i]; /* the tilt range keeps sin a >= sin 1 deg (oc_tilt_init) */
+        s->cot_a[i] = s->cos_a[i] * s->inv_sin_a[i];
+        s->x[i] = OC_R(0.0);
     }
     s->limited = angles_rad != 0;
+    s->lateral_scale = OC_R(1.0);
+    s->lateral_saturated = 0;
 }
 
-/* Fan i's window as bounds on y / x (cot of its edge angles) and the largest sin a in it. */
-typedef struct {
-    oc_real cot_lo[3], cot_hi[3]; /* y in [x cot_hi, x cot_lo] */
-    oc_real sin_top[3];
-} oc_tilt_windows;
-
-static void windows(const oc_tilt_cache *c, const oc_tilt_state *st, oc_tilt_windows *w)
+/* The windows a fan may reach in one step (cos_step, sin_step) from the direction kept. */
+static void windows(const oc_tilt_cache *c, const oc_tilt_state *st, oc_real cos_step, oc_real sin_step,
+                    oc_tilt_windows *w)
 {
     int i;
     for (i = 0; i < 3; ++i) {
@@ -101,9 +106,9 @@ static void windows(const oc_tilt_cache *c, const oc_tilt_state *st, oc_tilt_win
         if (st->limited) {
             const oc_real ca = st->cos_a[i], sa = st->sin_a[i];
             /* the angle one step lower and one step higher, unless the range ends first (cos falls with a) */
-            const oc_real c_down = ca * c->cos_step + sa * c->sin_step, c_up = ca * c->cos_step - sa * c->sin_step;
-            if (c_down < c->cos_min) cl = c_down, sl = sa * c->cos_step - ca * c->sin_step;
-            if (c_up > c->cos_max) ch = c_up, sh = sa * c->cos_step + ca * c->sin_step;
+            const oc_real c_down = ca * cos_step + sa * sin_step, c_up = ca * cos_step - sa * sin_step;
+            if (c_down < c->cos_min) cl = c_down, sl = sa * cos_step - ca * sin_step;
+            if (c_up > c->cos_max) ch = c_up, sh = sa * cos_step + ca * sin_step;
         }
         w->cot_lo[i] = cl / sl;
         w->cot_hi[i] = ch / sh;
@@ -300,20 +305,17 @@ static int nearest_full_lateral(const oc_tilt_cache *c, const oc_tilt_windows *w
 }
 
 /* The lateral stage for fans' vertical components x: lam nearest 1 and t nearest 0 with every fan in its
- * interval; feasible = 0 when no (lam, t) fits (then t is the middle of the nearest miss and the fans clip). */
-typedef struct {
-    oc_real lam, t;
-    oc_real y_lo[3], y_hi[3]; /* each fan's interval of y */
-    int feasible;
-} oc_lateral;
-
-static void lateral(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_real x[3], const oc_real a[3],
-                    oc_lateral *out)
+ * interval; feasible = 0 when no (lam, t) fits (then t is the middle of the nearest miss and the fans clip). In
+ * three steps, which the flight step's frame task may run in different ticks: the fans' bounds and whether lam = 1
+ * fits (no division), the largest lam that fits where it does not (Fourier-Motzkin), t. */
+static int lateral_bounds(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_real x[3], const oc_real a[3],
+                          oc_tilt_lateral *out)
 {
     /* lam in [0, 1]: the lateral force is never reversed nor exceeded (a rate window that forces more is met by
      * clipping, below) */
-    oc_real alpha[3], beta[3], rho[3], lam_lo = OC_R(0.0), lam_hi = OC_R(1.0), t_lo, t_hi, violation = OC_R(0.0);
-    int i, j;
+    oc_real *alpha = out->alpha, *beta = out->beta, *rho = out->rho;
+    oc_real lam_lo = OC_R(0.0), lam_hi = OC_R(1.0), t_lo, t_hi, violation = OC_R(0.0);
+    int i;
     for (i = 0; i < 3; ++i) {
         oc_real lo, hi;
         fan_interval(w, i, x[i], &lo, &hi);
@@ -344,33 +346,73 @@ static void lateral(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_r
         if (alpha[i] - rho[i] > t_lo) t_lo = alpha[i] - rho[i];
         if (beta[i] - rho[i] < t_hi) t_hi = beta[i] - rho[i];
     }
-    if (violation == OC_R(0.0) && t_lo <= t_hi + OC_TILT_EPS && lam_hi >= OC_R(1.0)) {
-        out->lam = OC_R(1.0);
-    } else {
-        /* Fourier-Motzkin: a floor of fan i under a cap of fan j, lam (rho_j - rho_i) <= beta_j - alpha_i. */
-        for (i = 0; i < 3; ++i)
-            for (j = 0; j < 3; ++j) {
-                const oc_real d = rho[j] - rho[i], room = beta[j] - alpha[i];
-                if (c->inv_n[i] == OC_R(0.0) || c->inv_n[j] == OC_R(0.0)) continue;
-                if (d > OC_TILT_EPS) {
-                    if (room / d < lam_hi) lam_hi = room / d;
-                } else if (d < -OC_TILT_EPS) {
-                    if (room / d > lam_lo) lam_lo = room / d;
-                } else if (room < -OC_TILT_EPS) {
-                    violation -= room;
-                }
+    out->lam_lo = lam_lo, out->lam_hi = lam_hi, out->violation = violation, out->t_lo = t_lo, out->t_hi = t_hi;
+    out->lam = OC_R(1.0);
+    return violation == OC_R(0.0) && t_lo <= t_hi + OC_TILT_EPS && lam_hi >= OC_R(1.0);
+}
+
+static void lateral_reduce(const oc_tilt_cache *c, oc_tilt_lateral *out)
+{
+    const oc_real *alpha = out->alpha, *beta = out->beta, *rho = out->rho;
+    oc_real lam_lo = out->lam_lo, lam_hi = out->lam_hi, violation = out->violation, t_lo, t_hi;
+    int i, j;
+    /* Fourier-Motzkin: a floor of fan i under a cap of fan j, lam (rho_j - rho_i) <= beta_j - alpha_i. */
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            const oc_real d = rho[j] - rho[i], room = beta[j] - alpha[i];
+            if (c->inv_n[i] == OC_R(0.0) || c->inv_n[j] == OC_R(0.0)) continue;
+            if (d > OC_TILT_EPS) {
+                if (room / d < lam_hi) lam_hi = room / d;
+            } else if (d < -OC_TILT_EPS) {
+                if (room / d > lam_lo) lam_lo = room / d;
+            } else if (room < -OC_TILT_EPS) {
+                violation -= room;
             }
-        if (lam_lo > lam_hi + OC_TILT_EPS) violation += lam_lo - lam_hi;
-        out->lam = lam_hi > lam_lo ? lam_hi : lam_lo;
-        t_lo = -OC_R(1e30), t_hi = OC_R(1e30);
-        for (i = 0; i < 3; ++i) {
-            if (alpha[i] - out->lam * rho[i] > t_lo) t_lo = alpha[i] - out->lam * rho[i];
-            if (beta[i] - out->lam * rho[i] < t_hi) t_hi = beta[i] - out->lam * rho[i];
         }
+    if (lam_lo > lam_hi + OC_TILT_EPS) violation += lam_lo - lam_hi;
+    out->lam = lam_hi > lam_lo ? lam_hi : lam_lo;
+    t_lo = -OC_R(1e30), t_hi = OC_R(1e30);
+    for (i = 0; i < 3; ++i) {
+        if (alpha[i] - out->lam * rho[i] > t_lo) t_lo = alpha[i] - out->lam * rho[i];
+        if (beta[i] - out->lam * rho[i] < t_hi) t_hi = beta[i] - out->lam * rho[i];
     }
-    out->feasible = violation == OC_R(0.0);
+    out->violation = violation, out->t_lo = t_lo, out->t_hi = t_hi;
+}
+
+static void lateral_finish(oc_tilt_lateral *out)
+{
+    oc_real t_lo = out->t_lo, t_hi = out->t_hi;
+    out->feasible = out->violation == OC_R(0.0);
     if (t_lo > t_hi) t_lo = t_hi = OC_R(0.5) * (t_lo + t_hi); /* rounding, or infeasible: clipped below */
     out->t = oc_clamp_r(OC_R(0.0), t_lo, t_hi);
+}
+
+static void lateral(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_real x[3], const oc_real a[3],
+                    oc_tilt_lateral *out)
+{
+    if (!lateral_bounds(c, w, x, a, out)) lateral_reduce(c, out);
+    lateral_finish(out);
+}
+
+/* Fan i's angle for its components (x, y), within the tilt range and step_rad of its last: the direction kept for
+ * the next rate window, the angle commanded; returns hypot(x, y), the fan's squared speed (normalised). */
+static oc_real fan_direction(const oc_tilt_params *p, oc_tilt_state *st, int i, oc_real x, oc_real y, oc_real step_rad)
+{
+    const oc_real r = OC_SQRT(x * x + y * y);
+    oc_real ang;
+    if (r > OC_TILT_EPS) {
+        const oc_real inv_r = OC_R(1.0) / r;
+        ang = oc_atan2_approx(x, y);
+        st->cos_a[i] = y * inv_r;
+        st->sin_a[i] = x * inv_r;
+    } else { /* a stopped fan keeps its angle */
+        ang = oc_atan2_approx(st->sin_a[i], st->cos_a[i]);
+    }
+    ang = oc_clamp_r(ang, p->angle_min_rad, p->angle_max_rad);
+    /* the commanded angle honours the rate limit exactly (the wedge does to the angle approximation's 1e-5) */
+    if (st->limited) ang = oc_clamp_r(ang, st->angle_rad[i] - step_rad, st->angle_rad[i] + step_rad);
+    st->angle_rad[i] = ang;
+    return r;
 }
 
 void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp, const oc_alloc_cache *vc,
@@ -380,11 +422,11 @@ void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_all
     oc_alloc_cache bounded;
     const oc_alloc_cache *cv = vc;
     oc_alloc_solution sol;
-    oc_lateral lat;
+    oc_tilt_lateral lat;
     oc_real a[3], x[3], w_hat[5], y_lat[3];
     int i;
 
-    windows(c, st, &w);
+    windows(c, st, c->cos_step, c->sin_step, &w);
     /* M1's solve; again with each fan's window top as its upper limit only if a fan went above it (a copy of the
      * cache with those limits costs more than the solve, and in flight the fans stay well below their tops) */
     oc_alloc_solve_normalised(vc, U, &sol);
@@ -435,25 +477,147 @@ void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_all
     out->lateral_scale = lat.lam;
     for (i = 0; i < 2; ++i) out->rotor_speed_rad_s[i] = vp->speed_max_rad_s[i] * OC_SQRT(w_hat[i]);
     for (i = 0; i < 3; ++i) {
-        const oc_real y = y_lat[i];
-        oc_real r = OC_SQRT(x[i] * x[i] + y * y), ang;
+        oc_real r = fan_direction(p, st, i, x[i], y_lat[i], c->step_rad);
         if (r > OC_R(1.0) + OC_TILT_EPS) out->saturation |= OC_SAT_CLIPPED;
-        if (r > OC_TILT_EPS) {
-            const oc_real inv_r = OC_R(1.0) / r;
-            ang = oc_atan2_approx(x[i], y);
-            st->cos_a[i] = y * inv_r;
-            st->sin_a[i] = x[i] * inv_r;
-        } else { /* a stopped fan keeps its angle */
-            ang = oc_atan2_approx(st->sin_a[i], st->cos_a[i]);
-        }
         if (r > OC_R(1.0)) r = OC_R(1.0);
-        ang = oc_clamp_r(ang, p->angle_min_rad, p->angle_max_rad);
-        /* the commanded angle honours the rate limit exactly (the wedge does to the angle approximation's 1e-5) */
-        if (st->limited) ang = oc_clamp_r(ang, st->angle_rad[i] - c->step_rad, st->angle_rad[i] + c->step_rad);
-        out->fan_angle_rad[i] = st->angle_rad[i] = ang;
+        out->fan_angle_rad[i] = st->angle_rad[i];
         out->rotor_speed_rad_s[2 + i] = vp->speed_max_rad_s[2 + i] * OC_SQRT(r);
     }
     st->limited = 1;
+}
+
+int oc_tilt_speeds(const oc_alloc_params *vp, const oc_alloc_cache *vc, oc_tilt_state *st, const oc_real U[4],
+                   int try_first, oc_tilt_result *out)
+{
+    oc_alloc_solution sol;
+    int i;
+    const int fitted = oc_alloc_solve_normalised_try(vc, U, try_first, &sol);
+    out->saturation = sol.saturation | (st->lateral_saturated ? OC_SAT_LATERAL : 0);
+    out->lateral_scale = st->lateral_scale;
+    for (i = 0; i < 2; ++i)
+        out->rotor_speed_rad_s[i] =
+            vp->speed_max_rad_s[i] * (fitted ? OC_SQRT(sol.w_hat[i]) : oc_alloc_root(vc, i, sol.w_hat[i]));
+    for (i = 0; i < 3; ++i) {
+        /* the fan's squared speed for its vertical component at the angle commanded */
+        oc_real w = sol.w_hat[2 + i] * st->inv_sin_a[i];
+        st->x[i] = sol.w_hat[2 + i];
+        if (w >= OC_R(1.0)) { /* full speed (no square root) */
+            if (w > OC_R(1.0) + OC_TILT_EPS) out->saturation |= OC_SAT_CLIPPED;
+            out->rotor_speed_rad_s[2 + i] = vp->speed_max_rad_s[2 + i];
+            out->fan_angle_rad[i] = st->angle_rad[i];
+            continue;
+        }
+        out->rotor_speed_rad_s[2 + i] = vp->speed_max_rad_s[2 + i] * OC_SQRT(w);
+        out->fan_angle_rad[i] = st->angle_rad[i];
+    }
+    return fitted;
+}
+
+/* Fan i's window over a frame from the cot t of its direction: cot(a -+ step) by the cot of a difference, within
+ * the tilt range (cot falls with a; the range keeps a - step > 0 and a + step < pi, oc_tilt_init, so neither
+ * denominator reaches 0). sin_top is not needed by the frames (a fan above its window's top is clipped). */
+static void frame_window(const oc_tilt_cache *c, oc_real t, int i, oc_tilt_windows *w)
+{
+    const oc_real lo = (t * c->cot_frame + OC_R(1.0)) / (c->cot_frame - t); /* cot(a - step) */
+    const oc_real hi = (t * c->cot_frame - OC_R(1.0)) / (c->cot_frame + t); /* cot(a + step) */
+    w->cot_lo[i] = lo < c->cot_min ? lo : c->cot_min;
+    w->cot_hi[i] = hi > c->cot_max ? hi : c->cot_max;
+    w->sin_top[i] = OC_R(1.0);
+}
+
+void oc_tilt_frame_windows(const oc_tilt_cache *c, const oc_tilt_state *st, oc_tilt_frame_work *work)
+{
+    int i;
+    for (i = 0; i < 3; ++i) frame_window(c, st->cot_a[i], i, &work->w);
+    work->windows_valid = 1;
+}
+
+int oc_tilt_frame_lateral(const oc_tilt_cache *c, const oc_tilt_state *st, const oc_real f_lat[2],
+                          oc_tilt_frame_work *work)
+{
+    int i, fits;
+    for (i = 0; i < 3; ++i) {
+        work->a[i] = c->P[i][0] * f_lat[0] + c->P[i][1] * f_lat[1];
+        work->x[i] = st->x[i];
+    }
+    work->f_lat[0] = f_lat[0], work->f_lat[1] = f_lat[1];
+    fits = lateral_bounds(c, &work->w, work->x, work->a, &work->lat);
+    if (fits) lateral_finish(&work->lat);
+    return fits;
+}
+
+void oc_tilt_frame_reduce(const oc_tilt_cache *c, oc_tilt_frame_work *work)
+{
+    lateral_reduce(c, &work->lat);
+    lateral_finish(&work->lat);
+}
+
+/* atan z for |z| <= 1: oc_atan2_approx's polynomial (A&S 4.4.49) without its octant reduction. */
+static oc_real atan_unit(oc_real z)
+{
+    const oc_real z2 = z * z;
+    return z * (OC_R(0.9998660) +
+                z2 * (OC_R(-0.3302995) + z2 * (OC_R(0.1801410) + z2 * (OC_R(-0.0851330) + z2 * OC_R(0.0208351)))));
+}
+
+void oc_tilt_frame_directions(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_tilt_state *st,
+                              oc_tilt_frame_work *work, int first, int last)
+{
+    oc_tilt_lateral *lat = &work->lat;
+    oc_tilt_state *next = &work->next;
+    int i;
+    if (first == 0) {
+        oc_real *y = work->y;
+        for (i = 0; i < 3; ++i) y[i] = oc_clamp_r(lat->lam * work->a[i] + lat->t * c->n[i], lat->y_lo[i], lat->y_hi[i]);
+        if (!lat->feasible) {
+            /* no lam fits (a window forces a lateral force of its own): the fans clipped to their intervals, the
+             * force they give reported as its share along the demand */
+            oc_real ff = OC_R(0.0), fg = OC_R(0.0);
+            for (i = 0; i < 2; ++i) {
+                ff += work->f_lat[i] * work->f_lat[i];
+                fg += work->f_lat[i] * (c->L[i][0] * y[0] + c->L[i][1] * y[1] + c->L[i][2] * y[2]);
+            }
+            lat->lam = ff > OC_R(1e-12) ? oc_clamp_r(fg / ff, OC_R(0.0), OC_R(1.0)) : OC_R(0.0);
+        }
+        *next = *st;
+        next->lateral_scale = lat->lam;
+        next->lateral_saturated = lat->lam < OC_R(1.0) - OC_R(1e-4) || !lat->feasible;
+        next->limited = 1;
+        work->next_w = work->w;
+    }
+    for (i = first; i < last; ++i) {
+        const oc_real x = work->x[i];
+        oc_real t, ang;
+        /* a fan with no vertical component keeps its direction and angle (its wedge then holds y = 0) */
+        if (!(x > OC_TILT_EPS)) continue;
+        t = work->y[i] / x;
+        next->cot_a[i] = t;
+        next->inv_sin_a[i] = OC_SQRT(OC_R(1.0) + t * t);
+        /* a = atan2(x, y) = pi/2 - atan t (x > 0); atan t by the octant's ratio where |t| > 1 */
+        ang = OC_FABS(t) <= OC_R(1.0) ? OC_PI_R / OC_R(2.0) - atan_unit(t) : oc_atan2_approx(x, work->y[i]);
+        ang = oc_clamp_r(ang, p->angle_min_rad, p->angle_max_rad);
+        /* the commanded angle honours the rate limit exactly (the wedge does to the approximation's 1e-5) */
+        next->angle_rad[i] = oc_clamp_r(ang, st->angle_rad[i] - c->frame_rad, st->angle_rad[i] + c->frame_rad);
+        frame_window(c, t, i, &work->next_w);
+    }
+}
+
+void oc_tilt_frame_commit(oc_tilt_state *st, oc_tilt_frame_work *work)
+{
+    const oc_real x[3] = {st->x[0], st->x[1], st->x[2]};
+    int i;
+    *st = work->next;
+    for (i = 0; i < 3; ++i) st->x[i] = x[i]; /* the speeds' since the directions stage */
+    work->w = work->next_w;                  /* the next frame's windows */
+}
+
+void oc_tilt_frame(const oc_tilt_params *p, const oc_tilt_cache *c, oc_tilt_state *st, const oc_real f_lat[2])
+{
+    oc_tilt_frame_work work;
+    oc_tilt_frame_windows(c, st, &work);
+    if (!oc_tilt_frame_lateral(c, st, f_lat, &work)) oc_tilt_frame_reduce(c, &work);
+    oc_tilt_frame_directions(p, c, st, &work, 0, 3);
+    oc_tilt_frame_commit(st, &work);
 }
 
 void oc_tilt_solve_wrench(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp,

@@ -54,6 +54,7 @@ typedef struct {
     oc_real angle_min_rad, angle_max_rad;
     oc_real rate_max_rad_s; /* servo rate limit */
     oc_real dt_s;           /* period of the calls: a fan may turn rate_max dt_s between two */
+    int frame_every;        /* the flight step's servo frame, in calls: its fans' angles change once a frame */
 } oc_tilt_params;
 
 typedef struct {
@@ -62,15 +63,51 @@ typedef struct {
     oc_real n[3];                               /* unit null vector of L */
     oc_real inv_n[3];                           /* 1 / n_i (0 where n_i is 0) */
     oc_real cos_step, sin_step, step_rad;       /* the angle a servo may turn between two calls */
+    oc_real cot_frame, frame_rad;               /* ... and between two servo frames (oc_tilt_frame): its cot */
+    oc_real cot_min, cot_max;                   /* of angle_min, angle_max */
     oc_real cos_min, sin_min, cos_max, sin_max; /* of angle_min, angle_max */
 } oc_tilt_cache;
 
+/* Fan i's rate window as bounds on y / x (cot of its edge angles) and the largest sin a in it. */
+typedef struct {
+    oc_real cot_lo[3], cot_hi[3]; /* y in [x cot_hi, x cot_lo] */
+    oc_real sin_top[3];
+} oc_tilt_windows;
+
 /* The direction each fan was last commanded (the rate window's centre). */
 typedef struct {
-    oc_real cos_a[3], sin_a[3]; /* of the exact direction (x, y) */
+    oc_real cos_a[3], sin_a[3]; /* of the exact direction (x, y) (oc_tilt_solve's; the frames keep cot_a) */
     oc_real angle_rad[3];       /* the angles commanded (the rate limit applies to these) */
     int limited;                /* 1: the rate window applies; 0: the whole tilt range is open (no previous command) */
+    /* the flight step's (oc_tilt_speeds between two oc_tilt_frame; the frames keep the direction as its cot) */
+    oc_real cot_a[3];      /* y / x of the direction */
+    oc_real inv_sin_a[3];  /* 1 / sin a of it: a fan's squared speed per vertical component */
+    oc_real x[3];          /* the fans' vertical components of the last oc_tilt_speeds */
+    oc_real lateral_scale; /* the last frame's lam */
+    int lateral_saturated; /* the last frame's lam < 1 or its fans clipped (OC_SAT_LATERAL) */
 } oc_tilt_state;
+
+/* The lateral stage's bounds: fan i bounds the squeeze t to [alpha_i - lam rho_i, beta_i - lam rho_i], its y to
+ * [y_lo_i, y_hi_i]; lam and t chosen. */
+typedef struct {
+    oc_real alpha[3], beta[3], rho[3];
+    oc_real y_lo[3], y_hi[3];
+    oc_real lam_lo, lam_hi, violation, t_lo, t_hi;
+    oc_real lam, t;
+    int feasible;
+} oc_tilt_lateral;
+
+/* What a frame's stages hand on (oc_tilt_frame_*). */
+typedef struct {
+    oc_tilt_windows w;      /* from the direction kept (valid: computed since it last changed) */
+    oc_tilt_lateral lat;    /* at the lateral stage's tick: */
+    oc_real x[3], a[3];     /* the fans' vertical components, the demand's least-norm radial ones */
+    oc_real f_lat[2];       /* the lateral demand */
+    oc_real y[3];           /* the radial components chosen (the directions stage) */
+    oc_tilt_state next;     /* the directions and angles chosen, until the commit */
+    oc_tilt_windows next_w; /* the next frame's windows, from them */
+    int windows_valid;
+} oc_tilt_frame_work;
 
 typedef struct {
     oc_real rotor_speed_rad_s[5];
@@ -95,6 +132,38 @@ void oc_tilt_solve_wrench(const oc_tilt_params *p, const oc_tilt_cache *c, const
 void oc_tilt_solve_many(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_alloc_params *vp,
                         const oc_alloc_cache *vc, const oc_tilt_state *start, long n, const oc_real (*wrench_B)[6],
                         oc_tilt_result *out);
+/*
+ * The flight step's M2 (docs/controllers.md "M2 in the flight step"). A hobby servo reads one pulse a frame (20 ms
+ * at the standard 50 Hz), so the flight step decides the fans' angles once a frame, as a task in a tick with time
+ * (oc_tilt_frame), and at every tick gives the thrust and attitude torque at the angles commanded (oc_tilt_speeds):
+ * M1's allocation of the vertical components x, each fan's speed from its x and its angle. The lateral force is
+ * decided at the frame, where the priority puts it, last: between two frames it is each fan's x cot a.
+ *   oc_tilt_speeds: M1's solve (thrust and attitude, M1's cost; try_first as oc_alloc_solve_normalised_try)
+ *     and a product per fan; a fan whose x its angle
+ *     cannot give at full speed (x > sin a) is clipped (OC_SAT_CLIPPED); the lateral share and flag are the last
+ *     frame's.
+ *   oc_tilt_frame: the rate windows over a frame (rate_max dt frame_every), the lateral stage at the last speeds'
+ *     x (lam nearest 1, least squeeze), the angles; where no lam fits, each fan's y is clipped to its interval
+ *     (the lateral force then its share along the demand). Bounded: no search. Its stages, which the flight step
+ *     runs one a tick (each about a fifth of a tick on the ATmega2560), are the functions below it: the lateral
+ *     bounds at the demand and x of its tick (1: lam = 1 fits; 0: the reduction is needed), the reduction (the
+ *     largest lam that fits), the directions of fans [first, last) (their angles, 1 / sin a and the next frame's
+ *     windows, into the work; the first call also clips the radial components), the commit (they become the
+ *     state: the speeds' from the next tick). The frames keep each fan's direction as its cot, t = y / x, so that
+ *     1 / sin a = sqrt(1 + t^2), a = pi/2 - atan t and the window's edges cot(a -+ step) = (t C +- 1) / (C -+ t),
+ *     C = cot step, take no trigonometry. The windows must be valid before the lateral stage:
+ *     oc_tilt_frame_windows after any change of the state but the commit's.
+ */
+int oc_tilt_speeds(const oc_alloc_params *vp, const oc_alloc_cache *vc, oc_tilt_state *st, const oc_real U[4],
+                   int try_first, oc_tilt_result *out);
+void oc_tilt_frame(const oc_tilt_params *p, const oc_tilt_cache *c, oc_tilt_state *st, const oc_real f_lat[2]);
+void oc_tilt_frame_windows(const oc_tilt_cache *c, const oc_tilt_state *st, oc_tilt_frame_work *work);
+int oc_tilt_frame_lateral(const oc_tilt_cache *c, const oc_tilt_state *st, const oc_real f_lat[2],
+                          oc_tilt_frame_work *work);
+void oc_tilt_frame_reduce(const oc_tilt_cache *c, oc_tilt_frame_work *work);
+void oc_tilt_frame_directions(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_tilt_state *st,
+                              oc_tilt_frame_work *work, int first, int last);
+void oc_tilt_frame_commit(oc_tilt_state *st, oc_tilt_frame_work *work);
 /* The body wrench (f, tau) of rotor speeds and fan angles (reporting; the flight step does not need it). */
 void oc_tilt_achieved(const oc_tilt_params *p, const oc_real rotor_speed_rad_s[5], const oc_real fan_angle_rad[3],
                       oc_real wrench_B[6]);

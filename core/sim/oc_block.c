@@ -222,6 +222,12 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
         if (cfg->position_limit_m > 0.0) st->fail_error_m = cfg->position_limit_m;
     }
     oc_flight_reset(fp, &st->flight, !(cfg->sensors == OC_SENSORS_IMU && cfg->start_disarmed));
+    if (cfg->sensors == OC_SENSORS_IMU) {
+        /* the IMU mode flies the flight step (imu_tick hands it st->fc): its heading held for the position ticks,
+         * M2's fan angles changed once a servo frame, as on the board */
+        st->fc.heading_held = st->flight.fc.heading_held;
+        st->fc.tilt_held = st->flight.fc.tilt_held;
+    }
     st->armed_once = 0;
     st->stuck.imu_valid = 0;
     st->flight_state = st->flight.sv.state;
@@ -235,6 +241,7 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
         for (i = 0; i < 3; ++i) a[i] = st->fc.fan_angle_rad[i] = (oc_real)x[OC_X_FAN + i];
         oc_tilt_state_set(&st->fc.tilt, a);
         st->flight.fc.tilt = st->fc.tilt;
+        st->flight.frame.windows_valid = 0; /* of the direction set here */
         for (i = 0; i < 3; ++i) st->flight.fc.fan_angle_rad[i] = st->fc.fan_angle_rad[i];
         oc_servo_commands(&fp->motor, st->flight.fc.fan_angle_rad, st->flight.servo_us);
     }

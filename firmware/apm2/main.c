@@ -75,7 +75,7 @@ int main(void)
         oc_flight_control(p, &cache, &state, &sensors, &ref, &out);
         board_write_pwm(out.pwm_us); /* the commands out first; then what can wait */
         board_write_servos(out.servo_us);
-        oc_flight_tasks(p, &state, &sensors, &ref);
+        oc_flight_tasks(p, &cache, &state, &sensors, &ref);
         if (sent < OC_TELEMETRY_BYTES) {
             board_send_byte(telemetry[sent++]);
         } else if (++since_packet >= OC_GEN_ATTITUDE_HZ / 10) {

@@ -55,6 +55,7 @@ static const oc_flight_params OC_FLIGHT_PARAMS = {
             .angle_max_rad = 2.61799383f,
             .rate_max_rad_s = 10.4719753f,
             .dt_s = 0.00400000019f,
+            .frame_every = 5,
         },
     },
     .est = {

@@ -15,7 +15,7 @@
 #define GPIOR0_DATA_ADDR 0x3E
 #define MAX_STEPS 4096
 #define MAX_BYTES 65536
-#define N_PARTS 8
+#define N_PARTS 9
 
 static avr_cycle_count_t step_start, calib_start, empty_start;
 static long step_cycles[MAX_STEPS];

@@ -117,9 +117,9 @@ class FlightController(CoreStructs):
             return InputFileError(
                 name,
                 "fan_servos.angle_min_deg",
-                "M2 needs the tilt range, widened by one tick of the servo rate, to stay 1 deg or more "
-                "from horizontal thrust (0 and 180 deg)",
-                f"angle_min_deg > {1 + self.vehicle.servo_rate_max_deg_s / self.attitude_hz:.2f} "
+                "M2 needs the tilt range, widened by what the servo may turn in one of its frames, to stay "
+                "1 deg or more from horizontal thrust (0 and 180 deg)",
+                f"angle_min_deg > {1 + self.vehicle.servo_rate_max_deg_s * self._frame_every / self.attitude_hz:.2f} "
                 "and angle_max_deg below 180 minus as much",
             )
         if code == -2:
@@ -201,6 +201,12 @@ class FlightController(CoreStructs):
         t.angle_min_rad, t.angle_max_rad = math.radians(v.servo_angle_min_deg), math.radians(v.servo_angle_max_deg)
         t.rate_max_rad_s = math.radians(v.servo_rate_max_deg_s)
         t.dt_s = 1.0 / self.attitude_hz
+        t.frame_every = self._frame_every
+
+    @property
+    def _frame_every(self) -> int:
+        """Attitude ticks per servo frame: the flight step decides the fans' angles once a frame."""
+        return max(1, int(round(self.attitude_hz / self.vehicle.servo_frame_hz)))
 
     # ---- the C flight code's functions, one call each ---------------------------------------------
     def attitude_law(self, euler_des, euler, omega_B) -> np.ndarray:

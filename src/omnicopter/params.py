@@ -76,6 +76,14 @@ VEHICLE_SCHEMA: dict[str, dict[str, Field]] = {
         "angle_max_deg": F("float", "deg", "highest tilt (90: thrust straight up)", min=0.0, max=180.0),
         "pwm_min_us": F("float", "us", "servo pulse width at angle_min_deg", min=500.0, max=2500.0, default=1000.0),
         "pwm_max_us": F("float", "us", "servo pulse width at angle_max_deg", min=500.0, max=2500.0, default=2000.0),
+        "frame_hz": F(
+            "float",
+            "Hz",
+            "pulses a second the servo reads (its angle command's update rate)",
+            min=1.0,
+            max=1e4,
+            default=50.0,
+        ),
     },
     "landing_gear": {
         "stiffness_n_m": F("float", "N/m", "normal stiffness", min=0.0, min_open=True, max=1e7),
@@ -205,6 +213,7 @@ class Vehicle(CoreStructs):
     servo_angle_max_deg: float
     servo_pwm_min_us: float
     servo_pwm_max_us: float
+    servo_frame_hz: float
     gear_stiffness_n_m: float
     gear_damping_n_s_m: float
     gear_friction_coefficient: float
