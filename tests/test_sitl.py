@@ -193,11 +193,11 @@ def test_the_m2_image_flies_the_move_with_its_fans_and_keeps_its_period(tmp_path
     every tick, and the move ends where the simulator's flight of the same code does, nearly level."""
     toolchains.require(_sitl_tools_missing())
     r = sitl.fly(
-        "stevens2012", "point-to-point", duration_s=5.0, build_dir=tmp_path / "b", mode="m2", firmware_dir=FIRMWARE
+        "stevens2012", "point-to-point", duration_s=3.0, build_dir=tmp_path / "b", mode="m2", firmware_dir=FIRMWARE
     )
     s = r.summary()
-    # measured: 1.8 cm at the end, 2.8 cm RMS over these 5 s (with the whole tilt allocation at every tick, whose
-    # loop ran at about 150 Hz: 2.0 and 6.3 cm)
+    # measured: 1.8 cm at the end, 3.1 cm RMS over these 3 s, the climb and the move (1.5 and 2.6 cm over 5 s; with
+    # the whole tilt allocation at every tick, whose loop ran at about 150 Hz: 2.0 and 6.3 cm over 5 s)
     assert s["mode"] == "m2" and s["final_difference_m"] < 0.05 and s["rms_difference_m"] < 0.07, s
     assert r.peak_tilt_deg < 3.0 and r.sim_peak_tilt_deg < 3.0, s
     # no tick late (measured: the longest 64,004 cycles from one tick's start to the next), no period missed

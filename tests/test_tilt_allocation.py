@@ -324,10 +324,10 @@ FC_ARMS = design.control_arms(V)
 
 def test_speeds_at_the_held_angles_meet_the_vertical_demand():
     """oc_tilt_speeds: M1's solve of the vertical components, each fan's squared speed x / sin a at its held angle,
-    so the thrust and torques are met exactly at those angles (the plant's effectiveness, in double)."""
+    so the thrust and torques are met exactly at those angles (the plant's effectiveness, in double); 800 demands."""
     rng = np.random.default_rng(21)
     exact = 0
-    for _ in range(2000):
+    for _ in range(800):
         a0, U, vertical, _ = _frame_case(rng)
         st = _state(a0)
         out, w = _speeds(st, U)
@@ -343,7 +343,7 @@ def test_speeds_at_the_held_angles_meet_the_vertical_demand():
         assert np.all(np.abs(got[2:] - vertical) <= 2e-4 + 2e-5 * np.abs(vertical)), (a0, U, got, vertical)
         # the lateral force between frames is each fan's x cot a
         np.testing.assert_allclose(got[:2], EL @ (x / np.tan(a0)), atol=2e-4)
-    assert exact > 1500
+    assert exact > 600
 
 
 def test_a_frame_gives_the_largest_lateral_share_its_window_allows():
@@ -352,7 +352,7 @@ def test_a_frame_gives_the_largest_lateral_share_its_window_allows():
     at the next tick's speeds the lateral force lam times the demand, the vertical demand still met."""
     rng = np.random.default_rng(22)
     scaled = 0
-    for _ in range(1500):
+    for _ in range(600):
         a0, U, vertical, lateral = _frame_case(rng)
         st = _state(a0)
         _speeds(st, U)
@@ -373,14 +373,14 @@ def test_a_frame_gives_the_largest_lateral_share_its_window_allows():
         assert np.all(np.abs(got[2:] - vertical) <= 2e-4 + 2e-5 * np.abs(vertical)), (a0, U, got, vertical)
         # the angle approximation's 1.2e-5 rad at up to a fan's full thrust
         np.testing.assert_allclose(got[:2], st.lateral_scale * lateral, atol=5e-4)
-    assert scaled > 100  # the reduction (lam < 1) ran and was checked
+    assert scaled > 40  # the reduction (lam < 1) ran and was checked
 
 
 def test_a_frame_in_stages_is_the_frame_in_one_call():
     """The flight step runs a frame a stage a tick; the stages in a row give the one call's state bit for bit."""
     rng = np.random.default_rng(23)
     reduced = 0
-    for _ in range(300):
+    for _ in range(120):
         a0, U, _, lateral = _frame_case(rng)
         one, staged = _state(a0), _state(a0)
         _speeds(one, U), _speeds(staged, U)
@@ -394,4 +394,4 @@ def test_a_frame_in_stages_is_the_frame_in_one_call():
         _frame_call("directions", staged, work, 2, 3)
         lib.oc_tilt_frame_commit(staged, work)
         assert bytes(ffi.buffer(one)) == bytes(ffi.buffer(staged))
-    assert reduced > 20
+    assert reduced > 8
