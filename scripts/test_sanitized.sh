@@ -17,5 +17,8 @@ export PYTHONPATH="$site${PYTHONPATH:+:$PYTHONPATH}"
 export LD_PRELOAD="$asan:$ubsan"
 export ASAN_OPTIONS="detect_leaks=0:halt_on_error=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+# a quarter of the tilt allocation's 10,000 LP-oracle demands (tests/test_tilt_allocation.py): the C paths are
+# the sanitizers' concern, and scipy's LPs were most of the sanitized run's time
+export OC_TEST_ORACLE_SHARE=0.25
 python3 -c "import omnicopter, omnicopter._core as c; assert omnicopter.__file__.startswith('$site'), omnicopter.__file__"
 python3 -m pytest -q -p no:cacheprovider "$@"

@@ -5,6 +5,7 @@ priority order (thrust and attitude torque, then the vertical actuators nearest 
 lateral demand fits elsewhere, then the lateral force)."""
 
 import math
+import os
 
 import numpy as np
 import pytest
@@ -177,8 +178,14 @@ def _random_case(rng, kind):
     return wrench, a0, (lo_a, hi_a, top)
 
 
+# The sanitized run (scripts/test_sanitized.sh) draws a quarter of the oracle's demands: the sanitizers check the C
+# paths, which a quarter runs through; the time is scipy's LPs. The plain run draws all 10,000.
+ORACLE_SHARE = float(os.environ.get("OC_TEST_ORACLE_SHARE", "1"))
+
+
 @pytest.mark.parametrize("kind, count", [("feasible", 4000), ("lateral", 3000), ("vertical", 3000)])
 def test_random_demands_against_the_lp_oracle(kind, count):
+    count = max(200, int(count * ORACLE_SHARE))
     rng = np.random.default_rng({"feasible": 1, "lateral": 2, "vertical": 3}[kind])
     exact, scaled, nearest, thrust_moved = 0, 0, 0, 0
     for _ in range(count):
