@@ -22,7 +22,9 @@ def test_a_run_too_long_to_log_is_refused_up_front(tmp_path):
     text = oc.scenario.builtin_scenario_text("hover").replace("duration_s = 20.0", "duration_s = 100000.0")
     (tmp_path / "long.toml").write_text(text + "\n[rates]\nlog_hz = 1000.0\n")
     res, took = _cli("run", "long.toml", "--out", "o", cwd=tmp_path)
-    assert res.returncode == 2 and took < 10, res.stderr
+    # refused before it runs (flown, it would take hours): the bound is the command's start-up, which under the
+    # sanitizers on a busy two-core machine took 12.4 s once (10 was the bound until then)
+    assert res.returncode == 2 and took < 30, res.stderr
     line = res.stderr.strip()
     assert "\n" not in line and "GiB" in line and "lower rates.log_hz or duration_s" in line and "Traceback" not in line
     assert not (tmp_path / "o").exists()
@@ -30,7 +32,9 @@ def test_a_run_too_long_to_log_is_refused_up_front(tmp_path):
 
 def test_a_billion_runs_are_refused_up_front(tmp_path):
     res, took = _cli("montecarlo", "hover", "-n", "1000000000", "--out", "mc", cwd=tmp_path)
-    assert res.returncode == 2 and took < 10, res.stderr
+    # refused before it runs (flown, it would take hours): the bound is the command's start-up, which under the
+    # sanitizers on a busy two-core machine took 12.4 s once (10 was the bound until then)
+    assert res.returncode == 2 and took < 30, res.stderr
     assert "1,000,000,000 runs" in res.stderr and "fly fewer runs per call" in res.stderr
     assert not (tmp_path / "mc").exists()
 
