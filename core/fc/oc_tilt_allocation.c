@@ -96,9 +96,8 @@ void oc_tilt_state_set(oc_tilt_state *s, const oc_real angles_rad[3])
     s->lateral_saturated = 0;
 }
 
-/* The windows a fan may reach in one step (cos_step, sin_step) from the direction kept. */
-static void windows(const oc_tilt_cache *c, const oc_tilt_state *st, oc_real cos_step, oc_real sin_step,
-                    oc_tilt_windows *w)
+/* Each fan's window over one call from the direction kept (oc_tilt_solve's; the frames' is frame_window). */
+static void windows(const oc_tilt_cache *c, const oc_tilt_state *st, oc_tilt_windows *w)
 {
     int i;
     for (i = 0; i < 3; ++i) {
@@ -106,9 +105,9 @@ static void windows(const oc_tilt_cache *c, const oc_tilt_state *st, oc_real cos
         if (st->limited) {
             const oc_real ca = st->cos_a[i], sa = st->sin_a[i];
             /* the angle one step lower and one step higher, unless the range ends first (cos falls with a) */
-            const oc_real c_down = ca * cos_step + sa * sin_step, c_up = ca * cos_step - sa * sin_step;
-            if (c_down < c->cos_min) cl = c_down, sl = sa * cos_step - ca * sin_step;
-            if (c_up > c->cos_max) ch = c_up, sh = sa * cos_step + ca * sin_step;
+            const oc_real c_down = ca * c->cos_step + sa * c->sin_step, c_up = ca * c->cos_step - sa * c->sin_step;
+            if (c_down < c->cos_min) cl = c_down, sl = sa * c->cos_step - ca * c->sin_step;
+            if (c_up > c->cos_max) ch = c_up, sh = sa * c->cos_step + ca * c->sin_step;
         }
         w->cot_lo[i] = cl / sl;
         w->cot_hi[i] = ch / sh;
@@ -396,7 +395,8 @@ static void lateral(const oc_tilt_cache *c, const oc_tilt_windows *w, const oc_r
 
 /* Fan i's angle for its components (x, y), within the tilt range and step_rad of its last: the direction kept for
  * the next rate window, the angle commanded; returns hypot(x, y), the fan's squared speed (normalised). */
-static oc_real fan_direction(const oc_tilt_params *p, oc_tilt_state *st, int i, oc_real x, oc_real y, oc_real step_rad)
+static oc_real fan_direction(const oc_tilt_params *p, const oc_tilt_cache *c, oc_tilt_state *st, int i, oc_real x,
+                             oc_real y)
 {
     const oc_real r = OC_SQRT(x * x + y * y);
     oc_real ang;
@@ -410,7 +410,7 @@ static oc_real fan_direction(const oc_tilt_params *p, oc_tilt_state *st, int i, 
     }
     ang = oc_clamp_r(ang, p->angle_min_rad, p->angle_max_rad);
     /* the commanded angle honours the rate limit exactly (the wedge does to the angle approximation's 1e-5) */
-    if (st->limited) ang = oc_clamp_r(ang, st->angle_rad[i] - step_rad, st->angle_rad[i] + step_rad);
+    if (st->limited) ang = oc_clamp_r(ang, st->angle_rad[i] - c->step_rad, st->angle_rad[i] + c->step_rad);
     st->angle_rad[i] = ang;
     return r;
 }
@@ -426,7 +426,7 @@ void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_all
     oc_real a[3], x[3], w_hat[5], y_lat[3];
     int i;
 
-    windows(c, st, c->cos_step, c->sin_step, &w);
+    windows(c, st, &w);
     /* M1's solve; again with each fan's window top as its upper limit only if a fan went above it (a copy of the
      * cache with those limits costs more than the solve, and in flight the fans stay well below their tops) */
     oc_alloc_solve_normalised(vc, U, &sol);
@@ -477,7 +477,7 @@ void oc_tilt_solve(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_all
     out->lateral_scale = lat.lam;
     for (i = 0; i < 2; ++i) out->rotor_speed_rad_s[i] = vp->speed_max_rad_s[i] * OC_SQRT(w_hat[i]);
     for (i = 0; i < 3; ++i) {
-        oc_real r = fan_direction(p, st, i, x[i], y_lat[i], c->step_rad);
+        oc_real r = fan_direction(p, c, st, i, x[i], y_lat[i]);
         if (r > OC_R(1.0) + OC_TILT_EPS) out->saturation |= OC_SAT_CLIPPED;
         if (r > OC_R(1.0)) r = OC_R(1.0);
         out->fan_angle_rad[i] = st->angle_rad[i];
@@ -552,14 +552,6 @@ void oc_tilt_frame_reduce(const oc_tilt_cache *c, oc_tilt_frame_work *work)
     lateral_finish(&work->lat);
 }
 
-/* atan z for |z| <= 1: oc_atan2_approx's polynomial (A&S 4.4.49) without its octant reduction. */
-static oc_real atan_unit(oc_real z)
-{
-    const oc_real z2 = z * z;
-    return z * (OC_R(0.9998660) +
-                z2 * (OC_R(-0.3302995) + z2 * (OC_R(0.1801410) + z2 * (OC_R(-0.0851330) + z2 * OC_R(0.0208351)))));
-}
-
 void oc_tilt_frame_directions(const oc_tilt_params *p, const oc_tilt_cache *c, const oc_tilt_state *st,
                               oc_tilt_frame_work *work, int first, int last)
 {
@@ -594,7 +586,7 @@ void oc_tilt_frame_directions(const oc_tilt_params *p, const oc_tilt_cache *c, c
         next->cot_a[i] = t;
         next->inv_sin_a[i] = OC_SQRT(OC_R(1.0) + t * t);
         /* a = atan2(x, y) = pi/2 - atan t (x > 0); atan t by the octant's ratio where |t| > 1 */
-        ang = OC_FABS(t) <= OC_R(1.0) ? OC_PI_R / OC_R(2.0) - atan_unit(t) : oc_atan2_approx(x, work->y[i]);
+        ang = OC_FABS(t) <= OC_R(1.0) ? OC_PI_R / OC_R(2.0) - oc_atan_unit_approx(t) : oc_atan2_approx(x, work->y[i]);
         ang = oc_clamp_r(ang, p->angle_min_rad, p->angle_max_rad);
         /* the commanded angle honours the rate limit exactly (the wedge does to the approximation's 1e-5) */
         next->angle_rad[i] = oc_clamp_r(ang, st->angle_rad[i] - c->frame_rad, st->angle_rad[i] + c->frame_rad);
