@@ -22,14 +22,20 @@
     "atmega2560_m2": {...}, "cortex_m4f_m2": {...}, "atmega2560_quaternion": {...}, "cortex_m4f_quaternion": {...},
     "host_build", "host_build_m2", "host_build_quaternion", "bound", "bound_m2", "bound_quaternion"}.
    Exits 1 if the chain check fails, the AVR's or the host build's commands differ from the simulator's, or any
-   PD step, M1 or M2, of the point-to-point or the supervisor flight (first, saturated, position and M2's
-   frame-task ticks included) does not fit the generated attitude-loop period (the quaternion law's is reported).
+   PD step, M1 or M2, of the point-to-point, the supervisor or the ground-start flight (first, saturated, position
+   and M2's frame-task ticks included) does not fit the generated attitude-loop period (the quaternion law's is
+   reported).
    The supervisor flight (400 ticks): on the ground disarmed, armed, a climb, the IMU stuck, the failsafe's
    descent, touchdown, disarm; its keys end in "_supervisor" ("_m2_supervisor" in M2), and "flight_supervisor"
-   counts its ticks by state.
+   counts its ticks by state. The ground-start flight (300 ticks, the image in the loop's: point-to-point from the
+   ground, disarmed, armed at 0.1 s, the climb from stopped rotors): keys "_ground_start", "_m2_ground_start".
 5. Times single operations on the ATmega2560 (firmware/bench/avr/ops.c): soft-float multiply, add, divide,
    square root, atan2 (avr-libc's and the flight code's polynomial), asin against the integer forms a fixed-point
    flight code would use ("atmega2560_ops").
+6. Times the APM2 main loop's background on the ATmega2560 (firmware/bench/avr/background.c): each byte of a
+   position fix and of a setpoint through the board's uplink code, and the telemetry packet's packing
+   ("atmega2560_background"); exits 1 if either exceeds the bound firmware/apm2/main.c waits for before it
+   (LINK_BYTE_CYCLES, TELEMETRY_PACK_CYCLES: the background never starts what might delay the next tick).
 """
 
 from __future__ import annotations
@@ -60,15 +66,23 @@ CONFIGURATIONS = (
     ("m1", "quaternion", "_quaternion", "point-to-point", 250),
     ("m1", "pd", "_supervisor", "supervisor", 400),
     ("m2", "pd", "_m2_supervisor", "supervisor", 400),
+    ("m1", "pd", "_ground_start", "ground-start", 300),
+    ("m2", "pd", "_m2_ground_start", "ground-start", 300),
 )
 
 
 def flight_scenario(flight: str):
-    """The recorded flight: the paper's point-to-point step, or the supervisor's paths (``"supervisor"``): on the
+    """The recorded flight: the paper's point-to-point step; the supervisor's paths (``"supervisor"``): on the
     ground disarmed, armed at 0.1 s, a climb, the IMU stuck at 0.5 s, the failsafe's descent, touchdown and the
-    disarm after it."""
+    disarm after it; or the image in the loop's flight (``"ground-start"``, omnicopter.sitl.sitl_scenario): the
+    point-to-point step from the ground, disarmed, armed at 0.1 s, the climb's saturated ticks from stopped rotors
+    (the longest steps the image flies)."""
     from omnicopter import load_scenario
 
+    if flight == "ground-start":
+        from omnicopter.sitl import sitl_scenario
+
+        return sitl_scenario("point-to-point", duration_s=2.0)
     if flight == "supervisor":
         return load_scenario("takeoff-land").replace(
             sensors={"attitude": "imu"},
@@ -149,6 +163,32 @@ def op_costs(build: Path) -> dict:
     """Cycles of one operation each on the ATmega2560 (the second of the image's two passes)."""
     steps = run_avr(build, "ops_avr.elf")["steps"]
     return dict(zip(OPS, steps[len(OPS) : 2 * len(OPS)], strict=True))
+
+
+#: The bounds the APM2 main loop's background keeps (firmware/apm2/main.c), by the measurement they bound.
+BACKGROUND_BOUNDS = {"link_byte_max": "LINK_BYTE_CYCLES", "telemetry_pack": "TELEMETRY_PACK_CYCLES"}
+
+
+def background_costs(build: Path) -> tuple[dict, list[str]]:
+    """Cycles of the main loop's background pieces (the second of the image's two passes) against main.c's bounds."""
+    steps = run_avr(build, "background_avr.elf")["steps"]
+    frames = 2 * 8 + 24 + 16  # a position fix and a setpoint, every byte
+    if len(steps) != 2 * (frames + 1):
+        expected = 2 * (frames + 1)
+        raise RuntimeError(f"background image: {len(steps)} steps, {expected} expected (a frame did not decode)")
+    second = steps[frames + 1 :]
+    main_c = (ROOT / "firmware" / "apm2" / "main.c").read_text()
+    bounds = {k: int(re.search(rf"#define {name} (\d+)", main_c).group(1)) for k, name in BACKGROUND_BOUNDS.items()}
+    result = {
+        "link_byte_median": float(np.median(second[:frames])),
+        "link_byte_max": int(max(second[:frames])),
+        "link_frame_total": int(sum(second[:frames])),
+        "telemetry_pack": int(second[frames]),
+        "bounds": bounds,
+    }
+    fails = [f"{k} {result[k]} cycles exceeds main.c's {BACKGROUND_BOUNDS[k]} {b}" for k, b in bounds.items()]
+    fails = [f for f, (k, b) in zip(fails, bounds.items(), strict=True) if result[k] > b]
+    return result, fails
 
 
 #: The flight step's parts (core/fc/oc_fc_trace.h OC_PART_*), as the parts image times them.
@@ -338,15 +378,22 @@ def main() -> int:
         result.update({f"{k}{suffix}": v for k, v in part.items()})
         failures += [f"{mode} {law}: {f}" for f in fails]
     result["atmega2560_ops"] = op_costs(Path(args.build))
+    result["atmega2560_background"], fails = background_costs(Path(args.build))
+    failures += [f"background: {f}" for f in fails]
     result["failures"] = failures
     if args.json:
         print(json.dumps(result))
     else:
         print(f"{'target':<15}{'min':>10}{'median':>10}{'max':>10}{'flash B':>10}{'RAM B':>8}  notes")
         for _, law, suffix, _, _ in CONFIGURATIONS:
-            label = {"": "M1", "_m2": "M2", "_supervisor": "M1 sup.", "_m2_supervisor": "M2 sup."}.get(
-                suffix, "M1 " + law[:4]
-            )
+            label = {
+                "": "M1",
+                "_m2": "M2",
+                "_supervisor": "M1 sup.",
+                "_m2_supervisor": "M2 sup.",
+                "_ground_start": "M1 ground",
+                "_m2_ground_start": "M2 ground",
+            }.get(suffix, "M1 " + law[:4])
             a, m = result["atmega2560" + suffix], result["cortex_m4f" + suffix]
             host = result["host_build" + suffix]
             print(
@@ -380,6 +427,13 @@ def main() -> int:
         print(
             "ATmega2560 cycles per operation (with its operands' loads and stores): "
             + ", ".join(f"{k} {v}" for k, v in result["atmega2560_ops"].items())
+        )
+        bg = result["atmega2560_background"]
+        print(
+            f"ATmega2560 background of the APM2 loop: an uplink byte {bg['link_byte_median']:.0f} median /"
+            f" {bg['link_byte_max']} max cycles (bound {bg['bounds']['link_byte_max']}), a fix and a setpoint"
+            f" {bg['link_frame_total']} in all; telemetry packing {bg['telemetry_pack']}"
+            f" (bound {bg['bounds']['telemetry_pack']})"
         )
         for f in failures:
             print("FAIL:", f)

@@ -25,7 +25,8 @@ ARM_LD := -T$(ROOT)/firmware/m4f/link.ld -nostartfiles --specs=nano.specs --spec
 all images: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/m4f/omnicopter_m4f.elf
 # The replay images, the simavr harness and the host replay (need oc_recorded_flight.h in GEN too).
 bench: $(BUILD)/avr/replay_avr.elf $(BUILD)/avr/replay_avr_parts.elf $(BUILD)/m4f/replay_m4f.elf \
-	$(BUILD)/host/simavr_cycles $(BUILD)/host/replay_host $(BUILD)/avr/ops_avr.elf
+	$(BUILD)/host/simavr_cycles $(BUILD)/host/replay_host $(BUILD)/avr/ops_avr.elf \
+	$(BUILD)/avr/background_avr.elf
 
 # The flight image in the loop: the APM2 image and the simavr bridge that omnicopter.sitl drives.
 sitl: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/host/libomnicopter_sitl.so
@@ -45,6 +46,13 @@ $(BUILD)/avr/replay_avr_parts.elf: $(FC_SRC) bench/replay.c bench/avr/target.h b
 	@mkdir -p $(@D)
 	$(AVR_CC) $(AVR_FLAGS) -include bench/avr/parts.h -Ibench/avr -I/usr/include/simavr/avr $(FC_SRC) bench/replay.c -o $@ \
 		$(AVR_LD) -Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
+
+# The APM2 main loop's background (the uplink's bytes, the telemetry packet) with the board's own uplink code.
+$(BUILD)/avr/background_avr.elf: bench/avr/background.c bench/avr/target.h apm2/uplink.c apm2/uplink.h $(FC_SRC)
+	@mkdir -p $(@D)
+	$(AVR_CC) $(AVR_FLAGS) -Ibench/avr -Iapm2 -I/usr/include/simavr/avr bench/avr/background.c apm2/uplink.c \
+		$(ROOT)/core/fc/oc_link.c $(ROOT)/core/fc/oc_supervisor.c -o $@ $(AVR_LD) \
+		-Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
 
 # One arithmetic operation at a time: soft-float against fixed-point integer forms, avr-libc's inverse
 # trigonometry against the flight code's polynomials.

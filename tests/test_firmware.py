@@ -84,10 +84,11 @@ def test_avr_and_host_builds_command_what_the_simulator_commanded(firmware):
 
 
 def test_every_tick_fits_the_attitude_loop_on_the_atmega2560(firmware):
-    """The paper's PD law, M1 and M2: every tick of both recorded flights within the 250 Hz period, the worst paths
-    among them (the first tick, the saturated climb, position ticks, the supervisor's arming and failsafe, and in
-    M2 the frame task's stages beside the speeds at the held angles)."""
-    for suffix in ("", "_supervisor", "_m2", "_m2_supervisor"):
+    """The paper's PD law, M1 and M2: every tick of the three recorded flights within the 250 Hz period, the worst
+    paths among them (the first tick, the saturated climb, position ticks, the supervisor's arming and failsafe, the
+    image in the loop's climb from stopped rotors after arming on the ground, and in M2 the frame task's stages
+    beside the speeds at the held angles)."""
+    for suffix in ("", "_supervisor", "_ground_start", "_m2", "_m2_supervisor", "_m2_ground_start"):
         a, bound = firmware[0]["atmega2560" + suffix], firmware[0]["bound" + suffix]
         assert a["cycles_max"] <= bound["period_cycles"] and a["ticks_over_period"] == 0, suffix
         assert bound["every_tick_fit"] and bound["cycles_to_spare"] >= 0
@@ -97,6 +98,17 @@ def test_every_tick_fits_the_attitude_loop_on_the_atmega2560(firmware):
     assert a["flash_bytes"] < 256 * 1024 and a["ram_bytes"] < 8 * 1024
     m = firmware[0]["cortex_m4f"]
     assert 0 < m["instructions_min"] <= m["instructions_max"] and m["flash_bytes"] > 0
+
+
+def test_the_apm2_loops_background_stays_within_the_bounds_it_waits_for(firmware):
+    """The APM2 main loop starts an uplink byte or the telemetry packing only while the tick has the cycles its
+    bound in main.c names left (firmware/apm2/main.c), so the bounds must hold what the board's code costs: every
+    byte of a fix and of a setpoint frame, and the packing. The byte that ends a frame (its CRC check, the floats
+    out) is the longest."""
+    bg = firmware[0]["atmega2560_background"]
+    assert bg["link_byte_max"] <= bg["bounds"]["link_byte_max"]
+    assert bg["telemetry_pack"] <= bg["bounds"]["telemetry_pack"]
+    assert 0 < bg["link_byte_median"] < bg["link_byte_max"]
 
 
 def test_m2_flight_code_on_the_chips_commands_what_the_simulator_commanded(firmware):

@@ -148,25 +148,29 @@ def test_the_image_flies_the_point_to_point_move_like_the_simulator(flight):
     # seeds 0-3 measured 2.5-6.5 cm at the end and 2.1-5.2 cm RMS (before this session's flight-step changes
     # 2.0-6.1 and 2.3-4.8: a 5 cm bound had passed or failed by the draw)
     assert s["final_difference_m"] < 0.07 and s["rms_difference_m"] < 0.06, s
-    # armed over the link ('A' at 0.1 s), reported by telemetry within its 0.18 s packet period
-    assert 0.1 < s["armed_reported_s"] < 0.35 and s["last_state"] == "armed"
+    # armed over the link ('A' at 0.1 s), reported by telemetry within its 0.1 s packet period
+    assert 0.1 < s["armed_reported_s"] < 0.25 and s["last_state"] == "armed"
 
 
-def test_the_images_loop_keeps_its_period_but_for_the_saturated_climb(flight):
-    """The loop's ticks start one period (64,000 cycles) apart; the late ones are in the climb from the ground: its
-    saturated position ticks, whose flight step fits the period in the replay benchmark but not beside the board's
-    own work (about 5,400 cycles: docs/firmware.md), and the tick after each; none is late by a whole period."""
+def test_the_images_loop_keeps_its_period_at_every_tick(flight):
+    """The loop's ticks start one period (64,000 cycles) apart, the climb from the ground included: its saturated
+    position ticks' flight step fits the period (the replay benchmark), and the board's background (the uplink's
+    bytes, the telemetry packet: firmware/apm2/main.c) waits for a tick with time instead of lengthening them."""
     sp, period = flight.tick_spacing_cycles, flight.period_cycles
-    # the ticks fill the flight from the first (after start-up and oc_flight_init, about 10 ms), a late step
-    # covering the periods it took
+    # the ticks fill the flight from the first (after start-up and oc_flight_init, about 10 ms)
     assert 6.0 * 250 - 6 <= sp.sum() / period <= 6.0 * 250 - 1
     assert 6.0 * 250 - 10 <= len(sp) + 1 < 6.0 * 250
-    late = np.flatnonzero(sp > 1.01 * period)
-    t_late = late * flight.period_cycles / sitl.F_CPU_HZ
-    assert len(late) > 0 and np.all(t_late < 0.5), t_late  # none after the climb's first 0.4 s
-    assert sp.max() < 1.6 * period  # the worst, a saturated climb tick, within 1.6 periods
+    # no tick late (measured: the longest 64,004 cycles from one tick's start to the next; with the uplink parsed
+    # before the step, the climb's saturated position ticks had been up to 68,479)
+    assert sp.max() < 1.01 * period, np.flatnonzero(sp > 1.01 * period)
     assert np.median(sp) == pytest.approx(64_000, abs=10)
+    # every tick's step (the sensors read, the commands out, the flight code's tasks: the image's own mark) ends
+    # within its period, the board's work and the uplink's interrupts included (measured: 63,171 cycles at the
+    # longest, the first position tick of the climb from stopped rotors; 41,819 median)
+    assert len(flight.step_cycles) >= len(sp) and flight.step_cycles.max() < period
     assert flight.overruns == 0  # the overrun counter the telemetry carries: no period missed
+    # the telemetry packet every tenth of a second (one byte a tick, packed when the last has gone)
+    assert len(flight.telemetry) >= 6.0 * 10 - 2
 
 
 def test_sitl_command_prints_its_summary(flight, tmp_path, capsys):
@@ -203,3 +207,4 @@ def test_the_m2_image_flies_the_move_with_its_fans_and_keeps_its_period(tmp_path
     # no tick late (measured: the longest 64,004 cycles from one tick's start to the next), no period missed
     assert s["ticks_late"] == 0 and r.overruns == 0, s
     assert r.tick_spacing_cycles.max() < 1.01 * r.period_cycles
+    assert r.step_cycles.max() < r.period_cycles  # measured: 57,973 cycles at the longest (over 5 s)

@@ -536,14 +536,18 @@ int oc_alloc_solve_normalised_try(const oc_alloc_cache *c, const oc_real U[4], i
 
     for (j = 0; j < 5; ++j) {
         oc_real wj = w[j] + s * c->n[j];
+        unsigned char limit = 0;
         if (wj < c->lo[j]) {
             if (wj < c->lo_tol[j]) out->saturation |= OC_SAT_CLIPPED;
             wj = c->lo[j];
+            limit = OC_ALLOC_AT_LO;
         } else if (wj > c->hi[j]) {
             if (wj > c->hi[j] + OC_ALLOC_EPS) out->saturation |= OC_SAT_CLIPPED;
             wj = c->hi[j];
+            limit = OC_ALLOC_AT_HI;
         }
         out->w_hat[j] = wj;
+        out->limit[j] = limit;
     }
     return 0;
 }
@@ -562,14 +566,16 @@ int oc_alloc_solve_try(const oc_alloc_params *p, const oc_alloc_cache *c, const 
     const int fitted = oc_alloc_solve_normalised_try(c, U, try_first, &sol);
     for (j = 0; j < 5; ++j)
         out->rotor_speed_rad_s[j] =
-            p->speed_max_rad_s[j] * (fitted ? OC_SQRT(sol.w_hat[j]) : oc_alloc_root(c, j, sol.w_hat[j]));
+            p->speed_max_rad_s[j] * (fitted ? OC_SQRT(sol.w_hat[j]) : oc_alloc_root(c, &sol, j));
     out->saturation = sol.saturation;
     return fitted;
 }
 
-oc_real oc_alloc_root(const oc_alloc_cache *c, int j, oc_real w)
+oc_real oc_alloc_root(const oc_alloc_cache *c, const oc_alloc_solution *sol, int j)
 {
-    return w == c->hi[j] ? c->sqrt_hi[j] : w == c->lo[j] ? c->sqrt_lo[j] : OC_SQRT(w);
+    return sol->limit[j] == OC_ALLOC_AT_HI   ? c->sqrt_hi[j]
+           : sol->limit[j] == OC_ALLOC_AT_LO ? c->sqrt_lo[j]
+                                             : OC_SQRT(sol->w_hat[j]);
 }
 
 void oc_alloc_cache_with_upper(const oc_alloc_cache *c, const oc_real hi[5], oc_alloc_cache *out)

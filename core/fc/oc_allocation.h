@@ -108,16 +108,20 @@ typedef struct {
     oc_real w_base[5]; /* P U (after any thrust or attitude reduction): w_hat = w_base + s n */
     oc_real s;
     int saturation;
+    /* where a solve that did not fit at its try (it returned 0) clamped rotor j: OC_ALLOC_AT_LO, OC_ALLOC_AT_HI, or 0 */
+    unsigned char limit[5];
 } oc_alloc_solution;
+#define OC_ALLOC_AT_LO 1
+#define OC_ALLOC_AT_HI 2
 int oc_alloc_solve_normalised(const oc_alloc_cache *c, const oc_real U[4], oc_alloc_solution *out);
 /* The same with try_first = 0: no least-squares try, straight to the bounds (the same solution up to the last bit
  * of s: the try's s is clamped into the interval the bounds give). A flight loop skips the try after a saturated
  * tick, when the next is likely saturated too: 2,000 cycles of a saturated tick on the ATmega2560; a tick that
  * would have fitted pays the bounds instead (oc_fc_attitude_update). */
 int oc_alloc_solve_normalised_try(const oc_alloc_cache *c, const oc_real U[4], int try_first, oc_alloc_solution *out);
-/* sqrt(w) of rotor j's normalised squared speed, the cache's root where w is at one of its limits (a saturated
- * solution clamps rotors there; the same bits as the square root). */
-oc_real oc_alloc_root(const oc_alloc_cache *c, int j, oc_real w);
+/* sqrt of rotor j's normalised squared speed in a solution that did not fit at its try: the cache's root where the
+ * solution clamped it to a limit (the same bits as the square root; no float comparison to find out), else the root. */
+oc_real oc_alloc_root(const oc_alloc_cache *c, const oc_alloc_solution *sol, int j);
 /* Interval of s keeping every rotor of w + s n within [lo, hi]; 0 if empty. */
 int oc_alloc_s_interval(const oc_alloc_cache *c, const oc_real w[5], oc_real *s_lo, oc_real *s_hi);
 /* A copy of c with the normalised upper limits hi (each <= 1): a fan whose tilt window keeps it off vertical

@@ -5,7 +5,9 @@
  * Abramowitz & Stegun 4.4.49 (atan z on |z| <= 1, odd, degree 9, |error| <= 1e-5 rad) with the octant reduction;
  * 1.2e-5 rad evaluated in float (core/tests/test_fc.c): far below what the estimator resolves (its attitude noise is
  * ~1e-3 rad) and the servos' 1 us (2e-3 rad). The simulator flies this same function (it is the flight code's).
- * (asin stays avr-libc's: its asinf takes 2,631 cycles, Abramowitz & Stegun 4.4.46 as a float polynomial 2,994.)
+ * (asin stays avr-libc's: its asinf takes 2,631 cycles at 0.988, Abramowitz & Stegun 4.4.46 as a float polynomial
+ * 2,994; at a flight's pitches it is cheaper still: an odd degree-9 polynomial on |x| <= 1/2, no square root, made
+ * the estimator 340 cycles a tick dearer in the replays.)
  */
 #ifndef OC_APPROX_H
 #define OC_APPROX_H

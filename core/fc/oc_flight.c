@@ -27,7 +27,7 @@ void oc_flight_reset(const oc_flight_params *p, oc_flight_state *s, int armed)
     s->frame_wait = 0;
     s->frame_stage = OC_FRAME_IDLE;
     s->frame.windows_valid = 0; /* of the state's direction: the first frame task computes them */
-    s->us_per_v = oc_motor_us_per_v(&p->motor, OC_R(0.0)); /* the empty pack's, until the first reading */
+    oc_motor_us_per_speed(&p->motor, OC_R(0.0), s->us_per_speed); /* the empty pack's, until the first reading */
     s->correction_dt_s = OC_R(0.0);
     s->tasks = s->tasks_bad = 0;
     oc_supervisor_reset(&s->sv, armed);
@@ -98,7 +98,7 @@ void oc_flight_control(const oc_flight_params *p, const oc_flight_cache *c, oc_f
     aligning = !was_aligned && s->est.initialised;
     if (aligning) {
         oc_fc_heading_update(ref->yaw_rad, &s->fc);
-        s->us_per_v = oc_motor_us_per_v(&p->motor, in->battery_v);
+        oc_motor_us_per_speed(&p->motor, in->battery_v, s->us_per_speed);
         goto outputs;
     }
     position_tick = s->tick % p->position_every == 0;
@@ -164,7 +164,7 @@ void oc_flight_control(const oc_flight_params *p, const oc_flight_cache *c, oc_f
 outputs:
     if (s->sv.state == OC_STATE_DISARMED)
         for (k = 0; k < 5; ++k) s->fc.rotor_speed_rad_s[k] = OC_R(0.0); /* the ESCs' stop pulse */
-    oc_motor_commands_scaled(&p->motor, s->fc.rotor_speed_rad_s, s->us_per_v, out->pwm_us);
+    oc_motor_commands_scaled(&p->motor, s->fc.rotor_speed_rad_s, s->us_per_speed, out->pwm_us);
     /* the servos' pulses change only with their angles: at reset (M1's, which hold one angle) and at M2's frame
      * task (soft-float costs on the AVR) */
     for (k = 0; k < 3; ++k) out->servo_us[k] = s->servo_us[k];
@@ -226,12 +226,12 @@ void oc_flight_tasks(const oc_flight_params *p, const oc_flight_cache *c, oc_fli
         }
     } else {
         /* A tick without a frame stage: the quaternion's renormalisation (1,600 cycles; oc_est_normalise) and the
-         * battery's factor of the motor commands (a division: the pack's voltage changes over seconds, the factor
-         * is at most a few ticks old), then the estimator's correction when due (gravity and heading: about 10,000
-         * cycles on the ATmega2560), once a position period and waiting for the next such tick otherwise; its
-         * effect, a correction at kp = 1/s, does not mind being 20 ms old. */
+         * battery's factors of the motor commands (a division and five products: the pack's voltage changes over
+         * seconds, the factors are at most a few ticks old), then the estimator's correction when due (gravity and
+         * heading: about 10,000 cycles on the ATmega2560), once a position period and waiting for the next such tick
+         * otherwise; its effect, a correction at kp = 1/s, does not mind being 20 ms old. */
         if (s->est.initialised) oc_est_normalise(&s->est);
-        s->us_per_v = oc_motor_us_per_v(&p->motor, in->battery_v);
+        oc_motor_us_per_speed(&p->motor, in->battery_v, s->us_per_speed);
         if (correction_due) {
             OC_FC_PART(OC_PART_CORRECTION);
             oc_est_correct(&p->est, &s->est, in->accel_B, in->heading_rad, in->heading_valid, s->correction_dt_s);

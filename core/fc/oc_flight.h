@@ -45,8 +45,8 @@ typedef struct {
     int32_t frame_wait;       /* M2: ticks since the last frame task began */
     int32_t frame_stage;      /* the frame task's next stage (OC_FRAME_*) */
     oc_tilt_frame_work frame; /* what its stages hand on */
-    oc_real us_per_v;         /* the battery's factor of the motor commands (a task refreshes it) */
     oc_real correction_dt_s;  /* the time they cover (overruns included) */
+    oc_real us_per_speed[5];  /* the battery's factors of the motor commands (oc_motor_us_per_speed; a task) */
     int32_t tasks, tasks_bad; /* the last control step left time for the tasks; its IMU sample was bad */
     oc_supervisor_state sv;
 } oc_flight_state;

@@ -24,10 +24,11 @@ typedef struct {
 } oc_motor_params;
 
 void oc_motor_commands(const oc_motor_params *p, const oc_real speed_rad_s[5], oc_real battery_v, uint16_t pwm_us[5]);
-/* The two halves: the battery's factor (microseconds of pulse per volt of motor command: one division), and the
- * pulses with it (what a flight loop that refreshes the factor as a task calls every tick). */
-oc_real oc_motor_us_per_v(const oc_motor_params *p, oc_real battery_v);
-void oc_motor_commands_scaled(const oc_motor_params *p, const oc_real speed_rad_s[5], oc_real us_per_v,
+/* The two halves: the battery's factors (each rotor's microseconds of pulse per rad/s of speed at the pack's
+ * voltage: one division, five products), and the pulses with them, one product a rotor (what a flight loop that
+ * refreshes the factors as a task calls every tick). oc_motor_commands is the two in a row. */
+void oc_motor_us_per_speed(const oc_motor_params *p, oc_real battery_v, oc_real us_per_speed[5]);
+void oc_motor_commands_scaled(const oc_motor_params *p, const oc_real speed_rad_s[5], const oc_real us_per_speed[5],
                               uint16_t pwm_us[5]);
 
 /* Fan angle -> tilt servo pulse width (standard servo pulses), rounded to whole microseconds. */

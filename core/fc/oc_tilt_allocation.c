@@ -496,7 +496,7 @@ int oc_tilt_speeds(const oc_alloc_params *vp, const oc_alloc_cache *vc, oc_tilt_
     out->lateral_scale = st->lateral_scale;
     for (i = 0; i < 2; ++i)
         out->rotor_speed_rad_s[i] =
-            vp->speed_max_rad_s[i] * (fitted ? OC_SQRT(sol.w_hat[i]) : oc_alloc_root(vc, i, sol.w_hat[i]));
+            vp->speed_max_rad_s[i] * (fitted ? OC_SQRT(sol.w_hat[i]) : oc_alloc_root(vc, &sol, i));
     for (i = 0; i < 3; ++i) {
         /* the fan's squared speed for its vertical component at the angle commanded */
         oc_real w = sol.w_hat[2 + i] * st->inv_sin_a[i];

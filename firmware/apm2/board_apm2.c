@@ -32,6 +32,8 @@
 /* PWM timers: clk/8 = 0.5 us per count, 400 Hz frame. */
 #define PWM_COUNTS_PER_US 2
 #define PWM_FRAME_COUNTS 5000
+/* Loop timer's prescaler (Timer5, clk/64). */
+#define TIMER5_CYCLES_PER_COUNT 64
 /* Servo timer: the same counts, 50 Hz frame (20 ms), as standard hobby servos expect. */
 #define SERVO_FRAME_COUNTS 40000
 
@@ -42,8 +44,9 @@ static const float GYRO_SCALE[3] = {GYRO_RAD_S_PER_LSB, -GYRO_RAD_S_PER_LSB, -GY
 
 static volatile uint8_t tick_pending;
 /* The telemetry port's receive ring: the interrupt writes, board_read_byte reads (one writer, one reader, 8-bit
- * indices: no lock needed). 64 bytes hold what 57,600 baud brings in 11 ms. */
-#define RX_RING 64
+ * indices: no lock needed). 256 bytes hold what 57,600 baud brings in 44 ms, eleven ticks at 250 Hz: the main loop
+ * reads it only in a tick's spare time (main.c). */
+#define RX_RING 256
 static volatile uint8_t rx_ring[RX_RING];
 static volatile uint8_t rx_head, rx_tail;
 
@@ -55,8 +58,8 @@ ISR(TIMER5_COMPA_vect)
 ISR(USART2_RX_vect)
 {
     const uint8_t b = UDR2;
-    const uint8_t next = (uint8_t)((rx_head + 1) & (RX_RING - 1));
-    if (next != rx_tail) { /* full: the byte is lost, and the parser's CRC drops its frame */
+    const uint8_t next = (uint8_t)(rx_head + 1); /* the 8-bit index wraps at RX_RING */
+    if (next != rx_tail) {                       /* full: the byte is lost, and the parser's CRC drops its frame */
         rx_ring[rx_head] = b;
         rx_head = next;
     }
@@ -121,7 +124,7 @@ void board_init(uint16_t rate_hz)
     UCSR2B = (1 << RXEN2) | (1 << TXEN2) | (1 << RXCIE2);
     rx_head = rx_tail = 0;
     UCSR2C = (1 << UCSZ21) | (1 << UCSZ20); /* 8N1 */
-    /* Loop timer: Timer5 CTC at rate_hz, clk/64 (4 us per count). */
+    /* Loop timer: Timer5 CTC at rate_hz, clk/64 (TIMER5_CYCLES_PER_COUNT: 4 us per count). */
     TCCR5A = 0;
     TCCR5B = (1 << WGM52) | (1 << CS51) | (1 << CS50);
     OCR5A = (uint16_t)(250000UL / rate_hz - 1);
@@ -197,12 +200,27 @@ void board_write_servos(const uint16_t servo_us[3])
     OCR3C = servo_us[2] * PWM_COUNTS_PER_US;
 }
 
+void board_step_done(void)
+{
+    GPIOR0 = 1;
+}
+
+uint8_t board_time_left(uint16_t cycles)
+{
+    uint16_t counts;
+    if (tick_pending) return 0;
+    counts = TCNT5;
+    /* read after the counter: a compare match between the two reads has raised it (the counter is back near 0) */
+    if (tick_pending) return 0;
+    return (uint16_t)(OCR5A - counts) >= cycles / TIMER5_CYCLES_PER_COUNT;
+}
+
 int16_t board_read_byte(void)
 {
     uint8_t b;
     if (rx_tail == rx_head) return -1;
     b = rx_ring[rx_tail];
-    rx_tail = (uint8_t)((rx_tail + 1) & (RX_RING - 1));
+    rx_tail = (uint8_t)(rx_tail + 1);
     return b;
 }
 

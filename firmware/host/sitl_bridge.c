@@ -12,7 +12,8 @@
  *     because a pulse that has started keeps the width it started with.
  * Nothing here knows the flight code: the loop's real timing (its Timer5 interrupt, the step's own cycles, a
  * missed tick) decides when a command appears on the outputs; the cycle each tick starts reading the IMU is
- * recorded (oc_sitl_tick_starts), which shows every overrun and how long the step that caused it took.
+ * recorded (oc_sitl_tick_starts), which shows every overrun and how long the step that caused it took, and the
+ * cycle each step ends (oc_sitl_step_ends: the image's mark on GPIOR0), which shows what every tick had to spare.
  */
 #include <simavr/avr_adc.h>
 #include <simavr/avr_ioport.h>
@@ -46,6 +47,7 @@ static const uint16_t OCR_ADDR[8] = {0x88, 0x8A, 0xA8, 0xAA, 0xAC, 0x98, 0x9A, 0
 #define SPCR_ADDR 0x4C
 #define SPSR_ADDR 0x4D
 #define SPDR_ADDR 0x4E
+#define GPIOR0_ADDR 0x3E /* the image's step-done mark (board_step_done) */
 #define UCSR2A_ADDR 0xD0
 #define RXC2_BIT 0x80
 
@@ -62,8 +64,8 @@ typedef struct {
     uint8_t uplink[UPLINK_MAX]; /* bytes waiting for the wire */
     int up_head, up_tail;
     avr_cycle_count_t last_byte;
-    avr_cycle_count_t last_select, tick_start[MAX_TICKS];
-    int n_ticks;
+    avr_cycle_count_t last_select, tick_start[MAX_TICKS], step_end[MAX_TICKS];
+    int n_ticks, n_step_ends;
 } oc_sitl;
 
 static uint16_t ocr_us(const avr_t *avr, int k)
@@ -125,6 +127,15 @@ static void spdr_written(avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param)
             avr_cycle_timer_register(avr, cycles, fn, fn_param);
             return;
         }
+}
+
+/* The image marks each step's end (board_step_done: a write to GPIOR0). */
+static void step_done(avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param)
+{
+    oc_sitl *s = param;
+    (void)addr;
+    (void)v;
+    if (s->n_step_ends < MAX_TICKS) s->step_end[s->n_step_ends++] = avr->cycle;
 }
 
 static void chip_select(struct avr_irq_t *irq, uint32_t value, void *param)
@@ -210,6 +221,7 @@ oc_sitl *oc_sitl_open(const char *elf_path, uint32_t f_cpu)
     avr_irq_register_notify(avr_io_getirq(s->avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 0), chip_select, s);
     avr_irq_register_notify(avr_io_getirq(s->avr, AVR_IOCTL_SPI_GETIRQ(0), SPI_IRQ_OUTPUT), spi_byte, s);
     avr_register_io_write(s->avr, SPDR_ADDR, spdr_written, s);
+    avr_register_io_write(s->avr, GPIOR0_ADDR, step_done, s);
     avr_irq_register_notify(avr_io_getirq(s->avr, AVR_IOCTL_UART_GETIRQ('2'), UART_IRQ_OUTPUT), uart_byte, s);
     s->uart_in = avr_io_getirq(s->avr, AVR_IOCTL_UART_GETIRQ('2'), UART_IRQ_INPUT);
     s->adc1 = avr_io_getirq(s->avr, AVR_IOCTL_ADC_GETIRQ, ADC_IRQ_ADC1);
@@ -298,5 +310,15 @@ int oc_sitl_tick_starts(const oc_sitl *s, uint64_t *out, int max)
     const int n = s->n_ticks < max ? s->n_ticks : max;
     int k;
     for (k = 0; k < n; ++k) out[k] = s->tick_start[k];
+    return n;
+}
+
+/* The cycle at which each step ended (board_step_done: the commands out and the tasks done; the background follows).
+ * Returns how many (at most max). */
+int oc_sitl_step_ends(const oc_sitl *s, uint64_t *out, int max)
+{
+    const int n = s->n_step_ends < max ? s->n_step_ends : max;
+    int k;
+    for (k = 0; k < n; ++k) out[k] = s->step_end[k];
     return n;
 }

@@ -260,8 +260,8 @@ def attraction(result, title: str = "Region of attraction") -> Figure:
 
 
 def sitl(result, title: str = "The APM2 image under simavr and the simulator") -> Figure:
-    """An :class:`omnicopter.sitl.SitlResult`: x, y, z of both flights over time, and the cycles between the
-    image's loop ticks (its period dashed: a tick above it started late)."""
+    """An :class:`omnicopter.sitl.SitlResult`: x, y, z of both flights over time, the cycles between the image's
+    loop ticks (its period dashed: a tick above it started late) and each tick's step (sensors, commands, tasks)."""
     from .sitl import F_CPU_HZ
 
     fig, axes = _subplots(4, figsize=(8, 9))
@@ -273,9 +273,12 @@ def sitl(result, title: str = "The APM2 image under simavr and the simulator") -
     axes[0].legend(loc="best", fontsize=8)
     sp = result.tick_spacing_cycles
     t_ticks = np.cumsum(sp) / F_CPU_HZ
-    axes[3].plot(t_ticks, sp, ".", ms=2)
+    axes[3].plot(t_ticks, sp, ".", ms=2, label="tick to tick")
+    steps = result.step_cycles[: len(sp) + 1]
+    axes[3].plot(np.concatenate([[0.0], t_ticks])[: len(steps)], steps, ".", ms=2, label="step")
     axes[3].axhline(result.period_cycles, color="k", ls="--", lw=0.8)
-    axes[3].set_ylabel("cycles between ticks")
+    axes[3].set_ylabel("cycles")
+    axes[3].legend(loc="best", fontsize=8)
     axes[3].grid(alpha=0.3)
     axes[-1].set_xlabel("t [s]")
     fig.suptitle(title)

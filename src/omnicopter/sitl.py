@@ -134,6 +134,8 @@ class SitlResult:
     packets the image sent; ``overruns``: the loop-overrun counter of the last packet (it restarts at arming);
     ``cycles``: the chip's cycles run; ``tick_spacing_cycles``: cycles between the starts of successive loop ticks
     (one period when on time; a step that overran shows as the spacing after it: its own length);
+    ``step_cycles``: for each tick, the cycles from its start to its step's end (the commands out and the flight
+    code's tasks done: the image's mark, ``board_step_done``), what the tick spent before its background;
     ``peak_tilt_deg``, ``sim_peak_tilt_deg``: the largest angle of body z from down in each flight."""
 
     t_s: np.ndarray
@@ -146,6 +148,7 @@ class SitlResult:
     overruns: int = 0
     cycles: int = 0
     tick_spacing_cycles: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    step_cycles: np.ndarray = field(default_factory=lambda: np.zeros(0))
     period_cycles: float = 64_000.0
     peak_tilt_deg: float = 0.0
     sim_peak_tilt_deg: float = 0.0
@@ -197,6 +200,8 @@ class SitlResult:
             "ticks": int(len(self.tick_spacing_cycles) + 1),
             "ticks_late": int(np.sum(self.tick_spacing_cycles > 1.01 * self.period_cycles)),
             "longest_tick_cycles": int(self.tick_spacing_cycles.max()) if len(self.tick_spacing_cycles) else 0,
+            "step_cycles_median": float(np.median(self.step_cycles)) if len(self.step_cycles) else 0.0,
+            "longest_step_cycles": int(self.step_cycles.max()) if len(self.step_cycles) else 0,
             "avr_cycles": self.cycles,
         }
 
@@ -287,6 +292,8 @@ def _bridge(lib_path: Path) -> ctypes.CDLL:
     lib.oc_sitl_pulses_us.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint16)]
     lib.oc_sitl_tick_starts.restype = ctypes.c_int
     lib.oc_sitl_tick_starts.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint64), ctypes.c_int]
+    lib.oc_sitl_step_ends.restype = ctypes.c_int
+    lib.oc_sitl_step_ends.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint64), ctypes.c_int]
     return lib
 
 
@@ -420,6 +427,8 @@ def fly(
         starts = (ctypes.c_uint64 * (n + 16))()
         n_starts = lib.oc_sitl_tick_starts(handle, starts, len(starts))
         tick_starts = np.array(starts[:n_starts], dtype=np.int64)
+        n_ends = lib.oc_sitl_step_ends(handle, starts, len(starts))
+        step_ends = np.array(starts[:n_ends], dtype=np.int64)
     finally:
         lib.oc_sitl_close(handle)
 
@@ -437,6 +446,9 @@ def fly(
     dist = np.linalg.norm(mine - sim_p, axis=1)
     telemetry = decode_telemetry(bytes(down), down_t)
     spacing = np.diff(tick_starts)
+    # each tick's step ends at the first mark after its start (the last tick's may not have ended within the flight)
+    ended = np.searchsorted(step_ends, tick_starts) < len(step_ends)
+    step = step_ends[np.searchsorted(step_ends, tick_starts[ended])] - tick_starts[ended]
     return SitlResult(
         t_s=t,
         p_N=p,
@@ -448,6 +460,7 @@ def fly(
         overruns=telemetry[-1]["overruns"] if telemetry else 0,
         cycles=cycles,
         tick_spacing_cycles=spacing,
+        step_cycles=step,
         peak_tilt_deg=float(model.tilt_deg(q).max()),
         sim_peak_tilt_deg=float(sim_tilt.max()),
         mode=fc.mode,
