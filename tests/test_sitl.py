@@ -208,3 +208,28 @@ def test_the_m2_image_flies_the_move_with_its_fans_and_keeps_its_period(tmp_path
     assert s["ticks_late"] == 0 and r.overruns == 0, s
     assert r.tick_spacing_cycles.max() < 1.01 * r.period_cycles
     assert r.step_cycles.max() < r.period_cycles  # measured: 57,973 cycles at the longest (over 5 s)
+
+
+def test_the_images_imu_failsafe_descends_and_disarms_like_the_simulators(tmp_path):
+    """The MPU-6000 stops answering in flight: the real image's board layer sees its WHO_AM_I fail, the supervisor
+    enters the failsafe, descends at 0.5 m/s and disarms after touchdown, and its telemetry says so, when the
+    simulator's flight of the same code does (within what the telemetry can say: a packet is packed every 25 ticks
+    and sent a byte a tick, 20 ticks, so a change is on the ground at most 45 ticks plus the detecting tick and the
+    last byte's 0.5 ms later, 0.185 s at 250 Hz; and the landing detector's filters)."""
+    toolchains.require(_sitl_tools_missing())
+    r = sitl.fly(
+        "stevens2012",
+        "point-to-point",
+        duration_s=5.0,
+        build_dir=tmp_path / "b",
+        imu_fault_at_s=2.0,
+        firmware_dir=FIRMWARE,
+    )
+    s = r.summary()
+    sim = s["simulator_state_times_s"]
+    assert sim["failsafe"] == pytest.approx(2.0, abs=0.01) and sim["disarmed after failsafe"] is not None, s
+    assert 2.0 < s["failsafe_reported_s"] < 2.0 + 0.185, s
+    assert sim["disarmed after failsafe"] - 0.1 < s["disarmed_reported_s"] < sim["disarmed after failsafe"] + 0.4, s
+    assert s["last_state"] == "disarmed" and s["last_cause"] == "imu read"
+    assert r.p_N[-1][2] > -0.01 and r.sim_p_N[-1][2] > -0.01  # both on the ground
+    assert s["ticks_late"] == 0 and r.step_cycles.max() < r.period_cycles  # the failsafe's ticks fit too

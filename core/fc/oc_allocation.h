@@ -108,7 +108,8 @@ typedef struct {
     oc_real w_base[5]; /* P U (after any thrust or attitude reduction): w_hat = w_base + s n */
     oc_real s;
     int saturation;
-    /* where a solve that did not fit at its try (it returned 0) clamped rotor j: OC_ALLOC_AT_LO, OC_ALLOC_AT_HI, or 0 */
+    /* where a solve that did not fit at its try (it returned 0) clamped rotor j: OC_ALLOC_AT_LO, OC_ALLOC_AT_HI, or 0
+     */
     unsigned char limit[5];
 } oc_alloc_solution;
 #define OC_ALLOC_AT_LO 1

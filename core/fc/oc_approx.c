@@ -21,6 +21,7 @@ oc_real oc_atan2_approx(oc_real y, oc_real x)
     const oc_real z = steep ? ax / ay : (ay > OC_R(0.0) ? ay / ax : ay), z2 = z * z;
     oc_real a = OC_ATAN_UNIT(z, z2);
     if (steep) a = OC_PI_R / OC_R(2.0) - a; /* atan(ay / ax) = pi/2 - atan(ax / ay) */
-    if (x < OC_R(0.0)) a = OC_PI_R - a;
-    return y < OC_R(0.0) ? -a : a;
+    /* the signs by their bits (no float comparison): with x = -0 the origin is pi, as C's atan2 has it */
+    if (OC_SIGN_BIT(x)) a = OC_PI_R - a;
+    return OC_SIGN_BIT(y) ? -a : a;
 }

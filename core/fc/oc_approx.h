@@ -14,7 +14,8 @@
 
 #include "oc_fc_real.h"
 
-/* atan2(y, x) in [-pi, pi]; 0 at the origin; a NaN for a NaN argument (except y = 0 with x a NaN: 0). */
+/* atan2(y, x) in [-pi, pi]; at the origin +-0 for x = +0 and +-pi for x = -0, as C's atan2; a NaN for a NaN
+ * argument (except y = 0 with x a NaN: 0 or pi by the NaN's sign bit). */
 oc_real oc_atan2_approx(oc_real y, oc_real x);
 /* Its polynomial alone: atan z for |z| <= 1 (the frames of oc_tilt_allocation.c, which have the ratio already). */
 oc_real oc_atan_unit_approx(oc_real z);

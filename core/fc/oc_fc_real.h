@@ -36,4 +36,8 @@ static inline oc_real oc_clamp_r(oc_real v, oc_real lo, oc_real hi)
     return v < lo ? lo : (v > hi ? hi : v);
 }
 
+/* Whether x's sign bit is set: x < 0, and also -0 and a NaN with its sign set. A bit test (C99's signbit), where a
+ * float comparison is a library call on the ATmega2560 (soft float): where the flight code only asks for a sign. */
+#define OC_SIGN_BIT(x) signbit(x)
+
 #endif

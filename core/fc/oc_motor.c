@@ -18,7 +18,7 @@ void oc_motor_commands_scaled(const oc_motor_params *p, const oc_real speed_rad_
     int i;
     for (i = 0; i < 5; ++i) {
         oc_real x = speed_rad_s[i] * us_per_speed[i];
-        if (x < OC_R(0.0)) x = OC_R(0.0);
+        if (OC_SIGN_BIT(x)) x = OC_R(0.0); /* (a speed is never negative: a bit test, no float comparison) */
         if (x > span) x = span;
         pwm_us[i] = (uint16_t)(x + offset);
     }

@@ -259,6 +259,8 @@ static void test_atan2_approximation(void)
     OC_CHECK_NEAR(oc_atan2_approx(3.0f, 0.0f), 1.5707963, 1e-7);
     OC_CHECK_NEAR(oc_atan2_approx(-3.0f, 0.0f), -1.5707963, 1e-7);
     OC_CHECK_NEAR(oc_atan2_approx(0.0f, -1.0f), 3.1415927, 1e-7);
+    OC_CHECK_NEAR(oc_atan2_approx(0.0f, -0.0f), 3.1415927, 1e-7); /* as C's atan2 */
+    OC_CHECK(signbit(oc_atan2_approx(-0.0f, 1.0f)));
     {
         const volatile float zero = 0.0f;
         const float nan = zero / zero;
