@@ -381,6 +381,10 @@ def _cmd_sitl(args) -> int:
         f"  loop ticks       {summary['ticks']}, {summary['ticks_late']} late (longest {summary['longest_tick_cycles']}"
         f" cycles), overrun counter {summary['loop_overruns']}"
     )
+    print(
+        f"  steps            {summary['step_cycles_median']:.0f} cycles median, {summary['longest_step_cycles']} at the"
+        f" longest, of the {res.period_cycles:.0f}-cycle period (sensors, commands, tasks)"
+    )
     return 0
 
 
