@@ -173,8 +173,8 @@ def background_costs(build: Path) -> tuple[dict, list[str]]:
     """Cycles of the main loop's background pieces (the second of the image's two passes) against main.c's bounds."""
     steps = run_avr(build, "background_avr.elf")["steps"]
     frames = 2 * 8 + 24 + 16  # a position fix and a setpoint, every byte
-    if len(steps) != 2 * (frames + 1):
-        expected = 2 * (frames + 1)
+    expected = 2 * (frames + 1)
+    if len(steps) != expected:
         raise RuntimeError(f"background image: {len(steps)} steps, {expected} expected (a frame did not decode)")
     second = steps[frames + 1 :]
     main_c = (ROOT / "firmware" / "apm2" / "main.c").read_text()
@@ -186,8 +186,8 @@ def background_costs(build: Path) -> tuple[dict, list[str]]:
         "telemetry_pack": int(second[frames]),
         "bounds": bounds,
     }
-    fails = [f"{k} {result[k]} cycles exceeds main.c's {BACKGROUND_BOUNDS[k]} {b}" for k, b in bounds.items()]
-    fails = [f for f, (k, b) in zip(fails, bounds.items(), strict=True) if result[k] > b]
+    over = [k for k, b in bounds.items() if result[k] > b]
+    fails = [f"{k} {result[k]} cycles exceeds main.c's {BACKGROUND_BOUNDS[k]} {bounds[k]}" for k in over]
     return result, fails
 
 

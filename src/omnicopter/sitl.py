@@ -447,8 +447,9 @@ def fly(
     telemetry = decode_telemetry(bytes(down), down_t)
     spacing = np.diff(tick_starts)
     # each tick's step ends at the first mark after its start (the last tick's may not have ended within the flight)
-    ended = np.searchsorted(step_ends, tick_starts) < len(step_ends)
-    step = step_ends[np.searchsorted(step_ends, tick_starts[ended])] - tick_starts[ended]
+    first_end = np.searchsorted(step_ends, tick_starts)
+    ended = first_end < len(step_ends)
+    step = step_ends[first_end[ended]] - tick_starts[ended]
     return SitlResult(
         t_s=t,
         p_N=p,
