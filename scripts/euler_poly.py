@@ -1,5 +1,6 @@
 """Prints the polynomial coefficients of the sensor model's atan and asin (core/model/oc_lanes.c, OC_ATAN_P and
-OC_ASIN_P): least-squares fits in 50-digit arithmetic on 400 Chebyshev nodes, rounded to double.
+OC_ASIN_P) and of its tilt factor's sine and cosine (core/sim/oc_sensor_lanes.c, OC_SIN_P and OC_COS_P):
+least-squares fits in 50-digit arithmetic on 400 Chebyshev nodes, rounded to double.
 
     python scripts/euler_poly.py
 
@@ -7,7 +8,9 @@ atan(u) = u + u z P(z), z = u^2, for |u| <= tan(pi/8) (the kernel maps [tan(pi/8
 atan(t) = pi/4 + atan((t - 1)/(t + 1))): 11 coefficients. asin(u) = u + u z Q(z), z = u^2, for |u| <= 1/2 (the
 kernel maps (1/2, 1] there by asin(x) = pi/2 - 2 asin(sqrt((1 - x)/2))): 13 coefficients. Printed with each fit's
 largest relative error on the interval (Horner in double, against mpmath), which is within one unit in the last
-place; tests/test_sensors.py holds the kernel's angles to libm's.
+place; tests/test_lanes.py holds the kernel's angles to libm's. sin(r) = r + r z S(z) and cos(r) = 1 + z C(z),
+z = r^2, for |r| <= pi/4 (the kernel reduces by the nearest multiple of pi/2): 7 coefficients each;
+tests/test_sensor_lanes.py holds the cosine to libm's.
 """
 
 import mpmath as mp
@@ -43,6 +46,19 @@ def largest_error(f, c: list[float], u_max: float) -> float:
     return worst
 
 
+def largest_cos_error(c: list[float], u_max: float) -> float:
+    worst = 0.0
+    for k in range(3001):
+        u = u_max * k / 3000
+        z = u * u
+        p = 0.0
+        for a in reversed(c):
+            p = p * z + a
+        exact = mp.cos(mp.mpf(u))
+        worst = max(worst, float(abs((mp.mpf(1.0 + z * p) - exact) / exact)))
+    return worst
+
+
 def main() -> None:
     t8 = float(mp.sqrt(2) - 1)
     for name, f, first, u_max, n in (
@@ -52,6 +68,13 @@ def main() -> None:
         c = fit(tail(f, first), u_max * u_max * (1 + 1e-9), n)
         print(f"/* largest relative error {largest_error(f, c, u_max):.2e} */")
         print(f"static const double {name}[{n}] = {{" + ", ".join(f"{x:.17g}" for x in c) + "};")
+    quarter = float(mp.pi / 4)
+    c = fit(tail(mp.sin, mp.mpf(-1) / 6), quarter * quarter * (1 + 1e-9), 7)
+    print(f"/* largest relative error {largest_error(mp.sin, c, quarter):.2e} */")
+    print("static const double OC_SIN_P[7] = {" + ", ".join(f"{x:.17g}" for x in c) + "};")
+    c = fit(lambda z: mp.mpf(-1) / 2 if z == 0 else (mp.cos(mp.sqrt(z)) - 1) / z, quarter * quarter * (1 + 1e-9), 7)
+    print(f"/* largest relative error {largest_cos_error(c, quarter):.2e} */")
+    print("static const double OC_COS_P[7] = {" + ", ".join(f"{x:.17g}" for x in c) + "};")
 
 
 if __name__ == "__main__":

@@ -40,6 +40,7 @@ HEADERS = [
     "fc/oc_supervisor.h",
     "fc/oc_flight.h",
     "sim/oc_rng.h",
+    "sim/oc_sensor_lanes.h",
     "sim/oc_imu.h",
     "sim/oc_metrics.h",
     "sim/oc_block.h",

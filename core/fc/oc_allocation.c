@@ -597,12 +597,15 @@ void oc_alloc_cache_with_upper(const oc_alloc_cache *c, const oc_real hi[5], oc_
 
 void oc_alloc_achieved(const oc_alloc_params *p, const oc_real rotor_speed_rad_s[5], oc_real U[4])
 {
+    /* rotor by rotor into the four sums at once: four independent chains (one sum at a time was a chain of twenty
+     * dependent additions); each sum keeps its order, so the same bits */
+    oc_real u[4] = {OC_R(0.0), OC_R(0.0), OC_R(0.0), OC_R(0.0)};
     int i, j;
-    for (i = 0; i < 4; ++i) {
-        oc_real u = OC_R(0.0);
-        for (j = 0; j < 5; ++j) u += p->E[i][j] * rotor_speed_rad_s[j] * rotor_speed_rad_s[j];
-        U[i] = u;
+    for (j = 0; j < 5; ++j) {
+        const oc_real w = rotor_speed_rad_s[j];
+        for (i = 0; i < 4; ++i) u[i] += p->E[i][j] * w * w;
     }
+    for (i = 0; i < 4; ++i) U[i] = u[i];
 }
 
 void oc_alloc_solve_many(const oc_alloc_params *p, const oc_alloc_cache *c, long n, const oc_real (*U)[4],

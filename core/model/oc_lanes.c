@@ -1,25 +1,8 @@
 #include "oc_lanes.h"
+#include "oc_simd.h"
 #include "oc_ground.h"
 #include <math.h>
-
-/* On x86-64 Linux the kernels are compiled for AVX-512, AVX2 with FMA (x86-64-v3) and the baseline, and the loader
- * picks the best the CPU has. The products that feed a sum are written as C99 fma() calls: correctly rounded by
- * definition, so every variant gives the same bits, one instruction where the CPU has FMA (both SIMD variants;
- * AArch64 always) and the C library's exact software fma on the baseline (slower there, the same numbers). Nothing
- * else is contracted: the extension is built with -ffp-contract=off. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(OC_NO_CLONES)
-#define OC_SIMD_CLONES __attribute__((target_clones("avx512f", "arch=x86-64-v3", "default")))
-#else
-#define OC_SIMD_CLONES
-#endif
-
-/* The kernels are written once over n lanes and instantiated for n = 1 (a single run) and n = OC_LANES (the
- * SIMD path): with every fused operation explicit a lane gives the same bits either way (tests/test_batch.py). */
-#if defined(__GNUC__)
-#define OC_INLINE static inline __attribute__((always_inline))
-#else
-#define OC_INLINE static inline
-#endif
+#include <string.h>
 
 #define L OC_LANES
 
@@ -36,6 +19,7 @@ static void scatter_axes(oc_lanes_work *w, int l)
         }
     for (i = 0; i < m->n_h; ++i)
         for (k = 0; k < 3; ++k) w->h[m->h_rotor[i]][k][l] = m->h_coeff[i][k];
+    for (k = 0; k < 3; ++k) w->fan_angle[k][l] = m->fan_angle_rad[k];
 }
 
 void oc_lanes_set_vehicle(oc_lanes_params *lp, oc_lanes_work *w, int l, const oc_vehicle_params *p,
@@ -88,9 +72,9 @@ OC_INLINE int fans_moving(const oc_lanes_work *w, const oc_lanes_inputs *in, con
     int l, i, moving = 0;
     for (i = 0; i < 3; ++i)
         for (l = 0; l < n; ++l) moving |= x[OC_X_FAN + i][l] != in->cmd[5 + i][l];
-    if (moving) return 1;
-    for (l = 0; l < n; ++l)
-        for (i = 0; i < 3; ++i) moving |= x[OC_X_FAN + i][l] != w->axes[l].fan_angle_rad[i];
+    /* (the cached angles in lanes: read from each lane's oc_axes_cache they were 8 % of the plant's time) */
+    for (i = 0; i < 3; ++i)
+        for (l = 0; l < n; ++l) moving |= x[OC_X_FAN + i][l] != w->fan_angle[i][l];
     return moving;
 }
 
@@ -110,7 +94,37 @@ static void update_geometry(oc_lanes_work *w, const double x[OC_NX_PLANT][L], in
     }
 }
 
-/* The per-lane physics, straight-line over lanes (the compiler vectorises the l loop). */
+/* The rotors' wrench E Omega^2 (rows 0-5) and angular momentum sum s_i J_i d_i Omega_i (rows 6-8) at the lanes'
+ * rotor speeds, into w->rotor: apart from the rest of the derivative so that a step whose rotors are settled
+ * computes it once for its four stages (the same speeds and geometry give the same bits). */
+OC_INLINE void rotor_wrench(oc_lanes_work *restrict w, const double (*restrict x)[L], const int n)
+{
+    int l;
+    for (l = 0; l < n; ++l) {
+        /* Written out over the five rotors: inner loops would keep GCC -O2 from vectorising the lane loop. */
+        const double o0 = x[OC_X_ROTOR][l], o1 = x[OC_X_ROTOR + 1][l], o2 = x[OC_X_ROTOR + 2][l],
+                     o3 = x[OC_X_ROTOR + 3][l], o4 = x[OC_X_ROTOR + 4][l];
+        const double s0 = o0 * o0, s1 = o1 * o1, s2 = o2 * o2, s3 = o3 * o3, s4 = o4 * o4;
+#define OC_WRENCH_ROW(k)                                                                                               \
+    fma(w->E[k][4][l], s4, fma(w->E[k][3][l], s3, fma(w->E[k][2][l], s2, fma(w->E[k][1][l], s1, w->E[k][0][l] * s0))))
+        w->rotor[0][l] = OC_WRENCH_ROW(0);
+        w->rotor[1][l] = OC_WRENCH_ROW(1);
+        w->rotor[2][l] = OC_WRENCH_ROW(2);
+        w->rotor[3][l] = OC_WRENCH_ROW(3);
+        w->rotor[4][l] = OC_WRENCH_ROW(4);
+        w->rotor[5][l] = OC_WRENCH_ROW(5);
+#undef OC_WRENCH_ROW
+#define OC_MOMENTUM(k)                                                                                                 \
+    fma(w->h[4][k][l], o4, fma(w->h[3][k][l], o3, fma(w->h[2][k][l], o2, fma(w->h[1][k][l], o1, w->h[0][k][l] * o0))))
+        w->rotor[6][l] = OC_MOMENTUM(0);
+        w->rotor[7][l] = OC_MOMENTUM(1);
+        w->rotor[8][l] = OC_MOMENTUM(2);
+#undef OC_MOMENTUM
+    }
+}
+
+/* The per-lane physics, straight-line over lanes (the compiler vectorises the l loop), with the rotors' wrench of
+ * rotor_wrench. */
 OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_lanes_work *restrict w,
                                  const oc_lanes_inputs *restrict in, int stage, const int n, const int aero,
                                  const double (*restrict x)[L], double (*restrict xdot)[L])
@@ -122,36 +136,18 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
         const double wx = x[OC_X_RATE][l], wy = x[OC_X_RATE + 1][l], wz = x[OC_X_RATE + 2][l];
         const double vx = x[OC_X_VEL][l], vy = x[OC_X_VEL + 1][l], vz = x[OC_X_VEL + 2][l];
         const double z = x[OC_X_POS + 2][l];
-        /* Written out over the five rotors: inner loops would keep GCC -O2 from vectorising the lane loop. */
         const double o0 = x[OC_X_ROTOR][l], o1 = x[OC_X_ROTOR + 1][l], o2 = x[OC_X_ROTOR + 2][l],
-                     o3 = x[OC_X_ROTOR + 3][l], o4 = x[OC_X_ROTOR + 4][l];
-        const double s0 = o0 * o0, s1 = o1 * o1, s2 = o2 * o2, s3 = o3 * o3, s4 = o4 * o4;
-        double wr[6], hx, hy, hz;
+                     o3 = x[OC_X_ROTOR + 3][l], o4 = x[OC_X_ROTOR + 4][l]; /* (for the drag) */
+        const double hx = w->rotor[6][l], hy = w->rotor[7][l], hz = w->rotor[8][l];
         double fB0, fB1, fB2, tB0, tB1, tB2, fN0, fN1, fN2;
         double normal, contact, vh, scale, load, g0, g1, g2;
-        /* Rotor wrench, E Omega^2, and the rotors' angular momentum. */
-#define OC_WRENCH_ROW(k)                                                                                               \
-    fma(w->E[k][4][l], s4, fma(w->E[k][3][l], s3, fma(w->E[k][2][l], s2, fma(w->E[k][1][l], s1, w->E[k][0][l] * s0))))
-        wr[0] = OC_WRENCH_ROW(0);
-        wr[1] = OC_WRENCH_ROW(1);
-        wr[2] = OC_WRENCH_ROW(2);
-        wr[3] = OC_WRENCH_ROW(3);
-        wr[4] = OC_WRENCH_ROW(4);
-        wr[5] = OC_WRENCH_ROW(5);
-#undef OC_WRENCH_ROW
-#define OC_MOMENTUM(k)                                                                                                 \
-    fma(w->h[4][k][l], o4, fma(w->h[3][k][l], o3, fma(w->h[2][k][l], o2, fma(w->h[1][k][l], o1, w->h[0][k][l] * o0))))
-        hx = OC_MOMENTUM(0);
-        hy = OC_MOMENTUM(1);
-        hz = OC_MOMENTUM(2);
-#undef OC_MOMENTUM
         /* -omega x h: what spinning rotors on a turning body exert. */
-        fB0 = wr[0];
-        fB1 = wr[1];
-        fB2 = wr[2];
-        tB0 = wr[3] - fma(wy, hz, -(wz * hy));
-        tB1 = wr[4] - fma(wz, hx, -(wx * hz));
-        tB2 = wr[5] - fma(wx, hy, -(wy * hx));
+        fB0 = w->rotor[0][l];
+        fB1 = w->rotor[1][l];
+        fB2 = w->rotor[2][l];
+        tB0 = w->rotor[3][l] - fma(wy, hz, -(wz * hy));
+        tB1 = w->rotor[4][l] - fma(wz, hx, -(wx * hz));
+        tB2 = w->rotor[5][l] - fma(wx, hy, -(wy * hx));
         if (aero) {
             /* Drag (oc_aero.c): airspeed in body axes, R^T (v - w) = a - qw t + u x t with t = 2 u x a. */
             const double ax = vx - in->wind[0][l], ay = vy - in->wind[1][l], az = vz - in->wind[2][l];
@@ -229,7 +225,17 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
         xdot[OC_X_RATE][l] = fma(-lp->inertia_diff[0][l] * wy, wz, tB0 + (g0 + d[3][l])) * lp->inv_inertia[0][l];
         xdot[OC_X_RATE + 1][l] = fma(-lp->inertia_diff[1][l] * wz, wx, tB1 + (g1 + d[4][l])) * lp->inv_inertia[1][l];
         xdot[OC_X_RATE + 2][l] = fma(-lp->inertia_diff[2][l] * wx, wy, tB2 + (g2 + d[5][l])) * lp->inv_inertia[2][l];
+    }
+}
 
+/* The actuators' rates: first-order rotor lags and rate-limited fan servos toward the held commands. */
+OC_INLINE void actuator_rates(const oc_lanes_params *restrict lp, const oc_lanes_inputs *restrict in, const int n,
+                              const double (*restrict x)[L], double (*restrict xdot)[L])
+{
+    int l;
+    for (l = 0; l < n; ++l) {
+        const double o0 = x[OC_X_ROTOR][l], o1 = x[OC_X_ROTOR + 1][l], o2 = x[OC_X_ROTOR + 2][l],
+                     o3 = x[OC_X_ROTOR + 3][l], o4 = x[OC_X_ROTOR + 4][l];
         xdot[OC_X_ROTOR][l] = (in->cmd[0][l] - o0) * lp->inv_motor_tau[0][l];
         xdot[OC_X_ROTOR + 1][l] = (in->cmd[1][l] - o1) * lp->inv_motor_tau[1][l];
         xdot[OC_X_ROTOR + 2][l] = (in->cmd[2][l] - o2) * lp->inv_motor_tau[2][l];
@@ -254,16 +260,28 @@ void oc_lanes_derivative(const oc_lanes_params *lp, oc_lanes_work *w, const oc_l
                          const double x[OC_NX_PLANT][OC_LANES], double xdot[OC_NX_PLANT][OC_LANES])
 {
     update_geometry(w, x, L);
+    rotor_wrench(w, x, L);
     if (in->aero) derivative_kernel(lp, w, in, stage, L, 1, x, xdot);
     else derivative_kernel(lp, w, in, stage, L, 0, x, xdot);
+    actuator_rates(lp, in, L, x, xdot);
 }
 
-/* xs = x + h k, over every state and lane. */
+/* Whether every lane's rotors and fans sit exactly at their held commands: their rates are then exactly zero at
+ * every RK4 stage, and the step leaves them where they are (ideal actuators between attitude ticks, always). */
+OC_INLINE int actuators_settled(const oc_lanes_inputs *in, const double x[OC_NX_PLANT][L], const int n)
+{
+    int l, i, off = 0;
+    for (i = 0; i < OC_LANE_NCMD; ++i)
+        for (l = 0; l < n; ++l) off |= x[OC_X_ROTOR + i][l] != in->cmd[i][l];
+    return !off;
+}
+
+/* xs = x + h k, over the first nx states and every lane. */
 OC_INLINE void stage_state(const double (*restrict x)[L], const double (*restrict k)[L], double h,
-                           double (*restrict xs)[L], const int n)
+                           double (*restrict xs)[L], int nx, const int n)
 {
     int i, l;
-    for (i = 0; i < OC_NX_PLANT; ++i)
+    for (i = 0; i < nx; ++i)
         for (l = 0; l < n; ++l) xs[i][l] = fma(h, k[i][l], x[i][l]);
 }
 
@@ -275,19 +293,41 @@ OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *res
     double(*k1)[L] = w->k[0], (*k2)[L] = w->k[1], (*k3)[L] = w->k[2], (*k4)[L] = w->k[3];
     double(*xs)[L] = w->xs;
     const int moving = fans_moving(w, in, (const double(*)[L])x, n);
+    /* Settled actuators (ideal ones between attitude ticks, the common case) stay out of the stages and the
+     * combination: their rows of xs are x's, and x + h 0 is x; the geometry and the rotors' wrench are then those of
+     * the step's start at every stage. Otherwise every state moves, as written. */
+    const int settled = actuators_settled(in, (const double(*)[L])x, n);
+    const int nx = settled ? OC_NX_BODY : OC_NX_PLANT;
     int i, l;
+    if (settled)
+        for (i = OC_NX_BODY; i < OC_NX_PLANT; ++i)
+            for (l = 0; l < n; ++l) xs[i][l] = x[i][l];
     if (moving) update_geometry(w, (const double(*)[L])x, n);
+    rotor_wrench(w, (const double(*)[L])x, n); /* settled: the wrench of all four stages */
     derivative_kernel(lp, w, in, 0, n, aero, (const double(*)[L])x, k1);
-    stage_state((const double(*)[L])x, (const double(*)[L])k1, h2, xs, n);
-    if (moving) update_geometry(w, (const double(*)[L])xs, n);
+    if (!settled) actuator_rates(lp, in, n, (const double(*)[L])x, k1);
+    stage_state((const double(*)[L])x, (const double(*)[L])k1, h2, xs, nx, n);
+    if (!settled) {
+        if (moving) update_geometry(w, (const double(*)[L])xs, n);
+        rotor_wrench(w, (const double(*)[L])xs, n);
+    }
     derivative_kernel(lp, w, in, 1, n, aero, (const double(*)[L])xs, k2);
-    stage_state((const double(*)[L])x, (const double(*)[L])k2, h2, xs, n);
-    if (moving) update_geometry(w, (const double(*)[L])xs, n);
+    if (!settled) actuator_rates(lp, in, n, (const double(*)[L])xs, k2);
+    stage_state((const double(*)[L])x, (const double(*)[L])k2, h2, xs, nx, n);
+    if (!settled) {
+        if (moving) update_geometry(w, (const double(*)[L])xs, n);
+        rotor_wrench(w, (const double(*)[L])xs, n);
+    }
     derivative_kernel(lp, w, in, 1, n, aero, (const double(*)[L])xs, k3);
-    stage_state((const double(*)[L])x, (const double(*)[L])k3, dt, xs, n);
-    if (moving) update_geometry(w, (const double(*)[L])xs, n);
+    if (!settled) actuator_rates(lp, in, n, (const double(*)[L])xs, k3);
+    stage_state((const double(*)[L])x, (const double(*)[L])k3, dt, xs, nx, n);
+    if (!settled) {
+        if (moving) update_geometry(w, (const double(*)[L])xs, n);
+        rotor_wrench(w, (const double(*)[L])xs, n);
+    }
     derivative_kernel(lp, w, in, 2, n, aero, (const double(*)[L])xs, k4);
-    for (i = 0; i < OC_NX_PLANT; ++i)
+    if (!settled) actuator_rates(lp, in, n, (const double(*)[L])xs, k4);
+    for (i = 0; i < nx; ++i)
         for (l = 0; l < n; ++l) x[i][l] = fma(h6, k1[i][l] + 2.0 * (k2[i][l] + k3[i][l]) + k4[i][l], x[i][l]);
     for (l = 0; l < n; ++l) {
         const double q0 = x[OC_X_QUAT][l], q1 = x[OC_X_QUAT + 1][l], q2 = x[OC_X_QUAT + 2][l], q3 = x[OC_X_QUAT + 3][l];
@@ -376,6 +416,35 @@ void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturba
             }
         }
     }
+    /* The plan: each distinct sine once; a channel whose two terms read the same sines with the same amplitudes as
+     * an earlier computed one's, in every lane, copies its sums (the paper's three force channels are one, and its
+     * three torque channels). */
+    ld->n_sines = ld->n_sums = ld->n_copies = 0;
+    for (j = 0; j < 12; ++j)
+        if (ld->active[j] && ld->source[j] == j) ld->sine[ld->n_sines++] = j;
+    for (j = 0; j < 6; ++j) {
+        int q, m, t, row[2], from = -1;
+        for (t = 0; t < 2; ++t) row[t] = ld->active[2 * j + t] ? ld->source[2 * j + t] : 12;
+        for (q = 0; q < ld->n_sums && from < 0; ++q) {
+            int same = 1;
+            for (t = 0; t < 2 && same; ++t) {
+                same = ld->sum_sine[q][t] == row[t];
+                for (m = 0; m < L && same; ++m) same = ld->amp[2 * j + t][m] == ld->amp[ld->sum_term[q][t]][m];
+            }
+            if (same) from = ld->sum_channel[q];
+        }
+        if (from >= 0) {
+            ld->copy_to[ld->n_copies] = j;
+            ld->copy_from[ld->n_copies++] = from;
+        } else {
+            ld->sum_channel[ld->n_sums] = j;
+            for (t = 0; t < 2; ++t) {
+                ld->sum_sine[ld->n_sums][t] = row[t];
+                ld->sum_term[ld->n_sums][t] = 2 * j + t;
+            }
+            ++ld->n_sums;
+        }
+    }
     ld->h = 0.0;
     ld->next_step = -1;
 }
@@ -384,7 +453,8 @@ OC_INLINE void disturbance_lanes(oc_lanes_disturbance *restrict ld, long k, doub
                                  double dist[restrict 3][6][OC_LANES], const int n)
 {
     double sv[13][3][L];
-    int j, l, s, c;
+    /* the first stage whose sums are computed: stage 0 is the last step's stage 2 unless the sines were just set */
+    int j, l, s, q, from = 1;
     if (ld->h != h) {
         for (j = 0; j < 12; ++j)
             for (l = 0; l < n; ++l) {
@@ -396,19 +466,17 @@ OC_INLINE void disturbance_lanes(oc_lanes_disturbance *restrict ld, long k, doub
     }
     if (k != ld->next_step || k % OC_LANES_REANCHOR == 0) {
         const double t = (double)k * h;
-        for (j = 0; j < 12; ++j) {
-            if (!ld->active[j] || ld->source[j] != j) continue;
-            for (l = 0; l < n; ++l) {
+        from = 0;
+        for (q = 0; q < ld->n_sines; ++q)
+            for (j = ld->sine[q], l = 0; l < n; ++l) {
                 const double a = ld->omega[j][l] * t + ld->phase[j][l];
                 ld->sin_now[j][l] = sin(a);
                 ld->cos_now[j][l] = cos(a);
             }
-        }
     }
     /* Each distinct sine once (the paper's six channels share two), then the channels' sums. */
-    for (j = 0; j < 12; ++j) {
-        if (!ld->active[j] || ld->source[j] != j) continue;
-        for (l = 0; l < n; ++l) {
+    for (q = 0; q < ld->n_sines; ++q)
+        for (j = ld->sine[q], l = 0; l < n; ++l) {
             const double s0 = ld->sin_now[j][l], c0 = ld->cos_now[j][l];
             const double chh = ld->cos_half[j][l], shh = ld->sin_half[j][l];
             const double s1 = s0 * chh + c0 * shh, c1 = c0 * chh - s0 * shh;
@@ -419,15 +487,18 @@ OC_INLINE void disturbance_lanes(oc_lanes_disturbance *restrict ld, long k, doub
             ld->sin_now[j][l] = s2;
             ld->cos_now[j][l] = c2;
         }
-    }
     /* Row 12 is zero: an inactive term (zero amplitude in every lane) reads it, so no branch is needed. */
     for (s = 0; s < 3; ++s)
         for (l = 0; l < n; ++l) sv[12][s][l] = 0.0;
-    for (c = 0; c < 6; ++c) {
-        const int j0 = 2 * c, j1 = 2 * c + 1;
-        const int s0 = ld->active[j0] ? ld->source[j0] : 12, s1 = ld->active[j1] ? ld->source[j1] : 12;
-        for (s = 0; s < 3; ++s)
-            for (l = 0; l < n; ++l) dist[s][c][l] = ld->amp[j0][l] * sv[s0][s][l] + ld->amp[j1][l] * sv[s1][s][l];
+    if (from == 1) memcpy(dist[0], dist[2], sizeof dist[0]); /* the same sums of the same sines */
+    for (s = from; s < 3; ++s) {
+        for (q = 0; q < ld->n_sums; ++q) {
+            const int c = ld->sum_channel[q], r0 = ld->sum_sine[q][0], r1 = ld->sum_sine[q][1];
+            const double *a0 = ld->amp[ld->sum_term[q][0]], *a1 = ld->amp[ld->sum_term[q][1]];
+            for (l = 0; l < n; ++l) dist[s][c][l] = a0[l] * sv[r0][s][l] + a1[l] * sv[r1][s][l];
+        }
+        for (q = 0; q < ld->n_copies; ++q)
+            memcpy(dist[s][ld->copy_to[q]], dist[s][ld->copy_from[q]], sizeof dist[s][0]);
     }
     ld->next_step = k + 1;
 }
@@ -449,14 +520,6 @@ void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double
  * 4.5e-16 rad.
  */
 #define OC_PI 3.14159265358979323846
-/* -fno-trapping-math for these functions alone: GCC sinks the arms' arithmetic (1 - |s|, the square root) into
- * branches, and with traps possible it will not turn them back into selects for AVX2 and the baseline (AVX-512
- * masks them). The values are IEEE's either way; nothing here reads the floating-point exception flags. */
-#if defined(__GNUC__) && !defined(__clang__)
-#define OC_NO_TRAPS __attribute__((optimize("no-trapping-math")))
-#else
-#define OC_NO_TRAPS
-#endif
 #define OC_TAN_PI_8 0.41421356237309503 /* sqrt(2) - 1 */
 /* largest relative error 1.13e-16 */
 static const double OC_ATAN_P[11] = {-0.33333333333333331,  0.19999999999995652,   -0.14285714284691381,
@@ -468,16 +531,6 @@ static const double OC_ASIN_P[13] = {
     0.16666666666666669,  0.074999999999983399, 0.044642857146535229, 0.030381944125008747, 0.022372173467043642,
     0.017352380709835333, 0.013971387083159613, 0.011477517004931055, 0.010333372156808013, 0.0054131844668463217,
     0.017518834026417254, -0.01503216267393135, 0.028878362798404417};
-
-/* c[0] + c[1] z + ... + c[n-1] z^(n-1) by Horner, unrolled: a loop left in would keep the lane loop scalar. */
-OC_INLINE OC_NO_TRAPS double horner(const double *c, const int n, double z)
-{
-    double p = c[n - 1];
-    int j;
-#pragma GCC unroll 16
-    for (j = n - 2; j >= 0; --j) p = p * z + c[j];
-    return p;
-}
 
 /* atan(t) for t in [0, 1]: above tan(pi/8), pi/4 + atan((t - 1)/(t + 1)). Both arms are computed (no division in
  * a branch), so that a lane loop is a select. */

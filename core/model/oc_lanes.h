@@ -52,9 +52,11 @@ typedef struct {
 } oc_lanes_battery;
 
 typedef struct {
-    double E[6][5][OC_LANES];    /* effectiveness for the lane's current fan angles */
-    double h[5][3][OC_LANES];    /* s_i J_i d_i: rotor angular momentum per rad/s */
-    double axis[5][3][OC_LANES]; /* d_i: the rotors' thrust axes (rotor drag) */
+    double E[6][5][OC_LANES];      /* effectiveness for the lane's current fan angles */
+    double h[5][3][OC_LANES];      /* s_i J_i d_i: rotor angular momentum per rad/s */
+    double axis[5][3][OC_LANES];   /* d_i: the rotors' thrust axes (rotor drag) */
+    double fan_angle[3][OC_LANES]; /* the fan angles of E, h and axis (axes[l].fan_angle_rad, in lanes) */
+    double rotor[9][OC_LANES];     /* E Omega^2 and the rotors' angular momentum at a stage's rotor speeds */
     oc_axes_cache axes[OC_LANES];
     const oc_vehicle_params *vehicle[OC_LANES];
     const oc_vehicle_cache *cache[OC_LANES];
@@ -83,6 +85,12 @@ typedef struct {
     double sin_now[12][OC_LANES], cos_now[12][OC_LANES];
     int active[12]; /* some lane has this term */
     int source[12]; /* the term whose sine this one uses (the same w and phi) */
+    /* the plan oc_lanes_disturbance_set derives from the above: the distinct sines; the channels whose sums are
+     * computed (sum_channel, from the terms' sine rows sum_sine, 12 for none, and amplitudes sum_term); the
+     * channels that repeat an earlier one's (copy_to from copy_from: the same sines and amplitudes in every lane) */
+    int n_sines, sine[12];
+    int n_sums, sum_channel[6], sum_sine[6][2], sum_term[6][2];
+    int n_copies, copy_to[6], copy_from[6];
     double h;       /* step of cos_half, sin_half (0: none yet) */
     long next_step; /* the step the sines are at (-1: none yet) */
 } oc_lanes_disturbance;

@@ -1,6 +1,7 @@
 #include "oc_block.h"
 #include "oc_aero.h"
 #include "oc_rng.h"
+#include "oc_sensor_lanes.h"
 #include "oc_rotation.h"
 #include "oc_plant.h"
 #include <math.h>
@@ -21,18 +22,19 @@ static void measure_position(const double x[OC_NX_PLANT], const oc_run_config *c
     }
 }
 
-/* The paper's attitude sensor: true Euler angles e (oc_lanes_euler's) and body rates plus white noise (section V). */
+/* The paper's attitude sensor for one run: true Euler angles e (oc_lanes_euler's) and body rates plus white noise
+ * (section V), by the block's kernel on one lane (measure_attitude_lanes takes a block's flight-code runs at once). */
 static void measure_attitude(const double x[OC_NX_PLANT], const double e[3], const oc_run_config *cfg, oc_rng *rng,
                              oc_fc_measurement *m)
 {
-    double em[3];
+    double em[3], om[3], tilt;
     int k;
+    oc_attitude_sensor_one(rng, e, x + OC_X_RATE, cfg->noise_std_att_rad, cfg->noise_std_rate_rad_s, em, om, &tilt);
     for (k = 0; k < 3; ++k) {
-        em[k] = e[k] + cfg->noise_std_att_rad * oc_rng_normal(rng);
         m->euler_rad[k] = (oc_real)em[k];
-        m->omega_B[k] = (oc_real)(x[OC_X_RATE + k] + cfg->noise_std_rate_rad_s * oc_rng_normal(rng));
+        m->omega_B[k] = (oc_real)om[k];
     }
-    m->tilt_cos = (oc_real)(cos(em[0]) * cos(em[1]));
+    m->tilt_cos = (oc_real)tilt;
 }
 
 /* M2 and the laws on the rotation with the paper's sensor: the rotation and quaternion of the measured angles
@@ -660,8 +662,7 @@ static void attitude_tick(oc_block *b, int l, double t, const double xl[OC_NX_PL
     if (cfg->sensors == OC_SENSORS_IMU) {
         imu_tick(b->vp[l], b->vc[l], fp, b->fcache[l], cfg, t, xl, st);
     } else {
-        const double e[3] = {b->euler[0][l], b->euler[1][l], b->euler[2][l]}; /* oc_block_advance's */
-        measure_attitude(xl, e, cfg, &st->rng, &st->meas);
+        /* st->meas holds this tick's attitude measurement (measure_attitude_lanes) */
         if (needs_rotation(&fp->fc)) measured_rotation(&st->meas);
         oc_fc_attitude_update(&fp->fc, &b->fcache[l]->fc, &st->meas, &st->fc);
         oc_motor_commands(&fp->motor, st->fc.rotor_speed_rad_s, (oc_real)st->battery_v, st->pwm_us);
@@ -691,18 +692,71 @@ static void stop_lane(oc_block *b, int l, long steps_done)
     put_lane(b->x, l, b->x0[l]);
 }
 
-/* One run's part of physics step k before the plant moves: loops due at k, sensors, commands, a sample. */
+/* The position ticks of step k, before its attitude measurement (a run's position fix draws its noise first). An
+ * observation taken ahead by oc_block_sense already has this step's position fix and attitude. */
+static void position_ticks(oc_block *b, long k)
+{
+    int l;
+    for (l = 0; l < b->n_lanes; ++l) {
+        double xl[OC_NX_PLANT];
+        if (b->st[l].summary.diverged || b->st[l].sensed_step == k) continue;
+        get_lane((const double(*)[OC_LANES])b->x, l, xl);
+        position_tick(b, l, xl);
+    }
+}
+
+/* The paper's attitude sensor at an attitude tick for the block's flight-code runs at once (oc_sensor_lanes.h: each
+ * run draws from its own stream what measure_attitude would); a run with external control measures in
+ * sense_attitude. */
+static void measure_attitude_lanes(oc_block *b, int width)
+{
+    oc_rng_lanes rng;
+    oc_attitude_lanes m;
+    double sd_att[OC_LANES], sd_rate[OC_LANES];
+    unsigned lanes = 0;
+    int l, k, w;
+    for (l = 0; l < OC_LANES; ++l) {
+        const oc_run_state *st = &b->st[l];
+        if (l < b->n_lanes && !st->summary.diverged && b->cfg[l].control == OC_CONTROL_FLIGHT_CODE) {
+            lanes |= 1u << l;
+            oc_rng_lanes_load(&rng, l, &st->rng);
+            sd_att[l] = b->cfg[l].noise_std_att_rad;
+            sd_rate[l] = b->cfg[l].noise_std_rate_rad_s;
+        } else {
+            for (w = 0; w < 4; ++w) rng.s[w][l] = 0; /* scratch: drawn, never stored */
+            sd_att[l] = sd_rate[l] = 0.0;
+        }
+    }
+    if (!lanes) return;
+    oc_lanes_attitude_sensor(&rng, lanes, (const double(*)[OC_LANES])b->euler,
+                             (const double(*)[OC_LANES])(b->x + OC_X_RATE), sd_att, sd_rate, &m, width);
+    for (l = 0; l < width; ++l) {
+        oc_run_state *st = &b->st[l];
+        if (!((lanes >> l) & 1u)) continue;
+        oc_rng_lanes_store(&rng, l, &st->rng);
+        for (k = 0; k < 3; ++k) {
+            st->meas.euler_rad[k] = (oc_real)m.euler_rad[k][l];
+            st->meas.omega_B[k] = (oc_real)m.omega_B[k][l];
+        }
+        st->meas.tilt_cos = (oc_real)m.tilt_cos[l];
+    }
+}
+
+/* One run's part of physics step k before the plant moves (after the block's position ticks and attitude
+ * measurement): the attitude loop or external commands, the actuators, a sample. */
 static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *const *log, long *rows)
 {
     oc_run_state *st = &b->st[l];
     const double t = (double)k * b->cfg[l].dt_s;
+    /* the lane's state for the code that reads it: a sample, the IMU's and external control's sensors (the paper's
+     * sensors are measured in lanes) */
+    const int reads_state = due.logging || b->cfg[l].sensors == OC_SENSORS_IMU ||
+                            (due.attitude && b->cfg[l].control != OC_CONTROL_FLIGHT_CODE);
     double xl[OC_NX_PLANT];
     int i;
     st->battery_v = b->battery.voltage_v[l];
     st->battery_a = b->battery.current_a[l];
-    get_lane((const double(*)[OC_LANES])b->x, l, xl);
-    /* (an observation taken ahead by oc_block_sense already has this step's position fix and attitude) */
-    if (due.position && st->sensed_step != k) position_tick(b, l, xl);
+    if (reads_state) get_lane((const double(*)[OC_LANES])b->x, l, xl);
     if (due.disarmed) {
         for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = 0.0;
         hold_commands(b, l);
@@ -717,7 +771,9 @@ static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *con
     if (b->cfg[l].actuators == OC_ACTUATORS_IDEAL) {
         /* Ideal actuators: rotors and fans take the held (saturated) commands at once (the command slots are
          * in state order: OC_X_FAN = OC_X_ROTOR + 5). */
-        for (i = 0; i < OC_LANE_NCMD; ++i) b->x[OC_X_ROTOR + i][l] = xl[OC_X_ROTOR + i] = b->in.cmd[i][l];
+        for (i = 0; i < OC_LANE_NCMD; ++i) b->x[OC_X_ROTOR + i][l] = b->in.cmd[i][l];
+        if (reads_state)
+            for (i = 0; i < OC_LANE_NCMD; ++i) xl[OC_X_ROTOR + i] = b->in.cmd[i][l];
     }
     if (due.logging) {
         sample_lane(b, l, t, xl, log, rows);
@@ -815,9 +871,12 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
         if (due.attitude && cfg0->sensors == OC_SENSORS_PAPER)
             oc_lanes_euler((const double(*)[OC_LANES])b->x, b->euler, width);
         /* Most steps have nothing due: the runs' own code is then skipped altogether. */
-        if (due.any)
+        if (due.any) {
+            if (due.position) position_ticks(b, k);
+            if (due.attitude && cfg0->sensors == OC_SENSORS_PAPER) measure_attitude_lanes(b, width);
             for (l = 0; l < b->n_lanes; ++l)
                 if (!b->st[l].summary.diverged) lane_before_step(b, l, k, due, log, rows);
+        }
         oc_lanes_disturbance_step(&b->disturbances, k, cfg0->dt_s, b->in.dist, width);
         oc_lanes_step(&b->lanes, &b->work, &b->in, cfg0->dt_s, b->x, width);
         oc_lanes_battery_step(&b->lanes, (const double(*)[OC_LANES])b->x, cfg0->dt_s, &b->battery, width);

@@ -52,12 +52,11 @@ static double normal_tail(oc_rng *r, int negative)
     return negative ? x - OC_ZIG_R : OC_ZIG_R - x;
 }
 
-double oc_rng_normal(oc_rng *r)
+double oc_rng_normal_from(oc_rng *r, uint64_t bits)
 {
     /* The ziggurat: one 64-bit draw gives a layer (low 7 bits) and a signed position in it (top 53 bits);
      * 97.2 % of draws fall inside the layer's rectangle and cost a multiplication, no log or exp. */
-    for (;;) {
-        const uint64_t bits = oc_rng_next(r);
+    for (;; bits = oc_rng_next(r)) {
         const int i = (int)(bits & (OC_ZIG_LAYERS - 1));
         const double u = ((double)(bits >> 11) + 0.5) * (2.0 / 9007199254740992.0) - 1.0; /* (-1, 1) */
         double x, f0, f1;
@@ -69,4 +68,9 @@ double oc_rng_normal(oc_rng *r)
         f1 = exp(-0.5 * (OC_ZIG_X[i + 1] * OC_ZIG_X[i + 1] - x * x));
         if (f1 + oc_rng_uniform(r) * (f0 - f1) < 1.0) return x;
     }
+}
+
+double oc_rng_normal(oc_rng *r)
+{
+    return oc_rng_normal_from(r, oc_rng_next(r));
 }

@@ -18,5 +18,9 @@ uint64_t oc_rng_next(oc_rng *r);
 /* Uniform on (0, 1): never 0, so log() is safe. */
 double oc_rng_uniform(oc_rng *r);
 double oc_rng_normal(oc_rng *r);
+/* The normal whose first draw is bits (already taken from r): what oc_rng_normal returns when its oc_rng_next gives
+ * bits, with any further draws its rejections need taken from r. For the lanes' normals (oc_sensor_lanes.h), which
+ * take the first draw of eight streams at once. */
+double oc_rng_normal_from(oc_rng *r, uint64_t bits);
 
 #endif
