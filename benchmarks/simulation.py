@@ -20,6 +20,9 @@ benchmarks/.peers-venv with PyPI's rotorpy and crazyflow):
   attitude-loop rate (one tick per step) and at its default 50 Hz (five ticks, 20 physics steps per step), beside
   crazyflow's ``DroneReachPos-v0`` vector environment (50 Hz) with --peers; and the overhead per call of a Python
   controller in ``simulate`` (a controller that returns a constant, against the built-in law's run).
+- the floating-point limit (issue "Speed"): this machine's double-precision rate as NumPy's BLAS reaches it (a
+  2,000 x 2,000 matrix product on the batch's threads), and the largest batch's rate in the same units, from the
+  flops of a vehicle-step counted by hand (FLOPS_PER_VEHICLE_STEP).
 - memory (issue "Speed"): a 100,000-run Monte Carlo without time series (--quick: 10,000; 2 s runs) in a fresh
   process: its peak resident memory, and what each run adds (against a 1,000-run batch's peak).
 - `omnicopter reproduce` end to end, wall seconds (a subprocess: imports, design, the paper's runs, M2, wind, the
@@ -170,6 +173,32 @@ def monte_carlo_memory(n: int, small: int = 1_000) -> tuple[float, float]:
     return big / 1024.0, (big - little) * 1024.0 / (n - small)
 
 
+#: Floating-point operations in one vehicle-step of the point-to-point batch (fused multiply-adds counted as two),
+#: counted by hand from the C kernels: docs/performance.md, "How far from the machine's limit".
+FLOPS_PER_VEHICLE_STEP = 943
+
+GEMM = """
+import time, numpy as np
+n = 2000
+a, b = np.random.default_rng(0).random((n, n)), np.random.default_rng(1).random((n, n))
+a @ b
+times = []
+for _ in range(3):
+    t0 = time.perf_counter()
+    a @ b
+    times.append(time.perf_counter() - t0)
+print(2 * n**3 / min(times) / 1e9)
+"""
+
+
+def machine_gflops(threads: int) -> float:
+    """The machine's double-precision rate as its BLAS reaches it: a 2,000 x 2,000 matrix product (2 n^3 flops),
+    best of three, on ``threads`` threads (a subprocess: the BLAS reads its thread count once, at load)."""
+    env = dict(os.environ, OPENBLAS_NUM_THREADS=str(threads), OMP_NUM_THREADS=str(threads))
+    out = subprocess.run([sys.executable, "-c", GEMM], check=True, capture_output=True, text=True, env=env)
+    return float(out.stdout)
+
+
 def reproduce_wall() -> float:
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
@@ -225,6 +254,25 @@ def main() -> None:
                 "n": n,
             }
         )
+    # how far the largest batch is from what this machine's floating-point units give a dense kernel
+    gflops = machine_gflops(args.threads)
+    largest = next(r for r in reversed(rows) if r.get("n") in (1000, 10_000))
+    rows.append(
+        {
+            "row": f"machine: NumPy's BLAS, 2,000 x 2,000 matrix product, {args.threads} threads",
+            "unit": "GFLOP/s",
+            "ours": gflops,
+        }
+    )
+    rows.append(
+        {
+            "row": f"batched N = {largest['n']:,} in flops ({FLOPS_PER_VEHICLE_STEP:,} a vehicle-step, counted)",
+            "unit": "GFLOP/s",
+            "ours": largest["ours"] * FLOPS_PER_VEHICLE_STEP / 1e9,
+            "baseline": gflops,
+            "baseline_name": "the matrix product's rate, this run",
+        }
+    )
     n_wind = 1000 if args.quick else 10_000
     # interleaved, best of three each: on a shared machine one batch's speed varies by 20 % from run to run
     variants = {"plain": None, "steady": {"mean_m_s": WIND["mean_m_s"]}, "still": {}, "turbulent": WIND}
@@ -320,6 +368,7 @@ def main() -> None:
             "us": f"{r['ours']:.1f} us",
             "MB": f"{r['ours']:.0f} MB",
             "B": f"{r['ours']:.0f} B",
+            "GFLOP/s": f"{r['ours']:.1f} GFLOP/s",
         }.get(r["unit"], f"{r['ours']:,.0f}")
         ref = r.get("peer") or r.get("baseline")
         ratio = f"{r['ours'] / ref:.1f}" if ref else ""

@@ -353,6 +353,23 @@ void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w
     }
 }
 
+OC_INLINE int flagged_lanes(const double x[restrict OC_NX_PLANT][OC_LANES], double strike_m_s, const int n)
+{
+    int l, any = 0;
+    for (l = 0; l < n; ++l) {
+        const double z = x[OC_X_POS + 2][l];
+        any |=
+            !(fabs(z) < 1e6) | (x[OC_X_QUAT][l] != x[OC_X_QUAT][l]) | ((z > 0.0) & (x[OC_X_VEL + 2][l] > strike_m_s));
+    }
+    return any;
+}
+
+OC_SIMD_CLONES
+int oc_lanes_flagged(const double x[restrict OC_NX_PLANT][OC_LANES], double strike_m_s, int n)
+{
+    return n == 1 ? flagged_lanes(x, strike_m_s, 1) : flagged_lanes(x, strike_m_s, L);
+}
+
 OC_INLINE void battery_lanes(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_PLANT][OC_LANES],
                              double dt, oc_lanes_battery *restrict b, const int n)
 {

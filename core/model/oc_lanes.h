@@ -112,6 +112,11 @@ void oc_lanes_set_vehicle(oc_lanes_params *lp, oc_lanes_work *w, int l, const oc
 void oc_lanes_derivative(const oc_lanes_params *lp, oc_lanes_work *w, const oc_lanes_inputs *in, int stage,
                          const double x[OC_NX_PLANT][OC_LANES], double xdot[OC_NX_PLANT][OC_LANES]);
 
+/* Whether a lane of the first n (1 or OC_LANES) needs its block's attention after a step: a position or attitude
+ * that is not finite (|z| >= 1e6 m, or a NaN quaternion), or a strike: below the ground (z > 0) and descending
+ * faster than strike_m_s. The block's per-step test, in lanes; it then looks at each lane. */
+int oc_lanes_flagged(const double x[OC_NX_PLANT][OC_LANES], double strike_m_s, int n);
+
 /* The battery's terminal voltage for the rotor speeds in x, then the charge drawn over dt at that current:
  * oc_battery_output for every lane. */
 void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_PLANT][OC_LANES],

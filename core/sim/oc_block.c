@@ -826,6 +826,7 @@ static void wind_step(oc_block *b, long k)
 static void check_lanes(oc_block *b, long k)
 {
     int l, bad[OC_LANES], strike[OC_LANES], any = 0;
+    if (!oc_lanes_flagged((const double(*)[OC_LANES])b->x, OC_FAIL_STRIKE_M_S, OC_LANES)) return;
     for (l = 0; l < OC_LANES; ++l) {
         bad[l] = !(fabs(b->x[OC_X_POS + 2][l]) < 1e6) | (b->x[OC_X_QUAT][l] != b->x[OC_X_QUAT][l]);
         /* the contact lasts milliseconds: checked every step, not at the samples */

@@ -88,8 +88,8 @@ OC_INLINE OC_NO_TRAPS void normals(oc_rng_lanes *restrict r, unsigned lanes, dou
 
 /* sin(r) = r + r z P(z) and cos(r) = 1 + z Q(z), z = r^2, on |r| <= pi/4 (scripts/euler_poly.py; largest relative
  * errors 1.15e-16 and 1.45e-16). */
-static const double OC_SIN_P[7] = {-0.16666666666666666,    0.0083333333333333315,  -0.00019841269841265065,
-                                   2.7557319219339963e-06,  -2.5052106232696993e-08, 1.6058531654926002e-10,
+static const double OC_SIN_P[7] = {-0.16666666666666666,   0.0083333333333333315,   -0.00019841269841265065,
+                                   2.7557319219339963e-06, -2.5052106232696993e-08, 1.6058531654926002e-10,
                                    -7.586699059759127e-13};
 static const double OC_COS_P[7] = {-0.5,
                                    0.041666666666666637,
@@ -99,9 +99,9 @@ static const double OC_COS_P[7] = {-0.5,
                                    2.0875886806285689e-09,
                                    -1.1368002341366254e-11};
 #define OC_TWO_OVER_PI 0.6366197723675814
-#define OC_PIO2_HI 1.5707963267948966     /* pi/2 rounded to double */
-#define OC_PIO2_LO 6.123233995736766e-17  /* pi/2 - OC_PIO2_HI */
-#define OC_ROUNDING 6755399441055744.0    /* 1.5 * 2^52: adding it rounds to an integer, kept in the low bits */
+#define OC_PIO2_HI 1.5707963267948966    /* pi/2 rounded to double */
+#define OC_PIO2_LO 6.123233995736766e-17 /* pi/2 - OC_PIO2_HI */
+#define OC_ROUNDING 6755399441055744.0   /* 1.5 * 2^52: adding it rounds to an integer, kept in the low bits */
 
 /* cos(x) = +-cos(r) or +-sin(r) by the quadrant j of x = k pi/2 + r (k mod 4, read from the rounding sum's low
  * bits); x - k pi/2 in two fused operations, each exact or rounded once. */
@@ -118,8 +118,7 @@ OC_INLINE OC_NO_TRAPS double cos_of(double x)
 
 OC_INLINE OC_NO_TRAPS void attitude_lanes(oc_rng_lanes *restrict rng, unsigned lanes, const double e[restrict 3][L],
                                           const double rate[restrict 3][L], const double *restrict sd_att,
-                                          const double *restrict sd_rate, oc_attitude_lanes *restrict out,
-                                          const int n)
+                                          const double *restrict sd_rate, oc_attitude_lanes *restrict out, const int n)
 {
     double z[L];
     int k, l;
@@ -132,12 +131,10 @@ OC_INLINE OC_NO_TRAPS void attitude_lanes(oc_rng_lanes *restrict rng, unsigned l
     for (l = 0; l < n; ++l) out->tilt_cos[l] = cos_of(out->euler_rad[0][l]) * cos_of(out->euler_rad[1][l]);
 }
 
-OC_SIMD_CLONES OC_NO_TRAPS void oc_lanes_attitude_sensor(oc_rng_lanes *restrict rng, unsigned lanes,
-                                                         const double e[restrict 3][OC_LANES],
-                                                         const double rate[restrict 3][OC_LANES],
-                                                         const double sd_att[restrict OC_LANES],
-                                                         const double sd_rate[restrict OC_LANES],
-                                                         oc_attitude_lanes *restrict out, int n)
+OC_SIMD_CLONES OC_NO_TRAPS void
+oc_lanes_attitude_sensor(oc_rng_lanes *restrict rng, unsigned lanes, const double e[restrict 3][OC_LANES],
+                         const double rate[restrict 3][OC_LANES], const double sd_att[restrict OC_LANES],
+                         const double sd_rate[restrict OC_LANES], oc_attitude_lanes *restrict out, int n)
 {
     if (n == 1) attitude_lanes(rng, lanes, e, rate, sd_att, sd_rate, out, 1);
     else attitude_lanes(rng, lanes, e, rate, sd_att, sd_rate, out, L);
