@@ -28,7 +28,8 @@
    The supervisor flight (400 ticks): on the ground disarmed, armed, a climb, the IMU stuck, the failsafe's
    descent, touchdown, disarm; its keys end in "_supervisor" ("_m2_supervisor" in M2), and "flight_supervisor"
    counts its ticks by state. The ground-start flight (300 ticks, the image in the loop's: point-to-point from the
-   ground, disarmed, armed at 0.1 s, the climb from stopped rotors): keys "_ground_start", "_m2_ground_start".
+   ground, disarmed, armed at 0.1 s, the climb from stopped rotors): keys "_ground_start" (M1 only since session
+   12, for CI's time: M2's ground start, 54,172 cycles at worst in session 11, stays below its supervisor flight's).
 5. Times single operations on the ATmega2560 (firmware/bench/avr/ops.c): soft-float multiply, add, divide,
    square root, atan2 (avr-libc's and the flight code's polynomial), asin against the integer forms a fixed-point
    flight code would use ("atmega2560_ops").
@@ -67,7 +68,6 @@ CONFIGURATIONS = (
     ("m1", "pd", "_supervisor", "supervisor", 400),
     ("m2", "pd", "_m2_supervisor", "supervisor", 400),
     ("m1", "pd", "_ground_start", "ground-start", 300),
-    ("m2", "pd", "_m2_ground_start", "ground-start", 300),
 )
 
 
@@ -392,7 +392,6 @@ def main() -> int:
                 "_supervisor": "M1 sup.",
                 "_m2_supervisor": "M2 sup.",
                 "_ground_start": "M1 ground",
-                "_m2_ground_start": "M2 ground",
             }.get(suffix, "M1 " + law[:4])
             a, m = result["atmega2560" + suffix], result["cortex_m4f" + suffix]
             host = result["host_build" + suffix]

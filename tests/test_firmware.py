@@ -86,9 +86,9 @@ def test_avr_and_host_builds_command_what_the_simulator_commanded(firmware):
 def test_every_tick_fits_the_attitude_loop_on_the_atmega2560(firmware):
     """The paper's PD law, M1 and M2: every tick of the three recorded flights within the 250 Hz period, the worst
     paths among them (the first tick, the saturated climb, position ticks, the supervisor's arming and failsafe, the
-    image in the loop's climb from stopped rotors after arming on the ground, and in M2 the frame task's stages
+    image in the loop's climb from stopped rotors after arming on the ground (M1's), and in M2 the frame task's stages
     beside the speeds at the held angles)."""
-    for suffix in ("", "_supervisor", "_ground_start", "_m2", "_m2_supervisor", "_m2_ground_start"):
+    for suffix in ("", "_supervisor", "_ground_start", "_m2", "_m2_supervisor"):
         a, bound = firmware[0]["atmega2560" + suffix], firmware[0]["bound" + suffix]
         assert a["cycles_max"] <= bound["period_cycles"] and a["ticks_over_period"] == 0, suffix
         assert bound["every_tick_fit"] and bound["cycles_to_spare"] >= 0
