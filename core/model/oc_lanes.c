@@ -353,21 +353,26 @@ void oc_lanes_step(const oc_lanes_params *restrict lp, oc_lanes_work *restrict w
     }
 }
 
-OC_INLINE int flagged_lanes(const double x[restrict OC_NX_PLANT][OC_LANES], double strike_m_s, const int n)
+OC_INLINE int64_t flagged_lanes(const double x[restrict OC_NX_PLANT][OC_LANES], double strike_m_s,
+                                int64_t flags[restrict OC_LANES], const int n)
 {
-    int l, any = 0;
+    int64_t any = 0; /* 64-bit flags: one integer width beside the doubles, so that the loop vectorises */
+    int l;
     for (l = 0; l < n; ++l) {
         const double z = x[OC_X_POS + 2][l];
-        any |=
-            !(fabs(z) < 1e6) | (x[OC_X_QUAT][l] != x[OC_X_QUAT][l]) | ((z > 0.0) & (x[OC_X_VEL + 2][l] > strike_m_s));
+        const int64_t bad = !(fabs(z) < 1e6) | (x[OC_X_QUAT][l] != x[OC_X_QUAT][l]);
+        const int64_t strike = (z > 0.0) & (x[OC_X_VEL + 2][l] > strike_m_s);
+        flags[l] = bad * OC_LANE_NOT_FINITE | strike * OC_LANE_STRIKE;
+        any |= flags[l];
     }
     return any;
 }
 
 OC_SIMD_CLONES
-int oc_lanes_flagged(const double x[restrict OC_NX_PLANT][OC_LANES], double strike_m_s, int n)
+int oc_lanes_flagged(const double x[restrict OC_NX_PLANT][OC_LANES], double strike_m_s,
+                     int64_t flags[restrict OC_LANES], int n)
 {
-    return n == 1 ? flagged_lanes(x, strike_m_s, 1) : flagged_lanes(x, strike_m_s, L);
+    return (n == 1 ? flagged_lanes(x, strike_m_s, flags, 1) : flagged_lanes(x, strike_m_s, flags, L)) != 0;
 }
 
 OC_INLINE void battery_lanes(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_PLANT][OC_LANES],

@@ -16,6 +16,7 @@
 #define OC_LANES_H
 
 #include "oc_disturbance.h"
+#include <stdint.h>
 #include "oc_state.h"
 #include "oc_vehicle.h"
 #include "oc_wrench.h"
@@ -112,10 +113,13 @@ void oc_lanes_set_vehicle(oc_lanes_params *lp, oc_lanes_work *w, int l, const oc
 void oc_lanes_derivative(const oc_lanes_params *lp, oc_lanes_work *w, const oc_lanes_inputs *in, int stage,
                          const double x[OC_NX_PLANT][OC_LANES], double xdot[OC_NX_PLANT][OC_LANES]);
 
-/* Whether a lane of the first n (1 or OC_LANES) needs its block's attention after a step: a position or attitude
- * that is not finite (|z| >= 1e6 m, or a NaN quaternion), or a strike: below the ground (z > 0) and descending
- * faster than strike_m_s. The block's per-step test, in lanes; it then looks at each lane. */
-int oc_lanes_flagged(const double x[OC_NX_PLANT][OC_LANES], double strike_m_s, int n);
+/* Whether a lane of the first n (1 or OC_LANES) needs its block's attention after a step, and why, in flags[l]: a
+ * position or attitude that is not finite (OC_LANE_NOT_FINITE: |z| >= 1e6 m, or a NaN quaternion), a strike
+ * (OC_LANE_STRIKE: below the ground, z > 0, and descending faster than strike_m_s), or 0. The block's per-step
+ * test, in lanes. */
+#define OC_LANE_NOT_FINITE 1
+#define OC_LANE_STRIKE 2
+int oc_lanes_flagged(const double x[OC_NX_PLANT][OC_LANES], double strike_m_s, int64_t flags[OC_LANES], int n);
 
 /* The battery's terminal voltage for the rotor speeds in x, then the charge drawn over dt at that current:
  * oc_battery_output for every lane. */

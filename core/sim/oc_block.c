@@ -825,21 +825,17 @@ static void wind_step(oc_block *b, long k)
 /* After the plant moved at step k: a lane that diverged is frozen (its state kept) and put back at its start. */
 static void check_lanes(oc_block *b, long k)
 {
-    int l, bad[OC_LANES], strike[OC_LANES], any = 0;
-    if (!oc_lanes_flagged((const double(*)[OC_LANES])b->x, OC_FAIL_STRIKE_M_S, OC_LANES)) return;
-    for (l = 0; l < OC_LANES; ++l) {
-        bad[l] = !(fabs(b->x[OC_X_POS + 2][l]) < 1e6) | (b->x[OC_X_QUAT][l] != b->x[OC_X_QUAT][l]);
-        /* the contact lasts milliseconds: checked every step, not at the samples */
-        strike[l] = (b->x[OC_X_POS + 2][l] > 0.0) & (b->x[OC_X_VEL + 2][l] > OC_FAIL_STRIKE_M_S);
-        any |= bad[l] | strike[l];
-    }
-    if (!any) return;
+    /* the contact lasts milliseconds: checked every step, not at the samples */
+    int64_t flags[OC_LANES];
+    int l;
+    if (!oc_lanes_flagged((const double(*)[OC_LANES])b->x, OC_FAIL_STRIKE_M_S, flags, OC_LANES)) return;
     for (l = 0; l < b->n_lanes; ++l) {
         oc_run_state *st = &b->st[l];
-        if (st->summary.diverged || !(bad[l] | strike[l])) continue;
-        st->summary.failure = bad[l] ? OC_FAIL_NON_FINITE : OC_FAIL_GROUND_STRIKE;
+        const int bad = (flags[l] & OC_LANE_NOT_FINITE) != 0;
+        if (st->summary.diverged || !flags[l]) continue;
+        st->summary.failure = bad ? OC_FAIL_NON_FINITE : OC_FAIL_GROUND_STRIKE;
         st->summary.failure_t_s = (double)(k + 1) * b->cfg[l].dt_s;
-        st->summary.failure_value = bad[l] ? b->x[OC_X_POS + 2][l] : b->x[OC_X_VEL + 2][l];
+        st->summary.failure_value = bad ? b->x[OC_X_POS + 2][l] : b->x[OC_X_VEL + 2][l];
         stop_lane(b, l, k + 1);
     }
 }
