@@ -127,7 +127,7 @@ OC_INLINE void rotor_wrench(oc_lanes_work *restrict w, const double (*restrict x
  * rotor_wrench. */
 OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_lanes_work *restrict w,
                                  const oc_lanes_inputs *restrict in, int stage, const int n, const int aero,
-                                 const double (*restrict x)[L], double (*restrict xdot)[L])
+                                 const int ground, const double (*restrict x)[L], double (*restrict xdot)[L])
 {
     const double(*d)[L] = in->dist[stage];
     int l;
@@ -189,8 +189,9 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
         /* Ground contact (oc_ground.c), as a select: contact is the normal force, 0 off the ground. */
         normal = fma(lp->gear_k[l], z, lp->gear_c[l] * vz);
         contact = ((z > 0.0) & (normal > 0.0)) ? normal : 0.0;
-        vh = sqrt(fma(vx, vx, fma(vy, vy, OC_GROUND_FRICTION_REG_M_S * OC_GROUND_FRICTION_REG_M_S)));
-        scale = lp->gear_mu[l] * contact / vh;
+        vh = ground ? sqrt(fma(vx, vx, fma(vy, vy, OC_GROUND_FRICTION_REG_M_S * OC_GROUND_FRICTION_REG_M_S))) : 1.0;
+        /* (ground 0: no lane touches it, contact is +0 in all and so is this, without the root and the division) */
+        scale = ground ? lp->gear_mu[l] * contact / vh : 0.0;
         load = contact * lp->inv_weight[l];
         load = load > 1.0 ? 1.0 : load;
         /* R^T e3: NED down in the body frame, the third row of R(q). */
@@ -228,6 +229,27 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
     }
 }
 
+/* Whether some lane touches the ground at state x: the kernel's own test, ahead of it. */
+OC_INLINE int any_contact(const oc_lanes_params *restrict lp, const double (*restrict x)[L], const int n)
+{
+    int l, any = 0;
+    for (l = 0; l < n; ++l) {
+        const double z = x[OC_X_POS + 2][l], normal = fma(lp->gear_k[l], z, lp->gear_c[l] * x[OC_X_VEL + 2][l]);
+        any |= (z > 0.0) & (normal > 0.0);
+    }
+    return any;
+}
+
+/* The derivative with the ground's friction only where some lane touches it: airborne, the friction's square root
+ * and division (a tenth of the plant's time) are skipped, and its zero is exactly the one they give. */
+OC_INLINE void derivative_lanes(const oc_lanes_params *restrict lp, const oc_lanes_work *restrict w,
+                                const oc_lanes_inputs *restrict in, int stage, const int n, const int aero,
+                                const double (*restrict x)[L], double (*restrict xdot)[L])
+{
+    if (any_contact(lp, x, n)) derivative_kernel(lp, w, in, stage, n, aero, 1, x, xdot);
+    else derivative_kernel(lp, w, in, stage, n, aero, 0, x, xdot);
+}
+
 /* The actuators' rates: first-order rotor lags and rate-limited fan servos toward the held commands. */
 OC_INLINE void actuator_rates(const oc_lanes_params *restrict lp, const oc_lanes_inputs *restrict in, const int n,
                               const double (*restrict x)[L], double (*restrict xdot)[L])
@@ -261,8 +283,8 @@ void oc_lanes_derivative(const oc_lanes_params *lp, oc_lanes_work *w, const oc_l
 {
     update_geometry(w, x, L);
     rotor_wrench(w, x, L);
-    if (in->aero) derivative_kernel(lp, w, in, stage, L, 1, x, xdot);
-    else derivative_kernel(lp, w, in, stage, L, 0, x, xdot);
+    if (in->aero) derivative_lanes(lp, w, in, stage, L, 1, x, xdot);
+    else derivative_lanes(lp, w, in, stage, L, 0, x, xdot);
     actuator_rates(lp, in, L, x, xdot);
 }
 
@@ -304,28 +326,28 @@ OC_INLINE void step_lanes(const oc_lanes_params *restrict lp, oc_lanes_work *res
             for (l = 0; l < n; ++l) xs[i][l] = x[i][l];
     if (moving) update_geometry(w, (const double(*)[L])x, n);
     rotor_wrench(w, (const double(*)[L])x, n); /* settled: the wrench of all four stages */
-    derivative_kernel(lp, w, in, 0, n, aero, (const double(*)[L])x, k1);
+    derivative_lanes(lp, w, in, 0, n, aero, (const double(*)[L])x, k1);
     if (!settled) actuator_rates(lp, in, n, (const double(*)[L])x, k1);
     stage_state((const double(*)[L])x, (const double(*)[L])k1, h2, xs, nx, n);
     if (!settled) {
         if (moving) update_geometry(w, (const double(*)[L])xs, n);
         rotor_wrench(w, (const double(*)[L])xs, n);
     }
-    derivative_kernel(lp, w, in, 1, n, aero, (const double(*)[L])xs, k2);
+    derivative_lanes(lp, w, in, 1, n, aero, (const double(*)[L])xs, k2);
     if (!settled) actuator_rates(lp, in, n, (const double(*)[L])xs, k2);
     stage_state((const double(*)[L])x, (const double(*)[L])k2, h2, xs, nx, n);
     if (!settled) {
         if (moving) update_geometry(w, (const double(*)[L])xs, n);
         rotor_wrench(w, (const double(*)[L])xs, n);
     }
-    derivative_kernel(lp, w, in, 1, n, aero, (const double(*)[L])xs, k3);
+    derivative_lanes(lp, w, in, 1, n, aero, (const double(*)[L])xs, k3);
     if (!settled) actuator_rates(lp, in, n, (const double(*)[L])xs, k3);
     stage_state((const double(*)[L])x, (const double(*)[L])k3, dt, xs, nx, n);
     if (!settled) {
         if (moving) update_geometry(w, (const double(*)[L])xs, n);
         rotor_wrench(w, (const double(*)[L])xs, n);
     }
-    derivative_kernel(lp, w, in, 2, n, aero, (const double(*)[L])xs, k4);
+    derivative_lanes(lp, w, in, 2, n, aero, (const double(*)[L])xs, k4);
     if (!settled) actuator_rates(lp, in, n, (const double(*)[L])xs, k4);
     for (i = 0; i < nx; ++i)
         for (l = 0; l < n; ++l) x[i][l] = fma(h6, k1[i][l] + 2.0 * (k2[i][l] + k3[i][l]) + k4[i][l], x[i][l]);
@@ -441,7 +463,7 @@ void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturba
     /* The plan: each distinct sine once; a channel whose two terms read the same sines with the same amplitudes as
      * an earlier computed one's, in every lane, copies its sums (the paper's three force channels are one, and its
      * three torque channels). */
-    ld->n_sines = ld->n_sums = ld->n_copies = 0;
+    ld->n_sines = ld->n_sums = ld->n_copies = ld->reads_zero = 0;
     for (j = 0; j < 12; ++j)
         if (ld->active[j] && ld->source[j] == j) ld->sine[ld->n_sines++] = j;
     for (j = 0; j < 6; ++j) {
@@ -465,6 +487,7 @@ void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturba
                 ld->sum_term[ld->n_sums][t] = 2 * j + t;
             }
             ++ld->n_sums;
+            ld->reads_zero |= row[0] == 12 || row[1] == 12;
         }
     }
     ld->h = 0.0;
@@ -475,8 +498,7 @@ OC_INLINE void disturbance_lanes(oc_lanes_disturbance *restrict ld, long k, doub
                                  double dist[restrict 3][6][OC_LANES], const int n)
 {
     double sv[13][3][L];
-    /* the first stage whose sums are computed: stage 0 is the last step's stage 2 unless the sines were just set */
-    int j, l, s, q, from = 1;
+    int j, l, s, q;
     if (ld->h != h) {
         for (j = 0; j < 12; ++j)
             for (l = 0; l < n; ++l) {
@@ -488,7 +510,6 @@ OC_INLINE void disturbance_lanes(oc_lanes_disturbance *restrict ld, long k, doub
     }
     if (k != ld->next_step || k % OC_LANES_REANCHOR == 0) {
         const double t = (double)k * h;
-        from = 0;
         for (q = 0; q < ld->n_sines; ++q)
             for (j = ld->sine[q], l = 0; l < n; ++l) {
                 const double a = ld->omega[j][l] * t + ld->phase[j][l];
@@ -509,18 +530,20 @@ OC_INLINE void disturbance_lanes(oc_lanes_disturbance *restrict ld, long k, doub
             ld->sin_now[j][l] = s2;
             ld->cos_now[j][l] = c2;
         }
-    /* Row 12 is zero: an inactive term (zero amplitude in every lane) reads it, so no branch is needed. */
-    for (s = 0; s < 3; ++s)
-        for (l = 0; l < n; ++l) sv[12][s][l] = 0.0;
-    if (from == 1) memcpy(dist[0], dist[2], sizeof dist[0]); /* the same sums of the same sines */
-    for (s = from; s < 3; ++s) {
+    /* Row 12 is zero: an inactive term (zero amplitude in every lane) reads it, so no branch is needed. Stage 0's
+     * sums are computed again rather than copied from the last step's stage 2 (the same products of the same
+     * sines, so the same bits): the copy, a 384-byte string move, took longer than the four products on AMD Zen. */
+    if (ld->reads_zero)
+        for (s = 0; s < 3; ++s)
+            for (l = 0; l < n; ++l) sv[12][s][l] = 0.0;
+    for (s = 0; s < 3; ++s) {
         for (q = 0; q < ld->n_sums; ++q) {
             const int c = ld->sum_channel[q], r0 = ld->sum_sine[q][0], r1 = ld->sum_sine[q][1];
             const double *a0 = ld->amp[ld->sum_term[q][0]], *a1 = ld->amp[ld->sum_term[q][1]];
             for (l = 0; l < n; ++l) dist[s][c][l] = a0[l] * sv[r0][s][l] + a1[l] * sv[r1][s][l];
         }
-        for (q = 0; q < ld->n_copies; ++q)
-            memcpy(dist[s][ld->copy_to[q]], dist[s][ld->copy_from[q]], sizeof dist[s][0]);
+        for (q = 0; q < ld->n_copies; ++q) /* the used lanes only: one lane's is one move, not 64 bytes' */
+            memcpy(dist[s][ld->copy_to[q]], dist[s][ld->copy_from[q]], (size_t)n * sizeof dist[s][0][0]);
     }
     ld->next_step = k + 1;
 }

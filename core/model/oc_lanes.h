@@ -92,6 +92,7 @@ typedef struct {
     int n_sines, sine[12];
     int n_sums, sum_channel[6], sum_sine[6][2], sum_term[6][2];
     int n_copies, copy_to[6], copy_from[6];
+    int reads_zero; /* some computed channel has an inactive term (it reads the zero row) */
     double h;       /* step of cos_half, sin_half (0: none yet) */
     long next_step; /* the step the sines are at (-1: none yet) */
 } oc_lanes_disturbance;

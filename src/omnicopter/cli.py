@@ -308,8 +308,8 @@ def _cmd_gains(args) -> int:
         return 0
     print(f"LQR on the attitude model (6) of {v.name}: Q = diag(1, 0.001, 1, 0.001, 1, 0.001), R = 0.01 I")
     print("K_c (u = -K x, x = [phi, phi', theta, theta', psi, psi']):")
-    for row in res.K:
-        print("  " + " ".join(f"{x:9.4f}" for x in np.round(row, 4) + 0.0))
+    for row in np.round(np.asarray(res.K, dtype=float), 4) + 0.0:  # + 0.0: no "-0.0000"
+        print("  " + " ".join(f"{x:9.4f}" for x in row))
     print("closed-loop poles: " + ", ".join(f"{p.real:.3f}{p.imag:+.3f}j" for p in res.poles))
     return 0
 

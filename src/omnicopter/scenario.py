@@ -430,9 +430,10 @@ class Scenario:
                 tuple(r["center_m"]), r["radius_m"], r["period_s"], r["climb_rate_m_s"], r["start_s"], r["ramp_s"], yaw0
             )
         pts = tuple((w[0], w[1], w[2], w[3], math.radians(w[4])) for w in r["waypoints"])
+        x0, y0, z0 = (float(c) for c in ini["position_m"])
         if r["kind"] == "min-snap":
-            return MinSnap((*ini["position_m"], yaw0), pts, r["time_allocation"])
-        return Waypoints((*ini["position_m"], yaw0), pts, r["interpolation"])
+            return MinSnap((x0, y0, z0, yaw0), pts, r["time_allocation"])
+        return Waypoints((x0, y0, z0, yaw0), pts, r["interpolation"])
 
     def replace(self, **updates) -> Scenario:
         """A copy with fields changed, validated: a section takes a dict of its fields
