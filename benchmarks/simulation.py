@@ -5,7 +5,7 @@
 Rows (ours always; peers with --peers, in a virtual environment this script creates at
 benchmarks/.peers-venv with PyPI's rotorpy and crazyflow):
 - single vehicle: the point-to-point closed loop with noise and disturbances, 20 s at 1 kHz RK4, one thread;
-  time inside C. Baselines in the same run: our own open-loop plant stepped from a Python RK4 loop, and
+  time inside C, best of 30 runs. Baselines in the same run: our own open-loop plant stepped from a Python RK4 loop, and
   RotorPy (its quadrotor and SE3 controller, 20 s at 1 kHz, its scipy integrator).
 - batched, N = 1, 100, 10,000, 100,000 (--quick: 1, 100, 1,000): vehicle-steps per second with all threads;
   runs of 20 s, except N = 100,000 whose runs last 2 s (the same work per step, a tenth of the wall time).
@@ -53,7 +53,9 @@ PEERS_VENV = HERE / ".peers-venv"
 STEPS_20S = 20_000
 
 
-def single(threads: int = 1, repeat: int = 5) -> float:
+def single(threads: int = 1, repeat: int = 30) -> float:
+    # Best of 30 (0.2-0.4 s in all): this shared machine runs for stretches of several runs at half speed (session
+    # 13 measured 5.5 ms and 10-11 ms for the same run, in blocks), which best of 5 often fell inside.
     best = min(
         simulate_batch("stevens2012", "point-to-point", seeds=[1], threads=threads).c_seconds for _ in range(repeat)
     )
@@ -237,7 +239,7 @@ def main() -> None:
             "row": "single vehicle, point-to-point closed loop, 20 s @ 1 kHz, 1 thread",
             "unit": "steps/s",
             "ours": ours,
-            "target": 3e6,
+            "target": 5e6,
             "baseline": base,
             "baseline_name": "our plant from a Python RK4 loop (open loop)",
         }
