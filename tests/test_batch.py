@@ -53,6 +53,94 @@ def test_results_do_not_depend_on_thread_count():
     assert len(set(one.metrics["final_error_m"])) == 12  # the runs really differ
 
 
+def test_runs_moved_between_blocks_go_on_as_alone():
+    # Random upsets 30 m up with noise, disturbances and turbulence: most of PD's strike the ground within seconds,
+    # each at its own time, so the pools move the live runs into fewer blocks again and again (128 runs, one thread:
+    # four pools of four blocks). Every run's log, metrics and final state equal its run flown alone.
+    from omnicopter import load_vehicle
+    from omnicopter.attraction import initial_state, random_upsets, upset_scenario
+
+    v = load_vehicle("stevens2012")
+    sc = upset_scenario(30.0, 6.0).replace(
+        noise={"enabled": True},
+        disturbance={"enabled": True},
+        wind={"mean_m_s": [2.0, 0.0, 0.0], "turbulence": "dryden", "altitude_m": 1.0, "w20_m_s": 4.0},
+    )
+    n = 128
+    q, rates = random_upsets(n, 11, 60.0, "uniform")
+    x0 = np.tile(initial_state(v, sc), (n, 1))
+    x0[:, 6:10], x0[:, 10:13] = q, rates
+    seeds = list(range(100, 100 + n))
+    batch = simulate_batch(v, sc, seeds=seeds, controller="pd", threads=1, initial_states=x0, log_every=5)
+    ends = np.where(batch.metrics["failure"] == "", sc.duration_s, batch.metrics["failure_t_s"])
+    assert 0.5 < np.mean(batch.metrics["failure"] != "") < 1.0  # runs that end early beside runs that go on
+    assert len(np.unique(np.round(ends, 2))) > n // 2  # at many different times
+    for i in range(n):
+        alone = simulate_batch(v, sc, seeds=[seeds[i]], controller="pd", initial_states=x0[i : i + 1], log_every=5)
+        assert np.array_equal(batch.final_state[i], alone.final_state[0]), i
+        assert np.array_equal(batch.log[i], alone.log[0], equal_nan=True), i
+        for name in METRIC_NAMES:
+            np.testing.assert_array_equal(batch.metrics[name][i], alone.metrics[name][0])
+
+
+def test_a_moved_run_keeps_its_sines_when_the_plans_differ():
+    # oc_block_move_lane between blocks whose disturbance plans differ: block A's runs have the paper's terms (ten
+    # take their sines from two others); block B's first run has twelve distinct frequencies (no sharing). A run
+    # moved from A into B must carry the sines its terms took from others, and A's remaining run, whose plan then
+    # computes every term, must hold them too. Each run ends as it does alone.
+    from omnicopter._core import ffi, lib
+
+    from omnicopter import load_vehicle
+    from omnicopter.simulate import initial_state, run_config
+
+    v = load_vehicle("stevens2012")
+    sc = load_scenario("hover").replace(disturbance={"enabled": True}, duration_s=3.0)
+    fc = sc.flight_controller(v, "pd")
+    x0 = ffi.from_buffer("double[]", initial_state(v, sc))
+    keep = []
+
+    def cfg_of(seed, odd=False):
+        cfg, k = run_config(sc, seed)
+        keep.append(k)
+        if odd:
+            d = ffi.new("oc_disturbance *")
+            d.amplitude = [[0.02, 0.01]] * 3 + [[0.002, 0.001]] * 3
+            d.omega_rad_s = [[1.0 + j, 1.5 + j] for j in range(6)]
+            d.phase_rad = [[0.1 * j, 0.2 * j] for j in range(6)]
+            keep.append(d)
+            cfg.disturbance = d
+        keep.append(cfg)
+        return cfg
+
+    def block(*cfgs):
+        b = ffi.new("oc_block *")
+        lib.oc_block_init(b)
+        for c in cfgs:
+            assert lib.oc_block_add(b, v.c_params, v.c_cache, fc.c_params, fc.c_cache, c, x0) >= 0
+        return b
+
+    def end(b, lane):
+        out = np.zeros(lib.OC_NX_PLANT)
+        lib.oc_block_state(b, lane, ffi.from_buffer("double[]", out))
+        return out
+
+    odd = cfg_of(5, odd=True)
+    a, b = block(cfg_of(3), cfg_of(4)), block(odd, cfg_of(6))
+    for blk in (a, b):
+        lib.oc_block_advance(blk, 777, ffi.NULL, ffi.NULL)
+    lib.oc_block_move_lane(b, 1, a, 1)  # seed 4 into B (over seed 6)
+    lib.oc_block_move_lane(a, 1, b, 0)  # the odd run into A
+    n = odd.n_steps
+    for blk in (a, b):
+        lib.oc_block_advance(blk, n, ffi.NULL, ffi.NULL)
+    alone_odd = block(odd)
+    lib.oc_block_advance(alone_odd, n, ffi.NULL, ffi.NULL)
+    assert np.array_equal(end(a, 0), simulate_batch(v, sc, seeds=[3]).final_state[0])
+    assert np.array_equal(end(b, 1), simulate_batch(v, sc, seeds=[4]).final_state[0])
+    assert np.array_equal(end(a, 1), end(alone_odd, 0))
+    assert b.st[0].summary.diverged == 1  # the lane the odd run left
+
+
 def test_seeds_are_derived_deterministically():
     np.testing.assert_array_equal(run_seeds(9, 5), run_seeds(9, 5))
     assert len(set(run_seeds(9, 1000))) == 1000

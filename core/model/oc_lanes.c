@@ -426,6 +426,8 @@ void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[re
     else battery_lanes(lp, x, dt, b, L);
 }
 
+static void disturbance_plan(oc_lanes_disturbance *ld);
+
 void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturbance *d)
 {
     int j;
@@ -439,6 +441,15 @@ void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturba
         ld->cos_half[j][l] = 1.0;
         ld->sin_half[j][l] = 0.0;
     }
+    disturbance_plan(ld);
+    ld->h = 0.0;
+    ld->next_step = -1;
+}
+
+/* The terms' sharing and the plan of the sums, from every lane's terms. */
+static void disturbance_plan(oc_lanes_disturbance *ld)
+{
+    int j;
     for (j = 0; j < 12; ++j) {
         int m;
         ld->active[j] = 0;
@@ -490,8 +501,30 @@ void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturba
             ld->reads_zero |= row[0] == 12 || row[1] == 12;
         }
     }
-    ld->h = 0.0;
-    ld->next_step = -1;
+}
+
+void oc_lanes_disturbance_move(oc_lanes_disturbance *dst, int c, const oc_lanes_disturbance *src, int a)
+{
+    int j, m;
+    /* dst's terms that took their sines from others hold them themselves first: the new plan may compute them */
+    for (j = 0; j < 12; ++j)
+        if (dst->active[j] && dst->source[j] != j)
+            for (m = 0; m < L; ++m) {
+                dst->sin_now[j][m] = dst->sin_now[dst->source[j]][m];
+                dst->cos_now[j][m] = dst->cos_now[dst->source[j]][m];
+            }
+    for (j = 0; j < 12; ++j) {
+        /* a term whose sine src took from another's carries that one's (the same w and phi: the same values) */
+        const int from = src->active[j] ? src->source[j] : j;
+        dst->amp[j][c] = src->amp[j][a];
+        dst->omega[j][c] = src->omega[j][a];
+        dst->phase[j][c] = src->phase[j][a];
+        dst->cos_half[j][c] = src->cos_half[j][a];
+        dst->sin_half[j][c] = src->sin_half[j][a];
+        dst->sin_now[j][c] = src->sin_now[from][a];
+        dst->cos_now[j][c] = src->cos_now[from][a];
+    }
+    disturbance_plan(dst);
 }
 
 OC_INLINE void disturbance_lanes(oc_lanes_disturbance *restrict ld, long k, double h,

@@ -100,6 +100,10 @@ typedef struct {
 /* Lane l's disturbance (NULL: none). */
 void oc_lanes_disturbance_set(oc_lanes_disturbance *ld, int l, const oc_disturbance *d);
 
+/* Lane a of src into lane c of dst, both at the same step (the runs of a batch moved together): its terms and
+ * where their sines are, so that it goes on with the same values; dst's plan made again. */
+void oc_lanes_disturbance_move(oc_lanes_disturbance *dst, int c, const oc_lanes_disturbance *src, int a);
+
 /* dist[s][channel][lane] for physics step k (t = k h) at its stage times t, t + h/2, t + h; steps are
  * taken in order (any other step, or a new h, is evaluated exactly). */
 void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double h,

@@ -1,10 +1,11 @@
 /*
  * Batches of closed-loop runs: N vehicles flown with the same run configuration, each with its own noise
  * seed, disturbance phase, noise scale, reference, initial state and optionally its own (perturbed)
- * vehicle parameters. Runs i .. i + OC_LANES - 1 (i a multiple of OC_LANES from first) fly as one oc_block,
- * whose plant is one SIMD step over lanes; threads (OpenMP) share the blocks out. A single simulation is
- * a block of one, so a batch of one is a single run, bit for bit; lanes never mix, so results depend on
- * neither the thread count nor where a run sits in its block.
+ * vehicle parameters. Runs i .. i + OC_LANES - 1 (i a multiple of OC_LANES from first) start as one oc_block,
+ * whose plant is one SIMD step over lanes; a few consecutive blocks fly together as a pool, whose live runs move
+ * into fewer blocks as others end (oc_block_move_lane), and threads (OpenMP) share the pools out. A single
+ * simulation is a block of one, so a batch of one is a single run, bit for bit; lanes never mix and a moved run
+ * goes on with the same numbers, so results depend on neither the thread count nor where a run sits or moves.
  */
 #ifndef OC_BATCH_H
 #define OC_BATCH_H
@@ -29,12 +30,13 @@ typedef struct {
     long reference_stride;
     const double *x0; /* x0 + i * x0_stride (doubles), OC_NX_PLANT each */
     long x0_stride;
-    const volatile int *stop; /* NULL, or a flag another thread may set: the batch then stops within a block's
+    const volatile int *stop; /* NULL, or a flag another thread may set: the batch then stops within a pool's
                                  OC_BATCH_STOP_STEPS steps and returns -3 (outputs not complete) */
 } oc_batch;
 
-/* Steps a block flies between two looks at the stop flag (50 ms of a block of eight at 1 kHz steps). */
-#define OC_BATCH_STOP_STEPS 20000
+/* Steps a pool's blocks fly between two looks at the stop flag and two compactions of their runs (oc_batch.c;
+ * a few ms for eight blocks of eight at 1 kHz steps). */
+#define OC_BATCH_STOP_STEPS 250
 
 /*
  * Runs vehicles [first, first + count) of the batch to the end with n_threads threads (<= 0: all).

@@ -5,6 +5,7 @@
 #include "oc_rotation.h"
 #include "oc_plant.h"
 #include <math.h>
+#include <string.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -895,6 +896,49 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
             st->final_sampled = 1;
         }
     }
+}
+
+/* Column a of rows of OC_LANES doubles (bytes of them in all) into column c. */
+static void move_column(void *dst, const void *src, size_t bytes, int c, int a)
+{
+    double *d = (double *)dst;
+    const double *s = (const double *)src;
+    size_t r;
+    for (r = 0; r < bytes / (OC_LANES * sizeof(double)); ++r) d[r * OC_LANES + c] = s[r * OC_LANES + a];
+}
+
+void oc_block_move_lane(oc_block *dst, int c, oc_block *src, int a)
+{
+    dst->cfg[c] = src->cfg[a];
+    dst->disturbance[c] = src->disturbance[a];
+    dst->wind[c] = src->wind[a];
+    if (src->cfg[a].disturbance) dst->cfg[c].disturbance = &dst->disturbance[c];
+    if (src->cfg[a].wind) dst->cfg[c].wind = &dst->wind[c];
+    dst->vp[c] = src->vp[a];
+    dst->vc[c] = src->vc[a];
+    dst->fp[c] = src->fp[a];
+    dst->fcache[c] = src->fcache[a];
+    dst->st[c] = src->st[a];
+    memcpy(dst->x0[c], src->x0[a], sizeof dst->x0[c]);
+    memcpy(dst->x_end[c], src->x_end[a], sizeof dst->x_end[c]);
+    move_column(&dst->lanes, &src->lanes, sizeof dst->lanes, c, a); /* (every member is rows of lanes) */
+    move_column(dst->work.E, src->work.E, sizeof dst->work.E, c, a);
+    move_column(dst->work.h, src->work.h, sizeof dst->work.h, c, a);
+    move_column(dst->work.axis, src->work.axis, sizeof dst->work.axis, c, a);
+    move_column(dst->work.fan_angle, src->work.fan_angle, sizeof dst->work.fan_angle, c, a);
+    move_column(dst->work.rotor, src->work.rotor, sizeof dst->work.rotor, c, a);
+    dst->work.axes[c] = src->work.axes[a];
+    dst->work.vehicle[c] = src->work.vehicle[a];
+    dst->work.cache[c] = src->work.cache[a];
+    move_column(dst->in.cmd, src->in.cmd, sizeof dst->in.cmd, c, a);
+    move_column(dst->in.wind, src->in.wind, sizeof dst->in.wind, c, a);
+    move_column(&dst->battery, &src->battery, sizeof dst->battery, c, a);
+    oc_lanes_disturbance_move(&dst->disturbances, c, &src->disturbances, a);
+    move_column(dst->x, src->x, sizeof dst->x, c, a);
+    move_column(dst->euler, src->euler, sizeof dst->euler, c, a);
+    /* the lane left behind is no run any more: its block skips it as it skips a diverged one */
+    src->st[a].summary.diverged = 1;
+    src->st[a].final_sampled = 1;
 }
 
 /* The block's current step: where its runs are (a reset lane is put there too). */

@@ -287,6 +287,11 @@ void oc_blocks_step(oc_block *blocks, long n_blocks, long n_runs, const double *
  * (OC_FAIL_*, NULL: not wanted). */
 void oc_blocks_observe(const oc_block *blocks, long n_runs, double *obs, double *x, int *failure);
 
+/* Moves the run in lane a of src into lane c of dst, which must be at the same step with the same timing (two
+ * blocks of one batch): it goes on there with the same numbers (tests/test_batch.py); lane a is left out of src's
+ * runs from then on (counted as diverged, never to be reported), lane c's run in dst is overwritten. */
+void oc_block_move_lane(oc_block *dst, int c, oc_block *src, int a);
+
 /* The plant state of a lane (for a diverged run, the state at which it diverged). */
 void oc_block_state(const oc_block *b, int lane, double x[OC_NX_PLANT]);
 

@@ -251,8 +251,8 @@ def _check_batch_memory(n: int, rows: int, n_logged: int) -> None:
 
 def interruptible(call, stop):
     """``call()`` (one C batch call, the GIL released) on a helper thread, the main thread waiting in short
-    slices: Ctrl-C sets the C batch's stop flag, which it reads between blocks and every
-    ``OC_BATCH_STOP_STEPS`` steps (about 50 ms), and the KeyboardInterrupt goes on once it has returned (never
+    slices: Ctrl-C sets the C batch's stop flag, which it reads between pools of blocks and every
+    ``OC_BATCH_STOP_STEPS`` steps (a few ms), and the KeyboardInterrupt goes on once it has returned (never
     before: the C code writes into this process's arrays). Waits on an Event, not ``Thread.join``: a join that a
     KeyboardInterrupt cut short may return at once the next time (CPython), while the thread still runs."""
     out: dict = {}
