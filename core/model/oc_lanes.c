@@ -140,7 +140,7 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
                      o3 = x[OC_X_ROTOR + 3][l], o4 = x[OC_X_ROTOR + 4][l]; /* (for the drag) */
         const double hx = w->rotor[6][l], hy = w->rotor[7][l], hz = w->rotor[8][l];
         double fB0, fB1, fB2, tB0, tB1, tB2, fN0, fN1, fN2;
-        double normal, contact, vh, scale, load, g0, g1, g2;
+        double normal, contact, scale, load, g0, g1, g2;
         /* -omega x h: what spinning rotors on a turning body exert. */
         fB0 = w->rotor[0][l];
         fB1 = w->rotor[1][l];
@@ -189,9 +189,10 @@ OC_INLINE void derivative_kernel(const oc_lanes_params *restrict lp, const oc_la
         /* Ground contact (oc_ground.c), as a select: contact is the normal force, 0 off the ground. */
         normal = fma(lp->gear_k[l], z, lp->gear_c[l] * vz);
         contact = ((z > 0.0) & (normal > 0.0)) ? normal : 0.0;
-        vh = ground ? sqrt(fma(vx, vx, fma(vy, vy, OC_GROUND_FRICTION_REG_M_S * OC_GROUND_FRICTION_REG_M_S))) : 1.0;
         /* (ground 0: no lane touches it, contact is +0 in all and so is this, without the root and the division) */
-        scale = ground ? lp->gear_mu[l] * contact / vh : 0.0;
+        scale = ground ? lp->gear_mu[l] * contact /
+                             sqrt(fma(vx, vx, fma(vy, vy, OC_GROUND_FRICTION_REG_M_S * OC_GROUND_FRICTION_REG_M_S)))
+                       : 0.0;
         load = contact * lp->inv_weight[l];
         load = load > 1.0 ? 1.0 : load;
         /* R^T e3: NED down in the body frame, the third row of R(q). */
