@@ -18,26 +18,24 @@ from omnicopter.attraction import region_of_attraction, upset_scenario
 from omnicopter.controllers import FlightController
 from omnicopter.trajectories import MinSnap, min_snap_coefficients, min_snap_cost, optimal_durations
 
-RNG = np.random.default_rng(20261215)
-
 
 def _mat(R):
     return [list(map(float, row)) for row in R]
 
 
-def _random_rotations(n):
-    return Rotation.from_quat(RNG.standard_normal((n, 4)))
+def _random_rotations(rng, n):
+    return Rotation.from_quat(rng.standard_normal((n, 4)))
 
 
 # ---- error functions: closed forms ---------------------------------------------------------------
 @pytest.mark.parametrize("angle_deg", [0.0, 1e-3, 10.0, 60.0, 90.0, 150.0, 179.0])
-def test_errors_of_a_turn_about_one_axis_are_sine_and_twice_the_half_sine(angle_deg):
+def test_errors_of_a_turn_about_one_axis_are_sine_and_twice_the_half_sine(angle_deg, rng):
     """R = R_d exp(theta n^): e_R = sin(theta) n (Lee et al. eq. 10), e_q = 2 sin(theta / 2) n."""
     th = math.radians(angle_deg)
     for _ in range(5):
-        n = RNG.standard_normal(3)
+        n = rng.standard_normal(3)
         n /= np.linalg.norm(n)
-        Rd = _random_rotations(1)[0]
+        Rd = _random_rotations(rng, 1)[0]
         R = Rd * Rotation.from_rotvec(th * n)
         e, E = ffi.new("float[3]"), ffi.new("float[3][3]")
         lib.oc_nl_so3_error(_mat(Rd.as_matrix()), _mat(R.as_matrix()), e, E)
@@ -61,10 +59,12 @@ def test_quaternion_error_takes_the_shorter_turn():
     np.testing.assert_allclose(list(eq), -2 * math.sin(math.radians(80.0)) * n, atol=2e-6)
 
 
-def test_quaternion_of_a_rotation_matches_scipy_on_every_branch():
+def test_quaternion_of_a_rotation_matches_scipy_on_every_branch(rng):
     """Shepperd's four branches: random rotations and turns of nearly 180 deg about each axis (where the trace
     branch would lose all precision)."""
-    rots = list(_random_rotations(200)) + [Rotation.from_rotvec(math.radians(179.9) * np.eye(3)[k]) for k in range(3)]
+    rots = list(_random_rotations(rng, 200)) + [
+        Rotation.from_rotvec(math.radians(179.9) * np.eye(3)[k]) for k in range(3)
+    ]
     q = ffi.new("float[4]")
     for r in rots:
         lib.oc_nl_quat_from_rotation(_mat(r.as_matrix()), q)
@@ -74,13 +74,13 @@ def test_quaternion_of_a_rotation_matches_scipy_on_every_branch():
         assert q[0] >= 0.0
 
 
-def test_desired_rotation_has_the_thrust_axis_and_the_heading():
+def test_desired_rotation_has_the_thrust_axis_and_the_heading(rng):
     R = ffi.new("float[3][3]")
     for _ in range(100):
-        b3 = RNG.standard_normal(3)
+        b3 = rng.standard_normal(3)
         b3[2] = abs(b3[2]) + 0.05  # thrust axis below the horizon (body z down)
         b3 /= np.linalg.norm(b3)
-        yaw = RNG.uniform(-math.pi, math.pi)
+        yaw = rng.uniform(-math.pi, math.pi)
         assert lib.oc_nl_rotation_from_axis(list(map(float, b3)), math.cos(yaw), math.sin(yaw), R) == 0
         M = np.array([list(r) for r in R])
         np.testing.assert_allclose(M.T @ M, np.eye(3), atol=3e-6)
@@ -115,24 +115,72 @@ def _law_inputs(fc, R_des, R, omega, omega_des=(0.0, 0.0, 0.0)):
     return s, m
 
 
-def test_laws_on_the_rotation_equal_the_pd_law_at_small_angles():
-    """Gains equal the Lyapunov constants b_i pd_kp_i, b_i pd_kd_i: near hover U2..U4 agree with eq. (7) to
-    first order in the angles (the differences are second order: at most 1e-3 of U for 0.5 deg errors)."""
+#: The angles of the small-angle comparison (each Euler angle of R and R_d within this, rad) and its rates (rad/s).
+SMALL_ANGLE_RAD = math.radians(0.5)
+SMALL_RATE_RAD_S = 0.05
+
+
+def _second_order_error(euler_des, euler):
+    """The attitude error's rotation vector log(R_d^T R) to second order in the ZYX Euler angles.
+
+    R = Rz(psi) Ry(theta) Rx(phi) = exp(psi e3^) exp(theta e2^) exp(phi e1^); the Baker-Campbell-Hausdorff series,
+    log(e^A e^B) = A + B + [A, B] / 2 + ..., with [a^, b^] = (a x b)^, gives its rotation vector
+    r(eta) = eta + q(eta) with q = (-psi theta, psi phi, -theta phi) / 2; then log(R_d^T R) = r - r_d - r_d x r / 2,
+    that is (eta - eta_d) + q(eta) - q(eta_d) - eta_d x eta / 2 to second order. The laws' errors (sin|rho| rho^,
+    2 sin(|rho| / 2) rho^) equal the rotation vector rho to second order too.
+    """
+    eta, eta_d = np.asarray(euler, dtype=float), np.asarray(euler_des, dtype=float)
+
+    def q(x):
+        phi, theta, psi = x
+        return 0.5 * np.array([-psi * theta, psi * phi, -theta * phi])
+
+    return (eta - eta_d) + q(eta) - q(eta_d) - 0.5 * np.cross(eta_d, eta)
+
+
+def test_laws_on_the_rotation_equal_the_pd_law_at_small_angles(vehicle, rng):
+    """Gains equal the Lyapunov constants b_i pd_kp_i, b_i pd_kd_i: near hover U2..U4 agree with eq. (7) to first
+    order in the angles, and their difference is what the second-order terms predict.
+
+    U_law = -pd_kp e - pd_kd w + c (w x J w) / b (c = J^-1 applied per axis, the gyroscopic term the laws cancel),
+    its yaw part times cos(phi) cos(theta) (the yaw torque fading with the tilt), e = log(R_d^T R) + O(delta^3)
+    (:func:`_second_order_error`); eq. (7) is U_pd = -pd_kp (eta - eta_d) - pd_kd w. The rate terms are the same in
+    both (body rates, no desired rate). What is left is third order in the angles: the series' next terms
+    (double commutators, 1/12 each, of rotations of at most delta) and the sine against the angle, |rho|^3 / 6 with
+    |rho| <= 2 sqrt(3) delta (at most 6.9 delta^3): 9 delta^3 bounds their sum (a search over 10^5 pairs of
+    rotations found at most 1.5 delta^3 for the series, 4.2 delta^3 with the sine); the rest is float32's rounding
+    of U and of the rotations passed in (6e-8 relative).
+    """
+    third_order = 9.0
+    delta, wmax = SMALL_ANGLE_RAD, SMALL_RATE_RAD_S
     pd = FlightController.create("stevens2012", "pd")
+    kp = np.asarray(pd.gains.pd_kp)
+    b = design.attitude_gains_b(vehicle)
+    Ixx, Iyy, Izz = vehicle.inertia_kg_m2
+    coupling = np.array([(Izz - Iyy) / Ixx, (Ixx - Izz) / Iyy, (Iyy - Ixx) / Izz]) / b
     for law in ("geometric", "quaternion"):
         fc = FlightController.create("stevens2012", law)
-        for _ in range(50):
-            e_des = RNG.uniform(-1, 1, 3) * math.radians(0.5)
-            e = RNG.uniform(-1, 1, 3) * math.radians(0.5)
-            w = RNG.uniform(-1, 1, 3) * 0.05
+        # the rate shaping starts beyond the largest error here: the laws as published
+        assert min(fc.c_cache.fc.nl_shape_lin) > 2 * delta * (1 + delta)
+        for _ in range(300):
+            e_des = rng.uniform(-1, 1, 3) * delta
+            e = rng.uniform(-1, 1, 3) * delta
+            w = rng.uniform(-1, 1, 3) * wmax
             Rd = Rotation.from_euler("ZYX", e_des[::-1]).as_matrix()
             R = Rotation.from_euler("ZYX", e[::-1]).as_matrix()
             s, m = _law_inputs(fc, Rd, R, w)
             U = ffi.new("float[3]")
             lib.oc_fc_rotation_law(fc.c_fc_params, ffi.addressof(fc.c_cache, "fc"), s, m, U)
-            U_pd = pd.attitude_law(e_des, e, w)
-            scale = np.abs(U_pd).max() + 1e-3
-            assert np.abs(np.array(list(U)) - U_pd).max() < 0.02 * scale, law
+            U = np.array(list(U))
+            U_pd = pd.attitude_law(e_des, e, w).astype(float)
+            ww = np.array([w[1] * w[2], w[0] * w[2], w[0] * w[1]])
+            predicted = U_pd - kp * (_second_order_error(e_des, e) - (e - e_des)) + coupling * ww
+            predicted[2] *= R[2, 2]
+            bound = kp * third_order * delta**3 + 4e-7 * (np.abs(U_pd) + kp * delta) + 1e-9
+            assert np.all(np.abs(U - predicted) <= bound), (law, U - predicted, bound)
+            # first order: the difference from eq. (7) is second order, within kp 2 delta^2 and the rate products
+            second = kp * 2 * delta**2 + np.abs(coupling) * wmax**2 + np.abs(U_pd) * delta**2
+            assert np.all(np.abs(U - U_pd) <= second + bound), (law, U - U_pd, second)
 
 
 def test_rate_shaping_leaves_the_linear_region_alone_and_bounds_the_rate_demand_beyond():
@@ -273,7 +321,7 @@ def test_integral_gains_follow_ziegler_nichols_ratio_and_keep_the_loop_stable():
 
 
 # ---- the allocation's attitude share -------------------------------------------------------------
-def test_allocation_gives_the_largest_attitude_share_any_thrust_allows():
+def test_allocation_gives_the_largest_attitude_share_any_thrust_allows(rng):
     """When no thrust fits the whole attitude demand, the share given is the largest feasible one (an LP over
     the squared speeds and the share, HiGHS as the oracle) to float rounding, and the rotors get thrust even when
     none was asked (an inverted vehicle must still turn)."""
@@ -283,7 +331,7 @@ def test_allocation_gives_the_largest_attitude_share_any_thrust_allows():
     w_max = np.asarray(v.rotor_speed_max_rad_s, dtype=float) ** 2
     checked = 0
     for _ in range(300):
-        U = np.array([RNG.uniform(0.0, 25.0), *RNG.uniform(-3, 3, 2), RNG.uniform(-1, 1)])
+        U = np.array([rng.uniform(0.0, 25.0), *rng.uniform(-3, 3, 2), rng.uniform(-1, 1)])
         a = fc.allocate(U)
         if not a.saturation & lib.OC_SAT_ATTITUDE:
             continue
