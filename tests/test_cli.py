@@ -8,6 +8,7 @@ import pytest
 from command_line import run_cli
 
 from omnicopter.cli import main
+from omnicopter.output_folder import MARKER
 from omnicopter.scenario import builtin_scenario_text
 
 #: omnicopter run also writes log.mcap where the [foxglove] extra (mcap) is installed, as in CI
@@ -54,7 +55,7 @@ def test_run_writes_logs_metadata_and_plots(tmp_path):
     assert res.returncode == 0, res.stderr
     names = sorted(p.name for p in out.iterdir())
     expected = ["attitude.png", "controls.png", "log.csv", "log.parquet", "path3d.png", "position.png", "run.json"]
-    assert names == sorted(expected + MCAP)
+    assert names == sorted([*expected, *MCAP, MARKER])
     header = (out / "log.csv").read_text().splitlines()[0].split(",")
     for col in (
         "t",
@@ -94,7 +95,7 @@ def test_run_writes_logs_metadata_and_plots(tmp_path):
 
     table = pq.read_table(out / "log.parquet")
     assert table.num_rows == len((out / "log.csv").read_text().splitlines()) - 1
-    assert not [p for p in out.iterdir() if p.name.startswith(".")]  # no temporary files left
+    assert not [p for p in out.iterdir() if p.name.startswith(".") and p.name != MARKER]  # no temporary files left
 
 
 def _bad_scenario(tmp_path, old, new):
@@ -218,7 +219,7 @@ def test_run_with_esc_actuators_no_plots_pdf_and_quiet(tmp_path):
     res = run_cli("run", "hover", "--actuators", "esc", "--no-plots", "--quiet", "--out", str(out))
     assert res.returncode == 0, res.stderr
     assert res.stdout == "" and res.stderr == ""
-    assert sorted(p.name for p in out.iterdir()) == sorted(["log.csv", "log.parquet", "run.json"] + MCAP)
+    assert sorted(p.name for p in out.iterdir()) == sorted(["log.csv", "log.parquet", "run.json", MARKER, *MCAP])
     assert json.loads((out / "run.json").read_text())["metadata"]["actuators"] == "esc"
     out = tmp_path / "pdf"
     res = run_cli("run", "hover", "--no-noise", "--plot-format", "pdf", "--out", str(out))
@@ -243,7 +244,7 @@ def test_montecarlo_takes_the_run_options(tmp_path):
         str(out),
     )
     assert res.returncode == 0, res.stderr
-    assert sorted(p.name for p in out.iterdir()) == ["runs.parquet", "summary.json"]
+    assert sorted(p.name for p in out.iterdir()) == sorted([MARKER, "runs.parquet", "summary.json"])
     meta = json.loads((out / "summary.json").read_text())["metadata"]
     assert (meta["noise"], meta["disturbance"], meta["actuators"]) == (False, False, "ideal")
     # everything run.json records about how a run was flown, summary.json records too
@@ -265,3 +266,36 @@ def test_a_scenario_may_start_north_and_east_of_the_origin(tmp_path):
     path.write_text(text.replace("[0.3, -0.2, -1.2]", "[0.3, -0.2, 0.5]"))
     res = run_cli("run", str(path), "--out", str(tmp_path / "o"))
     assert res.returncode == 2 and "initial.position_m[2]" in res.stderr and "<= 0" in res.stderr
+
+
+def test_a_montecarlo_whose_every_run_failed_exits_3_with_its_files(tmp_path):
+    out = tmp_path / "mc"
+    res = run_cli(
+        "montecarlo", "hover", "-n", "2", "--failure-error", "1e-9", "--no-plots", "--quiet", "--out", str(out)
+    )
+    assert res.returncode == 3, res.stderr
+    assert "every run failed" in res.stderr and len(res.stderr.strip().splitlines()) == 1
+    assert json.loads((out / "summary.json").read_text())["failures"] == 2
+    # one run that holds: exit 0
+    res = run_cli("montecarlo", "hover", "-n", "2", "--no-plots", "--quiet", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+
+
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["--failure-error", "nan"], "--failure-error must be a positive distance"),
+        (["--failure-error", "-1"], "--failure-error must be a positive distance"),
+        (["--failure-error", "inf"], "--failure-error must be a positive distance"),
+        (["--threads", "100000"], "--threads must be between 1 and 1024"),
+        (["--threads", "0"], "--threads must be between 1 and 1024"),
+        (["--address", "tcp://127.0.0.1:9"], "--address needs --engine dask"),
+        (["--workers", "2"], "--workers needs --engine dask"),
+        (["--engine", "dask", "--workers", "2", "--address", "tcp://127.0.0.1:9"], "with --address the cluster"),
+        (["--engine", "dask", "--workers", "100000"], "--workers must be between 1 and 1024"),
+    ],
+)
+def test_montecarlo_options_out_of_range_are_refused_in_one_line(tmp_path, args, fragment):
+    res = run_cli("montecarlo", "hover", "-n", "2", "--no-plots", *args, "--out", str(tmp_path / "mc"))
+    assert res.returncode == 2 and fragment in res.stderr, res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1 and not (tmp_path / "mc").exists()

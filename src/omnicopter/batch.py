@@ -280,6 +280,11 @@ def interruptible(call, stop):
     return out["status"]
 
 
+#: The most threads (or Dask workers) a batch may ask for: far more than any machine's cores, far fewer than
+#: OpenMP's runtime survives (libgomp aborts near 50,000 threads).
+MAX_THREADS = 1024
+
+
 def run_seeds(seed: int, n: int) -> np.ndarray:
     """The noise seeds of n runs derived from one master seed (numpy SeedSequence)."""
     return np.random.SeedSequence(int(seed)).generate_state(n, dtype=np.uint64)
@@ -344,16 +349,22 @@ def simulate_batch(
     sc = load_scenario(scenario)
     if actuators is not None:
         sc = sc.replace(actuators={"model": actuators})
-    for name, value, least in (
-        ("n", n, 1),
-        ("threads", threads, 1),
-        ("chunk", chunk, 1),
-        ("log_runs", log_runs, 0),
-        ("chunk_runs", chunk_runs, 1),
-        ("workers", workers, 1),
+    for name, value, least, most in (
+        ("n", n, 1, None),
+        ("threads", threads, 1, MAX_THREADS),
+        ("chunk", chunk, 1, None),
+        ("log_runs", log_runs, 0, None),
+        ("chunk_runs", chunk_runs, 1, None),
+        ("workers", workers, 1, MAX_THREADS),
     ):
-        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least):
-            raise ValueError(f"{name} must be an integer >= {least}, got {value!r}")
+        if value is not None and (
+            isinstance(value, bool)
+            or not isinstance(value, (int, np.integer))
+            or value < least
+            or (most is not None and value > most)
+        ):
+            allowed = f">= {least}" if most is None else f"between {least} and {most}"
+            raise ValueError(f"{name} must be an integer {allowed}, got {value!r}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= int(seed) < 2**64:
         raise ValueError(f"seed must be an integer in [0, 2**64), got {seed!r}")
     if seeds is None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import signal
 import sys
 from pathlib import Path
 
@@ -18,6 +19,23 @@ EXIT_USAGE = 2
 EXIT_FAILED = 3
 #: Ctrl-C, as shells report SIGINT.
 EXIT_INTERRUPTED = 130
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM or SIGHUP, raised where Python is running as Ctrl-C's KeyboardInterrupt is, so that every clean-up
+    Ctrl-C gets (a C batch's stop flag, an output folder's temporary sibling) happens for them too."""
+
+    def __init__(self, signum: int):
+        self.signum = signum
+        super().__init__(signal.Signals(signum).name)
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated(signum)
+
+
+#: The signals that end a command as Ctrl-C does (exit 128 + the signal's number).
+ENDING_SIGNALS = (signal.SIGTERM, signal.SIGHUP)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -63,6 +81,11 @@ def _cmd_vehicles(args) -> int:
     return 0
 
 
+def _out_or(out, default: Path):
+    """The --out given (as typed: an empty string stays one, to be refused), or the command's default."""
+    return default if out is None else out
+
+
 def _say(args, text: str) -> None:
     """A line on standard output unless --quiet."""
     if not getattr(args, "quiet", False):
@@ -70,6 +93,7 @@ def _say(args, text: str) -> None:
 
 
 def _cmd_run(args) -> int:
+    from .output_folder import check_output_target, output_directory
     from .params import load_vehicle
     from .scenario import load_scenario
     from .simulate import simulate
@@ -78,7 +102,9 @@ def _cmd_run(args) -> int:
     scenario = load_scenario(args.scenario)
     law = args.controller or scenario.controller_law
     mode = args.mode or scenario.mode
-    out = Path(args.out) if args.out else Path("results") / f"{scenario.name}-{law}-{mode}"
+    inputs = (args.scenario, args.vehicle)
+    # refused before the flight, not after it
+    out = check_output_target(_out_or(args.out, Path("results") / f"{scenario.name}-{law}-{mode}"), inputs)
     result = simulate(
         vehicle,
         scenario,
@@ -90,9 +116,7 @@ def _cmd_run(args) -> int:
         actuators=args.actuators,
         progress=not args.quiet,
     )
-    from .results import output_directory
-
-    with output_directory(out) as tmp:  # written whole, or the folder left as it was
+    with output_directory(out, "run", inputs) as tmp:  # written whole, or the folder left as it was
         written = list(result.save(tmp).values())
         if _has_mcap():
             from . import mcap_log
@@ -127,15 +151,19 @@ def _cmd_montecarlo(args) -> int:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    from .batch import simulate_batch, summarize
+    from .batch import MAX_THREADS, simulate_batch, summarize
+    from .output_folder import check_output_target, output_directory
     from .params import load_vehicle
-    from .results import atomic_write, json_safe, output_directory, versions
+    from .results import atomic_write, json_safe, versions
     from .scenario import load_scenario
 
     if args.n < 1:
         raise OmnicopterError(f"-n must be a positive number of runs, got {args.n}")
-    if args.threads is not None and args.threads < 1:
-        raise OmnicopterError(f"--threads must be >= 1, got {args.threads}")
+    if args.threads is not None and not 1 <= args.threads <= MAX_THREADS:
+        raise OmnicopterError(f"--threads must be between 1 and {MAX_THREADS}, got {args.threads}")
+    if not (np.isfinite(args.failure_error) and args.failure_error > 0):
+        raise OmnicopterError(f"--failure-error must be a positive distance in m, got {args.failure_error}")
+    _check_engine(args)
     vehicle = load_vehicle(args.vehicle)
     scenario = load_scenario(args.scenario)
     if args.perturb:
@@ -146,7 +174,9 @@ def _cmd_montecarlo(args) -> int:
         perturb = None
     law = args.controller or scenario.controller_law
     mode = args.mode or scenario.mode
-    out = Path(args.out) if args.out else Path("results") / f"montecarlo-{scenario.name}-{law}-{mode}"
+    inputs = (args.scenario, args.vehicle, args.perturb)
+    default = Path("results") / f"montecarlo-{scenario.name}-{law}-{mode}"
+    out = check_output_target(_out_or(args.out, default), inputs)  # refused before the runs, not after them
     res = simulate_batch(
         vehicle,
         scenario,
@@ -172,7 +202,7 @@ def _cmd_montecarlo(args) -> int:
     summary["metadata"]["versions"] = versions()
     table = pa.table(res.table())
     text = json.dumps(json_safe(summary), indent=2, sort_keys=True, allow_nan=False) + "\n"
-    with output_directory(out) as d:  # written whole, or the folder left as it was
+    with output_directory(out, "montecarlo", inputs) as d:  # written whole, or the folder left as it was
         atomic_write(d / "runs.parquet", lambda tmp: pq.write_table(table, tmp))
         atomic_write(d / "summary.json", lambda tmp: tmp.write_text(text))
         written = [d / "runs.parquet", d / "summary.json"]
@@ -204,7 +234,34 @@ def _cmd_montecarlo(args) -> int:
             + " (summary.json lists the first 20)",
         )
     _say(args, f"wrote {', '.join(str(p) for p in paths)}")
+    if summary["failures"] == res.n:
+        print(
+            f"omnicopter montecarlo: every run failed ({summary['failure_rule']}); the files hold them",
+            file=sys.stderr,
+        )
+        return EXIT_FAILED
     return 0
+
+
+def _check_engine(args) -> None:
+    """The engine options that only mean something together."""
+    from .batch import MAX_THREADS
+
+    if args.engine == "local":
+        for flag, value in (
+            ("--address", args.address),
+            ("--workers", args.workers),
+            ("--chunk-runs", args.chunk_runs),
+        ):
+            if value is not None:
+                raise OmnicopterError(f"{flag} needs --engine dask (the local engine runs on this machine's threads)")
+    else:
+        if args.workers is not None and args.address is not None:
+            raise OmnicopterError("--workers starts a local cluster; with --address the cluster is the one given")
+        if args.workers is not None and not 1 <= args.workers <= MAX_THREADS:
+            raise OmnicopterError(f"--workers must be between 1 and {MAX_THREADS}, got {args.workers}")
+        if args.chunk_runs is not None and args.chunk_runs < 1:
+            raise OmnicopterError(f"--chunk-runs must be a positive number of runs, got {args.chunk_runs}")
 
 
 def _has_mcap() -> bool:
@@ -244,13 +301,17 @@ def _cmd_sweep(args) -> int:
     import pyarrow.parquet as pq
 
     from . import sweep as sw
-    from .results import atomic_write, output_directory
+    from .output_folder import check_output_target, output_directory
+    from .results import atomic_write
 
+    _check_engine(args)
     s = sw.load_sweep(args.file)
-    out = Path(args.out) if args.out else Path("results") / f"sweep-{Path(args.file).stem}"
+    inputs = (args.file,)
+    # refused before the points, not after them
+    out = check_output_target(_out_or(args.out, Path("results") / f"sweep-{Path(args.file).stem}"), inputs)
     table = sw.run_sweep(s, engine=args.engine, address=args.address, workers=args.workers, progress=not args.quiet)
     pa_table = pa.table(table)
-    with output_directory(out) as d:  # written whole, or the folder left as it was
+    with output_directory(out, "sweep", inputs) as d:  # written whole, or the folder left as it was
         atomic_write(d / "sweep.parquet", lambda tmp: pq.write_table(pa_table, tmp))
         atomic_write(d / "sweep.csv", lambda tmp: _write_csv(table, tmp))
         written = [d / "sweep.parquet", d / "sweep.csv"]
@@ -338,8 +399,12 @@ def _cmd_export_gains(args) -> int:
 
 
 def _cmd_sitl(args) -> int:
+    from .output_folder import check_output_target, output_directory
     from .sitl import fly
 
+    inputs = (args.vehicle, args.scenario)
+    if args.out is not None:
+        check_output_target(args.out, inputs)  # before the flight, not after it
     res = fly(
         args.vehicle,
         args.scenario,
@@ -351,10 +416,8 @@ def _cmd_sitl(args) -> int:
         firmware_dir=args.firmware,
     )
     summary = res.summary()
-    if args.out:
-        from .results import output_directory
-
-        with output_directory(args.out) as tmp:
+    if args.out is not None:
+        with output_directory(args.out, "sitl", inputs) as tmp:
             res.save(tmp)
     if args.json:
         print(json.dumps(summary))
@@ -390,12 +453,12 @@ def _cmd_sitl(args) -> int:
 
 def _cmd_reproduce(args) -> int:
     from . import reproduce
-    from .results import output_directory
+    from .output_folder import check_output_target, output_directory
 
     if args.roa_runs < 1:
         raise ValueError(f"--roa-runs must be a positive integer, got {args.roa_runs}")
-    out = Path(args.out)
-    with output_directory(out) as d:  # written whole, or the folder left as it was
+    out = check_output_target(args.out, (args.vehicle,))  # before the work, not after it
+    with output_directory(out, "reproduce", (args.vehicle,)) as d:  # written whole, or the folder left as it was
         metrics = reproduce.run(d, vehicle=args.vehicle, seed=args.seed, log=lambda *_: None, roa_runs=args.roa_runs)
     print(f"K_c matches the paper to 4 decimals: {metrics['kc']['match_4_decimals']}")
     for law, m in metrics["point_to_point"].items():
@@ -652,6 +715,12 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    previous = {}
+    try:
+        for signum in ENDING_SIGNALS:
+            previous[signum] = signal.signal(signum, _raise_terminated)
+    except ValueError:  # not the main thread: signals stay as they are
+        pass
     try:
         return args.func(args)
     except OmnicopterError as exc:
@@ -663,12 +732,18 @@ def main(argv=None) -> int:
     except OSError as exc:
         print(f"omnicopter {args.command}: error: {exc.filename or ''}: {exc.strerror}", file=sys.stderr)
         return EXIT_USAGE
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        name, code = "interrupted", EXIT_INTERRUPTED
+        if isinstance(exc, Terminated):
+            name, code = f"ended by {signal.Signals(exc.signum).name}", 128 + exc.signum
         print(
-            f"omnicopter {args.command}: interrupted (nothing written: output folders are replaced only when complete)",
+            f"omnicopter {args.command}: {name} (nothing written: output folders are replaced only when complete)",
             file=sys.stderr,
         )
-        return EXIT_INTERRUPTED
+        return code
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
 
 
 if __name__ == "__main__":
