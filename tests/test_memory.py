@@ -7,7 +7,7 @@ import pytest
 from command_line import run_cli
 
 import omnicopter as oc
-from omnicopter import results
+from omnicopter import memory
 from omnicopter.batch import simulate_batch
 from omnicopter.errors import MemoryBudgetError
 
@@ -40,9 +40,61 @@ def test_a_billion_runs_are_refused_up_front(tmp_path):
 
 
 def test_the_budget_is_the_machines(monkeypatch):
-    assert 0 < results.memory_budget() < 2**50
-    monkeypatch.setattr(results, "MEMORY_SHARE", 1e-9)  # a machine with almost nothing to spare
+    assert 0 < memory.memory_budget() < 2**50
+    monkeypatch.setattr(memory, "MEMORY_SHARE", 1e-9)  # a machine with almost nothing to spare
     with pytest.raises(MemoryBudgetError, match="would need"):
         oc.simulate("stevens2012", "hover")
     with pytest.raises(MemoryBudgetError, match="runs"):
         simulate_batch("stevens2012", "hover", n=100)
+
+
+def _cgroup(tmp_path, lines, files):
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    (tmp_path / "self").write_text("\n".join(lines) + "\n")
+    for rel, text in files.items():
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / rel).write_text(text)
+    return memory.cgroup_headroom(tmp_path, tmp_path / "self")
+
+
+def test_the_budget_reads_the_control_groups_limit_v2_and_v1(tmp_path):
+    v2 = {"job/memory.max": "1000000000\n", "job/memory.current": "300000000\n"}
+    assert _cgroup(tmp_path / "a", ["0::/job"], v2) == 700_000_000
+    assert _cgroup(tmp_path / "b", ["0::/job"], {"job/memory.max": "max\n", "job/memory.current": "5"}) == float("inf")
+    v1 = {"memory/j/memory.limit_in_bytes": "2000\n", "memory/j/memory.usage_in_bytes": "500\n"}
+    assert _cgroup(tmp_path / "c", ["4:memory:/j", "3:cpuset:/"], v1) == 1500
+    # v1 writes "no limit" as a number near 2**63
+    v1_free = {"memory/j/memory.limit_in_bytes": str(2**63 - 4096), "memory/j/memory.usage_in_bytes": "500"}
+    assert _cgroup(tmp_path / "d", ["4:memory:/j"], v1_free) == float("inf")
+    assert memory.cgroup_headroom(tmp_path / "none", tmp_path / "no-such-file") == float("inf")
+
+
+def test_the_budget_is_the_least_of_the_machine_the_address_space_and_the_cgroup(monkeypatch):
+    monkeypatch.setattr(memory, "available_bytes", lambda: 8e9)
+    monkeypatch.setattr(memory, "address_space_headroom", lambda: 3e9)
+    monkeypatch.setattr(memory, "cgroup_headroom", lambda: 5e9)
+    assert memory.memory_budget() == memory.MEMORY_SHARE * 3e9
+    monkeypatch.setattr(memory, "cgroup_headroom", lambda: 1e9)
+    assert memory.memory_budget() == memory.MEMORY_SHARE * 1e9
+
+
+def test_a_montecarlo_under_ulimit_v_is_refused_in_one_line(tmp_path):
+    """``ulimit -v`` caps the address space: the budget is what it leaves, not the machine's free memory."""
+    import subprocess
+    import sys
+
+    text = oc.scenario.builtin_scenario_text("hover").replace("duration_s = 20.0", "duration_s = 100.0")
+    (tmp_path / "long.toml").write_text(text)
+    code = (
+        "import resource, sys; resource.setrlimit(resource.RLIMIT_AS, (1_500_000_000, resource.RLIM_INFINITY)); "
+        "from omnicopter.cli import main; sys.exit(main(sys.argv[1:]))"
+    )
+    res = subprocess.run(
+        [sys.executable, "-c", code, "montecarlo", "long.toml", "-n", "200", "--out", "mc"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+    )
+    assert res.returncode == 2, res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1 and "Traceback" not in res.stderr, res.stderr
+    assert "GiB of memory" in res.stderr and not (tmp_path / "mc").exists()

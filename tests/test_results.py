@@ -1,5 +1,7 @@
 """Results on disk: saved and loaded back, column types, CSV digits, pandas, figures without pyplot."""
 
+import json
+import math
 import subprocess
 import sys
 
@@ -25,6 +27,23 @@ def test_save_and_load_round_trip_every_column_and_type(result, tmp_path):
         np.testing.assert_array_equal(back.data[name], result.data[name], err_msg=name)
     assert result.data["saturation"].dtype == np.int32 and result.data["pwm1"].dtype == np.uint16
     assert result.data["U1"].dtype == np.float32 and result.data["x"].dtype == np.float64
+
+
+def test_metrics_that_do_not_apply_are_saved_as_null_and_load_back_as_nan(result, tmp_path):
+    nan = sorted(k for k, v in result.metrics.items() if math.isnan(v))
+    assert nan  # e.g. battery_empty_s: the battery never ran empty
+    result.save(tmp_path)
+    written = json.loads((tmp_path / "run.json").read_text())["metrics"]
+    assert sorted(k for k, v in written.items() if v is None) == nan
+    back = SimResult.load(tmp_path).metrics
+    assert back.keys() == result.metrics.keys()
+    for k, v in result.metrics.items():
+        assert (math.isnan(v) and math.isnan(back[k])) or back[k] == v, k
+
+
+def test_the_saved_metadata_holds_the_vehicle_it_was_flown_with(result, tmp_path):
+    result.save(tmp_path)
+    assert SimResult.load(tmp_path).vehicle() == oc.load_vehicle("stevens2012")
 
 
 def test_csv_holds_float32_with_9_digits_and_round_trips(result, tmp_path):

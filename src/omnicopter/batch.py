@@ -22,9 +22,10 @@ import numpy as np
 from ._core import ffi, lib
 from ._schema import Field, load_toml, validate
 from .errors import InputFileError
+from .memory import check_memory
 from .params import Vehicle, load_vehicle
 from .progress import Progress
-from .results import check_memory, run_metadata
+from .results import run_metadata
 from .scenario import Scenario, load_scenario
 from .simulate import FAILURES, METRIC_NAMES, initial_state, run_config
 from .wind import check_vehicle

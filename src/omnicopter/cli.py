@@ -730,7 +730,8 @@ def main(argv=None) -> int:
         print(f"omnicopter {args.command}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except OSError as exc:
-        print(f"omnicopter {args.command}: error: {exc.filename or ''}: {exc.strerror}", file=sys.stderr)
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"omnicopter {args.command}: error: {where}{exc.strerror or exc or type(exc).__name__}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt as exc:
         name, code = "interrupted", EXIT_INTERRUPTED

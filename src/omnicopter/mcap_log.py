@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from . import model
+from .errors import InputFileError
 from .results import SimResult, atomic_write
 
 _VEC3 = {"type": "object", "properties": {k: {"type": "number"} for k in "xyz"}}
@@ -107,6 +108,15 @@ SERIES = {
     "/saturation": ("omnicopter.Saturation", ("saturation", "lateral_scale")),
     "/wind": ("omnicopter.Wind", ("wind_n", "wind_e", "wind_d", "aero_fx", "aero_fy", "aero_fz")),
 }
+#: Every log column the file is made of (each must be a number in every row).
+COLUMNS_USED = tuple(
+    dict.fromkeys(
+        ("t", "x", "y", "z", "qw", "qx", "qy", "qz", "alpha", "beta", "gamma", "x_ref", "y_ref", "z_ref")
+        + tuple(c for _, cols in SERIES.values() for c in cols)
+    )
+)
+#: MCAP timestamps are unsigned 64-bit nanoseconds: times from 0 to this (s).
+MAX_TIME_S = 2**64 / 1e9
 #: NED (parent) seen from the ENU world frame: x_enu = E, y_enu = N, z_enu = -D.
 NED_IN_ENU = (0.7071067811865476, 0.7071067811865476, 0.0, 0.0)  # (x, y, z, w): pi about (1, 1, 0)/sqrt 2
 DUCT = {"central": (0.30, 0.08), "fan": (0.07, 0.06)}  # (diameter, height) m, for the picture
@@ -178,7 +188,16 @@ def _path(points: np.ndarray, rgba) -> dict:
 
 
 def write(result: SimResult, path) -> Path:
-    """Write ``result`` as an MCAP file at ``path`` (atomically); returns the path."""
+    """Write ``result`` as an MCAP file at ``path`` (atomically); returns the path.
+
+    The vehicle drawn is the one the run's metadata records (:meth:`SimResult.vehicle`).
+
+    Raises
+    ------
+    InputFileError
+        The vehicle's parameters are missing or invalid, or a column the file is made of holds NaN or infinity,
+        or the times are outside what MCAP can stamp (names the file).
+    """
     try:
         from mcap.writer import Writer
     except ImportError:
@@ -187,8 +206,15 @@ def write(result: SimResult, path) -> Path:
         raise OmnicopterError("MCAP output needs the mcap package: pip install 'omnicopter[foxglove]'") from None
     path = Path(path)
     d = result.data
+    vehicle = result.vehicle()  # from the parameters the run recorded, never from the file it names
+    result.require_finite(COLUMNS_USED)
     t = np.asarray(result.t, dtype=float)
-    vehicle = _vehicle_of(result)
+    if len(t) == 0:
+        raise InputFileError(result.log_file or "the log", "", "has no rows: the log is empty")
+    if t[0] < 0 or t[-1] >= MAX_TIME_S:
+        raise InputFileError(
+            result.log_file or "the log", "t", f"runs from {t[0]:g} to {t[-1]:g} s", f"0 to {MAX_TIME_S:.3g} s"
+        )
     azimuths = np.radians(vehicle.fan_azimuth_deg)
     fans = np.column_stack([np.asarray(d[k], dtype=float) for k in ("alpha", "beta", "gamma")])
     pos = np.column_stack([np.asarray(d[k], dtype=float) for k in ("x", "y", "z")])
@@ -264,14 +290,6 @@ def write(result: SimResult, path) -> Path:
 
     atomic_write(path, write_file)
     return path
-
-
-def _vehicle_of(result: SimResult):
-    """The vehicle a result was flown with: its file as run.json names it, or the built-in of its name."""
-    from .params import load_vehicle
-
-    meta = result.metadata
-    return load_vehicle(str(meta.get("vehicle_file") or meta.get("vehicle")))
 
 
 __all__ = ["write", "SERIES", "FRAME_TRANSFORM", "SCENE_UPDATE"]

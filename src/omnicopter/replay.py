@@ -12,6 +12,7 @@ a marker per run moving with the time. :func:`video` renders the same flight as 
 
 from __future__ import annotations
 
+import html
 import json
 import math
 from importlib import resources
@@ -21,7 +22,7 @@ import numpy as np
 
 from . import model
 from .errors import InputFileError, OmnicopterError
-from .results import SimResult, atomic_write
+from .results import SimResult, atomic_write, load_summary, read_parquet, require_finite, vehicle_from_metadata
 
 #: Frames the page holds at most (a longer log is decimated evenly).
 MAX_FRAMES = 3000
@@ -60,12 +61,21 @@ def _series(d, keys, labels=None, scale=1.0, dashed=()):
     ]
 
 
+#: Log columns the page of a run shows (each must be a number in every row).
+RUN_COLUMNS = (
+    ("t", "x", "y", "z", "x_ref", "y_ref", "z_ref", "qw", "qx", "qy", "qz", "alpha", "beta", "gamma")
+    + ("roll", "pitch", "yaw", "U1", "U2", "U3", "U4")
+    + tuple(f"omega{i}" for i in range(1, 6))
+)
+
+
 def run_data(result: SimResult, vehicle) -> dict:
-    """The page's data for one run."""
+    """The page's data for one run (refused, naming the log, where a column it shows is not a number)."""
+    result.require_finite(RUN_COLUMNS)
     d = result.data
     n = len(result.t)
     idx = np.unique(np.linspace(0, n - 1, min(n, MAX_FRAMES)).round().astype(int))
-    sub = {k: np.asarray(d[k])[idx] for k in d}
+    sub = {k: np.asarray(d[k])[idx] for k in RUN_COLUMNS}
     pos = np.column_stack([sub[k] for k in ("x", "y", "z")])
     omega = np.column_stack([sub[f"omega{i}"] for i in range(1, 6)])
     share = (omega / np.asarray(vehicle.rotor_speed_max_rad_s)) ** 2
@@ -101,7 +111,8 @@ def run_data(result: SimResult, vehicle) -> dict:
 
 def envelope_data(paths, vehicle) -> dict:
     """The page's data for a Monte Carlo folder: ``paths`` (run, t, x, y, z, x_ref, y_ref, z_ref, qw..qz,
-    alpha, beta, gamma; several runs) as written by :func:`write_paths`."""
+    alpha, beta, gamma; several runs of the same number of rows) as written by :func:`write_paths` and read back
+    by :func:`load_paths`."""
     run = np.asarray(paths["run"])
     runs = np.unique(run)
     first = run == runs[0]
@@ -151,6 +162,34 @@ def envelope_data(paths, vehicle) -> dict:
 PATH_COLUMNS = ("t", "x", "y", "z", "x_ref", "y_ref", "z_ref", "qw", "qx", "qy", "qz", "alpha", "beta", "gamma")
 
 
+def load_paths(path) -> dict[str, np.ndarray]:
+    """A Monte Carlo's ``paths.parquet``, checked: every column of :data:`PATH_COLUMNS` and ``run`` (whole numbers),
+    at least one row, numbers everywhere (no NaN), each run as many rows as the others, unit quaternions.
+
+    Raises
+    ------
+    InputFileError
+        Names the file, the column and the problem.
+    """
+    name = str(path)
+    paths = read_parquet(path, ("run", *PATH_COLUMNS), {"run": np.int64})
+    run = paths["run"]
+    if len(run) == 0:
+        raise InputFileError(name, "", "has no rows: no runs' paths")
+    require_finite(paths, PATH_COLUMNS, name)
+    runs, counts = np.unique(run, return_counts=True)
+    if counts.min() != counts.max():
+        raise InputFileError(
+            name, "run", f"the runs hold different numbers of rows ({counts.min()} to {counts.max()}): not one batch"
+        )
+    norm = np.sqrt(sum(paths[k].astype(float) ** 2 for k in ("qw", "qx", "qy", "qz")))
+    bad = np.abs(norm - 1.0) > 1e-3
+    if bad.any():
+        k = int(np.argmax(bad))
+        raise InputFileError(name, "qw", f"row {k + 1}: (qw, qx, qy, qz) has length {norm[k]:g}, not a unit quaternion")
+    return paths
+
+
 def write_paths(log: np.ndarray, path) -> Path:
     """A Monte Carlo's logged runs (runs x rows x C log columns) as ``paths.parquet`` for the replay page: the first
     :data:`PATH_RUNS` runs, every :data:`PATH_STRIDE`-th row, float32."""
@@ -171,41 +210,38 @@ def write_paths(log: np.ndarray, path) -> Path:
 
 def page(data: dict, title: str) -> str:
     """The self-contained HTML page for ``data``."""
-    html = _web("replay.html")
+    text = _web("replay.html")
     safe = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
     for key, value in (
         ("/*UPLOT_CSS*/", _web("uPlot.min.css")),
         ("/*THREE_JS*/", _web("three.min.js")),
         ("/*UPLOT_JS*/", _web("uPlot.iife.min.js")),
         ("/*DATA*/", safe),
-        ("/*TITLE*/", title.replace("<", "&lt;")),
+        ("/*TITLE*/", html.escape(title, quote=False)),
     ):
-        html = html.replace(key, value)
-    return html
+        text = text.replace(key, value)
+    return text
 
 
 def _load(folder: Path):
-    """(data, title) for a run folder or a Monte Carlo folder."""
-    from .params import load_vehicle
-
+    """(data, title) for a run folder or a Monte Carlo folder, from what the folder holds alone: the vehicle from
+    the parameters its metadata records, never from a path it names."""
     if (folder / "run.json").exists():
         result = SimResult.load(folder)
         meta = result.metadata
-        vehicle = load_vehicle(str(meta.get("vehicle_file") or meta.get("vehicle")))
+        vehicle = result.vehicle()
         title = f"{meta.get('scenario')} ({meta.get('controller')}, {meta.get('mode', 'm1')}), seed {meta.get('seed')}"
         return run_data(result, vehicle), title
     if (folder / "summary.json").exists():
-        import pyarrow.parquet as pq
-
         if not (folder / "paths.parquet").exists():
             raise InputFileError(
                 str(folder / "paths.parquet"), "", "file not found (run omnicopter montecarlo without --no-plots)"
             )
-        summary = json.loads((folder / "summary.json").read_text())
-        meta = summary.get("metadata", {})
-        vehicle = load_vehicle(str(meta.get("vehicle_file") or meta.get("vehicle") or "stevens2012"))
-        paths = pq.read_table(folder / "paths.parquet").to_pydict()
-        title = f"{meta.get('scenario')} ({meta.get('controller')}): Monte Carlo of {meta.get('n')} runs"
+        summary = load_summary(folder)
+        meta = summary["metadata"]
+        vehicle = vehicle_from_metadata(meta, str(folder / "summary.json"))
+        paths = load_paths(folder / "paths.parquet")
+        title = f"{meta.get('scenario')} ({meta.get('controller')}): Monte Carlo of {summary['n']} runs"
         return envelope_data(paths, vehicle), title
     raise InputFileError(str(folder), "", "is neither a run folder (run.json) nor a Monte Carlo folder (summary.json)")
 
@@ -218,6 +254,10 @@ def write(folder) -> Path:
     text = page(data, title)
     atomic_write(out, lambda tmp: tmp.write_text(text, encoding="utf-8"))
     return out
+
+
+#: Log columns the video shows.
+VIDEO_COLUMNS = ("t", "x", "y", "z", "x_ref", "y_ref", "z_ref", "qw", "qx", "qy", "qz", "alpha", "beta", "gamma")
 
 
 def video(folder, out, fps: int = 30, speed: float = 1.0) -> Path:
@@ -233,12 +273,15 @@ def video(folder, out, fps: int = 30, speed: float = 1.0) -> Path:
     folder = Path(folder)
     if not (folder / "run.json").exists():
         raise InputFileError(str(folder), "", "--video takes a run folder (run.json)")
-    from .params import load_vehicle
+    from .memory import check_memory
 
     result = SimResult.load(folder)
-    vehicle = load_vehicle(str(result.metadata.get("vehicle_file") or result.metadata.get("vehicle")))
+    vehicle = result.vehicle()
+    result.require_finite(VIDEO_COLUMNS)
     d = result.data
     t = np.asarray(result.t, dtype=float)
+    n_frames = (t[-1] - t[0]) * fps / speed + 1
+    check_memory(f"a video of {n_frames:.3g} frames", 16.0 * n_frames, "use a higher --speed or a lower --fps")
     frames = np.unique(np.searchsorted(t, np.arange(t[0], t[-1] + 1e-9, speed / fps)).clip(0, len(t) - 1))
     pos = np.column_stack([np.asarray(d[k], dtype=float) for k in ("x", "y", "z")])
     ref = np.column_stack([np.asarray(d[k], dtype=float) for k in ("x_ref", "y_ref", "z_ref")])
@@ -298,4 +341,4 @@ def video(folder, out, fps: int = 30, speed: float = 1.0) -> Path:
     return out
 
 
-__all__ = ["write", "video", "page", "run_data", "envelope_data", "write_paths"]
+__all__ = ["write", "video", "page", "run_data", "envelope_data", "write_paths", "load_paths"]

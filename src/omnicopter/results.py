@@ -6,12 +6,9 @@ no half-written file.
 
 from __future__ import annotations
 
-import contextlib
 import json
 import os
 import platform
-import shutil
-import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,6 +17,19 @@ from typing import Any
 import numpy as np
 
 from ._core import lib
+from .memory import check_memory, memory_budget
+from .readers import (
+    TEXT,
+    describe_value,
+    json_table,
+    one_line,
+    read_csv,
+    read_json,
+    read_number,
+    read_numbers,
+    read_parquet,
+    require_finite,
+)
 
 _L = lib
 
@@ -91,28 +101,6 @@ def column_dtype(name: str, precision: str = "float32") -> np.dtype:
     return np.dtype(np.float64)
 
 
-#: Share of the machine's available memory one command may plan to use.
-MEMORY_SHARE = 0.5
-
-
-def memory_budget() -> float:
-    """Bytes a command may plan for: :data:`MEMORY_SHARE` of the memory available now (Linux sysconf; 8 GiB
-    where unknown)."""
-    try:
-        return MEMORY_SHARE * os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (ValueError, OSError, AttributeError):
-        return MEMORY_SHARE * 8 * 2**30
-
-
-def check_memory(what: str, need_bytes: float, remedy: str) -> None:
-    """Refuse up front what would not fit (:class:`~omnicopter.errors.MemoryBudgetError`), before allocating."""
-    from .errors import MemoryBudgetError
-
-    budget = memory_budget()
-    if need_bytes > budget:
-        raise MemoryBudgetError(what, need_bytes, budget, remedy)
-
-
 def events(metrics: dict, vehicle) -> list[dict]:
     """What happened during a run that the metrics alone would leave silent, in time order: the battery's terminal
     voltage falling under its empty level."""
@@ -134,6 +122,8 @@ def run_metadata(vehicle, scenario, controller, noise: bool, disturbance: bool, 
     return {
         "vehicle": vehicle.name,
         "vehicle_file": vehicle.source_file,
+        # the vehicle itself, so that the folder keeps what its readers need: the file may move or change
+        "vehicle_params": vehicle.to_dict(),
         "scenario": scenario.name,
         "scenario_file": scenario.source_file,
         "controller": controller.law,
@@ -163,25 +153,12 @@ def atomic_write(path: Path, write: Callable[[Path], object]) -> None:
             tmp.unlink()
 
 
-@contextlib.contextmanager
-def output_directory(out):
-    """A directory written whole or not at all: the caller writes into a temporary sibling, which replaces ``out``
-    (and whatever it held) only when the block completes; an error or Ctrl-C leaves ``out`` as it was."""
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.partial-", dir=out.parent))
-    try:
-        yield tmp
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    if out.exists():
-        old = out.with_name(f".{out.name}.old-{os.getpid()}")
-        os.replace(out, old)
-        os.replace(tmp, out)
-        shutil.rmtree(old, ignore_errors=True)
-    else:
-        os.replace(tmp, out)
+def output_directory(out, command: str = "omnicopter", inputs=()):
+    """A directory written whole or not at all, never replacing what is not an omnicopter output:
+    :func:`omnicopter.output_folder.output_directory`."""
+    from .output_folder import output_directory as _output_directory
+
+    return _output_directory(out, command, inputs)
 
 
 def json_safe(obj):
@@ -209,6 +186,46 @@ def versions() -> dict[str, str]:
     }
 
 
+def vehicle_from_metadata(metadata: dict, file: str):
+    """The vehicle a run (or a Monte Carlo) was flown with, from the parameters its metadata records
+    (``vehicle_params``), validated as a vehicle file is. No file it names is opened: the vehicle file may have
+    moved or changed since, and the folder may come from anyone. A folder written before the parameters were
+    recorded is read if it flew a built-in vehicle (taken from the package, never from a path).
+
+    Raises
+    ------
+    InputFileError
+        The parameters are missing or are not a valid vehicle (names ``file`` and the field).
+    """
+    from ._schema import load_toml
+    from .errors import InputFileError
+    from .params import _BUILTIN_DIR, _from_dict, builtin_vehicles
+
+    params = metadata.get("vehicle_params")
+    if params is None:
+        name = metadata.get("vehicle")
+        if isinstance(name, str) and name in builtin_vehicles() and metadata.get("vehicle_file") in (None, "", name):
+            from importlib import resources
+
+            with resources.as_file(resources.files(__package__).joinpath(_BUILTIN_DIR, name + ".toml")) as builtin:
+                return _from_dict(load_toml(builtin, name), name)
+        raise InputFileError(
+            file,
+            "metadata.vehicle_params",
+            "missing: the vehicle's parameters are not recorded (written by an older omnicopter from a vehicle file, "
+            "which is not read back); fly it again",
+        )
+    if not isinstance(params, dict):
+        raise InputFileError(file, "metadata.vehicle_params", f"expected a table, found {describe_value(params)}")
+    try:
+        return _from_dict(params, file)
+    except InputFileError as exc:
+        where = f"metadata.vehicle_params.{exc.field}" if exc.field else "metadata.vehicle_params"
+        raise InputFileError(file, where, exc.problem, exc.allowed) from None
+    except (TypeError, ValueError, KeyError, AttributeError) as exc:
+        raise InputFileError(file, "metadata.vehicle_params", f"is not a vehicle ({one_line(exc)})") from None
+
+
 @dataclass
 class SimResult:
     """One simulated flight.
@@ -233,6 +250,9 @@ class SimResult:
     flight_record: Any = field(default=None, repr=False, compare=False)
     flight_record_count: int = 0
     controller: Any = field(default=None, repr=False, compare=False)
+    #: The files a loaded result was read from (:meth:`load`), for the messages of the checks that follow.
+    json_file: str = field(default="", repr=False, compare=False)
+    log_file: str = field(default="", repr=False, compare=False)
 
     @classmethod
     def from_log(
@@ -259,40 +279,65 @@ class SimResult:
     @classmethod
     def load(cls, run_dir) -> SimResult:
         """A result saved by :meth:`save` (or ``omnicopter run``): ``run.json`` and ``log.parquet`` (or, without
-        it, ``log.csv``), with the columns in the types they were written in.
+        it, ``log.csv``), with the columns in the types they were written in; metrics saved as ``null`` (NaN) are
+        NaN again.
+
+        Nothing read is trusted: the files must be regular files (a device or a pipe is refused unopened), and
+        ``run.json`` a run's metadata, whose paths are never opened; the log must hold every column, as numbers
+        (whole numbers in the integer columns), at least one row, and a finite, increasing time. What a reader
+        needs beyond that it checks itself (:meth:`require_finite`, :meth:`vehicle`).
 
         Raises
         ------
         InputFileError
-            A file is missing, unreadable, or not a run's (names the file).
+            A file is missing, unreadable, truncated, or not a run's (names the file, the field and the problem).
         """
         from .errors import InputFileError
 
         d = Path(run_dir)
-        try:
-            info = json.loads((d / "run.json").read_text())
-            metadata, metrics = info["metadata"], info["metrics"]
-        except FileNotFoundError:
-            raise InputFileError(str(d / "run.json"), "", "file not found (not a run directory?)") from None
-        except (OSError, ValueError, KeyError, TypeError) as exc:
-            raise InputFileError(str(d / "run.json"), "", f"is not a run's metadata ({exc})") from None
+        run_json = str(d / "run.json")
+        if not (d / "run.json").exists() and not (d / "run.json").is_symlink():
+            raise InputFileError(run_json, "", "file not found (not a run folder?)")
+        info = read_json(d / "run.json", "a run's metadata")
+        metadata = json_table(info, "metadata", run_json)
+        metrics = read_numbers(json_table(info, "metrics", run_json), run_json, "metrics")
         precision = metadata.get("flight_code_precision", "float32")
-        if (d / "log.parquet").exists():
-            import pyarrow.parquet as pq
-
-            table = pq.read_table(d / "log.parquet")
-            data = {name: table.column(name).to_numpy() for name in table.column_names}
-        elif (d / "log.csv").exists():
-            raw = np.genfromtxt(d / "log.csv", delimiter=",", names=True)
-            names = raw.dtype.names or ()
-            data = {name: np.atleast_1d(raw[name]).astype(column_dtype(name, precision)) for name in names}
+        if precision not in ("float32", "float64"):
+            raise InputFileError(
+                run_json,
+                "metadata.flight_code_precision",
+                f"{describe_value(precision)} is unknown",
+                "float32, float64",
+            )
+        dtypes = {name: column_dtype(name, precision) for name in COLUMNS}
+        parquet, csv = d / "log.parquet", d / "log.csv"
+        if parquet.exists() or parquet.is_symlink():
+            log = str(parquet)
+            data = read_parquet(parquet, COLUMNS, dtypes)
+        elif csv.exists() or csv.is_symlink():
+            log = str(csv)
+            data = read_csv(csv, COLUMNS, dtypes)
         else:
-            raise InputFileError(str(d / "log.parquet"), "", "file not found (nor log.csv)")
-        missing = [name for name in COLUMNS if name not in data]
-        if missing:
-            raise InputFileError(str(d), "", f"log lacks columns {missing[:5]}")
-        metrics = {k: (float("nan") if v is None else v) for k, v in metrics.items()}
-        return cls({name: data[name] for name in COLUMNS}, metadata, metrics)
+            raise InputFileError(str(parquet), "", "file not found (nor log.csv)")
+        t = data["t"]
+        if len(t) == 0:
+            raise InputFileError(log, "", "has no rows: the log is empty")
+        require_finite(data, ["t"], log)
+        back = np.flatnonzero(np.diff(t) <= 0)
+        if back.size:
+            k = int(back[0])
+            raise InputFileError(log, "t", f"row {k + 2}: the time does not increase ({t[k]:g} s, then {t[k + 1]:g} s)")
+        return cls(data, metadata, metrics, json_file=run_json, log_file=log)
+
+    def vehicle(self):
+        """The vehicle this run was flown with, built from the parameters its metadata records
+        (:func:`vehicle_from_metadata`): never loaded again from the file it came from."""
+        return vehicle_from_metadata(self.metadata, self.json_file or "run.json")
+
+    def require_finite(self, columns) -> None:
+        """Refuse (:class:`~omnicopter.errors.InputFileError` naming the log, the column and the row) NaN or
+        infinite values in the log ``columns`` a reader needs."""
+        require_finite(self.data, columns, self.log_file or "the log", self.t)
 
     def to_pandas(self):
         """The time series as a :class:`pandas.DataFrame` indexed by ``t`` (units and metadata in ``.attrs``).
@@ -367,4 +412,80 @@ class SimResult:
         return paths
 
 
-__all__ = ["SimResult", "COLUMNS", "atomic_write", "json_safe", "versions"]
+# ---- a Monte Carlo folder (omnicopter montecarlo): summary.json, runs.parquet -----------------------------------
+def load_summary(folder) -> dict:
+    """A Monte Carlo's ``summary.json``, checked as :meth:`SimResult.load` checks ``run.json``: a JSON object with
+    ``n`` (a positive whole number), ``metadata`` (a table; its paths are never opened, its vehicle is
+    :func:`vehicle_from_metadata`'s) and ``metrics`` (each metric ``null``, when no run gave a value, or a table of
+    statistics, ``null`` in it read back as NaN); ``failures`` and ``diverged``, where present, counts; the
+    ``stopped_runs`` a list of tables (their ``null`` times and values NaN again).
+
+    Raises
+    ------
+    InputFileError
+        The file is missing, unreadable, truncated or not a Monte Carlo summary (names the file and the field).
+    """
+    from .errors import InputFileError
+
+    path = Path(folder) / "summary.json"
+    name = str(path)
+    doc = read_json(path, "a Monte Carlo summary")
+    n = doc.get("n")
+    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+        raise InputFileError(name, "n", f"expected a positive whole number of runs, found {describe_value(n)}")
+    json_table(doc, "metadata", name)
+    metrics = json_table(doc, "metrics", name)
+    doc["metrics"] = {k: None if v is None else read_numbers(v, name, f"metrics.{k}") for k, v in metrics.items()}
+    for key in ("failures", "diverged"):
+        if key in doc:
+            v = doc[key]
+            if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= n:
+                raise InputFileError(name, key, f"expected a count of runs (0..{n}), found {describe_value(v)}")
+    stopped = doc.get("stopped_runs", [])
+    if not isinstance(stopped, list):
+        raise InputFileError(name, "stopped_runs", f"expected a list, found {describe_value(stopped)}")
+    for i, entry in enumerate(stopped):
+        if not isinstance(entry, dict):
+            raise InputFileError(name, f"stopped_runs[{i}]", f"expected a table, found {describe_value(entry)}")
+        for key in ("t_s", "value"):
+            if key in entry:
+                entry[key] = read_number(entry[key], name, f"stopped_runs[{i}].{key}")
+    return doc
+
+
+def load_runs(folder) -> dict[str, np.ndarray]:
+    """A Monte Carlo's ``runs.parquet`` (one row per run: index, seed, factors, metrics, failure), checked as
+    :func:`read_parquet` checks a file: every column there, of its type (the run index and seed whole numbers,
+    ``diverged`` true/false, ``failure`` text, the rest numbers), at least one row.
+
+    Raises
+    ------
+    InputFileError
+        The file is missing, unreadable, truncated, or lacks or mistypes a column (names the file and the column).
+    """
+    from .errors import InputFileError
+    from .simulate import METRIC_NAMES
+
+    path = Path(folder) / "runs.parquet"
+    columns = ["run", "seed", *METRIC_NAMES, "diverged", "failure"]
+    dtypes = {"run": np.int64, "seed": np.uint64, "diverged": bool, "failure": TEXT}
+    table = read_parquet(
+        path, columns, dtypes, optional=lambda c: c.startswith("factor_") or c in ("failure_t_s", "failure_value")
+    )
+    if len(table["run"]) == 0:
+        raise InputFileError(str(path), "", "has no rows: no runs")
+    return table
+
+
+__all__ = [
+    "SimResult",
+    "COLUMNS",
+    "atomic_write",
+    "json_safe",
+    "versions",
+    "vehicle_from_metadata",
+    "load_summary",
+    "load_runs",
+    "check_memory",
+    "memory_budget",
+]
