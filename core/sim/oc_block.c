@@ -439,11 +439,22 @@ static int same_timing(const oc_run_config *a, const oc_run_config *c)
            (!a->wind || a->wind->update_every == c->wind->update_every);
 }
 
+/* A configuration the block can fly: every loop period a whole number of steps (they are divisors below), a positive
+ * step, a run length that is not negative, a reference of one row or more (the position tick reads its last row
+ * once past its end) and a controller where the run calls one. */
+static int usable_config(const oc_run_config *cfg)
+{
+    return cfg->dt_s > 0.0 && cfg->n_steps >= 0 && cfg->attitude_every >= 1 && cfg->position_every >= 1 &&
+           cfg->log_every >= 1 && cfg->n_reference >= 1 && cfg->reference &&
+           (cfg->control != OC_CONTROL_CALLBACK || cfg->controller);
+}
+
 int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
                  const oc_flight_cache *fcache, const oc_run_config *cfg, const double x0[OC_NX_PLANT])
 {
     const int l = b->n_lanes;
     int i;
+    if (!vp || !vc || !fp || !fcache || !cfg || !x0 || !usable_config(cfg)) return -2;
     if (l >= OC_LANES || (l > 0 && !same_timing(&b->cfg[0], cfg))) return -1;
     b->cfg[l] = *cfg;
     if (cfg->disturbance) {
@@ -467,14 +478,16 @@ int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cach
     return l;
 }
 
-void oc_block_state(const oc_block *b, int lane, double x[OC_NX_PLANT])
+int oc_block_state(const oc_block *b, int lane, double x[OC_NX_PLANT])
 {
     int i;
+    if (lane < 0 || lane >= b->n_lanes || !x) return -1;
     if (b->st[lane].summary.diverged) {
         for (i = 0; i < OC_NX_PLANT; ++i) x[i] = b->x_end[lane][i];
     } else {
         get_lane(b->x, lane, x);
     }
+    return 0;
 }
 
 /* What is due at a physics step; the same for every lane of a block (they share the timing). */
@@ -978,11 +991,13 @@ void oc_block_sense(oc_block *b)
         if (b->cfg[l].control == OC_CONTROL_COMMANDS) sense_lane(b, l, k, 0);
 }
 
-void oc_block_reset_lane(oc_block *b, int lane, const double x0[OC_NX_PLANT], uint64_t seed)
+int oc_block_reset_lane(oc_block *b, int lane, const double x0[OC_NX_PLANT], uint64_t seed)
 {
     const long k = block_step(b);
-    oc_run_state *st = &b->st[lane];
+    oc_run_state *st;
     int i;
+    if (lane < 0 || lane >= b->n_lanes || !x0) return -1; /* only a run of this block can start again */
+    st = &b->st[lane];
     b->cfg[lane].seed = seed;
     for (i = 0; i < OC_NX_PLANT; ++i) b->x0[lane][i] = b->x_end[lane][i] = x0[i];
     run_start(b->vp[lane], b->fp[lane], &b->cfg[lane], x0, st);
@@ -999,11 +1014,16 @@ void oc_block_reset_lane(oc_block *b, int lane, const double x0[OC_NX_PLANT], ui
         for (i = 0; i < 3; ++i) b->in.wind[i][lane] = st->wind_N[i];
     }
     if (b->cfg[lane].control == OC_CONTROL_COMMANDS) sense_lane(b, lane, k, 1);
+    return 0;
 }
 
-void oc_blocks_step(oc_block *blocks, long n_blocks, long n_runs, const double *command, long n_steps, int n_threads)
+int oc_blocks_step(oc_block *blocks, long n_blocks, long n_runs, const double *command, long n_steps, int n_threads)
 {
     long j;
+    /* the runs must fit the blocks (run i is in block i / OC_LANES) and time only goes forward */
+    if (n_blocks < 0 || n_runs < 0 || (n_runs + OC_LANES - 1) / OC_LANES > n_blocks || n_steps < 0 ||
+        (n_runs > 0 && !command))
+        return -1;
 #ifdef _OPENMP
     if (n_threads <= 0) n_threads = omp_get_max_threads();
 #pragma omp parallel for schedule(static) num_threads(n_threads)
@@ -1021,11 +1041,18 @@ void oc_blocks_step(oc_block *blocks, long n_blocks, long n_runs, const double *
         oc_block_advance(b, n_steps, 0, 0);
         oc_block_sense(b);
     }
+    return 0;
 }
 
-void oc_blocks_observe(const oc_block *blocks, long n_runs, double *obs, double *x, int *failure)
+int oc_blocks_observe(const oc_block *blocks, long n_runs, double *obs, double *x, int *failure)
 {
     long i;
+    if (n_runs < 0 || (n_runs > 0 && !obs)) return -1;
+    /* a lane past its block's runs holds no run (and the blocks may end there): nothing is written then */
+    for (i = 0; i < n_runs; i += OC_LANES) {
+        const long last = i + OC_LANES <= n_runs ? OC_LANES : n_runs - i;
+        if (blocks[i / OC_LANES].n_lanes < last) return -1;
+    }
     for (i = 0; i < n_runs; ++i) {
         const oc_block *b = blocks + i / OC_LANES;
         const int l = (int)(i % OC_LANES);
@@ -1035,4 +1062,5 @@ void oc_blocks_observe(const oc_block *blocks, long n_runs, double *obs, double 
         if (x) oc_block_state(b, l, x + i * OC_NX_PLANT);
         if (failure) failure[i] = b->st[l].summary.failure;
     }
+    return 0;
 }

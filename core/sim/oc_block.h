@@ -255,9 +255,10 @@ void oc_block_init(oc_block *b);
 /*
  * Adds a run starting from plant state x0 (rotor commands start at its rotor speeds); returns its lane, or -1
  * when the block is full or cfg's timing (dt, steps, loop rates, logging, sensors, actuators, disarm step)
- * differs from lane 0's (or one has wind and the other not). cfg is copied, its disturbance and wind too; the vehicle,
- * flight parameters and cfg's reference must outlive the block's use. To keep a lane's flight records, set
- * b->st[lane].record and record_capacity after this call.
+ * differs from lane 0's (or one has wind and the other not), or -2 when an argument is unusable (a NULL pointer;
+ * dt_s not > 0, n_steps < 0, a loop period under one step, no reference row, OC_CONTROL_CALLBACK without one). cfg is
+ * copied, its disturbance and wind too; the vehicle, flight parameters and cfg's reference must outlive the block's
+ * use. To keep a lane's flight records, set b->st[lane].record and record_capacity after this call.
  */
 int oc_block_add(oc_block *b, const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_params *fp,
                  const oc_flight_cache *fcache, const oc_run_config *cfg, const double x0[OC_NX_PLANT]);
@@ -276,24 +277,28 @@ void oc_block_sense(oc_block *b);
 
 /* Starts lane's run again from x0 with this seed at the block's current step (Gymnasium's autoreset): its
  * state, estimator, metrics and failure checks anew; the block's clock goes on (the periodic disturbance's phase
- * with it), the wind's gusts count from the new start. Then senses it (OC_CONTROL_COMMANDS). */
-void oc_block_reset_lane(oc_block *b, int lane, const double x0[OC_NX_PLANT], uint64_t seed);
+ * with it), the wind's gusts count from the new start. Then senses it (OC_CONTROL_COMMANDS). Returns 0, or -1
+ * (nothing done) when lane is not one of the block's runs [0, n_lanes) or x0 is NULL. */
+int oc_block_reset_lane(oc_block *b, int lane, const double x0[OC_NX_PLANT], uint64_t seed);
 
 /* Many blocks of OC_CONTROL_COMMANDS runs stepped together (stepping, vector environments): command[i * 8 ..] to
  * run i (blocks[i / OC_LANES].st[i % OC_LANES]), then n_steps physics steps each and a sense; OpenMP threads share
- * the blocks (n_threads <= 0: all). */
-void oc_blocks_step(oc_block *blocks, long n_blocks, long n_runs, const double *command, long n_steps, int n_threads);
+ * the blocks (n_threads <= 0: all). Returns 0, or -1 (nothing done) when n_blocks, n_runs or n_steps is negative,
+ * n_runs exceeds n_blocks * OC_LANES, or command is NULL. */
+int oc_blocks_step(oc_block *blocks, long n_blocks, long n_runs, const double *command, long n_steps, int n_threads);
 /* Their observations (n_runs x OC_OBS_N), plant states (n_runs x OC_NX_PLANT, NULL: not wanted) and failure codes
- * (OC_FAIL_*, NULL: not wanted). */
-void oc_blocks_observe(const oc_block *blocks, long n_runs, double *obs, double *x, int *failure);
+ * (OC_FAIL_*, NULL: not wanted). Returns 0, or -1 (nothing written) when n_runs is negative, obs is NULL or a run
+ * i is past its block's runs. */
+int oc_blocks_observe(const oc_block *blocks, long n_runs, double *obs, double *x, int *failure);
 
 /* Moves the run in lane a of src into lane c of dst, which must be at the same step with the same timing (two
  * blocks of one batch): it goes on there with the same numbers (tests/test_batch.py); lane a is left out of src's
  * runs from then on (counted as diverged, never to be reported), lane c's run in dst is overwritten. */
 void oc_block_move_lane(oc_block *dst, int c, oc_block *src, int a);
 
-/* The plant state of a lane (for a diverged run, the state at which it diverged). */
-void oc_block_state(const oc_block *b, int lane, double x[OC_NX_PLANT]);
+/* The plant state of a lane (for a diverged run, the state at which it diverged); -1 (nothing written) when lane is
+ * not one of the block's runs or x is NULL, else 0. */
+int oc_block_state(const oc_block *b, int lane, double x[OC_NX_PLANT]);
 
 /* The run's metrics so far (complete once st->k == cfg->n_steps or the run diverged). */
 void oc_block_metrics(const oc_run_config *cfg, const oc_run_state *st, oc_run_metrics *out);

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import _arguments as args
 from . import design
 from ._core import ffi, lib
 from ._cstructs import CoreStructs
@@ -45,6 +46,10 @@ class FlightController(CoreStructs):
         can hold at zero attitude, :func:`lateral_capacity`).
     integral : bool
         Integral action in the position loop (``gains.pos_ki``, anti-windup on the allocation's saturation).
+
+    :meth:`create` checks its arguments: it raises TypeError for ``gains`` or ``estimator`` of another type,
+    ValueError for a loop rate that is not a finite number > 0, a non-finite angle or lateral limit, or an
+    ``integral`` that is not a bool, and :class:`~omnicopter.errors.InputFileError` for a bad gain override.
     """
 
     vehicle: Vehicle
@@ -80,6 +85,15 @@ class FlightController(CoreStructs):
             raise UnknownNameError("controller", law, LAW_CODES)
         if mode not in MODE_CODES:
             raise UnknownNameError("mode", mode, MODE_CODES)
+        _check_types(gains, estimator)
+        attitude_hz = args.number("attitude_hz", attitude_hz, above=0.0)
+        # the position loop runs every round(attitude_hz / position_hz) attitude ticks: one or more
+        position_hz = args.number("position_hz", position_hz, most=attitude_hz, above=0.0)
+        fan_angle_deg = args.number("fan_angle_deg", fan_angle_deg)
+        if lateral_accel_max_m_s2 is not None:
+            lateral_accel_max_m_s2 = args.number("lateral_accel_max_m_s2", lateral_accel_max_m_s2, least=0.0)
+        attitude_deg = tuple(args.finite_array("attitude_deg", attitude_deg, (2,)))
+        integral = args.flag("integral", integral)
         g = gains or (design.m2_gains(v) if mode == "m2" else design.equivalent_gains(v))
         if overrides:
             checked = checked_gains(overrides)
@@ -210,26 +224,43 @@ class FlightController(CoreStructs):
 
     # ---- the C flight code's functions, one call each ---------------------------------------------
     def attitude_law(self, euler_des, euler, omega_B) -> np.ndarray:
-        """U2, U3, U4 from the attitude law alone (float32 in C)."""
+        """U2, U3, U4 from the attitude law alone (float32 in C).
+
+        Raises
+        ------
+        ValueError
+            An argument that is not 3 finite numbers within float32's range.
+        """
+        vectors = [
+            args.finite_array(name, value, (3,), float32=True).tolist()
+            for name, value in (("euler_des", euler_des), ("euler", euler), ("omega_B", omega_B))
+        ]
         out = ffi.new("float[3]")
-        lib.oc_fc_attitude_law(
-            self.c_fc_params, list(map(float, euler_des)), list(map(float, euler)), list(map(float, omega_B)), out
-        )
+        lib.oc_fc_attitude_law(self.c_fc_params, *vectors, out)
         return np.array(list(out), dtype=np.float32)
 
     def allocate(self, U) -> Allocation:
-        """Rotor speeds for controls U1..U4, with what was achieved and the saturation flags."""
+        """Rotor speeds for controls U1..U4, with what was achieved and the saturation flags.
+
+        Raises
+        ------
+        ValueError
+            ``U`` not 4 finite numbers within float32's range, or so large that the float32 allocation overflows.
+        """
+        u = args.finite_array("U", U, (4,), float32=True)
         _ = self.c_cache
         r = ffi.new("oc_alloc_result *")
         alloc = ffi.addressof(self.c_params, "fc", "alloc")
-        lib.oc_alloc_solve(alloc, ffi.addressof(self.c_cache, "fc", "alloc"), list(map(float, U)), r)
+        lib.oc_alloc_solve(alloc, ffi.addressof(self.c_cache, "fc", "alloc"), u.tolist(), r)
         achieved = ffi.new("float[4]")
         lib.oc_alloc_achieved(alloc, r.rotor_speed_rad_s, achieved)
-        return Allocation(
+        out = Allocation(
             np.array(list(r.rotor_speed_rad_s), dtype=np.float32),
             np.array(list(achieved), dtype=np.float32),
             int(r.saturation),
         )
+        _check_finite_result("U", U, out.rotor_speeds_rad_s, out.U_achieved)
+        return out
 
     def allocate_wrench(self, wrench_B, fan_angles_rad=None) -> TiltAllocation:
         """The M2 allocation of a body wrench ``(fx, fy, fz, tau_x, tau_y, tau_z)`` (N, N m), in C; with the fans'
@@ -347,13 +378,42 @@ def checked_gains(overrides: dict) -> dict:
     return out
 
 
+def _check_types(gains, estimator) -> None:
+    # a dict (or anything else) would fail later, inside dataclasses, with a message that names neither
+    if gains is not None and not isinstance(gains, design.Gains):
+        raise TypeError(f"gains must be an omnicopter.design.Gains or None, got {type(gains).__name__}")
+    if estimator is not None and not isinstance(estimator, EstimatorGains):
+        raise TypeError(
+            f"estimator must be an omnicopter.controllers.EstimatorGains or None, got {type(estimator).__name__}"
+        )
+
+
+def _overflow(name: str, value) -> ValueError:
+    return ValueError(
+        f"{name} = {value!r} overflows the float32 allocation (its rotor speeds would be NaN); demands well within "
+        "float32's range (e.g. |x| <= 1e30) are allocated, saturated where beyond the actuators"
+    )
+
+
+def _check_finite_result(name: str, value, *results) -> None:
+    """Refuse an input the float32 allocation overflowed on (its speeds or achieved wrench not finite): a finite
+    number within float32's range can still overflow in the allocation's own arithmetic (a torque over a short
+    arm), and NaN rotor speeds must not come back as an answer."""
+    if not all(np.all(np.isfinite(r)) for r in results):
+        raise _overflow(name, value)
+
+
 def _wrench(wrench_B) -> np.ndarray:
     try:
         w = np.asarray(wrench_B, dtype=float).reshape(-1)
     except (TypeError, ValueError):
         w = np.array([])
-    if w.shape != (6,) or not np.all(np.isfinite(w)):
-        raise ValueError(f"wrench_B must be 6 finite numbers (fx, fy, fz, tau_x, tau_y, tau_z), got {wrench_B!r}")
+    # the allocation is float32: a larger number is infinity there, and its rotor speeds NaN
+    if w.shape != (6,) or not np.all(np.isfinite(w) & (np.abs(w) <= args.FLOAT32_MAX)):
+        raise ValueError(
+            "wrench_B must be 6 finite numbers (fx, fy, fz, tau_x, tau_y, tau_z) with |x| <= "
+            f"{args.FLOAT32_MAX:.4g} (float32), got {wrench_B!r}"
+        )
     return w
 
 
@@ -381,13 +441,15 @@ def _tilt_allocate(fc: FlightController, wrench_B, fan_angles_rad) -> TiltAlloca
     )
     achieved = ffi.new("float[6]")
     lib.oc_tilt_achieved(tilt, r.rotor_speed_rad_s, r.fan_angle_rad, achieved)
-    return TiltAllocation(
+    out = TiltAllocation(
         np.array(list(r.rotor_speed_rad_s), dtype=np.float32),
         np.array(list(r.fan_angle_rad), dtype=np.float32),
         np.array(list(achieved), dtype=np.float32),
         float(r.lateral_scale),
         int(r.saturation),
     )
+    _check_finite_result("wrench_B", wrench_B, out.rotor_speeds_rad_s, out.fan_angles_rad, out.wrench_achieved)
+    return out
 
 
 @functools.lru_cache(maxsize=8)
@@ -416,6 +478,14 @@ def allocate(vehicle: Vehicle | str, wrench_B, mode: str = "m2", fan_angles_rad=
     TiltAllocation
         ``rotor_speeds_rad_s`` (5), ``fan_angles_rad`` (3), ``wrench_achieved`` (6), ``lateral_scale``,
         ``saturation`` flags and ``saturated``.
+
+    Raises
+    ------
+    ValueError
+        ``wrench_B`` not 6 finite numbers within float32's range (the allocation's number type), or so large that
+        the allocation overflows (NaN rotor speeds are never returned); ``fan_angles_rad`` not 3 finite angles.
+    UnknownNameError
+        An unknown ``mode``.
     """
     if mode not in MODE_CODES:
         raise UnknownNameError("mode", mode, MODE_CODES)
@@ -424,7 +494,13 @@ def allocate(vehicle: Vehicle | str, wrench_B, mode: str = "m2", fan_angles_rad=
         return _tilt_allocate(fc, wrench_B, fan_angles_rad)
     w = _wrench(wrench_B)
     arm_roll, arm_pitch = design.control_arms(fc.vehicle)
-    m1 = fc.allocate([-w[2], w[3] / arm_roll, w[4] / arm_pitch, w[5]])
+    controls = np.array([-w[2], w[3] / arm_roll, w[4] / arm_pitch, w[5]])
+    if not np.all(np.abs(controls) <= args.FLOAT32_MAX):  # a torque over a short arm can pass float32's range
+        raise _overflow("wrench_B", wrench_B)
+    try:
+        m1 = fc.allocate(controls)
+    except ValueError as exc:  # named as the caller gave it
+        raise _overflow("wrench_B", wrench_B) from exc
     angles = np.full(3, math.pi / 2, dtype=np.float32)
     achieved = ffi.new("float[6]")
     lib.oc_tilt_achieved(
@@ -444,6 +520,7 @@ def lateral_capacity(controller: FlightController, directions: int = 72) -> np.n
     """The largest lateral acceleration (m/s^2) the fans can hold at zero attitude in hover, per direction
     (``directions`` evenly spaced from body x towards body y), from the C allocation with no rate limit: the
     achieved lateral force for a demand far beyond it, over the mass."""
+    directions = args.integer("directions", directions, 1, None)
     v = controller.vehicle
     weight = v.mass_kg * v.gravity_m_s2
     big = 10.0 * weight

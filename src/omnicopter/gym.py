@@ -31,8 +31,14 @@ The action is held for ``attitude_hz / control_hz`` attitude ticks (``control_hz
 **Reward** per step: ``2 - |e_p| - 0.2 |v| - 0.1 |omega| - 0.01 |a|^2`` (m, m/s, rad/s).
 **Termination**: position error over 2 m, tilt over 60 deg, ground contact, or a failure check of the simulator
 (docs/model.md, "Failures"). **Truncation**: after ``max_episode_s`` (10 s) of simulated time.
-Seeding: ``reset(seed=s)`` draws the start, the target and the run's noise seed from ``s`` (environment i of a
-vector environment from ``s + i``); the same seeds and actions give the same observations.
+Seeding: ``reset(seed=s)`` draws the start, the target and the run's noise seed from ``s`` (an integer in
+[0, 2**64); environment i of a vector environment from ``s + i``); the same seeds and actions give the same
+observations. Unseeded, the generators start from fresh entropy (``numpy.random.SeedSequence()``), as Gymnasium's
+own environments do: two environments made alike differ.
+
+Arguments are checked as the input files are: a ``control_hz`` or ``max_episode_s`` that is not a finite number
+> 0, a ``num_envs`` that is not an integer >= 1, a seed out of [0, 2**64), a non-finite action raise ValueError
+naming the argument and what it allows.
 """
 
 from __future__ import annotations
@@ -49,6 +55,7 @@ try:
 except ImportError as exc:  # pragma: no cover - exercised only without the extra
     raise ImportError("omnicopter.gym needs Gymnasium: pip install 'omnicopter[gym]'") from exc
 
+from . import _arguments as args
 from . import model
 from .params import load_vehicle
 from .scenario import load_scenario
@@ -88,17 +95,29 @@ class _Episodes:
             raise ValueError(f"observe must be 'state' or 'sensors', got {observe!r}")
         if action == "controls" and mode == "m2":
             raise ValueError('action = "controls" allocates with M1 (fixed fans); use action = "rotors" for M2')
+        control_hz = args.number("control_hz", control_hz, above=0.0)
+        max_episode_s = args.number("max_episode_s", max_episode_s, above=0.0)
         self.v = load_vehicle(vehicle)
         self.sc = load_scenario(scenario)
-        ticks = self.sc["rates"]["attitude_hz"] / control_hz
-        if control_hz <= 0 or abs(ticks - round(ticks)) > 1e-9 or round(ticks) < 1:
-            raise ValueError(f"control_hz must divide attitude_hz = {self.sc['rates']['attitude_hz']:g} Hz")
+        attitude_hz = self.sc["rates"]["attitude_hz"]
+        ticks = attitude_hz / control_hz
+        if abs(ticks - round(ticks)) > 1e-9 or round(ticks) < 1:
+            raise ValueError(
+                f"control_hz must divide attitude_hz = {attitude_hz:g} Hz (a whole number of attitude ticks per "
+                f"action), got {control_hz:g}"
+            )
         self.ticks = int(round(ticks))
+        # an episode of no step would be truncated before it began
+        self.max_steps = int(round(max_episode_s * control_hz))
+        if self.max_steps < 1:
+            raise ValueError(
+                f"max_episode_s must be a finite number >= {0.5 / control_hz:g} s (one action at control_hz = "
+                f"{control_hz:g} Hz), got {max_episode_s:g}"
+            )
         self.n, self.task, self.action, self.mode, self.observe = n, task, action, mode, observe
         self.sim = BatchSimulator(
             self.v, self.sc, n, 0, mode, "controls" if action == "controls" else "rotors", None, threads
         )
-        self.max_steps = int(round(max_episode_s * control_hz))
         self.trim = model.hover_rotor_speeds(self.v)
         self.lo2 = np.asarray(self.v.rotor_speed_min_rad_s) ** 2
         self.hi2 = np.asarray(self.v.rotor_speed_max_rad_s) ** 2
@@ -110,7 +129,15 @@ class _Episodes:
         self.act_dim = 4 if action == "controls" else (8 if mode == "m2" else 5)
         self.target = np.tile(SET_POINT_N, (n, 1))
         self.steps = np.zeros(n, dtype=np.int64)
-        self.rngs = [np.random.default_rng(i) for i in range(n)]
+        # unseeded: fresh entropy, as Gymnasium's environments (a fixed default would make every env the same)
+        fresh = np.random.SeedSequence().entropy
+        assert isinstance(fresh, int)  # 128 bits from the OS when no entropy is given
+        self.rngs = self.generators(fresh)
+
+    def generators(self, seed: int) -> list[np.random.Generator]:
+        """Episode i's generator from ``seed + i``: environment i of a vector environment is the single environment
+        seeded ``seed + i``."""
+        return [np.random.default_rng(int(seed) + i) for i in range(self.n)]
 
     # ---- starts ---------------------------------------------------------------------------------------------
     def draw_starts(self, index) -> tuple[np.ndarray, np.ndarray]:
@@ -138,7 +165,7 @@ class _Episodes:
 
     def reset_all(self, seed: int | None) -> np.ndarray:
         if seed is not None:
-            self.rngs = [np.random.default_rng(int(seed) + i) for i in range(self.n)]
+            self.rngs = self.generators(args.seed("seed", seed))
         index = np.arange(self.n)
         x0, seeds = self.draw_starts(index)
         self.sim.reset(seeds=seeds, x0=x0)
@@ -149,8 +176,24 @@ class _Episodes:
         self.sim.reset_runs(index, seeds, x0)
 
     # ---- steps ----------------------------------------------------------------------------------------------
-    def commands(self, actions: np.ndarray) -> np.ndarray:
-        a = np.clip(np.asarray(actions, dtype=np.float64).reshape(self.n, self.act_dim), -1.0, 1.0)
+    def actions(self, actions, name: str) -> np.ndarray:
+        """The (n, act_dim) actions, refused unless of that size and finite: an infinite action would be clipped to
+        the limit while its cost made the reward -inf."""
+        shape = (self.act_dim,) if name == "action" else (self.n, self.act_dim)
+        try:
+            a = np.asarray(actions, dtype=np.float64)
+        except (TypeError, ValueError):
+            a = np.full(shape, np.nan)
+        if a.size != self.n * self.act_dim or not np.all(np.isfinite(a)):
+            raise ValueError(
+                f"{name} must be finite numbers of shape {shape} (in [-1, 1]; beyond, they are clipped), got "
+                f"{args.short(actions)}"
+            )
+        return a.reshape(self.n, self.act_dim)
+
+    def commands(self, a: np.ndarray) -> np.ndarray:
+        """The simulator's commands of the checked actions ``a`` (:meth:`actions`)."""
+        a = np.clip(a, -1.0, 1.0)
         if self.action == "controls":
             u = a * self.u_scale
             u[:, 0] += self.v.weight_n
@@ -182,7 +225,7 @@ class _Episodes:
         err = np.linalg.norm(x[:, 0:3] - self.target, axis=1)
         speed = np.linalg.norm(x[:, 3:6], axis=1)
         rate = np.linalg.norm(x[:, 10:13], axis=1)
-        a = np.asarray(actions, dtype=np.float64).reshape(self.n, self.act_dim)
+        a = np.asarray(actions, dtype=np.float64).reshape(self.n, self.act_dim)  # checked in actions()
         reward = 2.0 - err - 0.2 * speed - 0.1 * rate - 0.01 * np.sum(a * a, axis=1)
         qx, qy = x[:, 7], x[:, 8]
         cos_tilt = 1.0 - 2.0 * (qx * qx + qy * qy)
@@ -203,7 +246,15 @@ class _Episodes:
 
 
 class OmnicopterEnv(gymnasium.Env):
-    """One Omnicopter environment (see the module's documentation for spaces, reward and episode ends)."""
+    """One Omnicopter environment (see the module's documentation for spaces, reward and episode ends).
+
+    Raises
+    ------
+    ValueError
+        An unknown ``task``, ``action`` or ``observe``; ``control_hz`` not a finite number > 0 dividing the
+        scenario's attitude rate; ``max_episode_s`` not a finite number of one action or more. :meth:`reset` and
+        :meth:`step` refuse a seed out of [0, 2**64) and a non-finite action.
+    """
 
     metadata = {"render_modes": []}
 
@@ -222,6 +273,8 @@ class OmnicopterEnv(gymnasium.Env):
         self.observation_space, self.action_space = self._e.spaces()
 
     def reset(self, *, seed=None, options=None):
+        if seed is not None:
+            seed = args.seed("seed", seed)
         super().reset(seed=seed)
         if seed is None and not hasattr(self, "_seeded"):
             seed = int(self.np_random.integers(0, 2**31))
@@ -230,6 +283,7 @@ class OmnicopterEnv(gymnasium.Env):
         return obs[0], {"target_N": self._e.target[0].copy()}
 
     def step(self, action):
+        action = self._e.actions(action, "action")
         self._e.sim.step(self._e.commands(action), self._e.ticks, observe=False)
         self._e.sim.observe()
         reward, terminated, truncated = self._e.outcome(action)
@@ -242,7 +296,15 @@ class OmnicopterEnv(gymnasium.Env):
 
 
 class OmnicopterVectorEnv(VectorEnv):
-    """``num_envs`` Omnicopter environments on the batched core, one C call per step (autoreset: next step)."""
+    """``num_envs`` Omnicopter environments on the batched core, one C call per step (autoreset: next step).
+
+    Raises
+    ------
+    ValueError
+        As :class:`OmnicopterEnv`, and for ``num_envs`` not an integer >= 1, ``threads`` not None or an integer
+        >= 1, an unknown ``autoreset_mode``. :meth:`reset` refuses a seed that is not one integer in [0, 2**64)
+        and :meth:`step` actions that are not ``(num_envs, action dimension)`` finite numbers.
+    """
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
     #: Autoreset modes offered: NEXT_STEP (Gymnasium's default) and SAME_STEP (the ended episode's last observation in
@@ -266,7 +328,7 @@ class OmnicopterVectorEnv(VectorEnv):
         if autoreset_mode not in self.AUTORESET_MODES:
             raise ValueError(f"autoreset_mode must be one of {[m.value for m in self.AUTORESET_MODES]}")
         self.metadata = {**self.metadata, "autoreset_mode": autoreset_mode}
-        self.num_envs = int(num_envs)
+        self.num_envs = args.integer("num_envs", num_envs, 1, None)
         self._e = _Episodes(
             self.num_envs, task, vehicle, scenario, action, mode, control_hz, max_episode_s, observe, threads
         )
@@ -278,11 +340,12 @@ class OmnicopterVectorEnv(VectorEnv):
     def reset(self, *, seed=None, options=None):
         if isinstance(seed, (list, tuple)):
             raise ValueError("seed: one integer (environment i is seeded with seed + i)")
-        obs = self._e.reset_all(seed)
+        obs = self._e.reset_all(None if seed is None else args.seed("seed", seed))
         self._autoreset[:] = False
         return obs, {}
 
     def step(self, actions):
+        actions = self._e.actions(actions, "actions")
         if self.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP:
             return self._step_same(actions)
         self._e.sim.step(self._e.commands(actions), self._e.ticks, observe=False)

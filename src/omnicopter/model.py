@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _arguments as args
 from ._core import ffi, lib
 from .params import Vehicle, load_vehicle
 
@@ -19,7 +20,11 @@ X_ROTOR, X_FAN = lib.OC_X_ROTOR, lib.OC_X_FAN
 FANS_VERTICAL_RAD = (np.pi / 2,) * 3
 
 
-def _vec(values, n: int, name: str) -> np.ndarray:
+def _vec(values, n: int, name: str, finite: bool = True) -> np.ndarray:
+    """``values`` as n contiguous doubles; finite unless ``finite`` is False (the conversions, which carry a logged
+    NaN through as NaN)."""
+    if finite:
+        return args.finite_array(name, values, (n,))
     arr = np.ascontiguousarray(values, dtype=np.float64)
     if arr.shape != (n,):
         raise ValueError(f"{name} must have shape ({n},), got {arr.shape}")
@@ -42,6 +47,13 @@ def body_wrench(vehicle: Vehicle | str, rotor_speeds, fan_angles=FANS_VERTICAL_R
     -------
     (force_B, torque_B) : tuple of ndarray(3)
         N and N m in the body frame.
+
+    Raises
+    ------
+    ValueError
+        An argument that is not of its length or not finite (as for every function of this module that evaluates
+        the model; the conversions :func:`quat_to_euler`, :func:`rotation_matrix` and :func:`tilt_deg` carry NaN
+        through).
     """
     v = load_vehicle(vehicle)
     w = _vec(rotor_speeds, 5, "rotor_speeds")
@@ -108,23 +120,30 @@ def state_derivative(
 
 
 def euler_to_quat(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """Quaternion (w, x, y, z), body->NED, of ZYX Euler angles: R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    """Quaternion (w, x, y, z), body->NED, of ZYX Euler angles: R = Rz(yaw) Ry(pitch) Rx(roll).
+
+    Raises
+    ------
+    ValueError
+        An angle that is not a finite number (rad).
+    """
+    angles = [args.number(name, a) for name, a in (("roll", roll), ("pitch", pitch), ("yaw", yaw))]
     q = np.empty(4)
-    lib.oc_quat_from_euler(float(roll), float(pitch), float(yaw), _dbl(q))
+    lib.oc_quat_from_euler(*angles, _dbl(q))
     return q
 
 
 def quat_to_euler(q) -> np.ndarray:
-    """ZYX Euler angles (roll, pitch, yaw) in rad of a unit quaternion (w, x, y, z)."""
+    """ZYX Euler angles (roll, pitch, yaw) in rad of a unit quaternion (w, x, y, z); NaN for a NaN (a log's gap)."""
     e = np.empty(3)
-    lib.oc_euler_from_quat(_dbl(_vec(q, 4, "q")), _dbl(e))
+    lib.oc_euler_from_quat(_dbl(_vec(q, 4, "q", finite=False)), _dbl(e))
     return e
 
 
 def rotation_matrix(q) -> np.ndarray:
-    """Body->NED rotation matrix of a unit quaternion: the paper's R_rot."""
+    """Body->NED rotation matrix of a unit quaternion: the paper's R_rot (NaN for a NaN)."""
     R = np.empty((3, 3))
-    lib.oc_rotation_from_quat(_dbl(_vec(q, 4, "q")), ffi.cast("double (*)[3]", _dbl(R.reshape(-1))))
+    lib.oc_rotation_from_quat(_dbl(_vec(q, 4, "q", finite=False)), ffi.cast("double (*)[3]", _dbl(R.reshape(-1))))
     return R
 
 
@@ -156,10 +175,14 @@ def hover_rotor_speeds(vehicle: Vehicle | str, fan_share: float = 0.5) -> np.nda
     squared speed as that fraction of their range (the zero-roll, zero-pitch condition forces equal fans), moved
     as little as needed to keep the central pair within its speed range (a light vehicle: less fan thrust; a heavy
     one: more). A vehicle that loads always has such a trim (its file's checks: thrust to weight, minimum thrust).
+
+    Raises
+    ------
+    ValueError
+        ``fan_share`` that is not a finite number in [0, 1].
     """
     v = load_vehicle(vehicle)
-    if not 0.0 <= fan_share <= 1.0:
-        raise ValueError(f"fan_share must be in [0, 1], got {fan_share}")
+    fan_share = args.number("fan_share", fan_share, 0.0, 1.0)
     kc, kf, w = v.central_thrust_coefficient_n_s2, v.fan_thrust_coefficient_n_s2, v.weight_n
     lo2, hi2 = v.fan_speed_min_rad_s**2, v.fan_speed_max_rad_s**2
     c_lo2, c_hi2 = v.central_speed_min_rad_s**2, v.central_speed_max_rad_s**2
@@ -202,18 +225,34 @@ class Plant:
         self._cmd.fan_angle_rad = list(_vec(fan_angles, 3, "fan_angles"))
 
     def disturb(self, amplitude, omega_rad_s, phase_rad=None) -> None:
-        """Periodic disturbance, each (6, 2): channel (d1 x, y, z [N]; d2 x, y, z [N m]) x sine term."""
-        amp = np.asarray(amplitude, dtype=float).reshape(6, 2)
-        om = np.asarray(omega_rad_s, dtype=float).reshape(6, 2)
-        ph = np.zeros((6, 2)) if phase_rad is None else np.asarray(phase_rad, dtype=float).reshape(6, 2)
+        """Periodic disturbance, each (6, 2): channel (d1 x, y, z [N]; d2 x, y, z [N m]) x sine term.
+
+        Raises
+        ------
+        ValueError
+            An argument that is not 12 finite numbers.
+        """
+        amp = args.finite_array("amplitude", np.reshape(amplitude, -1), (12,)).reshape(6, 2)
+        om = args.finite_array("omega_rad_s", np.reshape(omega_rad_s, -1), (12,)).reshape(6, 2)
+        ph = np.zeros((6, 2)) if phase_rad is None else np.reshape(phase_rad, -1)
+        ph = args.finite_array("phase_rad", ph, (12,)).reshape(6, 2)
         self._dist.amplitude = amp.tolist()
         self._dist.omega_rad_s = om.tolist()
         self._dist.phase_rad = ph.tolist()
         self._inputs.disturbance = self._dist
 
     def run(self, dt: float, n_steps: int, t0: float = 0.0) -> np.ndarray:
-        """Advance ``n_steps`` RK4 steps of ``dt`` seconds in C; returns (a view of) the new state."""
-        lib.oc_plant_run_open_loop(self._inputs, float(t0), float(dt), int(n_steps), _dbl(self.state))
+        """Advance ``n_steps`` RK4 steps of ``dt`` seconds in C; returns (a view of) the new state.
+
+        Raises
+        ------
+        ValueError
+            ``dt`` not a finite number > 0, ``n_steps`` not an integer >= 0 (a C long), ``t0`` not finite.
+        """
+        dt = args.number("dt", dt, above=0.0)
+        n_steps = args.integer("n_steps", n_steps, 0, args.LONG_MAX)
+        t0 = args.number("t0", t0)
+        lib.oc_plant_run_open_loop(self._inputs, t0, dt, n_steps, _dbl(self.state))
         return self.state
 
     @property

@@ -14,12 +14,14 @@ from collections.abc import Callable
 
 import numpy as np
 
+from . import _arguments as args
 from . import _core, model
 from ._core import ffi
 from .design import Gains
+from .memory import check_memory
 from .params import Vehicle, load_vehicle
 from .progress import Progress
-from .results import SimResult, check_memory
+from .results import SimResult
 from .scenario import Scenario, load_scenario
 from .wind import c_wind_params, check_vehicle
 
@@ -71,7 +73,15 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     """The C ``oc_run_config`` for a scenario, with the buffers it points to (keep them alive together).
 
     Returns ``(cfg, keepalive)``.
+
+    Raises
+    ------
+    ValueError
+        ``seed`` not an integer in [0, 2**64), or ``noise`` / ``disturbance`` neither a bool nor None.
     """
+    seed = args.seed("seed", seed)
+    noise = args.flag("noise", noise, optional=True)
+    disturbance = args.flag("disturbance", disturbance, optional=True)
     s = _steps(scenario)
     dt = 1.0 / scenario["rates"]["physics_hz"]
     n_ref = s["n_steps"] // s["position_every"] + 1
@@ -87,9 +97,7 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     cfg.noise_std_vel_m_s = math.sqrt(nz["velocity_variance_m2_s2"]) if noise_on else 0.0
     cfg.noise_std_att_rad = math.sqrt(nz["attitude_variance_rad2"]) if noise_on else 0.0
     cfg.noise_std_rate_rad_s = math.sqrt(nz["rate_variance_rad2_s2"]) if noise_on else 0.0
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= int(seed) < 2**64:
-        raise ValueError(f"seed must be an integer in [0, 2**64), got {seed}")
-    cfg.seed = int(seed)
+    cfg.seed = seed
     cfg.fan_angle_cmd_rad = [math.radians(scenario["controller"]["fan_angle_deg"])] * 3
     disarm = scenario["reference"]["disarm_at_s"]
     cfg.disarm_step = int(round(disarm / dt)) if disarm >= 0 else -1
@@ -147,7 +155,7 @@ def simulate(
         ``reset()`` is reset first. The actuator models, log and metrics are the same as the laws'; an exception it
         raises stops the run and is raised again here.
     seed : int
-        Seed of the measurement-noise generator; the same seed gives byte-identical logs.
+        Seed of the measurement-noise generator, in [0, 2**64); the same seed gives byte-identical logs.
     gains : Gains, optional
         All gains; by default the paper's LQR design mapped onto the chosen law
         (:func:`omnicopter.design.equivalent_gains`), then the scenario's overrides, then ``gain_overrides``.
@@ -158,14 +166,35 @@ def simulate(
     progress : bool
         Show a progress bar on standard error when the run takes longer than a second.
     record_ticks : int
-        IMU mode: keep the flight code's inputs and outputs of its first ``record_ticks`` attitude ticks in
-        ``result.flight_record`` (a cffi array of ``oc_flight_record``), for replay on the firmware targets.
+        IMU mode: keep the flight code's inputs and outputs of its first ``record_ticks`` attitude ticks (0 or
+        more; 0: none) in ``result.flight_record`` (a cffi array of ``oc_flight_record``), for replay on the
+        firmware targets.
     mode : {"m1", "m2"}, optional
         M1 (fixed fans, the paper) or M2 (tilting fans); by default the scenario's ``controller.mode``.
     precision : {"float32", "float64"}
         The flight code's number type: float32 as on the vehicle (default), or the same sources built in double
         (``omnicopter._core_fc64``) to measure what single precision costs. The plant is double either way.
+
+    Raises
+    ------
+    ValueError
+        An option out of its range or of the wrong kind: ``seed`` not an integer in [0, 2**64) (a float is never
+        truncated), ``noise``, ``disturbance`` or ``progress`` not a bool (``noise="no"`` is refused, not taken as
+        on), ``record_ticks`` not an integer >= 0, an unknown ``precision``; the message names the argument and what
+        it allows. :class:`~omnicopter.errors.InputFileError` (a ValueError) for a bad gain override, as the same
+        value in a scenario file; :class:`~omnicopter.errors.MemoryBudgetError` when the log or the flight record
+        would not fit in memory.
+    TypeError
+        ``gains`` that is not a :class:`~omnicopter.design.Gains`.
     """
+    # the options first: none of them costs the loading of the files
+    seed = args.seed("seed", seed)
+    args.flag("noise", noise, optional=True)
+    args.flag("disturbance", disturbance, optional=True)
+    progress = args.flag("progress", progress)
+    record_ticks = args.integer("record_ticks", record_ticks, 0, None)
+    if precision not in CORES:
+        raise ValueError(f"precision must be one of {sorted(CORES)}, got {precision!r}")
     v = load_vehicle(vehicle)
     sc = load_scenario(scenario)
     if actuators is not None:
@@ -174,8 +203,6 @@ def simulate(
     law: str = controller if isinstance(controller, str) else sc.controller_law
     check_vehicle(v, sc)
     fc = sc.flight_controller(v, law, gains, mode=mode, **gain_overrides)
-    if precision not in CORES:
-        raise ValueError(f"precision must be one of {sorted(CORES)}, got {precision!r}")
     core = CORES[precision]()
     ffi, lib = core.ffi, core.lib
     cfg, keep = run_config(sc, seed, noise, disturbance, core)
@@ -217,10 +244,16 @@ def simulate(
     ):
         raise RuntimeError("oc_block_add refused the run")  # cannot happen for a block's first lane
     st = blk.st[0]
-    record = ffi.new("oc_flight_record[]", record_ticks) if record_ticks else ffi.NULL
     if record_ticks:
         if sc["sensors"]["attitude"] != "imu":
             raise ValueError('record_ticks needs a scenario with [sensors] attitude = "imu"')
+        check_memory(
+            f"a flight record of {record_ticks:,} ticks",
+            record_ticks * ffi.sizeof("oc_flight_record"),
+            "lower record_ticks",
+        )
+    record = ffi.new("oc_flight_record[]", record_ticks) if record_ticks else ffi.NULL
+    if record_ticks:
         st.record, st.record_capacity = record, record_ticks
     logs = ffi.new("double *[]", lib.OC_LANES)
     logs[0] = ffi.from_buffer("double[]", log)

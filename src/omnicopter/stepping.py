@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from . import _arguments as args
 from ._core import ffi, lib
 from .params import Vehicle, load_vehicle
 from .scenario import Scenario, load_scenario
@@ -147,6 +148,21 @@ def controller_callback(controller: Callable, fan_angles_rad, kind: str = "rotor
     return call, errors
 
 
+def _n_steps(duration_s, physics_hz: float) -> int:
+    """Physics steps of a run of ``duration_s`` (None: :data:`UNBOUNDED_STEPS`): one or more, and no more than C's
+    step counter is meant to hold."""
+    if duration_s is None:
+        return UNBOUNDED_STEPS
+    steps = round(float(duration_s) * physics_hz) if args.is_real(duration_s) and np.isfinite(duration_s) else 0
+    if not 1 <= steps <= UNBOUNDED_STEPS:
+        lo, hi = 1.0 / physics_hz, UNBOUNDED_STEPS / physics_hz
+        raise ValueError(
+            f"duration_s must be a finite number in [{lo:g}, {hi:g}] s (1 to {UNBOUNDED_STEPS:.0e} physics steps) "
+            f"or None (no end), got {duration_s!r}"
+        )
+    return int(steps)
+
+
 def _c_setup(vehicle, scenario, mode, command: str, duration_s):
     from .simulate import run_config
     from .wind import check_vehicle
@@ -154,6 +170,7 @@ def _c_setup(vehicle, scenario, mode, command: str, duration_s):
     if command not in COMMANDS:
         raise ValueError(f"command must be one of {sorted(COMMANDS)}, got {command!r}")
     v, sc = load_vehicle(vehicle), load_scenario(scenario)
+    n_steps = _n_steps(duration_s, sc["rates"]["physics_hz"])
     check_vehicle(v, sc)
     if command == "pulses" and sc["actuators"]["model"] != "esc":
         raise ValueError(
@@ -164,8 +181,17 @@ def _c_setup(vehicle, scenario, mode, command: str, duration_s):
     cfg, keep = run_config(sc, 0)
     cfg.control = lib.OC_CONTROL_COMMANDS
     cfg.command_kind = COMMANDS[command]
-    cfg.n_steps = UNBOUNDED_STEPS if duration_s is None else int(round(duration_s * sc["rates"]["physics_hz"]))
+    cfg.n_steps = n_steps
     return v, sc, fc, cfg, keep
+
+
+def _check_runs_memory(n: int) -> None:
+    """Refuse up front a simulator whose blocks would not fit (a block of eight runs is some 80 kB)."""
+    from .memory import check_memory
+
+    n_blocks = (n + lib.OC_LANES - 1) // lib.OC_LANES
+    per_run = 8 * (lib.OC_OBS_N + lib.OC_NX_PLANT + 1 + 8)  # observations, states, failures, seeds, commands
+    check_memory(f"{n:,} stepped runs", n_blocks * ffi.sizeof("oc_block") + n * per_run, "step fewer runs (n)")
 
 
 class BatchSimulator:
@@ -177,17 +203,25 @@ class BatchSimulator:
     ----------
     vehicle, scenario : name, path or object
     n : int
+        Number of runs, 1 or more (as many as this machine's memory holds).
     seed : int
-        Master seed: run i's noise and turbulence seed is ``omnicopter.batch.run_seeds(seed, n)[i]``.
+        Master seed, in [0, 2**64): run i's noise and turbulence seed is ``omnicopter.batch.run_seeds(seed, n)[i]``.
     mode : {"m1", "m2"}, optional
         Whose flight-code parameters (estimator, motor layer, allocation) the runs use; the scenario's by default.
     command : {"rotors", "controls", "pulses"}
         What :meth:`step` takes: rotor speeds and fan angles, U1..U4 through the M1 allocation, or ESC and servo
         pulse widths (us; needs ``actuators.model = "esc"``).
     duration_s : float or None
-        Run length; None (default): no end (the caller truncates).
+        Run length, one physics step or more; None (default): no end (the caller truncates).
     threads : int, optional
-        Threads for :meth:`step` (default: all cores).
+        Threads for :meth:`step`, 1 to ``omnicopter.batch.MAX_THREADS``; None (default): all cores.
+
+    Raises
+    ------
+    ValueError
+        An argument out of its range or of the wrong kind (a bool or float for ``n``, NaN for ``duration_s``...);
+        the message names it and what it allows. :class:`~omnicopter.errors.MemoryBudgetError` (a ValueError) when
+        ``n`` runs would not fit in memory.
     """
 
     def __init__(
@@ -201,17 +235,19 @@ class BatchSimulator:
         duration_s: float | None = None,
         threads: int | None = None,
     ):
-        from .batch import run_seeds
+        from .batch import MAX_THREADS, run_seeds
         from .simulate import initial_state
 
-        if n < 1:
-            raise ValueError(f"n must be >= 1, got {n}")
+        # C takes the run count as a long and indexes its blocks with it: checked before anything is allocated
+        self.n = args.integer("n", n, 1, None)
+        _check_runs_memory(self.n)
+        seed = args.seed("seed", seed)
+        # 0 is C's "all cores", given here as None
+        self.threads = args.optional_integer("threads", threads, 1, MAX_THREADS, "all cores") or 0
         self.vehicle, self.scenario, self.fc, self._cfg, self._keep = _c_setup(
             vehicle, scenario, mode, command, duration_s
         )
-        self.n = int(n)
         self.command = command
-        self.threads = int(threads or 0)
         self.attitude_every = int(self._cfg.attitude_every)
         self.dt_s = float(self._cfg.dt_s) * self.attitude_every
         self.x0 = initial_state(self.vehicle, self.scenario)
@@ -224,13 +260,41 @@ class BatchSimulator:
         self._failure = np.zeros(self.n, dtype=np.int32)
         self.reset()
 
+    def _initial_states(self, x0, m: int) -> np.ndarray:
+        """(m, 21) initial plant states from ``x0`` (None: the scenario's; one state for all, or one per run),
+        finite with unit quaternions, as the batches' initial_states."""
+        if x0 is None:
+            return np.ascontiguousarray(np.broadcast_to(self.x0, (m, lib.OC_NX_PLANT)))
+        nx = lib.OC_NX_PLANT
+        shape = args.shape("x0", x0)
+        if shape not in ((nx,), (m, nx)):
+            raise ValueError(f"x0 must be one plant state ({nx},) or one per run ({m}, {nx}), got shape {shape}")
+        x = args.finite_array("x0", x0, shape)
+        x = np.ascontiguousarray(np.broadcast_to(x, (m, nx)))
+        if np.any(np.abs(np.linalg.norm(x[:, 6:10], axis=1) - 1.0) > 1e-9):
+            raise ValueError("x0: elements 6..9 must be a unit quaternion (w, x, y, z)")
+        return x
+
     def reset(self, seeds=None, x0=None) -> np.ndarray:
-        """Every run from its start (``x0``: (n, 21) initial plant states, default the scenario's); returns the
-        observations (n, OC_OBS_N rows; :data:`OBS_INDEX` names the columns)."""
+        """Every run from its start; returns the observations (n, OC_OBS_N rows; :data:`OBS_INDEX` names the
+        columns).
+
+        Parameters
+        ----------
+        seeds : array of n ints, optional
+            The runs' noise and turbulence seeds, each in [0, 2**64) (default: those they had).
+        x0 : array (21,) or (n, 21), optional
+            Initial plant states (finite, unit quaternions); default the scenario's.
+
+        Raises
+        ------
+        ValueError
+            Seeds that are not n integers in [0, 2**64) (floats are refused, never truncated), or an ``x0`` of
+            another shape, not finite, or without a unit quaternion.
+        """
         if seeds is not None:
-            self._seeds = np.asarray(seeds, dtype=np.uint64).reshape(self.n)
-        x0 = np.broadcast_to(self.x0 if x0 is None else np.asarray(x0, dtype=float), (self.n, lib.OC_NX_PLANT))
-        x0 = np.ascontiguousarray(x0)
+            self._seeds = args.seeds("seeds", seeds, self.n)
+        x0 = self._initial_states(x0, self.n)
         cfg = self._cfg  # oc_block_add copies it, seed included
         for j in range(self._n_blocks):
             blk = self._blocks + j
@@ -254,32 +318,46 @@ class BatchSimulator:
     def reset_runs(self, index, seeds, x0=None) -> None:
         """Runs ``index`` from their start again with ``seeds`` (``x0``: their initial states), the others going
         on: Gymnasium's per-environment reset. The block's clock goes on (the periodic disturbance's phase with
-        it); each run's time, gusts, estimator and failure checks start anew."""
-        index = np.asarray(index, dtype=np.int64).reshape(-1)
-        seeds = np.asarray(seeds, dtype=np.uint64).reshape(-1)
-        x0 = np.broadcast_to(self.x0 if x0 is None else np.asarray(x0, dtype=float), (len(index), lib.OC_NX_PLANT))
-        x0 = np.ascontiguousarray(x0)
+        it); each run's time, gusts, estimator and failure checks start anew.
+
+        Parameters
+        ----------
+        index : array of ints
+            Which runs: distinct integers in [0, n - 1].
+        seeds : array of ints
+            One seed per run of ``index``, each in [0, 2**64).
+        x0 : array (21,) or (len(index), 21), optional
+            Their initial plant states; default the scenario's.
+
+        Raises
+        ------
+        ValueError
+            An index out of [0, n - 1] or repeated, seeds not one integer in [0, 2**64) per index, or a bad ``x0``
+            (see :meth:`reset`). Nothing is reset then.
+        """
+        index = args.indices("index", index, self.n)
+        seeds = args.seeds("seeds", seeds, len(index))
+        x0 = self._initial_states(x0, len(index))
         for k, i in enumerate(index):
             self._seeds[i] = seeds[k]
-            lib.oc_block_reset_lane(
+            status = lib.oc_block_reset_lane(
                 self._blocks + int(i) // lib.OC_LANES,
                 int(i) % lib.OC_LANES,
                 ffi.from_buffer("double[]", x0[k]),
                 int(seeds[k]),
             )
+            if status != 0:  # cannot happen past the checks above; C refuses rather than write out of bounds
+                raise ValueError(f"index: run {i} is not one of the {self.n} runs")
 
-    def step(self, commands, ticks: int = 1, observe: bool = True) -> np.ndarray | None:
-        """Apply ``commands`` (n x 8 rotor speeds and fan angles, n x 5 rotor speeds with the fans at the scenario's
-        angle, with ``command="controls"`` n x 4 U1..U4, with ``command="pulses"`` n x 8 ESC and servo pulse widths
-        in us) for ``ticks`` attitude periods (the same command at each
-        tick, as a slower controller would hold it); returns the observations of the tick after (``observe=False``:
-        nothing; call :meth:`observe` when they are wanted)."""
-        c = np.asarray(commands, dtype=float)
-        if c.ndim == 1:
-            c = c[None, :]
+    def _commands(self, commands) -> np.ndarray:
+        """The n x 8 C commands of :meth:`step`'s ``commands``: finite, and within float32's range (the flight code
+        takes them in single precision, where a larger number is infinity)."""
         want = {"rotors": (5, 8), "controls": (4,), "pulses": (8,)}[self.command]
-        if c.shape[0] != self.n or c.shape[1] not in want:
-            raise ValueError(f"commands must have shape ({self.n}, {' or '.join(map(str, want))}), got {c.shape}")
+        shape = args.shape("commands", commands)
+        shape = (1, *shape) if len(shape) == 1 else shape
+        if len(shape) != 2 or shape[0] != self.n or shape[1] not in want:
+            raise ValueError(f"commands must have shape ({self.n}, {' or '.join(map(str, want))}), got {shape}")
+        c = args.finite_array("commands", np.reshape(commands, shape), shape, float32=True)
         full = np.empty((self.n, 8))
         if c.shape[1] == 5:
             full[:, :5], full[:, 5:] = c, self.fan_angles_rad
@@ -287,27 +365,55 @@ class BatchSimulator:
             full[:, :4], full[:, 4:] = c, 0.0
         else:
             full[:] = c
-        if not np.all(np.isfinite(full)):
-            raise ValueError("commands must be finite")
-        lib.oc_blocks_step(
+        return full
+
+    def step(self, commands, ticks: int = 1, observe: bool = True) -> np.ndarray | None:
+        """Apply ``commands`` for ``ticks`` attitude periods (the same command at each tick, as a slower controller
+        would hold it); returns the observations of the tick after.
+
+        Parameters
+        ----------
+        commands : array
+            n x 8 rotor speeds and fan angles, n x 5 rotor speeds with the fans at the scenario's angle, with
+            ``command="controls"`` n x 4 U1..U4, with ``command="pulses"`` n x 8 ESC and servo pulse widths in us;
+            finite, within float32's range.
+        ticks : int
+            Attitude periods, 0 or more (0: the commands are set, time does not advance).
+        observe : bool
+            False: return nothing (call :meth:`observe` when the observations are wanted).
+
+        Raises
+        ------
+        ValueError
+            Commands of another shape, not finite or beyond float32, ``ticks`` not an integer in its range, or
+            ``observe`` not a bool.
+        """
+        full = self._commands(commands)
+        ticks = args.integer("ticks", ticks, 0, UNBOUNDED_STEPS // self.attitude_every)
+        observe = args.flag("observe", observe)
+        status = lib.oc_blocks_step(
             self._blocks,
             self._n_blocks,
             self.n,
             ffi.from_buffer("double[]", full),
-            self.attitude_every * int(ticks),
+            self.attitude_every * ticks,
             self.threads,
         )
+        if status != 0:  # cannot happen past the checks above
+            raise ValueError(f"oc_blocks_step refused {self.n} runs of {ticks} ticks")
         return self.observe() if observe else None
 
     def observe(self) -> np.ndarray:
         """The last observations (n x OC_OBS_N), and with them :attr:`state` and :attr:`failure`."""
-        lib.oc_blocks_observe(
+        status = lib.oc_blocks_observe(
             self._blocks,
             self.n,
             ffi.from_buffer("double[]", self._obs),
             ffi.from_buffer("double[]", self._x),
             ffi.from_buffer("int[]", self._failure),
         )
+        if status != 0:  # cannot happen: n runs fill the blocks
+            raise ValueError(f"oc_blocks_observe refused {self.n} runs")
         return self._obs.copy()
 
     @property
@@ -330,6 +436,19 @@ class Simulator:
     (five rotor speeds, or (speeds, fan angles), or U1..U4 with ``command="controls"``). :attr:`state` is the true
     plant state, :attr:`t` the time, :attr:`failure` the failure check that stopped the run (or None). The
     same C code as :class:`BatchSimulator` with one run, and as every scenario run.
+
+    Parameters
+    ----------
+    vehicle, scenario : name, path or object
+    seed : int
+        Noise and turbulence seed, in [0, 2**64).
+    mode, command, duration_s
+        As :class:`BatchSimulator`'s.
+
+    Raises
+    ------
+    ValueError
+        As :class:`BatchSimulator`, and for a seed that is not an integer in [0, 2**64).
     """
 
     def __init__(
@@ -341,21 +460,27 @@ class Simulator:
         command: str = "rotors",
         duration_s: float | None = None,
     ):
+        self.seed = args.seed("seed", seed)
         self._batch = BatchSimulator(vehicle, scenario, 1, 0, mode, command, duration_s, threads=1)
-        self.seed = int(seed)
         self.reset()
 
     def reset(self, seed: int | None = None) -> Observation:
-        """Back to the scenario's start (with a new noise and turbulence seed if given)."""
+        """Back to the scenario's start (with a new noise and turbulence seed, in [0, 2**64), if given)."""
         if seed is not None:
-            self.seed = int(seed)
+            self.seed = args.seed("seed", seed)
         return Observation(self._batch.reset(seeds=[self.seed])[0])
 
-    def step(self, command) -> Observation:
-        """Apply ``command`` for one attitude period; the next tick's observation."""
+    def step(self, command, ticks: int = 1) -> Observation:
+        """Apply ``command`` for ``ticks`` attitude periods (1 by default, 0 or more); the next tick's observation.
+
+        Raises
+        ------
+        ValueError
+            A command of the wrong length, not finite or beyond float32; ``ticks`` not an integer >= 0.
+        """
         out = command_row(command, self._batch.fan_angles_rad, self._batch.command)
         c = out[:4] if self._batch.command == "controls" else out
-        self._batch.step(c[None, :])
+        self._batch.step(c[None, :], ticks)
         return self.observation
 
     @property
