@@ -5,6 +5,7 @@ deleted and unknown fields added, and TOML texts of random bytes. Nothing else m
 ZeroDivisionError, numpy or C error, and no crash."""
 
 import tomllib
+import unicodedata
 from importlib import resources
 
 from hypothesis import HealthCheck, given, settings
@@ -131,3 +132,18 @@ def test_any_bytes_are_a_file_or_a_one_line_error(tmp_path_factory, data):
             load(path)
         except OmnicopterError as e:
             assert "\n" not in str(e)
+
+
+@settings(max_examples=200, derandomize=True, deadline=None, database=None)
+@given(st.text(max_size=80), st.text(max_size=80))
+def test_any_name_and_description_are_refused_by_field_or_are_plain_text_for_c(name, description):
+    from omnicopter.export import c_comment_text
+
+    doc = {**VEHICLE, "name": name, "description": description}
+    try:
+        vehicle = params_module._from_dict(doc, "fuzz.toml")
+    except OmnicopterError as e:
+        assert e.field in ("name", "description") and "\n" not in str(e) and len(str(e)) < 400
+        return
+    assert c_comment_text(vehicle.name) == vehicle.name  # a name that loads needs no escaping in C
+    assert "\n" not in vehicle.description and all(unicodedata.category(c) != "Cc" for c in vehicle.description)

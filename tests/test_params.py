@@ -87,7 +87,20 @@ BAD = [
         "non-positive inertia",
         lambda t: _edit(t, "[0.076278, 0.098603, 0.14900]", "[0.076278, -0.1, 0.14900]"),
         "body.inertia_kg_m2[1]",
-        "> 0",
+        ">= 1e-06",
+    ),
+    # tiny but positive: refused by the physical lower bounds, not left to overflow the design's Riccati solver
+    (
+        "vanishing inertia",
+        lambda t: _edit(t, "[0.076278, 0.098603, 0.14900]", "[1e-300, 0.098603, 0.14900]"),
+        "body.inertia_kg_m2[0]",
+        ">= 1e-06",
+    ),
+    (
+        "vanishing arm",
+        lambda t: _edit(t, "arm_length_m = 0.20", "arm_length_m = 1e-300"),
+        "geometry.arm_length_m",
+        ">= 0.01",
     ),
     (
         "inertia triangle",

@@ -23,7 +23,7 @@ from ._core import ffi, lib
 from ._schema import Field, load_toml, validate
 from .errors import InputFileError
 from .memory import check_memory
-from .params import Vehicle, load_vehicle
+from .params import Vehicle, check_perturbation, load_vehicle
 from .progress import Progress
 from .results import run_metadata
 from .scenario import Scenario, load_scenario
@@ -60,7 +60,8 @@ PERTURB_SCHEMA["disturbance_phase"] = {
         "str", "", "phase offset of the disturbance sines, uniform in [0, 2 pi)", choices=("uniform",)
     ),
 }
-#: Normal draws are truncated at this many standard deviations, so no factor can reach zero.
+#: Normal draws are truncated at this many standard deviations (a range whose truncated draws could reach zero, or
+#: break the inertias' triangle inequality, is refused: :func:`omnicopter.params.check_perturbation`).
 TRUNCATE_SIGMA = 4.0
 
 
@@ -383,10 +384,13 @@ def simulate_batch(
             raise ValueError(f"log_every must be >= 1, got {log_every}")
         base = sc["rates"]["physics_hz"] / sc["rates"]["log_hz"]
         sc = sc.replace(rates={"log_hz": sc["rates"]["physics_hz"] / (base * int(log_every))})
+    perturb_file = str(perturb) if isinstance(perturb, (str, Path)) else "perturb"
     if isinstance(perturb, (str, Path)):
         perturb = Perturbation.from_file(perturb)
     elif isinstance(perturb, dict):
         perturb = Perturbation(dict(perturb))
+    if perturb is not None:  # a range that can fly an impossible vehicle is refused before any run
+        check_perturbation(v, perturb.spec, perturb_file, TRUNCATE_SIGMA)
     rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([int(seed), 1])))
     drawn = (perturb or Perturbation()).draw(n, rng)
     if initial_states is not None:

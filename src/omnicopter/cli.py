@@ -166,12 +166,7 @@ def _cmd_montecarlo(args) -> int:
     _check_engine(args)
     vehicle = load_vehicle(args.vehicle)
     scenario = load_scenario(args.scenario)
-    if args.perturb:
-        from .batch import Perturbation
-
-        perturb = Perturbation.from_file(args.perturb)
-    else:
-        perturb = None
+    perturb = args.perturb or None  # the file's path: its errors name it
     law = args.controller or scenario.controller_law
     mode = args.mode or scenario.mode
     inputs = (args.scenario, args.vehicle, args.perturb)
@@ -712,9 +707,17 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _one_line_warning(message, category, filename, lineno, line=None) -> str:
+    """A warning as the command line shows it: one line, without the source line Python would add."""
+    return f"omnicopter: note: {message}\n"
+
+
 def main(argv=None) -> int:
+    import warnings
+
     parser = build_parser()
     args = parser.parse_args(argv)
+    warnings.formatwarning = _one_line_warning
     previous = {}
     try:
         for signum in ENDING_SIGNALS:

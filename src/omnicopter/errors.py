@@ -3,6 +3,11 @@
 from __future__ import annotations
 
 
+def _one_line_text(text: str) -> str:
+    """``text`` with its control characters escaped (a newline as \\n)."""
+    return "".join(ch if ch.isprintable() else ch.encode("unicode_escape").decode("ascii") for ch in text)
+
+
 class OmnicopterError(Exception):
     """Base class of the package's errors."""
 
@@ -27,7 +32,8 @@ class InputFileError(OmnicopterError, ValueError):
         self.field = field
         self.problem = problem
         self.allowed = allowed
-        where = f"{file}: {field}" if field else str(file)
+        # a path or a field may hold a newline or a control character: escaped, the message stays one line
+        where = _one_line_text(f"{file}: {field}" if field else str(file))
         text = f"{where}: {problem}"
         if allowed:
             text += f" (allowed: {allowed})"
@@ -46,7 +52,8 @@ class UnknownNameError(OmnicopterError, ValueError):
         self.suggestion = close[0] if close else None
         hint = f"; did you mean {self.suggestion!r}?" if self.suggestion else ""
         super().__init__(
-            f"unknown {kind} {name!r}: not a file, and not one of the built-ins ({', '.join(self.choices)}){hint}"
+            f"unknown {kind} {name!r}: not one of the built-ins ({', '.join(self.choices)}); a file is named by a path "
+            f"with a '/' or a .toml suffix{hint}"
         )
 
 

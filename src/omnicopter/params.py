@@ -2,7 +2,7 @@
 
 A vehicle file has the sections below; every number is in the unit its name ends with. Built-in vehicles
 live in ``omnicopter/vehicles/*.toml`` and carry a ``[sources]`` table saying where each number comes
-from. :func:`load_vehicle` accepts a built-in name or a path.
+from. :func:`load_vehicle` accepts a built-in name or a path (a path has a ``/`` or a ``.toml`` suffix).
 """
 
 from __future__ import annotations
@@ -14,29 +14,41 @@ from pathlib import Path
 from typing import Any
 
 from ._cstructs import CoreStructs
-from ._schema import Field, load_named, validate
+from ._schema import DESCRIPTION_DOC, DESCRIPTION_PATTERN, NAME_DOC, NAME_PATTERN, Field, key_text, load_named, validate
 from .errors import InputFileError
 
 F = Field
 _SPIN = (-1, 1)
+#: Lower bounds of the body's size, far below any vehicle that carries five motors yet far above what makes the
+#: design's Riccati equation and the plant's accelerations overflow (1e-300 did): a principal moment of inertia
+#: of 1e-6 kg m^2 is a 10 g mass 1 cm from its axis (the lightest flying multirotors, ~20 g and 5 cm across, have
+#: ~1e-5); an arm of 1 cm is about the radius of the smallest ducted fan, which cannot sit nearer the axis.
+INERTIA_MIN_KG_M2 = 1e-6
+ARM_LENGTH_MIN_M = 0.01
 
 #: The vehicle file schema: section -> field -> :class:`Field`. Attribute names on :class:`Vehicle`
 #: are the field names, prefixed for the rotor, servo and gear sections (see ``_ATTR_PREFIX``).
 VEHICLE_SCHEMA: dict[str, dict[str, Field]] = {
     "": {
-        "name": F("str", doc="short identifier"),
-        "description": F("str", doc="one line on what vehicle this is", default=""),
+        "name": F("str", doc="short identifier", pattern=NAME_PATTERN, pattern_doc=NAME_DOC),
+        "description": F(
+            "str",
+            doc="one line on what vehicle this is",
+            default="",
+            pattern=DESCRIPTION_PATTERN,
+            pattern_doc=DESCRIPTION_DOC,
+        ),
     },
     "body": {
         "mass_kg": F("float", "kg", "total take-off mass", min=0.0, min_open=True, max=1000.0),
         "inertia_kg_m2": F(
-            "float[3]", "kg m^2", "principal moments of inertia Ixx, Iyy, Izz", min=0.0, min_open=True, max=1000.0
+            "float[3]", "kg m^2", "principal moments of inertia Ixx, Iyy, Izz", min=INERTIA_MIN_KG_M2, max=1000.0
         ),
         "gravity_m_s2": F("float", "m/s^2", "gravitational acceleration", min=0.0, max=100.0, default=9.81),
     },
     "geometry": {
         "arm_length_m": F(
-            "float", "m", "distance from the body z axis to each fan's thrust line", min=0.0, min_open=True, max=10.0
+            "float", "m", "distance from the body z axis to each fan's thrust line", min=ARM_LENGTH_MIN_M, max=10.0
         ),
         "fan_azimuth_deg": F(
             "float[3]", "deg", "azimuth of fans 3, 4, 5 from body x towards body y", min=-360.0, max=360.0
@@ -451,6 +463,88 @@ def _check_flyable(v: dict, file: str) -> None:
         )
 
 
+#: Perturbation names (omnicopter.batch.PERTURBABLE) of the principal moments, in the order of ``inertia_kg_m2``.
+_INERTIA_FACTORS = ("inertia_xx", "inertia_yy", "inertia_zz")
+
+
+def _factor_range(dist: str, width: float | None, truncate_sigma: float) -> tuple[float, float]:
+    w = 0.0 if width is None else float(width)
+    reach = truncate_sigma * w if dist == "normal" else w
+    return 1.0 - reach, 1.0 + reach
+
+
+def _floor4(x: float) -> float:
+    """``x`` rounded down to 4 significant digits (a bound that is shown must itself pass)."""
+    if x <= 0.0:
+        return 0.0
+    step = 10.0 ** (math.floor(math.log10(x)) - 3)
+    return math.floor(x / step) * step
+
+
+def check_perturbation(
+    vehicle: Vehicle, spec: dict[str, tuple[str, float | None]], file: str, truncate_sigma: float = 4.0
+) -> None:
+    """Refuse a Monte Carlo perturbation (``{name: (distribution, width)}``, :class:`omnicopter.batch.Perturbation`)
+    whose range lets a run's vehicle be one that cannot exist: a factor reaching zero or below (a normal factor
+    reaches ``1 - truncate_sigma * std``, a uniform one ``1 - half_range``), or principal moments of inertia
+    breaking the triangle inequality of a rigid body (Izz <= Ixx + Iyy and its permutations) at a corner of the
+    ranges. A vehicle that is merely weak (too little thrust in some runs) is a result, not an error: it is flown.
+
+    The error names the field (``inertia_zz.half_range``) and the largest width the others allow."""
+    keys = {"normal": "std", "uniform": "half_range"}
+    for name, (dist, width) in spec.items():
+        if dist not in keys or not width:
+            continue
+        lo, _ = _factor_range(dist, width, truncate_sigma)
+        if lo <= 0.0:
+            bound = 1.0 / truncate_sigma if dist == "normal" else 1.0
+            raise InputFileError(
+                file,
+                f"{name}.{keys[dist]}",
+                f"{width:g} lets the factor reach {lo:g}: a run would fly a non-positive {name.replace('_', ' ')}",
+                f"< {bound:g}" + (f": normal draws are cut at {truncate_sigma:g} std" if dist == "normal" else ""),
+            )
+    moments = vehicle.inertia_kg_m2
+    given = [spec.get(n, ("uniform", 0.0)) for n in _INERTIA_FACTORS]
+    ranges = [_factor_range(dist, width, truncate_sigma) for dist, width in given]
+    labels = ("Ixx", "Iyy", "Izz")
+
+    def deficit(c: int, rng: list[tuple[float, float]]) -> tuple[float, float]:
+        a, b = (i for i in range(3) if i != c)
+        return moments[a] * rng[a][0] + moments[b] * rng[b][0], moments[c] * rng[c][1]
+
+    def reach_max(k: int) -> float:
+        """The largest reach (factor - 1) of moment k's range with the other two as given."""
+        out = []
+        for c in range(3):
+            a, b = (i for i in range(3) if i != c)
+            if c == k:
+                out.append((moments[a] * ranges[a][0] + moments[b] * ranges[b][0]) / moments[k] - 1.0)
+            else:
+                other = b if k == a else a
+                out.append(1.0 - (moments[c] * ranges[c][1] - moments[other] * ranges[other][0]) / moments[k])
+        return min(out)
+
+    for c in (2, 0, 1):  # Izz <= Ixx + Iyy first: the one a flat vehicle is nearest to
+        least, most = deficit(c, ranges)
+        if least >= most:
+            continue
+        perturbed = [k for k in range(3) if given[k][1]]
+        over = [k for k in perturbed if ranges[k][1] - 1.0 > reach_max(k)] or perturbed
+        k = max(over, key=lambda i: (ranges[i][1] - 1.0) * moments[i])
+        dist, width = given[k]
+        bound = max(reach_max(k), 0.0) / (truncate_sigma if dist == "normal" else 1.0)
+        a, b = (i for i in range(3) if i != c)
+        raise InputFileError(
+            file,
+            f"{_INERTIA_FACTORS[k]}.{keys[dist]}",
+            f"{width:g} lets a run's {labels[c]} reach {most:.4g} kg m^2, more than {labels[a]} + {labels[b]} ="
+            f" {least:.4g} kg m^2 there: no rigid body has such moments (triangle inequality) [{vehicle.name}:"
+            f" {list(moments)} kg m^2]",
+            f"<= {_floor4(bound):.4g} with the other inertia ranges as given",
+        )
+
+
 def _from_dict(data: dict, file: str, sources: dict | None = None) -> Vehicle:
     v = validate(data, VEHICLE_SCHEMA, file, free_sections=("sources",))
     _check_physics(v, file)
@@ -463,7 +557,7 @@ def _from_dict(data: dict, file: str, sources: dict | None = None) -> Vehicle:
         if section not in VEHICLE_SCHEMA or name not in VEHICLE_SCHEMA[section] or not isinstance(text, str):
             raise InputFileError(
                 file,
-                f"sources.{key}",
+                f"sources.{key_text(key)}",
                 "must name a field of the file and give a string",
                 "'section.field' = \"where the number comes from\"",
             )
@@ -482,12 +576,18 @@ def builtin_vehicles() -> list[str]:
 def load_vehicle(name_or_path: str | Path | Vehicle) -> Vehicle:
     """Load a vehicle by built-in name (e.g. ``"stevens2012"``) or from a TOML file path.
 
+    The rule (the same for scenarios): text with a ``/`` or ending in ``.toml``, or a :class:`~pathlib.Path`, is a
+    file; any other text is a built-in's name, whatever files exist (``"stevens2012"`` is the built-in even beside
+    a file ``./stevens2012``, with a warning; ``"./stevens2012"`` is that file). A UTF-8 byte-order mark at the
+    file's start is accepted.
+
     Raises
     ------
     InputFileError
         The file is missing, not TOML, or a field is missing, unknown, of the wrong type or out of range.
     UnknownNameError
-        ``name_or_path`` is neither an existing file nor a built-in name.
+        ``name_or_path`` is a bare name (no ``/``, no ``.toml``) that is no built-in (the message suggests
+        ``./NAME`` where a file of that name exists).
     """
     if isinstance(name_or_path, Vehicle):
         return name_or_path
@@ -499,4 +599,4 @@ def vehicle_fields() -> list[tuple[str, Field]]:
     return [(f"{s}.{k}" if s else k, f) for s, fs in VEHICLE_SCHEMA.items() for k, f in fs.items()]
 
 
-__all__ = ["Vehicle", "load_vehicle", "builtin_vehicles", "vehicle_fields", "VEHICLE_SCHEMA"]
+__all__ = ["Vehicle", "load_vehicle", "builtin_vehicles", "vehicle_fields", "check_perturbation", "VEHICLE_SCHEMA"]

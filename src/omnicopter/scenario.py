@@ -8,13 +8,22 @@ the starting point for a user's own.
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from ._schema import Field, load_named, validate
+from ._schema import (
+    DESCRIPTION_DOC,
+    DESCRIPTION_PATTERN,
+    ECHO_LIMIT,
+    NAME_DOC,
+    NAME_PATTERN,
+    Field,
+    echo,
+    load_named,
+    validate,
+)
 from .errors import InputFileError, UnknownNameError
 from .laws import LAWS, MODES
 from .trajectories import Helix, MinSnap, Waypoints
@@ -24,8 +33,14 @@ _PI = math.pi
 
 SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
     "": {
-        "name": F("str", doc="short identifier"),
-        "description": F("str", doc="one line on what the scenario flies", default=""),
+        "name": F("str", doc="short identifier (names the output folders)", pattern=NAME_PATTERN, pattern_doc=NAME_DOC),
+        "description": F(
+            "str",
+            doc="one line on what the scenario flies",
+            default="",
+            pattern=DESCRIPTION_PATTERN,
+            pattern_doc=DESCRIPTION_DOC,
+        ),
         "duration_s": F("float", "s", "simulated time", min=0.0, min_open=True, max=1e5),
     },
     "initial": {
@@ -83,7 +98,13 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
         "start_s": F("float", "s", "helix: when the circle starts", min=0.0, max=1e5, default=0.0),
         "ramp_s": F("float", "s", "helix: blend-in time", min=0.0, min_open=True, max=1e4, default=2.0),
         "disarm_at_s": F(
-            "float", "s", "time at which the motors are stopped (-1: never)", min=-1.0, max=1e5, default=-1.0
+            "float",
+            "s",
+            "time at which the motors are stopped (-1: never)",
+            min=0.0,
+            max=1e5,
+            default=-1.0,
+            sentinel=(-1.0, "never"),
         ),
     },
     "actuators": {
@@ -203,10 +224,11 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
         "update_hz": F(
             "float",
             "Hz",
-            "turbulence updates (exact steps of the Dryden filters, held in between)",
+            "turbulence updates (exact steps of the Dryden filters, held in between); default: the highest rate "
+            "up to 50 Hz that divides physics_hz",
             min=1.0,
             max=1e6,
-            default=50.0,
+            default=None,
         ),
         "gusts": F(
             "table[]",
@@ -237,9 +259,10 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
             "float",
             "s",
             "imu sensors: when the IMU fails (-1: never); the flight code's supervisor enters its failsafe",
-            min=-1.0,
+            min=0.0,
             max=1e5,
             default=-1.0,
+            sentinel=(-1.0, "never"),
         ),
         "imu_kind": F(
             "str",
@@ -480,20 +503,9 @@ def _plain(value):
     return value
 
 
-#: What a scenario's name may hold: it names output folders (results/NAME-LAW-MODE), so no path of its own.
-_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]{0,63}$")
-
-
 def _from_dict(data: dict, file: str) -> Scenario:
     v = validate(data, SCENARIO_SCHEMA, file)
     top = v.pop("")
-    if not _NAME.match(top["name"]):
-        raise InputFileError(
-            file,
-            "name",
-            f"{top['name']!r} cannot name an output folder",
-            "1-64 letters, digits and _ . + -, starting with a letter or digit (no path)",
-        )
     if top["duration_s"] * v["rates"]["physics_hz"] < 1.0:
         raise InputFileError(
             file,
@@ -514,11 +526,11 @@ def _from_dict(data: dict, file: str) -> Scenario:
         raise InputFileError(
             file,
             "reference.waypoints",
-            f"min-snap: times {times} must increase strictly from t = 0 (every segment needs a duration)",
+            f"min-snap: times {echo(times)} must increase strictly from t = 0 (every segment needs a duration)",
             "0 < t_1 < t_2 < ... [s]",
         )
     if any(t < 0 for t in times) or times != sorted(times):
-        raise InputFileError(file, "reference.waypoints", f"times {times} must be >= 0 and non-decreasing")
+        raise InputFileError(file, "reference.waypoints", f"times {echo(times)} must be >= 0 and non-decreasing")
     for i, w in enumerate(ref["waypoints"]):
         if w[3] > 0.5:
             raise InputFileError(
@@ -540,25 +552,41 @@ def _from_dict(data: dict, file: str) -> Scenario:
             raise InputFileError(
                 file, "faults.imu_at_s", "an IMU fault needs the IMU path", '-1, or [sensors] attitude = "imu"'
             )
-    rates = v["rates"]
-    for name in ("attitude_hz", "position_hz", "log_hz"):
-        ratio = rates["physics_hz"] / rates[name]
-        if rates[name] > rates["physics_hz"] or abs(ratio - round(ratio)) > 1e-9 * ratio:
-            raise InputFileError(
-                file,
-                f"rates.{name}",
-                f"{rates[name]:g} Hz does not divide physics_hz = {rates['physics_hz']:g} Hz",
-                "physics_hz / N for a whole N >= 1",
-            )
-    ratio = rates["attitude_hz"] / rates["position_hz"]
-    if rates["position_hz"] > rates["attitude_hz"] or abs(ratio - round(ratio)) > 1e-9 * ratio:
+    rates, given = v["rates"], data.get("rates", {})
+    for name, base in (("attitude_hz", "physics_hz"), ("position_hz", "attitude_hz"), ("log_hz", "physics_hz")):
+        _check_divides(file, name, base, rates, given)
+    return Scenario(top["name"], top["description"], top["duration_s"], v, file)
+
+
+def _divides(rate: float, base: float) -> bool:
+    ratio = base / rate
+    return rate <= base and abs(ratio - round(ratio)) <= 1e-9 * ratio
+
+
+def _check_divides(file: str, name: str, base_name: str, rates: dict, given: dict) -> None:
+    """``rates.name`` must divide ``rates.base_name``; the error names the one the file gave: a default that does
+    not fit is no field the user wrote, so the rate they did write is named, with the default."""
+    rate, base = rates[name], rates[base_name]
+    if _divides(rate, base):
+        return
+    if name in given or base_name not in given:
         raise InputFileError(
             file,
-            "rates.position_hz",
-            f"{rates['position_hz']:g} Hz does not divide attitude_hz = {rates['attitude_hz']:g} Hz",
-            "attitude_hz / N for a whole N >= 1",
+            f"rates.{name}",
+            f"{rate:g} Hz does not divide {base_name} = {base:g} Hz",
+            f"{base_name} / N for a whole N >= 1",
         )
-    return Scenario(top["name"], top["description"], top["duration_s"], v, file)
+    raise InputFileError(
+        file,
+        f"rates.{base_name}",
+        f"{base:g} Hz is not a whole multiple of the default {name} = {rate:g} Hz",
+        f"a whole multiple of {rate:g} Hz, or give {name} too",
+    )
+
+
+#: The turbulence's update rate when the file gives none: this, or the highest rate below it that divides the
+#: physics rate (40 Hz at 120 Hz).
+WIND_UPDATE_HZ = 50.0
 
 
 def _check_wind(data: dict, v: dict, file: str) -> None:
@@ -591,8 +619,9 @@ def _check_wind(data: dict, v: dict, file: str) -> None:
                 "sigma_m_s and length_scale_m, or altitude_m and w20_m_s",
             )
     physics = v["rates"]["physics_hz"]
-    ratio = physics / w["update_hz"]
-    if w["update_hz"] > physics or abs(ratio - round(ratio)) > 1e-9 * ratio:
+    if w["update_hz"] is None:  # not given: the turbulence's own default follows the physics rate
+        w["update_hz"] = physics / math.ceil(physics / WIND_UPDATE_HZ - 1e-9)
+    elif w["enabled"] and not _divides(w["update_hz"], physics):
         raise InputFileError(
             file,
             "wind.update_hz",
@@ -609,19 +638,26 @@ def builtin_scenarios() -> list[str]:
 
 def builtin_scenario_text(name: str) -> str:
     if name not in builtin_scenarios():
-        raise UnknownNameError("scenario", name, builtin_scenarios())
+        shown = name if len(name) <= ECHO_LIMIT else name[: ECHO_LIMIT - 3] + "..."
+        raise UnknownNameError("scenario", shown, builtin_scenarios())
     return resources.files(__package__).joinpath("scenarios", name + ".toml").read_text()
 
 
 def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:
     """Load a scenario by built-in name (``omnicopter scenarios`` lists them) or from a TOML file.
 
+    The rule (the same for vehicles): text with a ``/`` or ending in ``.toml``, or a :class:`~pathlib.Path`, is a
+    file; any other text is a built-in's name, whatever files exist (``"hover"`` is the built-in even beside a
+    file or folder ``./hover``, with a warning; ``"./hover"`` is that file). A UTF-8 byte-order mark at the file's
+    start is accepted.
+
     Raises
     ------
     InputFileError
         A field is missing, unknown, of the wrong type or out of range (the message names file and field).
     UnknownNameError
-        Neither a file nor a built-in name.
+        A bare name (no ``/``, no ``.toml``) that is no built-in (the message suggests ``./NAME`` where a file of
+        that name exists).
     """
     if isinstance(name_or_path, Scenario):
         return name_or_path

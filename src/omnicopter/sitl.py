@@ -37,7 +37,7 @@ import numpy as np
 from . import model
 from ._core import ffi
 from ._core import lib as core
-from .errors import OmnicopterError
+from .errors import InputFileError, OmnicopterError
 from .params import Vehicle, load_vehicle
 from .scenario import Scenario, load_scenario
 
@@ -223,8 +223,18 @@ def sitl_scenario(scenario: Scenario | str = "point-to-point", duration_s: float
     """The flight both fly: ``scenario`` from rest on the ground, disarmed, armed at 0.1 s, on the IMU and ESC
     path, without the paper's position noise and disturbances (the position fix on the link is the true one, as
     the simulator's is then; the IMU keeps the vehicle file's noise and biases: a noiseless gyro would read as
-    stuck to the supervisor)."""
+    stuck to the supervisor). The image is sent one set-point, the reference's last waypoint: a scenario without
+    waypoints (a helix) is refused, naming its ``reference.kind``."""
     sc = load_scenario(scenario)
+    ref = sc["reference"]
+    if ref["kind"] == "helix" or not ref["waypoints"]:
+        raise InputFileError(
+            sc.source_file or sc.name,
+            "reference.kind",
+            f"{ref['kind']!r}: omnicopter sitl sends the image one set-point, the last waypoint, and this reference "
+            "has none (the link carries no trajectory)",
+            '"waypoints" or "min-snap"',
+        )
     return sc.replace(
         duration_s=duration_s,
         sensors={"attitude": "imu"},

@@ -3,7 +3,7 @@
 
 A sweep file (TOML)::
 
-    scenario = "disturbance-rejection"   # built-in name or file
+    scenario = "disturbance-rejection"   # built-in name, or a file ("base.toml", "../x/base.toml": beside this file)
     vehicle = "stevens2012"
     runs = 100                           # Monte Carlo runs per point
     seed = 1                             # master seed: the same noise seeds at every point (common random numbers)
@@ -15,20 +15,24 @@ A sweep file (TOML)::
     name = "scenario.controller.mode"    # scenario.SECTION.FIELD or vehicle.ATTRIBUTE
     values = ["m1", "m2"]                # grid: the values; random: range = [lo, hi] (uniform)
 
-Every value goes through the same validation as the files (a bad one names the sweep file and the parameter).
+Every value goes through the same validation as the files (a bad one names the sweep file and the parameter), and
+every point is validated before the first run. ``scenario`` and ``vehicle`` follow the loaders' rule (a ``/`` or a
+``.toml`` suffix: a file, else a built-in name); a relative file path is read relative to the sweep file's folder.
+A parameter may be swept once.
 """
 
 from __future__ import annotations
 
 import itertools
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ._schema import Field, load_toml, validate
+from ._schema import Field, echo, is_path, key_text, load_toml, validate
 from .errors import InputFileError
 from .params import Vehicle, load_vehicle
 from .scenario import Scenario, load_scenario
@@ -54,6 +58,8 @@ SWEEP_SCHEMA: dict[str, dict[str, Field]] = {
         "plot": Field("str[2]", "", "the two parameters the plot spans", default=None),
     },
 }
+#: The most points a design may have (the random design's ``points`` has the same bound).
+MAX_POINTS = 10**6
 #: Statistics of each metric per point (over the runs that did not diverge, finite values).
 STATS = ("median", "p5", "p95", "mean")
 
@@ -111,7 +117,7 @@ class Sweep:
                     sc = sc.replace(**{section: {field: _plain(value)}})
             except InputFileError as exc:
                 raise InputFileError(
-                    self.source_file, f"parameter {name}", f"value {value!r}: {exc.problem}", exc.allowed
+                    self.source_file, f"parameter {name}", f"value {echo(value)}: {exc.problem}", exc.allowed
                 ) from None
         return v, sc
 
@@ -120,8 +126,25 @@ def _plain(value):
     return list(value) if isinstance(value, tuple) else value
 
 
+def _beside(value: str, sweep_file: Path) -> str:
+    """A scenario or vehicle of a sweep file: a built-in name as it is, a relative path from the sweep's folder."""
+    if is_path(value) and not Path(value).is_absolute():
+        return str(sweep_file.parent / value)
+    return value
+
+
+def _is_number(x) -> bool:
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        return False
+    try:
+        return math.isfinite(float(x))
+    except OverflowError:  # an integer beyond any float
+        return False
+
+
 def load_sweep(path) -> Sweep:
-    """Read and validate a sweep file. Raises :class:`~omnicopter.errors.InputFileError` naming the field."""
+    """Read and validate a sweep file, and every point of its design (before any run). Raises
+    :class:`~omnicopter.errors.InputFileError` naming the field."""
     file = str(path)
     data = load_toml(Path(path), file)
     top = validate(data, SWEEP_SCHEMA, file, free_sections=("parameter",))[""]
@@ -133,9 +156,10 @@ def load_sweep(path) -> Sweep:
             "at least one [[parameter]] table is needed",
             "[[parameter]] with name and values (grid) or range (random)",
         )
-    vehicle = load_vehicle(top["vehicle"])
-    scenario = load_scenario(top["scenario"])
-    params = []
+    vehicle = load_vehicle(_beside(top["vehicle"], Path(path)))
+    scenario = load_scenario(_beside(top["scenario"], Path(path)))
+    params: list[Parameter] = []
+    first: dict[str, int] = {}
     for i, p in enumerate(raw):
         where = f"parameter[{i}]"
         if not isinstance(p, dict) or not isinstance(p.get("name"), str):
@@ -144,15 +168,23 @@ def load_sweep(path) -> Sweep:
             )
         unknown = set(p) - {"name", "values", "range"}
         if unknown:
-            raise InputFileError(file, f"{where}.{sorted(unknown)[0]}", "unknown key", "name, values, range")
+            raise InputFileError(file, f"{where}.{key_text(sorted(unknown)[0])}", "unknown key", "name, values, range")
         name = p["name"]
         if not name.startswith(("scenario.", "vehicle.")) or (name.startswith("scenario.") and name.count(".") != 2):
             raise InputFileError(
                 file,
                 f"{where}.name",
-                f"{name!r} is not a sweepable quantity",
+                f"{echo(name)} is not a sweepable quantity",
                 "scenario.SECTION.FIELD or vehicle.ATTRIBUTE",
             )
+        if name in first:
+            raise InputFileError(
+                file,
+                f"{where}.name",
+                f"{echo(name)} is swept already by parameter[{first[name]}]",
+                "each quantity in one [[parameter]] table",
+            )
+        first[name] = i
         if top["design"] == "grid":
             values = p.get("values")
             if not isinstance(values, list) or not values:
@@ -163,23 +195,25 @@ def load_sweep(path) -> Sweep:
             if "values" in p and rng_ is None:
                 params.append(Parameter(name, tuple(p["values"])))
                 continue
-            if (
-                not isinstance(rng_, list)
-                or len(rng_) != 2
-                or not all(isinstance(x, (int, float)) for x in rng_)
-                or not rng_[0] < rng_[1]
-            ):
+            if not (isinstance(rng_, list) and len(rng_) == 2 and all(map(_is_number, rng_)) and rng_[0] < rng_[1]):
                 raise InputFileError(
                     file,
                     f"{where}.range",
-                    f"expected [lo, hi] with lo < hi, got {rng_!r}",
+                    f"expected [lo, hi] with lo < hi, got {echo(rng_)}",
                     "two numbers, or values = [...] to draw from",
                 )
             params.append(Parameter(name, (), (float(rng_[0]), float(rng_[1]))))
+    if top["design"] == "grid" and math.prod(len(p.values) for p in params) > MAX_POINTS:
+        raise InputFileError(
+            file,
+            "parameter",
+            f"a grid of {math.prod(len(p.values) for p in params)} points",
+            f"at most {MAX_POINTS} points (the product of the values' counts)",
+        )
     plot = tuple(top["plot"]) if top["plot"] else None
     names = [p.name for p in params]
     if plot and any(q not in names for q in plot):
-        raise InputFileError(file, "plot", f"{list(plot)} are not both swept parameters", ", ".join(names))
+        raise InputFileError(file, "plot", f"{echo(list(plot))} are not both swept parameters", ", ".join(names))
     sweep = Sweep(
         scenario,
         vehicle,
@@ -192,8 +226,11 @@ def load_sweep(path) -> Sweep:
         tuple(params),
         file,
     )
-    for point in sweep.design_points()[:1]:
-        sweep.apply(point)  # the first point validates every parameter's path and kind
+    for k, point in enumerate(sweep.design_points()):
+        try:
+            sweep.apply(point)  # every point before the first run: none fails half-way through the sweep
+        except InputFileError as exc:
+            raise InputFileError(file, exc.field, f"point {k}: {exc.problem}", exc.allowed) from None
     return sweep
 
 
