@@ -315,6 +315,7 @@ def simulate_batch(
     chunk_runs: int | None = None,
     client=None,
     initial_states=None,
+    security=None,
 ) -> BatchResult:
     """Fly ``n`` runs of ``scenario``.
 
@@ -341,7 +342,13 @@ def simulate_batch(
         ``"dask"``: the runs in chunks of ``chunk_runs``, each a ``simulate_batch`` on a worker of a Dask cluster
         (``address``: an existing scheduler; else a local cluster of ``workers`` processes), gathered in order:
         the same results, bit for bit, as ``"local"`` whatever the workers or chunks (docs/montecarlo.md); or on
-        ``client``, an open ``distributed.Client``. Needs the ``dask`` extra.
+        ``client``, an open ``distributed.Client``. Needs the ``dask`` extra. A local cluster listens on
+        127.0.0.1 only and is closed with the batch, however it ends.
+    security : distributed.security.Security, optional
+        With ``engine="dask"``: the TLS credentials for the scheduler at a ``tls://`` ``address`` (required
+        there, unless Dask's configuration holds them) or for the local cluster
+        (:func:`omnicopter.distributed.tls_security` makes one from CA, certificate and key files; default for a
+        local cluster: in-memory credentials of its own, docs/montecarlo.md "Shared machines").
     initial_states : array (n, 21), optional
         Each run's own initial simulator state (position, velocity, quaternion w-first, body rates, rotor
         speeds, fan angles: :func:`omnicopter.simulate.initial_state`'s layout); by default the scenario's for
@@ -426,6 +433,7 @@ def simulate_batch(
             chunk_runs=chunk_runs,
             progress=progress,
             client=client,
+            security=security,
         )
     if engine != "local":
         raise ValueError(f"engine must be 'local' or 'dask', got {engine!r}")
@@ -542,13 +550,21 @@ def fly(
 
 
 def sweep(
-    path, engine: str = "local", address: str | None = None, workers: int | None = None, progress: bool = False
+    path,
+    engine: str = "local",
+    address: str | None = None,
+    workers: int | None = None,
+    progress: bool = False,
+    security=None,
 ) -> dict[str, np.ndarray]:
     """The table of a sweep file (:mod:`omnicopter.sweep`): a row per design point, each a Monte Carlo of the
-    file's runs, locally or on Dask (``engine``, ``address``, ``workers`` as in :func:`simulate_batch`)."""
+    file's runs, locally or on Dask (``engine``, ``address``, ``workers``, ``security`` as in
+    :func:`simulate_batch`)."""
     from .sweep import load_sweep, run_sweep
 
-    return run_sweep(load_sweep(path), engine=engine, address=address, workers=workers, progress=progress)
+    return run_sweep(
+        load_sweep(path), engine=engine, address=address, workers=workers, progress=progress, security=security
+    )
 
 
 __all__ = ["simulate_batch", "sweep", "BatchResult", "Perturbation", "PERTURBABLE", "run_seeds", "summarize"]

@@ -163,7 +163,7 @@ def _cmd_montecarlo(args) -> int:
         raise OmnicopterError(f"--threads must be between 1 and {MAX_THREADS}, got {args.threads}")
     if not (np.isfinite(args.failure_error) and args.failure_error > 0):
         raise OmnicopterError(f"--failure-error must be a positive distance in m, got {args.failure_error}")
-    _check_engine(args)
+    security = _check_engine(args)
     vehicle = load_vehicle(args.vehicle)
     scenario = load_scenario(args.scenario)
     perturb = args.perturb or None  # the file's path: its errors name it
@@ -192,6 +192,7 @@ def _cmd_montecarlo(args) -> int:
         address=args.address,
         workers=args.workers,
         chunk_runs=args.chunk_runs,
+        security=security,
     )
     summary = summarize(res, args.failure_error)
     summary["metadata"]["versions"] = versions()
@@ -238,25 +239,53 @@ def _cmd_montecarlo(args) -> int:
     return 0
 
 
-def _check_engine(args) -> None:
-    """The engine options that only mean something together."""
+def _check_engine(args):
+    """The engine options that only mean something together; the ``distributed.security.Security`` that the TLS
+    options make (their files read now: a missing or bad one is refused before any run), or None."""
     from .batch import MAX_THREADS
 
+    tls = {"--tls-ca-file": args.tls_ca_file, "--tls-cert": args.tls_cert, "--tls-key": args.tls_key}
     if args.engine == "local":
         for flag, value in (
             ("--address", args.address),
             ("--workers", args.workers),
             ("--chunk-runs", args.chunk_runs),
+            *tls.items(),
         ):
             if value is not None:
                 raise OmnicopterError(f"{flag} needs --engine dask (the local engine runs on this machine's threads)")
-    else:
-        if args.workers is not None and args.address is not None:
-            raise OmnicopterError("--workers starts a local cluster; with --address the cluster is the one given")
-        if args.workers is not None and not 1 <= args.workers <= MAX_THREADS:
-            raise OmnicopterError(f"--workers must be between 1 and {MAX_THREADS}, got {args.workers}")
-        if args.chunk_runs is not None and args.chunk_runs < 1:
-            raise OmnicopterError(f"--chunk-runs must be a positive number of runs, got {args.chunk_runs}")
+        return None
+    if args.workers is not None and args.address is not None:
+        raise OmnicopterError("--workers starts a local cluster; with --address the cluster is the one given")
+    if args.workers is not None and not 1 <= args.workers <= MAX_THREADS:
+        raise OmnicopterError(f"--workers must be between 1 and {MAX_THREADS}, got {args.workers}")
+    if args.chunk_runs is not None and args.chunk_runs < 1:
+        raise OmnicopterError(f"--chunk-runs must be a positive number of runs, got {args.chunk_runs}")
+    given = {flag: path for flag, path in tls.items() if path is not None}
+    is_tls = args.address is not None and args.address.startswith("tls://")
+    if not given:
+        if is_tls:
+            raise OmnicopterError(
+                f"--address {args.address} speaks TLS: give --tls-ca-file and --tls-cert (and --tls-key unless the "
+                "certificate file holds the key), docs/montecarlo.md 'Shared machines'"
+            )
+        return None
+    for flag in ("--tls-ca-file", "--tls-cert"):
+        if flag not in given:
+            raise OmnicopterError(
+                f"{', '.join(given)}: mutual TLS needs {flag} too (the CA and this side's certificate)"
+            )
+    if args.address is not None and not is_tls:
+        raise OmnicopterError(f"--tls-* options need a tls:// --address (got {args.address}), or none: a local cluster")
+    for flag, path in given.items():
+        try:
+            with open(path, "rb") as fh:
+                fh.read(1)
+        except OSError as exc:
+            raise OmnicopterError(f"{flag} {path}: cannot be read ({exc.strerror or exc})") from None
+    from .distributed import tls_security
+
+    return tls_security(args.tls_ca_file, args.tls_cert, args.tls_key)
 
 
 def _has_mcap() -> bool:
@@ -299,12 +328,14 @@ def _cmd_sweep(args) -> int:
     from .output_folder import check_output_target, output_directory
     from .results import atomic_write
 
-    _check_engine(args)
+    security = _check_engine(args)
     s = sw.load_sweep(args.file)
     inputs = (args.file,)
     # refused before the points, not after them
     out = check_output_target(_out_or(args.out, Path("results") / f"sweep-{Path(args.file).stem}"), inputs)
-    table = sw.run_sweep(s, engine=args.engine, address=args.address, workers=args.workers, progress=not args.quiet)
+    table = sw.run_sweep(
+        s, engine=args.engine, address=args.address, workers=args.workers, progress=not args.quiet, security=security
+    )
     pa_table = pa.table(table)
     with output_directory(out, "sweep", inputs) as d:  # written whole, or the folder left as it was
         atomic_write(d / "sweep.parquet", lambda tmp: pq.write_table(pa_table, tmp))
@@ -491,11 +522,23 @@ def _engine_options(s) -> None:
         default="local",
         help="local: this machine's threads; dask: chunks of runs on a Dask cluster, the same bytes (default: local)",
     )
-    s.add_argument("--address", help="with --engine dask: an existing scheduler, e.g. tcp://host:8786")
+    s.add_argument(
+        "--address",
+        help="with --engine dask: an existing scheduler, e.g. tls://host:8786 (with --tls-*) or tcp://host:8786 "
+        "(default: a local cluster on 127.0.0.1, closed when the command ends)",
+    )
     s.add_argument(
         "--workers", type=int, help="with --engine dask and no --address: local worker processes (default: 2)"
     )
     s.add_argument("--chunk-runs", type=int, help="with --engine dask: runs per chunk (default: about n / (4 workers))")
+    s.add_argument(
+        "--tls-ca-file",
+        metavar="FILE",
+        help="with --engine dask: mutual TLS, trusting the certificates this CA signed (PEM); needed for a tls:// "
+        "--address, and a local cluster uses it too (docs/montecarlo.md 'Shared machines')",
+    )
+    s.add_argument("--tls-cert", metavar="FILE", help="with --tls-ca-file: this side's certificate (PEM)")
+    s.add_argument("--tls-key", metavar="FILE", help="with --tls-cert: its private key (PEM; default: in --tls-cert)")
 
 
 def _output_options(s) -> None:

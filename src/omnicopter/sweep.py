@@ -243,23 +243,27 @@ def _stats(x: np.ndarray) -> dict[str, float]:
 
 
 def run_sweep(
-    sweep: Sweep, engine: str = "local", address: str | None = None, workers: int | None = None, progress: bool = False
+    sweep: Sweep,
+    engine: str = "local",
+    address: str | None = None,
+    workers: int | None = None,
+    progress: bool = False,
+    security=None,
 ) -> dict[str, np.ndarray]:
     """Every point's Monte Carlo; one table (columns: ``point``, each parameter's value, ``diverged`` and
-    ``<metric>_<stat>`` for every metric and :data:`STATS`). On Dask one cluster serves every point."""
+    ``<metric>_<stat>`` for every metric and :data:`STATS`). On Dask one cluster serves every point (``address``,
+    ``workers``, ``security`` as in :func:`omnicopter.batch.simulate_batch`), closed when the sweep ends."""
+    from contextlib import nullcontext
+
     from .batch import simulate_batch
 
-    client = cluster = None
-    if engine == "dask" and address is None:
-        from .distributed import _client
+    session: Any = nullcontext(None)
+    if engine == "dask":
+        from .distributed import connected
 
-        client, cluster = _client(None, workers)
-    elif engine == "dask":
-        from .distributed import _client
-
-        client, _ = _client(address, None)
+        session = connected(address, None if address else workers, security)
     rows: list[dict[str, Any]] = []
-    try:
+    with session as client:
         for k, point in enumerate(sweep.design_points()):
             v, sc = sweep.apply(point)
             res = simulate_batch(v, sc, n=sweep.runs, seed=sweep.seed, engine=engine, client=client, progress=progress)
@@ -276,11 +280,6 @@ def run_sweep(
                 for stat, value in _stats(res.metrics[metric][ok]).items():
                     row[f"{metric}_{stat}"] = value
             rows.append(row)
-    finally:
-        if client is not None:
-            client.close()
-        if cluster is not None:
-            cluster.close()
     return {key: np.array([r[key] for r in rows]) for key in rows[0]}
 
 
