@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mapfile -t files < <(git ls-files 'core/*.c' 'core/*.h' 'firmware/*.c' 'firmware/*.h' \
-  | grep -v -e 'core/sim/oc_ziggurat_table.h' -e '^firmware/generated/')
+  | grep -v -e 'core/sim/oc_ziggurat_table.h' -e '^core/fc/mavlink/' -e '^firmware/generated/')
 if [ "${1:-}" = "--check" ]; then
   bad=()
   for f in "${files[@]}"; do clang-format "$f" | cmp -s - "$f" || bad+=("$f"); done

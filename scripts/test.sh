@@ -22,12 +22,13 @@ if [ ${#need[@]} -gt 0 ]; then
     echo "note: missing ${need[*]}; the tests that need them will be skipped (run as root with apt-get to install)"
   fi
 fi
-python3 -m pip install --quiet --disable-pip-version-check '.[test,lint,dask,gym,foxglove]'
-echo "== lint, format, types"
+python3 -m pip install --quiet --disable-pip-version-check '.[test,lint,dask,gym,foxglove,mavlink,ground]'
+echo "== lint, format, types, generated files"
 python3 -m ruff check .
 python3 -m ruff format --check .
 python3 -m mypy
 if command -v clang-format >/dev/null; then bash scripts/c_format.sh --check; fi
+python3 scripts/mavlink_generate.py --check  # core/fc/mavlink/ is what mavgen makes of pymavlink's definitions
 echo "== C core: -Wall -Wextra -Werror, address and undefined-behaviour sanitizers"
 cmake -S . -B build/host-sanitize -DOC_SANITIZE=ON -DOC_WERROR=ON -DCMAKE_BUILD_TYPE=Debug
 cmake --build build/host-sanitize --parallel 2
@@ -51,4 +52,4 @@ bash scripts/test_sanitized.sh -n 2 --dist load tests/test_dynamics.py tests/tes
   tests/test_batch.py tests/test_rng.py tests/test_sensors.py tests/test_failures.py tests/test_allocation.py \
   tests/test_tilt_allocation.py tests/test_stepping.py tests/test_gym.py tests/test_wind.py tests/test_properties.py \
   tests/test_nonlinear.py tests/test_supervisor.py \
-  tests/test_fuzz_files.py tests/test_memory.py tests/test_api_strict.py
+  tests/test_fuzz_files.py tests/test_memory.py tests/test_api_strict.py tests/test_mavlink.py

@@ -39,6 +39,7 @@ HEADERS = [
     "fc/oc_link.h",
     "fc/oc_supervisor.h",
     "fc/oc_flight.h",
+    "fc/oc_mavlink.h",
     "sim/oc_rng.h",
     "sim/oc_sensor_lanes.h",
     "sim/oc_imu.h",
@@ -49,6 +50,9 @@ HEADERS = [
 ]
 SOURCES = sorted(str(p.relative_to(CORE.parent)) for d in ("model", "fc", "sim") for p in (CORE / d).glob("*.c"))
 _INT_DEFINE = re.compile(r"^#define\s+\w+\s+-?\d+\s*$")
+#: A struct's members of a library's types that Python does not read (oc_mavlink.h: MAVLink's parser state): cffi
+#: is told "...;", and takes the struct's size and layout from the compiler.
+_LIBRARY_MEMBERS = re.compile(r"^\s*OC_\w+_LIBRARY_MEMBERS\s*$")
 
 
 def _declarations(text: str) -> str:
@@ -58,7 +62,7 @@ def _declarations(text: str) -> str:
         stripped = line.strip()
         if stripped.startswith("#") and not _INT_DEFINE.match(stripped):
             continue
-        lines.append(line)
+        lines.append("    ...;" if _LIBRARY_MEMBERS.match(line) else line)
     return "\n".join(lines)
 
 

@@ -66,13 +66,20 @@ int32_t oc_supervisor_check_imu(const oc_supervisor_params *p, oc_supervisor_sta
 }
 #endif
 
-int oc_supervisor_may_arm(const oc_supervisor_params *p, oc_real tilt_cos, const oc_real omega_B[3], oc_real throttle)
+int32_t oc_supervisor_arm_refusal(const oc_supervisor_params *p, oc_real tilt_cos, const oc_real omega_B[3],
+                                  oc_real throttle)
 {
     int k;
-    if (!(tilt_cos >= p->arm_tilt_cos_min) || !(throttle < p->arm_throttle_max)) return 0;
+    if (!(tilt_cos >= p->arm_tilt_cos_min)) return OC_ARM_REFUSED_TILT;
+    if (!(throttle < p->arm_throttle_max)) return OC_ARM_REFUSED_THROTTLE;
     for (k = 0; k < 3; ++k)
-        if (!(OC_FABS(omega_B[k]) < p->arm_rate_max_rad_s)) return 0;
-    return 1;
+        if (!(OC_FABS(omega_B[k]) < p->arm_rate_max_rad_s)) return OC_ARM_REFUSED_RATE;
+    return OC_ARM_OK;
+}
+
+int oc_supervisor_may_arm(const oc_supervisor_params *p, oc_real tilt_cos, const oc_real omega_B[3], oc_real throttle)
+{
+    return oc_supervisor_arm_refusal(p, tilt_cos, omega_B, throttle) == OC_ARM_OK;
 }
 
 int oc_supervisor_landed(const oc_supervisor_params *p, oc_supervisor_state *s, oc_real v_down_m_s, oc_real depth_m,

@@ -65,8 +65,17 @@ void oc_supervisor_reset(oc_supervisor_state *s, int armed);
 /* The IMU sample's plausibility: OC_CAUSE_NONE or why not; updates the stuck counter. */
 int32_t oc_supervisor_check_imu(const oc_supervisor_params *p, oc_supervisor_state *s, int32_t imu_valid,
                                 const oc_real gyro_B[3], const oc_real accel_B[3]);
+/* Why the vehicle may not arm (oc_supervisor_arm_refusal; the link adds its own reasons after these). */
+#define OC_ARM_OK 0
+#define OC_ARM_REFUSED_TILT 1     /* not level: cos(tilt) below arm_tilt_cos_min */
+#define OC_ARM_REFUSED_RATE 2     /* turning: a body rate at or above arm_rate_max */
+#define OC_ARM_REFUSED_THROTTLE 3 /* the pilot's throttle not low */
+
 /* Whether the vehicle may arm now: level, still, throttle low. */
 int oc_supervisor_may_arm(const oc_supervisor_params *p, oc_real tilt_cos, const oc_real omega_B[3], oc_real throttle);
+/* The same test, saying which condition fails first (OC_ARM_OK when none does). */
+int32_t oc_supervisor_arm_refusal(const oc_supervisor_params *p, oc_real tilt_cos, const oc_real omega_B[3],
+                                  oc_real throttle);
 /* One position update of the landing detector (depth: how far the reference is below the vehicle; descending: the
  * failsafe's descent, which asks to go down whatever the depth); 1 once landed. */
 int oc_supervisor_landed(const oc_supervisor_params *p, oc_supervisor_state *s, oc_real v_down_m_s, oc_real depth_m,

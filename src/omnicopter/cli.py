@@ -477,6 +477,50 @@ def _cmd_sitl(args) -> int:
     return 0
 
 
+def _cmd_serve(args) -> int:
+    from .output_folder import check_output_target, output_directory
+    from .serve import NetworkVehicle, parse_address
+
+    _require("pymavlink", "mavlink", "omnicopter serve")
+    parse_address(args.mavlink)
+    if not (np.isfinite(args.speed) and 0 <= args.speed <= 1000):
+        raise OmnicopterError(f"--speed must be a number in [0, 1000] (0: as fast as it computes), got {args.speed}")
+    if args.duration is not None and not (np.isfinite(args.duration) and 0 < args.duration <= 1e6):
+        raise OmnicopterError(f"--duration must be a number of seconds in (0, 1e6], got {args.duration}")
+    inputs = (args.scenario, args.vehicle)
+    if args.out is not None:
+        check_output_target(args.out, inputs)  # before the flight, not after it
+    v = NetworkVehicle(args.vehicle, args.scenario, args.mavlink, mode=args.mode, seed=args.seed, law=args.controller)
+    _say(
+        args,
+        f"omnicopter serve: {v.vehicle.name} ({v.controller.law}, {v.controller.mode}) on the ground, disarmed; "
+        f"MAVLink 2 from udp port {v.local_port} to {args.mavlink} (then to whoever answers); Ctrl-C ends it",
+    )
+    try:
+        summary = v.run(args.duration, args.speed)
+    finally:
+        v.close()
+    if args.out is not None:
+        with output_directory(args.out, "serve", inputs) as d:
+            v.save(d, summary)
+    link = summary["link"]
+    _say(
+        args,
+        f"flew {summary['simulated_s']:.1f} s in {summary['wall_s']:.1f} s ({summary['real_time_factor']:.2f} x real "
+        f"time); link: {link['rx_frames']} frames in ({link['rx_bad']} bad, {link['rx_refused']} refused), "
+        f"{link['tx_frames']} out" + (f"; wrote {args.out}" if args.out is not None else ""),
+    )
+    return 0
+
+
+def _require(module: str, extra: str, what: str) -> None:
+    """A one-line error naming the extra to install when an optional dependency is missing."""
+    import importlib.util
+
+    if importlib.util.find_spec(module) is None:
+        raise OmnicopterError(f"{what} needs the {module} package: pip install 'omnicopter[{extra}]'")
+
+
 def _cmd_reproduce(args) -> int:
     from . import reproduce
     from .output_folder import check_output_target, output_directory
@@ -729,6 +773,30 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--out", metavar="DIR", help="also write DIR/sitl.json, sitl.csv (both flights) and sitl.png")
     s.set_defaults(func=_cmd_sitl)
+
+    s = sub.add_parser(
+        "serve",
+        help="a simulated vehicle on the network: MAVLink 2 over UDP for QGroundControl, MAVProxy, MAVSDK, pymavlink",
+        description="Fly the simulated Omnicopter with its flight code and MAVLink endpoint in real time (times "
+        "--speed), as PX4's and ArduPilot's SITL are: it sends MAVLink 2 to the --mavlink address (QGroundControl "
+        "and mavproxy.py --master udpin:0.0.0.0:14550 listen there) and takes commands from whoever answers. It "
+        "starts disarmed on the ground; the simulated motion capture's fixes are relayed into its link. Ctrl-C "
+        "ends it cleanly; with --out the flight is written to DIR/log.parquet and DIR/serve.json (the link's "
+        "counts). docs/ground-station.md. Needs the [mavlink] extra (pymavlink).",
+    )
+    s.add_argument("scenario", nargs="?", default="hover", help="its rates, noise and gains (default: %(default)s)")
+    s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
+    s.add_argument("--controller", choices=LAWS, help="attitude law (default: the scenario's)")
+    s.add_argument("--mode", choices=MODES, help="m1 or m2 (default: the scenario's)")
+    s.add_argument(
+        "--mavlink", default="udp:127.0.0.1:14550", help="udp:HOST:PORT to send to first (default: %(default)s)"
+    )
+    s.add_argument("--speed", type=float, default=1.0, help="times real time; 0: as fast as it computes (default: 1)")
+    s.add_argument("--duration", type=float, help="simulated seconds (default: until Ctrl-C)")
+    s.add_argument("--seed", type=int, default=0, help="seed of the sensors' noise (default: %(default)s)")
+    s.add_argument("--out", metavar="DIR", help="write DIR/log.parquet and DIR/serve.json at the end")
+    s.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    s.set_defaults(func=_cmd_serve)
 
     s = sub.add_parser(
         "reproduce",
