@@ -487,3 +487,23 @@ def test_old_private_bytes_do_nothing(gcs):
     fc.receive(b"A" * 10 + b"D" * 10)
     _fly(fc, gcs, 2)
     assert fc.flight_state == lib.OC_STATE_DISARMED
+
+
+def test_in_failsafe_a_disarm_needs_the_force_code_and_then_stops_the_motors(gcs):
+    fc = _computer()
+    _armed(fc, gcs)
+    msgs = []
+    for _ in range(int(fc.params.sv.stuck_ticks) + 5):  # the gyro's samples frozen bit for bit: a stuck IMU
+        fc.step((1e-3, 2e-3, -1e-3), LEVEL_ACCEL, 11.1)
+        msgs += gcs.parse(fc.transmit())
+    assert fc.flight_state == lib.OC_STATE_FAILSAFE
+    assert any(t.startswith("Failsafe: IMU samples stuck") for t in _texts(msgs)), _texts(msgs)
+    hb = [m for m in msgs if m.get_type() == "HEARTBEAT"]
+    assert hb[-1].system_status == mavlink2.MAV_STATE_EMERGENCY
+    fc.receive(_command(gcs, mavlink2.MAV_CMD_COMPONENT_ARM_DISARM, 0.0, math.nan))
+    msgs = _fly(fc, gcs, 2)
+    assert _acks(msgs, mavlink2.MAV_CMD_COMPONENT_ARM_DISARM) == [mavlink2.MAV_RESULT_DENIED]
+    assert fc.flight_state == lib.OC_STATE_FAILSAFE
+    fc.receive(_command(gcs, mavlink2.MAV_CMD_COMPONENT_ARM_DISARM, 0.0, FORCE))
+    cmd = fc.step((1e-3, 0, 0), LEVEL_ACCEL, 11.1)
+    assert fc.flight_state == lib.OC_STATE_DISARMED and np.all(cmd.pwm_us == fc.params.motor.pwm_min_us)

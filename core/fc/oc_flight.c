@@ -125,6 +125,11 @@ void oc_flight_control(const oc_flight_params *p, const oc_flight_cache *c, oc_f
             s->sv.state = OC_STATE_DISARMED;
         break;
     case OC_STATE_FAILSAFE:
+        /* the link sends a disarm in failsafe only when forced: the emergency stop, the motors off at once */
+        if (in->arm_command == OC_DISARM_REQUEST) {
+            s->sv.state = OC_STATE_DISARMED;
+            break;
+        }
         OC_FC_PART(OC_PART_ALLOCATION);
         failsafe_control(p, c, s);
         OC_FC_PART(OC_PART_OUTPUTS);
