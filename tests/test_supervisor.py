@@ -134,3 +134,118 @@ def test_supervisor_needs_the_imu_path(tmp_path):
         f.write_text(edited)
         with pytest.raises(InputFileError, match=field.replace(".", r"\.")):
             oc.load_scenario(f)
+
+
+# ---- the documented thresholds, at them and one step either side -------------------------------------------------
+def test_landing_is_detected_at_exactly_landed_ticks_position_updates():
+    """Landed once the conditions held for landed_ticks position updates on end: at that update, not one later."""
+    s = _state()
+    s.airborne = 1
+    s.depth_filtered = s.v_down_filtered = 0.0
+    depth = 10 * SV.landed_depth_m  # the reference well below the vehicle, the vehicle still
+    n = int(SV.landed_ticks)
+    landed = [lib.oc_supervisor_landed(SV, s, 0.0, depth, 0) for _ in range(n + 60)]
+    first = landed.index(1)
+    # the depth's low-pass needs updates to pass landed_depth; from then on the count runs
+    filtered, k = 0.0, 0
+    while filtered <= SV.landed_depth_m:
+        filtered += SV.speed_filter_gain * (depth - filtered)
+        k += 1
+    # update i (from 0) is the (i - k + 2)-th on end once the depth has passed, k updates in: landed at n of them
+    assert first == n + k - 2, (first, k, n)
+    assert all(landed[first:])
+
+
+def test_the_landing_counter_restarts_when_the_vehicle_moves():
+    s = _state()
+    s.airborne = 1
+    s.depth_filtered = 1.0
+    n = int(SV.landed_ticks)
+    for _ in range(n - 1):
+        assert lib.oc_supervisor_landed(SV, s, 0.0, 1.0, 0) == 0
+    s.v_down_filtered = 0.0
+    assert lib.oc_supervisor_landed(SV, s, 10 * SV.landed_speed_m_s / SV.speed_filter_gain, 1.0, 0) == 0
+    assert s.landed_count == 0
+
+
+@pytest.mark.parametrize("axis", [0, 1, 2])
+def test_arming_refuses_a_turn_about_any_axis_at_the_rate_limit(axis):
+    level = math.cos(math.radians(1.0))
+    rate = [0.0, 0.0, 0.0]
+    rate[axis] = SV.arm_rate_max_rad_s  # at the limit: "below" it is what arms
+    assert lib.oc_supervisor_arm_refusal(SV, level, rate, 0.0) == lib.OC_ARM_REFUSED_RATE
+    rate[axis] = -SV.arm_rate_max_rad_s
+    assert not lib.oc_supervisor_may_arm(SV, level, rate, 0.0)
+    rate[axis] = 0.999 * SV.arm_rate_max_rad_s
+    assert lib.oc_supervisor_may_arm(SV, level, rate, 0.0)
+
+
+def test_arming_refusals_say_which_check_failed_first():
+    still = [0.0, 0.0, 0.0]
+    tilt_min = SV.arm_tilt_cos_min
+    assert lib.oc_supervisor_arm_refusal(SV, tilt_min, still, 0.0) == lib.OC_ARM_OK
+    assert lib.oc_supervisor_arm_refusal(SV, tilt_min * (1 - 1e-6), still, 0.0) == lib.OC_ARM_REFUSED_TILT
+    assert lib.oc_supervisor_arm_refusal(SV, 1.0, still, SV.arm_throttle_max) == lib.OC_ARM_REFUSED_THROTTLE
+    assert lib.oc_supervisor_arm_refusal(SV, 1.0, still, float("nan")) == lib.OC_ARM_REFUSED_THROTTLE
+
+
+def test_the_telemetry_packs_overruns_beyond_16_bits_as_the_largest_count():
+    s = _state()
+    out = ffi.new("uint8_t[]", lib.OC_TELEMETRY_BYTES)
+    for overruns, packed in [(70_000, 65_535), (65_535, 65_535), (65_534, 65_534), (2**31 - 1, 65_535)]:
+        s.overruns = overruns
+        lib.oc_telemetry_pack(s, 1, 11.1, 0, 0, out)
+        assert int.from_bytes(bytes(out)[10:12], "little") == packed
+
+
+# ---- the estimator's documented limits ------------------------------------------------------------------------------
+EST = ffi.addressof(FC.c_params, "est")
+
+
+def _aligned():
+    s = ffi.new("oc_est_state *")
+    lib.oc_est_reset(s)
+    lib.oc_est_update(EST, s, [0.0, 0.0, 0.0], [0.0, 0.0, -EST.gravity_m_s2], 0.0, 0, 0.004)
+    assert s.initialised
+    return s
+
+
+def _tilt(s):
+    q = list(s.q)
+    return 1.0 - 2.0 * (q[1] ** 2 + q[2] ** 2)  # cos(tilt)
+
+
+@pytest.mark.parametrize("g_multiple", [1.8, 0.2])
+def test_a_sustained_acceleration_far_from_gravity_is_not_taken_for_gravity(g_multiple):
+    """A specific force whose magnitude differs from g by accel_reject or more (a thrust transient, free fall) makes
+    no correction: the level estimate stays level however long it lasts."""
+    s = _aligned()
+    g = EST.gravity_m_s2
+    assert abs(g_multiple * g - g) >= EST.accel_reject_m_s2
+    tilted = [g_multiple * g * math.sin(0.5), 0.0, -g_multiple * g * math.cos(0.5)]
+    for _ in range(2500):  # 10 s at 250 Hz
+        lib.oc_est_update(EST, s, [0.0, 0.0, 0.0], tilted, 0.0, 0, 0.004)
+    assert _tilt(s) > math.cos(math.radians(0.01))
+    assert list(s.bias_rad_s) == [0.0, 0.0, 0.0]
+
+
+def test_a_sample_near_gravity_is_taken_and_tilts_the_estimate_toward_it():
+    s = _aligned()
+    g = EST.gravity_m_s2
+    tilted = [g * math.sin(0.2), 0.0, -g * math.cos(0.2)]
+    for _ in range(2500):
+        lib.oc_est_update(EST, s, [0.0, 0.0, 0.0], tilted, 0.0, 0, 0.004)
+    assert math.acos(_tilt(s)) == pytest.approx(0.2, abs=math.radians(0.5))
+
+
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_the_gyro_bias_estimate_stays_within_its_bound(sign):
+    """A gyro that reads a large constant rate on a vehicle held level: the bias estimate follows and stops at
+    +-bias_max, on both sides."""
+    s = _aligned()
+    g = [0.0, 0.0, -EST.gravity_m_s2]
+    for _ in range(20_000):
+        lib.oc_est_update(EST, s, [sign * 1.0, sign * 1.0, 0.0], g, 0.0, 0, 0.004)
+    b = list(s.bias_rad_s)
+    assert max(abs(x) for x in b) <= EST.bias_max_rad_s * (1 + 1e-6)
+    assert sign * b[0] == pytest.approx(EST.bias_max_rad_s, rel=1e-6)
