@@ -28,6 +28,7 @@ import os
 import secrets
 import shutil
 import signal
+import stat
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
@@ -36,6 +37,8 @@ from .errors import OmnicopterError
 #: The file that marks a folder as an omnicopter output: JSON with ``tool``, ``version``, ``command`` and
 #: ``entries`` (the names written, the marker excluded).
 MARKER = ".omnicopter-output.json"
+#: The largest marker read (one lists a few names; anything this big is not one).
+MARKER_MAX_BYTES = 1 << 20
 #: Inside a temporary sibling while it is written: the writing process's id, so that a leftover is recognised.
 PARTIAL_MARKER = ".omnicopter-partial"
 _PARTIAL = ".oc-partial-"
@@ -51,7 +54,14 @@ class OutputFolderError(OmnicopterError, ValueError):
 
     def __init__(self, out, problem: str):
         self.out, self.problem = str(out), problem
-        super().__init__(f"--out {self.out!r}: {problem}")
+        super().__init__(f"--out {_printable(repr(self.out))}: {problem}")
+
+
+def _printable(name: str) -> str:
+    """A name as an error message shows it: control characters and undecodable bytes escaped, on one line."""
+    return "".join(
+        c if c.isprintable() else c.encode("unicode_escape", "backslashreplace").decode("ascii") for c in name
+    )
 
 
 def _key(out: Path) -> str:
@@ -60,20 +70,29 @@ def _key(out: Path) -> str:
 
 
 def _listing(names: list[str]) -> str:
-    shown = ", ".join(sorted(names)[:_SHOWN])
+    shown = ", ".join(_printable(n) for n in sorted(names)[:_SHOWN])
     return shown + (f" and {len(names) - _SHOWN} more" if len(names) > _SHOWN else "")
 
 
 def _marked_entries(folder: Path) -> set[str] | None:
-    """The entries a folder's marker lists, or None when it has no readable marker."""
+    """The entries a folder's marker lists, or None when it has no readable marker: the marker must be a regular
+    file (not a link, a pipe or a device, which are never opened) of at most :data:`MARKER_MAX_BYTES`."""
+    path = folder / MARKER
     try:
-        text = (folder / MARKER).read_text(encoding="utf-8")
-        data = json.loads(text)
-    except (OSError, ValueError):
+        st = os.lstat(path)
+        if not stat.S_ISREG(st.st_mode) or st.st_size > MARKER_MAX_BYTES:
+            return None
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOFOLLOW", 0))
+        with os.fdopen(fd, "rb") as fh:
+            if not stat.S_ISREG(os.fstat(fh.fileno()).st_mode):
+                return None
+            raw = fh.read(MARKER_MAX_BYTES + 1)
+        data = json.loads(raw.decode("utf-8"))
+    except (OSError, ValueError, RecursionError):
         return None
     if not isinstance(data, dict) or data.get("tool") != "omnicopter" or not isinstance(data.get("entries"), list):
         return None
-    return {str(e) for e in data["entries"]}
+    return {e for e in data["entries"] if isinstance(e, str)}
 
 
 def check_output_target(out, inputs: Iterable = ()) -> Path:
@@ -93,17 +112,35 @@ def check_output_target(out, inputs: Iterable = ()) -> Path:
         symbolic link, or an existing folder that is not an omnicopter output (see the module's docstring).
     """
     text = os.fspath(out)
+    if not isinstance(text, str):
+        text = os.fsdecode(text)
     if text.strip() == "":
         raise OutputFolderError(text, "an empty name names no folder")
+    if "\0" in text:
+        raise OutputFolderError(text, "a name with a NUL character cannot be a folder's")
     path = Path(text)
     if path.name in ("", ".", ".."):
         raise OutputFolderError(text, "name a folder of its own (not '.', '..' or a root): it would be replaced whole")
+    try:
+        return _check_target(text, path, inputs)
+    except (OSError, UnicodeError) as exc:  # a name the file system cannot hold (too long, not encodable)
+        why = exc.strerror if isinstance(exc, OSError) and exc.strerror else type(exc).__name__
+        raise OutputFolderError(text, f"cannot be a folder here ({why})") from None
+
+
+def _check_target(text: str, path: Path, inputs: Iterable) -> Path:
     resolved = path.resolve()
     if resolved == resolved.parent:
         raise OutputFolderError(text, "a root folder is never replaced")
     cwd = Path.cwd().resolve()
     if cwd == resolved or resolved in cwd.parents:
         raise OutputFolderError(text, "is the current folder or holds it, and would be replaced whole")
+    # the nearest existing folder above it must be a folder (FILE/out cannot be made)
+    for above in path.absolute().parents:
+        if above.exists() or above.is_symlink():
+            if not above.is_dir():
+                raise OutputFolderError(text, f"is below {_printable(str(above))}, which is not a folder")
+            break
     for f in inputs:
         if f is None:
             continue
@@ -231,11 +268,12 @@ def output_directory(out, command: str = "omnicopter", inputs: Iterable = ()) ->
     try:
         if out.exists():
             old = _sibling(out, _OLD)
-            os.replace(out, old / out.name)
+            replaced = old / "replaced"  # a name of its own: the target's could be the partial marker's
+            os.replace(out, replaced)
             try:
                 os.replace(tmp, out)
             except BaseException:
-                os.replace(old / out.name, out)  # the old folder back where it was
+                os.replace(replaced, out)  # the old folder back where it was
                 raise
             shutil.rmtree(old, ignore_errors=True)
         else:
