@@ -231,11 +231,13 @@ def test_yaw_torque_fades_with_the_tilt():
 @pytest.mark.parametrize("euler_deg", [(150.0, 0.0, 0.0), (0.0, 80.0, 120.0)])
 def test_recovers_from_the_issues_upsets_without_touching_the_ground(law, euler_deg):
     """From 30 m, rolled 150 deg, or pitched 80 deg and yawed 120 deg, at hover rotor speeds (motor lags, no
-    noise): within 10 cm of the hover point at t = 15 s, never below 5 m."""
+    noise), with the default failure checks (upset_scenario's): flown to 15 s, within 1 cm of the hover point then,
+    never below 5 m."""
     sc = upset_scenario(30.0, 15.0).replace(initial={"euler_deg": list(euler_deg)})
+    assert sc["checks"] == oc.load_scenario("hover")["checks"]  # the defaults
     r = oc.simulate("stevens2012", sc, law, seed=1)
-    assert r.metadata.get("failure") is None
-    assert r.metrics["final_error_m"] < 0.1
+    assert r.metadata.get("failure") is None and r.t[-1] == pytest.approx(15.0)
+    assert r.metrics["final_error_m"] < 0.01
     assert r.data["z"].max() < -5.0
 
 

@@ -120,17 +120,18 @@ def test_esc_mode_flies_like_speed_commands():
 
 
 def test_a_depleted_battery_is_an_event_not_silent(tmp_path):
-    """A 30 mAh pack cannot feed a 200 W hover for long: the run records when the terminal voltage fell under the
-    empty level (cells x cell_empty_v), in the metrics, run.json's events and a warning of the command line."""
+    """A 110 mAh pack cannot feed a 200 W hover for long: the run records when the terminal voltage fell under the
+    empty level (cells x cell_empty_v), in the metrics, run.json's events and a warning of the command line (the
+    pack is not flat yet at 20 s: the run flies to its end)."""
     import json
 
     import omnicopter as oc
 
-    v = oc.load_vehicle("stevens2012").replace(battery_capacity_mah=30.0)
+    v = oc.load_vehicle("stevens2012").replace(battery_capacity_mah=110.0)
     r = oc.simulate(v, "hover", seed=1, actuators="esc")
     empty = v.battery_cells * v.battery_cell_empty_v
     t_empty = r.metrics["battery_empty_s"]
-    assert 0 < t_empty < 20
+    assert 0 < t_empty < 20 and r.metadata["failure"] is None
     first = np.flatnonzero(r.data["battery_v"] < empty)[0]
     assert t_empty == pytest.approx(r.t[first], abs=1e-12)
     assert r.metadata["events"] == [
@@ -139,10 +140,88 @@ def test_a_depleted_battery_is_an_event_not_silent(tmp_path):
     assert oc.simulate("stevens2012", "hover", seed=1).metadata["events"] == []
     path = tmp_path / "small.toml"
     text = oc.params.resources.files("omnicopter").joinpath("vehicles", "stevens2012.toml").read_text()
-    path.write_text(text.replace("capacity_mah = 2700.0", "capacity_mah = 30.0"))
+    path.write_text(text.replace("capacity_mah = 2700.0", "capacity_mah = 110.0"))
     out = tmp_path / "run"
     res = run_cli(
         "run", "hover", "--vehicle", str(path), "--actuators", "esc", "--no-plots", "--quiet", "--out", str(out)
     )
     assert res.returncode == 0 and "warning: battery empty at t =" in res.stderr
     assert json.loads((out / "run.json").read_text())["metadata"]["events"][0]["event"] == "battery empty"
+
+
+def _pack_energy_j(v, n=100_000):
+    """The energy a full pack holds: its open-circuit voltage (core/model/oc_power.h) integrated over the charge."""
+    s = (np.arange(n) + 0.5) / n
+    v_oc = v.battery_cells * (v.battery_cell_full_v - (v.battery_cell_full_v - v.battery_cell_empty_v) * s)
+    tail = 0.02  # OC_BATTERY_TAIL
+    u = (s - (1.0 - tail)) / tail
+    v_oc = np.where(s > 1.0 - tail, v_oc * (1.0 - u * u), v_oc)
+    return float(v_oc.mean() * v.battery_capacity_mah * 3.6)
+
+
+def test_an_empty_battery_gives_no_energy():
+    """A 1 mAh pack, hovering at 1 m on ESCs, logged every physics step: under the empty level at 0.18 s, flat at
+    0.22 s: the open-circuit voltage falls steeply over the last 2 % of the charge to 0, and the voltage, the ESC
+    speeds and the thrust with it; the vehicle drops and the run stops with ground_strike (it flew on at 10 V and
+    20 A for the whole run before). The charge drawn never exceeds the capacity, the energy never what the pack
+    holds; the batch flies it bit for bit as the single run."""
+    import omnicopter as oc
+    from omnicopter.batch import simulate_batch
+    from omnicopter.results import COLUMNS
+
+    v = oc.load_vehicle("stevens2012").replace(battery_capacity_mah=1.0)
+    sc = load_scenario("hover").replace(actuators={"model": "esc"}, rates={"log_hz": 1000.0})
+    r = simulate(v, sc, seed=1)
+    d, t = r.data, r.t
+    assert 0.15 < r.metrics["battery_empty_s"] < 0.2
+    assert r.metadata["failure"]["check"] == "ground_strike" and r.metadata["failure"]["t_s"] < 1.0
+    flat = t[np.flatnonzero(d["battery_v"] <= 1e-9)[0]]
+    assert 0.2 < flat < 0.25 and np.all(d["battery_v"][t >= flat] <= 1e-9) and np.all(d["battery_a"][t >= flat] == 0)
+    thrust = sum(v.c_params.thrust_coeff_n_s2[i] * d[f"omega{i + 1}"] ** 2 for i in range(5))
+    hover = v.mass_kg * 9.80665
+    assert thrust[t < flat].min() > 0.7 * hover and thrust[t > flat + 0.1].max() < 0.2 * hover
+    assert d["vz"][-1] > 4.0  # falling
+    dt = 1.0 / sc["rates"]["physics_hz"]
+    drawn_c = float(np.sum(d["battery_a"][1:]) * dt)  # row k: the current drawn over the step before it
+    assert drawn_c <= v.battery_capacity_mah * 3.6 * (1 + 1e-9) and drawn_c > 0.99 * v.battery_capacity_mah * 3.6
+    assert float(np.sum((d["battery_v"] * d["battery_a"])[1:]) * dt) < _pack_energy_j(v)
+    b = simulate_batch(v, sc, seeds=[1], log_every=1)
+    assert np.array_equal(np.column_stack([d[k] for k in COLUMNS]), b.log[0][: len(t)], equal_nan=True)
+    assert b.metrics["failure_t_s"][0] == r.metadata["failure"]["t_s"]
+
+
+def test_speed_commands_stop_when_the_pack_cannot_power_them():
+    """With motor lags (speed commands: the pack's voltage does not limit them) a flat pack cannot be flown on:
+    battery_depleted, as soon as it cannot give the rotors' power, the terminal voltage named; ideal actuators alike."""
+    import omnicopter as oc
+
+    v = oc.load_vehicle("stevens2012").replace(battery_capacity_mah=1.0)
+    for actuators in ("lag", "ideal"):
+        r = oc.simulate(v, "hover", seed=1, actuators=actuators)
+        f = r.metadata["failure"]
+        assert f["check"] == "battery_depleted" and 0.18 < f["t_s"] < 0.25 and f["value"] < 6.0, (actuators, f)
+        assert r.metrics["battery_empty_s"] < f["t_s"]
+
+
+def test_the_battery_knee_is_continuous_and_reaches_zero(vehicle):
+    """oc_battery_output: the linear law down to 98 % used, then the knee, continuous in value, falling to 0 at a
+    full discharge; the current held at V_oc / (2 R) once the pack cannot give the rotors' power."""
+    b = ffi.new("oc_battery_state *")
+    v, i = ffi.new("double *"), ffi.new("double *")
+    cap = vehicle.battery_capacity_mah * 3.6
+    speeds = list(model.hover_rotor_speeds(vehicle))
+    out = []
+    for share in (0.98 - 1e-9, 0.98 + 1e-9, 0.99, 0.999, 1.0, 1.5):
+        b.charge_used_c = share * cap
+        lib.oc_battery_output(vehicle.c_params, b, [0.0] * 5, v, i)
+        out.append(v[0])
+    lin = 3 * (4.2 - 0.7 * 0.98)
+    assert out[0] == pytest.approx(lin, rel=1e-8) and out[1] == pytest.approx(lin, rel=1e-8)
+    assert out[2] == pytest.approx(3 * (4.2 - 0.7 * 0.99) * 0.75) and out[4] == 0.0 and out[5] == 0.0
+    b.charge_used_c = 0.999 * cap
+    lib.oc_battery_output(vehicle.c_params, b, [0.0] * 5, v, i)
+    v_oc = v[0]
+    lib.oc_battery_output(vehicle.c_params, b, speeds, v, i)
+    assert i[0] == pytest.approx(v_oc / (2 * vehicle.battery_internal_resistance_ohm)) and v[0] == pytest.approx(
+        v_oc / 2
+    )

@@ -1,6 +1,7 @@
 #include "oc_lanes.h"
 #include "oc_simd.h"
 #include "oc_ground.h"
+#include "oc_power.h"
 #include <math.h>
 #include <string.h>
 
@@ -409,13 +410,23 @@ OC_INLINE void battery_lanes(const oc_lanes_params *restrict lp, const double x[
         const double power = lp->moment_coeff[0][l] * o0 * o0 * o0 + lp->moment_coeff[1][l] * o1 * o1 * o1 +
                              lp->moment_coeff[2][l] * o2 * o2 * o2 + lp->moment_coeff[3][l] * o3 * o3 * o3 +
                              lp->moment_coeff[4][l] * o4 * o4 * o4;
-        double frac = b->charge_used_c[l] / lp->battery_capacity_c[l], v_oc, cur;
+        double frac = b->charge_used_c[l] / lp->battery_capacity_c[l], v_oc, cur, most, left, used, u;
         frac = frac > 1.0 ? 1.0 : frac;
         v_oc = lp->battery_cells[l] * (lp->cell_full_v[l] - (lp->cell_full_v[l] - lp->cell_empty_v[l]) * frac);
-        cur = power / (lp->drive_efficiency[l] * v_oc);
+        /* the knee over the last OC_BATTERY_TAIL (a select: the lane loop stays branch-free) */
+        u = (frac - (1.0 - OC_BATTERY_TAIL)) / OC_BATTERY_TAIL;
+        v_oc = frac > 1.0 - OC_BATTERY_TAIL ? v_oc * (1.0 - u * u) : v_oc;
+        v_oc = v_oc < 0.0 ? 0.0 : v_oc;
+        cur = power / (lp->drive_efficiency[l] * (v_oc > 0.0 ? v_oc : 1.0));
+        most = v_oc > 0.0 ? v_oc / (2.0 * lp->battery_resistance_ohm[l]) : 0.0;
+        left = (lp->battery_capacity_c[l] - b->charge_used_c[l]) / dt; /* what the charge left gives over dt */
+        most = most > left ? left : most;
+        b->limited[l] = cur > most ? 1.0 : 0.0;
+        cur = cur > most ? most : cur;
         b->voltage_v[l] = v_oc - lp->battery_resistance_ohm[l] * cur;
         b->current_a[l] = cur;
-        b->charge_used_c[l] += cur * dt;
+        used = b->charge_used_c[l] + cur * dt;
+        b->charge_used_c[l] = used > lp->battery_capacity_c[l] ? lp->battery_capacity_c[l] : used;
     }
 }
 

@@ -50,6 +50,7 @@ typedef struct {
     double charge_used_c[OC_LANES];
     double voltage_v[OC_LANES];
     double current_a[OC_LANES];
+    double limited[OC_LANES]; /* 1: over the last step the pack could not give the power the rotors drew, else 0 */
 } oc_lanes_battery;
 
 typedef struct {
@@ -126,8 +127,8 @@ void oc_lanes_derivative(const oc_lanes_params *lp, oc_lanes_work *w, const oc_l
 #define OC_LANE_STRIKE 2
 int oc_lanes_flagged(const double x[OC_NX_PLANT][OC_LANES], double strike_m_s, int64_t flags[OC_LANES], int n);
 
-/* The battery's terminal voltage for the rotor speeds in x, then the charge drawn over dt at that current:
- * oc_battery_output for every lane. */
+/* The battery's terminal voltage for the rotor speeds in x (and whether the pack could give their power), then the
+ * charge drawn over dt at that current: oc_battery_step for every lane. */
 void oc_lanes_battery_step(const oc_lanes_params *restrict lp, const double x[restrict OC_NX_PLANT][OC_LANES],
                            double dt, oc_lanes_battery *restrict b, int n);
 

@@ -119,45 +119,93 @@ static void log_row(double *row, double t, const double x[OC_NX_PLANT], const do
     row[OC_LOG_FAILSAFE_CAUSE] = (double)st->failsafe_cause;
 }
 
-/* The failure checks of one sample (OC_FAIL_*); err: the tracking error of the sample. */
-static int failure_of(const oc_run_state *st, const double x[OC_NX_PLANT], double err, long sample, double dt_sample,
-                      double *value)
+/* The failure checks of one sample (OC_FAIL_*, oc_block.h), their timers brought up to it: n, the run's sample; ref,
+ * the reference row in use. What each check measures fires only while it does not improve. */
+static int failure_of(oc_run_state *st, const oc_run_config *cfg, const double x[OC_NX_PLANT], const double *ref,
+                      long n, double *value)
 {
+    const double dt_sample = (double)cfg->log_every * cfg->dt_s;
     const double *q = x + OC_X_QUAT;
     const double r33 = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
-    if (err > st->fail_error_m) return *value = err, OC_FAIL_POSITION;
-    if (r33 <= 0.0 && st->flipped_since >= 0 && (double)(sample - st->flipped_since) * dt_sample >= st->fail_flipped_s)
-        return *value = acos(r33 < -1.0 ? -1.0 : r33) * 57.29577951308232, OC_FAIL_ATTITUDE;
-    if (st->saturated_since >= 0 && (double)(sample - st->saturated_since) * dt_sample >= st->fail_stuck_s &&
-        err >= OC_FAIL_STUCK_ERROR_M)
-        return *value = err, OC_FAIL_STUCK;
+    double e2 = 0.0, v2 = 0.0, ev = 0.0, err, rate;
+    int k;
+    for (k = 0; k < 3; ++k) {
+        const double e = x[OC_X_POS + k] - ref[k], v = x[OC_X_VEL + k] - ref[3 + k];
+        e2 += e * e;
+        v2 += v * v;
+        ev += e * v;
+    }
+    err = sqrt(e2);
+    rate = err > 0.0 ? ev / err : 0.0; /* how fast the error grows */
+    /* the pack cannot give the rotors' power: with ESCs their speed falls with its voltage (the thrust with it);
+     * speed commands (motor lags, ideal) would turn them on without it */
+    if (st->battery_limited && cfg->actuators != OC_ACTUATORS_ESC) return *value = st->battery_v, OC_FAIL_BATTERY;
+    /* far off: once the limit has been passed for OC_FAIL_POSITION_S, the error may still grow, but not at its
+     * fastest yet (braking) unless it is no longer the largest (turned back) */
+    if (err > st->fail_error_m) {
+        if (st->far_since < 0) {
+            st->far_since = n;
+            st->far_error_m = err;
+            st->far_rate_m_s = rate;
+        }
+        if (err > st->far_error_m) st->far_error_m = err;
+        if (rate > st->far_rate_m_s) st->far_rate_m_s = rate;
+        if (err > OC_FAIL_POSITION_FAR * st->fail_error_m ||
+            ((double)(n - st->far_since) * dt_sample >= OC_FAIL_POSITION_S &&
+             err >= st->far_error_m - OC_FAIL_CLOSER_M && rate >= st->far_rate_m_s - OC_FAIL_BRAKING_M_S))
+            return *value = err, OC_FAIL_POSITION;
+    } else {
+        st->far_since = -1;
+    }
+    /* flipped: after fail_flipped_s on end, still within OC_FAIL_TILT_BACK_DEG of its largest tilt */
+    if (r33 <= 0.0) {
+        if (st->flipped_since < 0) st->flipped_since = n, st->flipped_cos = r33;
+        if (r33 < st->flipped_cos) st->flipped_cos = r33;
+        if ((double)(n - st->flipped_since) * dt_sample >= st->fail_flipped_s) {
+            /* cos(largest tilt - OC_FAIL_TILT_BACK_DEG) */
+            const double c = st->flipped_cos, s = c * c < 1.0 ? sqrt(1.0 - c * c) : 0.0,
+                         back = OC_FAIL_TILT_BACK_DEG / 57.29577951308232;
+            if (r33 <= c * cos(back) + s * sin(back))
+                return *value = acos(r33 < -1.0 ? -1.0 : r33) * 57.29577951308232, OC_FAIL_ATTITUDE;
+        }
+    } else {
+        st->flipped_since = -1;
+    }
+    /* falling: even at full thrust straight up it would meet the ground at OC_FAIL_FALL_M_S or more */
+    if (st->fail_fall && x[OC_X_VEL + 2] > OC_FAIL_STRIKE_M_S) {
+        const double w = x[OC_X_VEL + 2], h = x[OC_X_POS + 2] < 0.0 ? -x[OC_X_POS + 2] : 0.0;
+        const double contact2 = w * w - 2.0 * st->fail_up_m_s2 * h;
+        if (contact2 >= OC_FAIL_FALL_M_S * OC_FAIL_FALL_M_S) return *value = sqrt(contact2), OC_FAIL_GROUND_STRIKE;
+    }
+    /* stuck: saturated or grounded, and still (slow and no closer) for fail_stuck_s on end; or saturated or grounded
+     * most of the time (a loop saturated that much does not fly the vehicle: its share of the samples, averaged
+     * exponentially over OC_FAIL_STUCK_MEMORY x fail_stuck_s, reaches OC_FAIL_STUCK_SHARE). A PD loop has no
+     * integral action: pressed onto the ground below its reference it sits there unsaturated. */
+    {
+        const int held = (st->fc.saturation & (OC_SAT_THRUST | OC_SAT_ATTITUDE)) || x[OC_X_POS + 2] > 0.0;
+        st->saturated_share +=
+            ((double)held - st->saturated_share) * dt_sample / (OC_FAIL_STUCK_MEMORY * st->fail_stuck_s);
+        if (held && v2 < OC_FAIL_STILL_M_S * OC_FAIL_STILL_M_S) {
+            if (st->still_since < 0) st->still_since = n, st->still_error_m = err;
+        } else {
+            st->still_since = -1;
+        }
+        if (err >= OC_FAIL_STUCK_ERROR_M &&
+            ((st->still_since >= 0 && (double)(n - st->still_since) * dt_sample >= st->fail_stuck_s &&
+              err >= st->still_error_m - OC_FAIL_CLOSER_M) ||
+             st->saturated_share >= OC_FAIL_STUCK_SHARE))
+            return *value = err, OC_FAIL_STUCK;
+    }
     return OC_FAIL_NONE;
 }
 
-/* One sample: metrics always, a log row (with the Euler angles) when a log is kept. */
+/* One sample: the failure checks, metrics always, a log row (with the Euler angles) when a log is kept. */
 static void sample(oc_run_state *st, const oc_run_config *cfg, double t, const double x[OC_NX_PLANT], double *row)
 {
     const double *ref = cfg->reference + OC_REF_NCOL * st->ref_row;
-    const long n = st->metrics.samples;
-    /* stuck: saturated, or resting on the ground (a PD loop without integral action can sit there unsaturated) */
-    if ((st->fc.saturation & (OC_SAT_THRUST | OC_SAT_ATTITUDE)) || x[OC_X_POS + 2] > 0.0) {
-        if (st->saturated_since < 0) st->saturated_since = n;
-    } else {
-        st->saturated_since = st->flipped_since = -1;
-    }
-    {
-        const double *q = x + OC_X_QUAT;
-        if (1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]) <= 0.0) {
-            if (st->flipped_since < 0) st->flipped_since = n;
-        } else {
-            st->flipped_since = -1;
-        }
-    }
     if (!st->summary.failure) {
-        double e2 = 0.0, value = 0.0;
-        int k, code;
-        for (k = 0; k < 3; ++k) e2 += (x[OC_X_POS + k] - ref[k]) * (x[OC_X_POS + k] - ref[k]);
-        code = failure_of(st, x, sqrt(e2), n, (double)cfg->log_every * cfg->dt_s, &value);
+        double value = 0.0;
+        const int code = failure_of(st, cfg, x, ref, st->metrics.samples, &value);
         if (code) {
             st->summary.failure = code;
             st->summary.failure_t_s = t;
@@ -206,7 +254,19 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     st->summary.diverged = 0;
     st->summary.failure = OC_FAIL_NONE;
     st->summary.failure_t_s = st->summary.failure_value = 0.0;
-    st->saturated_since = -1;
+    st->still_since = st->flipped_since = st->far_since = -1;
+    st->saturated_share = st->still_error_m = st->flipped_cos = st->far_error_m = st->far_rate_m_s = 0.0;
+    {
+        /* the most upward acceleration there can be: every rotor at its top speed, thrust straight up, the
+         * disturbance's largest push up; with wind the drag would add to it (no bound kept: not checked) */
+        double thrust = 0.0;
+        for (i = 0; i < 5; ++i)
+            thrust += vp->thrust_coeff_n_s2[i] * vp->rotor_speed_max_rad_s[i] * vp->rotor_speed_max_rad_s[i];
+        if (cfg->disturbance)
+            thrust += fabs(cfg->disturbance->amplitude[2][0]) + fabs(cfg->disturbance->amplitude[2][1]);
+        st->fail_up_m_s2 = thrust / vp->mass_kg - vp->gravity_m_s2;
+        st->fail_fall = cfg->wind == 0;
+    }
     st->fail_flipped_s = cfg->flipped_limit_s > 0.0 ? cfg->flipped_limit_s : OC_FAIL_FLIPPED_S;
     st->fail_stuck_s = cfg->stuck_limit_s > 0.0 ? cfg->stuck_limit_s : OC_FAIL_STUCK_S;
     {
@@ -252,6 +312,7 @@ static void run_start(const oc_vehicle_params *vp, const oc_flight_params *fp, c
     {
         const oc_battery_state full = {0.0};
         oc_battery_output(vp, &full, x + OC_X_ROTOR, &st->battery_v, &st->battery_a);
+        st->battery_limited = 0;
     }
     for (i = 0; i < 5; ++i) st->pwm_us[i] = 0;
     oc_servo_commands(&fp->motor, st->fc.fan_angle_rad, st->servo_us);
@@ -414,6 +475,7 @@ static void fill_lane(oc_block *b, int l)
         b->battery.charge_used_c[j] = 0.0;
         b->battery.voltage_v[j] = b->st[l].battery_v;
         b->battery.current_a[j] = b->st[l].battery_a;
+        b->battery.limited[j] = (double)b->st[l].battery_limited;
         oc_lanes_disturbance_set(&b->disturbances, j, b->cfg[l].disturbance);
         for (s = 0; s < 3; ++s)
             for (c = 0; c < 6; ++c) b->in.dist[s][c][j] = 0.0;
@@ -770,6 +832,7 @@ static void lane_before_step(oc_block *b, int l, long k, oc_due due, double *con
     int i;
     st->battery_v = b->battery.voltage_v[l];
     st->battery_a = b->battery.current_a[l];
+    st->battery_limited = b->battery.limited[l] > 0.0;
     if (reads_state) get_lane((const double(*)[OC_LANES])b->x, l, xl);
     if (due.disarmed) {
         for (i = 0; i < 5; ++i) st->cmd.rotor_speed_rad_s[i] = 0.0;
@@ -903,6 +966,8 @@ void oc_block_advance(oc_block *b, long n_steps, double *const *log, long *rows)
             if (st->summary.diverged || st->final_sampled) continue;
             st->battery_v = b->battery.voltage_v[l];
             st->battery_a = b->battery.current_a[l];
+            st->battery_limited = b->battery.limited[l] > 0.0;
+            st->battery_limited = b->battery.limited[l] > 0.0;
             get_lane((const double(*)[OC_LANES])b->x, l, xl);
             sample_lane(b, l, (double)cfg0->n_steps * cfg0->dt_s, xl, log, rows);
             if (st->summary.failure) st->summary.diverged = 1; /* fired at the last sample: flown in full */
@@ -975,6 +1040,7 @@ static void sense_lane(oc_block *b, int l, long k, int force_position)
     if (st->summary.diverged || due.disarmed || !due.attitude || k >= cfg->n_steps || st->sensed_step == k) return;
     st->battery_v = b->battery.voltage_v[l];
     st->battery_a = b->battery.current_a[l];
+    st->battery_limited = b->battery.limited[l] > 0.0;
     get_lane((const double(*)[OC_LANES])b->x, l, xl);
     if (due.position || force_position) position_tick(b, l, xl);
     sense_attitude(b, l, (double)k * cfg->dt_s, xl);
@@ -1008,6 +1074,7 @@ int oc_block_reset_lane(oc_block *b, int lane, const double x0[OC_NX_PLANT], uin
     b->battery.charge_used_c[lane] = 0.0;
     b->battery.voltage_v[lane] = st->battery_v;
     b->battery.current_a[lane] = st->battery_a;
+    b->battery.limited[lane] = (double)st->battery_limited;
     if (b->cfg[lane].wind) {
         /* the wind of its new start (its gusts count from it); the block's step k keeps its wind for the others */
         oc_wind_velocity(b->cfg[lane].wind, &st->wind, 0.0, st->wind_N);

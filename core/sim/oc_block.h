@@ -138,9 +138,9 @@ typedef struct {
     void *controller_user;
     const double *reference; /* n_reference rows of OC_REF_NCOL */
     long n_reference;
-    double flipped_limit_s;  /* OC_FAIL_ATTITUDE: how long the vehicle may stay tilted 90 deg or more (0: the
-                                default OC_FAIL_FLIPPED_S) */
-    double stuck_limit_s;    /* OC_FAIL_STUCK: how long saturated or grounded (0: OC_FAIL_STUCK_S) */
+    double flipped_limit_s;  /* OC_FAIL_ATTITUDE: how long the vehicle may stay tilted 90 deg or more without turning
+                                back (0: the default OC_FAIL_FLIPPED_S) */
+    double stuck_limit_s;    /* OC_FAIL_STUCK: how long saturated or grounded and still (0: OC_FAIL_STUCK_S) */
     double position_limit_m; /* OC_FAIL_POSITION: the tracking error limit (0: max(OC_FAIL_POSITION_MIN_M,
                                 OC_FAIL_POSITION_SCALE x the reference's extent)) */
     /* IMU mode: the flight code's supervisor (oc_supervisor.h) */
@@ -160,21 +160,52 @@ typedef struct {
     double failure_value;   /* the checked quantity then (see OC_FAIL_*) */
 } oc_run_summary;
 
-/* Failure checks, evaluated per run at every sample (and the state's finiteness at every step); the first that
- * fires stops the run (docs/model.md "Failures"). */
+/*
+ * Failure checks, evaluated per run at every sample (and the ground contact and the state's finiteness at every
+ * step); the first that fires stops the run (docs/model.md "Failures"). They fire on divergence, not on a bad
+ * moment: a vehicle upside down, saturated or far off while it turns back, brakes or closes in flies on.
+ */
 #define OC_FAIL_NONE 0
-#define OC_FAIL_NON_FINITE 1    /* the state is not finite, or |z| >= 1e6 m; value: z (m) */
-#define OC_FAIL_POSITION 2      /* tracking error beyond max(20 m, 5 x the reference's extent); value: error (m) */
-#define OC_FAIL_ATTITUDE 3      /* tilted 90 deg or more for 1 s on end (body z at or below the horizon); tilt (deg) */
-#define OC_FAIL_GROUND_STRIKE 4 /* in ground contact moving down faster than 2 m/s (every step); speed (m/s) */
-#define OC_FAIL_STUCK 5         /* saturated or on the ground 2 s on end, 0.5 m or more off; error (m) */
-#define OC_FAIL_CONTROLLER 6    /* an external controller asked to stop (or failed); value: what it returned */
+#define OC_FAIL_NON_FINITE 1 /* the state is not finite, or |z| >= 1e6 m; value: z (m) */
+/* the tracking error beyond max(20 m, 5 x the reference's extent) for OC_FAIL_POSITION_S on end and at its worst since
+ * it went beyond (the largest yet, growing the fastest yet: not braking), or beyond OC_FAIL_POSITION_FAR times that
+ * limit; value: error (m) */
+#define OC_FAIL_POSITION 2
+/* tilted 90 deg or more (body z at or below the horizon) for flipped_limit_s on end (1 s by default), saturated or
+ * not, and at the largest tilt since (within OC_FAIL_TILT_BACK_DEG: not turning back upright); value: tilt (deg) */
+#define OC_FAIL_ATTITUDE 3
+/* in ground contact moving down faster than 2 m/s (every step), or, at a sample of a run without wind, descending
+ * so fast that even full thrust straight up would meet the ground at OC_FAIL_FALL_M_S or more; value: the downward
+ * speed at contact (m/s), measured or that bound */
+#define OC_FAIL_GROUND_STRIKE 4
+/* 0.5 m or more off, and saturated (thrust or attitude) or on the ground while moving slower than OC_FAIL_STILL_M_S
+ * relative to the reference and no closer to it than at the start for stuck_limit_s on end (2 s by default), or
+ * saturated or on the ground most of the time whatever it does (the share of the samples, averaged exponentially
+ * over OC_FAIL_STUCK_MEMORY x stuck_limit_s, at OC_FAIL_STUCK_SHARE or more: by default 9.2 s saturated on end);
+ * value: error (m) */
+#define OC_FAIL_STUCK 5
+#define OC_FAIL_CONTROLLER 6 /* an external controller asked to stop (or failed); value: what it returned */
+/* motor lags or ideal actuators (speed commands, which the pack's voltage does not limit): the pack cannot give the
+ * power the rotors draw, near its full discharge (oc_power.h; with ESCs the rotors slow with its voltage instead);
+ * value: the terminal voltage (V) */
+#define OC_FAIL_BATTERY 7
 #define OC_FAIL_POSITION_MIN_M 20.0
 #define OC_FAIL_POSITION_SCALE 5.0
+#define OC_FAIL_POSITION_S 1.0    /* how long beyond the limit before the error's trend is judged */
+#define OC_FAIL_POSITION_FAR 10.0 /* beyond this many times the limit: at once */
 #define OC_FAIL_STRIKE_M_S 2.0
+/* the predicted contact speed that makes a strike certain: twice the strike speed, so that the gear's damping
+ * (which acts from the first millimetre) cannot bring it under 2 m/s within the step of contact */
+#define OC_FAIL_FALL_M_S 4.0
 #define OC_FAIL_STUCK_S 2.0
 #define OC_FAIL_STUCK_ERROR_M 0.5
+#define OC_FAIL_STILL_M_S 1.0    /* stuck: slower than this relative to the reference */
+#define OC_FAIL_STUCK_MEMORY 2.0 /* stuck: the share of samples saturated is averaged over this times stuck_s */
+#define OC_FAIL_STUCK_SHARE 0.9  /* and may not reach this */
 #define OC_FAIL_FLIPPED_S 1.0
+#define OC_FAIL_TILT_BACK_DEG 1.0 /* attitude: turning back is more than this under the largest tilt */
+#define OC_FAIL_CLOSER_M 0.01    /* position: turned back is this under the largest error; stuck: closer, the start's */
+#define OC_FAIL_BRAKING_M_S 0.01 /* position: braking is the error growing this much slower than the fastest yet */
 
 /* One attitude tick of the flight code in IMU mode: what it was given and what it commanded. */
 typedef struct {
@@ -200,11 +231,20 @@ typedef struct {
     oc_imu_state imu;
     double battery_v;      /* battery terminal voltage (the block's lanes integrate the charge) */
     double battery_a;      /* and its current */
+    int battery_limited;   /* and whether the pack could not give the power the rotors drew (oc_power.h) */
     double fail_error_m;   /* OC_FAIL_POSITION's limit for this run */
     double fail_flipped_s; /* OC_FAIL_ATTITUDE's and OC_FAIL_STUCK's time limits for this run */
     double fail_stuck_s;
-    long saturated_since; /* since when saturated (thrust or attitude) or on the ground without a break; -1 */
-    long flipped_since;   /* the sample since which the vehicle is tilted 90 deg or more; -1: none */
+    double fail_up_m_s2;    /* OC_FAIL_GROUND_STRIKE: the most upward acceleration the vehicle can have */
+    int fail_fall;          /* and whether a fall is judged by it (not with wind: its drag would add) */
+    double saturated_share; /* saturated (thrust or attitude) or on the ground: the samples' share, averaged */
+    long still_since;       /* the sample since which that and slower than OC_FAIL_STILL_M_S; -1: not */
+    double still_error_m;   /* the tracking error then */
+    long flipped_since;     /* the sample since which the vehicle is tilted 90 deg or more; -1: not */
+    double flipped_cos;     /* the largest tilt since, as its cosine (R33) */
+    long far_since;         /* the sample since which the tracking error is beyond fail_error_m; -1: not */
+    double far_error_m;     /* the largest error since */
+    double far_rate_m_s;    /* and the fastest rate of its growth since */
     uint16_t pwm_us[5];
     uint16_t servo_us[3];
     oc_real U_achieved[4];    /* E Omega^2 of the commanded speeds (reporting) */

@@ -368,8 +368,9 @@ static void test_wind(void)
     }
 }
 
-/* The lanes' battery (oc_lanes_battery_step) against the scalar oc_battery_output: the same terminal voltage
- * and current in every lane, for different rotor speeds and charge states, over 500 steps. */
+/* The lanes' battery (oc_lanes_battery_step) against the scalar oc_battery_step: the same terminal voltage, current,
+ * limit and charge in every lane, for different rotor speeds and charge states, over 500 steps (lanes 6 and 7 start in
+ * the knee and run the pack flat). */
 static void test_lanes_battery_matches_scalar(const oc_vehicle_params *p, const oc_vehicle_cache *c)
 {
     static oc_lanes_params lp;
@@ -382,8 +383,10 @@ static void test_lanes_battery_matches_scalar(const oc_vehicle_params *p, const 
     for (l = 0; l < OC_LANES; ++l) {
         oc_lanes_set_vehicle(&lp, &w, l, p, c);
         for (i = 0; i < 5; ++i) x[OC_X_ROTOR + i][l] = (i < 2 ? 300.0 : 1500.0) * (0.5 + 0.1 * l) + 7.0 * i;
-        /* lane 7 starts nearly empty: the open-circuit voltage's clamp at a full discharge is reached */
-        ref[l].charge_used_c = l == 7 ? 0.999 * p->battery_capacity_c : 100.0 * l;
+        /* lanes 6 and 7 start nearly empty: the knee, the current's limit and the charge's cap are reached */
+        ref[l].charge_used_c = l == 7   ? 0.999 * p->battery_capacity_c
+                               : l == 6 ? 0.97 * p->battery_capacity_c
+                                        : 100.0 * l;
         b.charge_used_c[l] = ref[l].charge_used_c;
     }
     for (step = 0; step < 500; ++step) {
@@ -391,11 +394,13 @@ static void test_lanes_battery_matches_scalar(const oc_vehicle_params *p, const 
         for (l = 0; l < OC_LANES; ++l) {
             double v, cur, speeds[5];
             for (i = 0; i < 5; ++i) speeds[i] = x[OC_X_ROTOR + i][l];
-            oc_battery_output(p, &ref[l], speeds, &v, &cur);
-            ref[l].charge_used_c += cur * dt;
+            const int limited = oc_battery_step(p, &ref[l], speeds, dt, &v, &cur);
             OC_CHECK_NEAR(b.voltage_v[l], v, 1e-12 * fabs(v));
             OC_CHECK_NEAR(b.current_a[l], cur, 1e-12 * fabs(cur));
             OC_CHECK_NEAR(b.charge_used_c[l], ref[l].charge_used_c, 1e-12 * ref[l].charge_used_c);
+            OC_CHECK(b.limited[l] == (double)limited);
+            OC_CHECK(b.charge_used_c[l] <= p->battery_capacity_c && b.voltage_v[l] >= 0.0);
+            if (l == 7 && step == 499) OC_CHECK(b.charge_used_c[l] > 0.999 * p->battery_capacity_c && v < 0.5);
         }
     }
 }

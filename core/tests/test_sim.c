@@ -142,7 +142,8 @@ static void test_metrics(void)
 
 /* The closed loop of one lane: the generated PD holds the prototype at its set-point without noise (to 1e-5 m: the
  * Python package's hover gives z = -1.00000006 m at 5 s), and a fall from 5 m with the motors off ends in a ground
- * strike reported at the time of free fall. */
+ * strike: called in the air, at the first sample from which even full thrust straight up would meet the ground at
+ * OC_FAIL_FALL_M_S or more, and without that prediction (a run with wind) at the contact, the time of free fall. */
 static void test_closed_loop(const oc_vehicle_params *vp, const oc_vehicle_cache *vc, const oc_flight_cache *fcache)
 {
     static oc_block b;
@@ -165,6 +166,17 @@ static void test_closed_loop(const oc_vehicle_params *vp, const oc_vehicle_cache
     cfg.disarm_step = 0;
     oc_block_init(&b);
     OC_CHECK(oc_block_add(&b, vp, vc, &OC_FLIGHT_PARAMS, fcache, &cfg, x0) == 0);
+    oc_block_advance(&b, cfg.n_steps, 0, 0);
+    oc_block_metrics(&b.cfg[0], &b.st[0], &m);
+    oc_block_state(&b, 0, x);
+    OC_CHECK(m.failure == OC_FAIL_GROUND_STRIKE);
+    OC_CHECK(b.st[0].fail_up_m_s2 > 0.0 && x[OC_X_POS + 2] < 0.0); /* in the air: the contact was certain */
+    OC_CHECK_NEAR(m.failure_value * m.failure_value,
+                  x[OC_X_VEL + 2] * x[OC_X_VEL + 2] + 2.0 * b.st[0].fail_up_m_s2 * x[OC_X_POS + 2], 1e-9);
+    OC_CHECK(m.failure_value >= OC_FAIL_FALL_M_S && m.failure_value < OC_FAIL_FALL_M_S + 0.3 && m.failure_t_s < 1.0);
+    oc_block_init(&b);
+    OC_CHECK(oc_block_add(&b, vp, vc, &OC_FLIGHT_PARAMS, fcache, &cfg, x0) == 0);
+    b.st[0].fail_fall = 0;
     oc_block_advance(&b, cfg.n_steps, 0, 0);
     oc_block_metrics(&b.cfg[0], &b.st[0], &m);
     OC_CHECK(m.failure == OC_FAIL_GROUND_STRIKE);

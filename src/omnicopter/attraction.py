@@ -25,13 +25,12 @@ from .params import Vehicle, load_vehicle
 from .scenario import Scenario, load_scenario
 from .simulate import initial_state
 
-#: The failure checks' limits for upsets: a recovering vehicle may be upside down and saturated for seconds.
-UPSET_CHECKS = {"flipped_s": 10.0, "stuck_s": 10.0, "position_error_m": 1000.0}
-
 
 def upset_scenario(height_m: float = 30.0, duration_s: float = 15.0) -> Scenario:
     """Hover at ``height_m`` for ``duration_s`` with no noise and no disturbance, the paper's sensors and motor
-    lags, and the failure checks of :data:`UPSET_CHECKS`."""
+    lags, and the default failure checks: they stop a run that diverges (falls faster than it can stop before the
+    ground, flies off, stays upside down), not one upside down, saturated or far off while it recovers
+    (docs/model.md, "Failures")."""
     return load_scenario("hover").replace(
         name="upset-recovery",
         description=f"recover to hover at {height_m:g} m from an upset",
@@ -40,7 +39,6 @@ def upset_scenario(height_m: float = 30.0, duration_s: float = 15.0) -> Scenario
         reference={"kind": "waypoints", "interpolation": "step", "waypoints": [[0.0, 0.0, 0.0, -float(height_m), 0.0]]},
         noise={"enabled": False},
         disturbance={"enabled": False},
-        checks=UPSET_CHECKS,
     )
 
 

@@ -276,7 +276,8 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
         "position_error_m": F(
             "float",
             "m",
-            "stop the run as failed once the tracking error exceeds this (0: max(20 m, 5 x the reference's extent))",
+            "stop the run as failed once the tracking error is beyond this for 1 s and still growing, neither turned "
+            "back nor braking (0: max(20 m, 5 x the reference's extent))",
             min=0.0,
             max=1e6,
             default=0.0,
@@ -284,7 +285,7 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
         "flipped_s": F(
             "float",
             "s",
-            "stop the run as failed once tilted 90 deg or more this long on end (upset recovery needs longer)",
+            "stop the run as failed once tilted 90 deg or more this long on end and not turning back upright",
             min=0.01,
             max=1e5,
             default=1.0,
@@ -292,7 +293,8 @@ SCENARIO_SCHEMA: dict[str, dict[str, Field]] = {
         "stuck_s": F(
             "float",
             "s",
-            "stop the run as failed once saturated or on the ground this long on end, 0.5 m or more off",
+            "stop the run as failed once saturated or on the ground and still (slower than 1 m/s, no closer) this "
+            "long on end, 0.5 m or more off, or saturated most of the time",
             min=0.01,
             max=1e5,
             default=2.0,

@@ -317,23 +317,40 @@ IMU_FAULTS = {
     "stuck": _core.lib.OC_IMU_FAULT_STUCK,
     "range": _core.lib.OC_IMU_FAULT_RANGE,
 }
-#: The failure checks by their C codes (core/sim/oc_block.h OC_FAIL_*): name, what the value is.
+#: The failure checks by their C codes (core/sim/oc_block.h OC_FAIL_*): name, what the value is, what fired. Each
+#: fires on divergence, not on a bad moment: a vehicle upside down, saturated or far off while it turns back,
+#: brakes or closes in flies on (docs/model.md, "Failures").
 FAILURES = {
     1: ("non_finite", "z (m)", "the state became non-finite or |z| >= 1e6 m"),
     2: (
         "position_error",
         "tracking error (m)",
-        "tracking error beyond checks.position_error_m (default max(20 m, 5 x the reference's extent))",
+        "tracking error beyond checks.position_error_m (default max(20 m, 5 x the reference's extent)) for 1 s and "
+        "still growing, neither turned back nor braking (or beyond 10 times that limit)",
     ),
-    3: ("attitude", "tilt (deg)", "tilted 90 deg or more for checks.flipped_s on end (default 1 s)"),
-    4: ("ground_strike", "downward speed (m/s)", "hit the ground faster than 2 m/s"),
+    3: (
+        "attitude",
+        "tilt (deg)",
+        "tilted 90 deg or more for checks.flipped_s on end (default 1 s) and not turning back upright",
+    ),
+    4: (
+        "ground_strike",
+        "downward speed (m/s)",
+        "hit the ground faster than 2 m/s, or descending so fast that even full thrust would meet it at 4 m/s or more",
+    ),
     5: (
         "stuck_saturated",
         "tracking error (m)",
-        "saturated (thrust or attitude) or resting on the ground checks.stuck_s on end (default 2 s), 0.5 m or "
-        "more from the reference",
+        "0.5 m or more from the reference, saturated (thrust or attitude) or on the ground and still (slower than "
+        "1 m/s, no closer) checks.stuck_s on end (default 2 s), or saturated or on the ground most of the time",
     ),
     6: ("controller", "its return value", "the external controller raised an error or asked to stop"),
+    7: (
+        "battery_depleted",
+        "terminal voltage (V)",
+        "the battery cannot give the power the rotors draw (near its full discharge) while they are driven by speed "
+        "commands (actuators lag or ideal; with ESCs the rotors slow with its voltage instead)",
+    ),
 }
 
 
