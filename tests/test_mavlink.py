@@ -507,3 +507,32 @@ def test_in_failsafe_a_disarm_needs_the_force_code_and_then_stops_the_motors(gcs
     fc.receive(_command(gcs, mavlink2.MAV_CMD_COMPONENT_ARM_DISARM, 0.0, FORCE))
     cmd = fc.step((1e-3, 0, 0), LEVEL_ACCEL, 11.1)
     assert fc.flight_state == lib.OC_STATE_DISARMED and np.all(cmd.pwm_us == fc.params.motor.pwm_min_us)
+
+
+@pytest.mark.parametrize("law, mode", [("pd", "m1"), ("lqr", "m2")])
+def test_the_params_file_holds_the_design_and_loads_back_without_a_change(gcs, tmp_path, law, mode):
+    """omnicopter export-params writes QGroundControl's .params format: every parameter once, the design's value
+    (the gains of omnicopter.design, independently of the endpoint), and a ground station that loads it (PARAM_SET
+    each line, as QGroundControl and MAVProxy do) is refused nothing and changes nothing."""
+    from command_line import run_cli
+
+    from omnicopter.qgc_params import read_params_file
+
+    path = tmp_path / "vehicle.params"
+    res = run_cli("export-params", "--controller", law, "--mode", mode, "--out", str(path), "--quiet")
+    assert res.returncode == 0, res.stderr
+    lines = [ln for ln in path.read_text().splitlines() if ln and not ln.startswith("#")]
+    assert all(ln.split("\t")[0] == "1" and ln.split("\t")[4] == "9" for ln in lines)
+    values = read_params_file(path.read_text())
+    assert list(values) == [row["name"] for row in parameter_table()]
+    fc = FlightComputer(FlightController.create("stevens2012", law, mode=mode))
+    g = fc.controller.gains
+    assert [values[f"POS_KP_{a}"] for a in "NED"] == pytest.approx(g.pos_kp)
+    assert [values[f"ATT_KD_{a}"] for a in ("ROLL", "PITCH", "YAW")] == pytest.approx(g.pd_kd, rel=1e-6)
+    assert values["TILT_MAX_RAD"] == pytest.approx(g.tilt_max_rad, rel=1e-6)
+    before = bytes(ffi.buffer(fc.params)), bytes(ffi.buffer(fc.link_params))
+    results = []
+    for name, value in values.items():
+        results += fc.receive(_param_set(gcs, name, value))
+    assert results == [mavlink2.MAVLINK_MSG_ID_PARAM_SET] * len(values)
+    assert (bytes(ffi.buffer(fc.params)), bytes(ffi.buffer(fc.link_params))) == before

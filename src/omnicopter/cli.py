@@ -424,6 +424,28 @@ def _cmd_export_gains(args) -> int:
     return 0
 
 
+def _cmd_export_params(args) -> int:
+    from .params import load_vehicle
+    from .qgc_params import params_file_text
+    from .results import atomic_write
+    from .scenario import load_scenario
+
+    vehicle = load_vehicle(args.vehicle)
+    scenario = load_scenario(args.scenario)
+    fc = scenario.flight_controller(vehicle, args.controller, mode=args.mode)
+    text = params_file_text(fc, command=f"omnicopter export-params --vehicle {args.vehicle} --scenario {args.scenario}")
+    if args.out is None:
+        sys.stdout.write(text)
+        return 0
+    out = Path(args.out)
+    if out.exists() and not out.is_file():
+        raise OmnicopterError(f"--out {args.out!r}: is not a file")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write(out, lambda tmp: tmp.write_text(text))
+    _say(args, f"wrote {out}")
+    return 0
+
+
 def _cmd_sitl(args) -> int:
     from .output_folder import check_output_target, output_directory
     from .sitl import fly
@@ -716,6 +738,23 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--mode", choices=MODES, help="m1 or m2 (default: the scenario's)")
     s.add_argument("--out", help="output file (default: standard output)")
     s.set_defaults(func=_cmd_export_gains)
+
+    s = sub.add_parser(
+        "export-params",
+        help="write the vehicle's MAVLink parameters as a QGroundControl .params file",
+        description="Write the MAVLink parameters of the flight code (docs/ground-station.md, 'Parameters') with "
+        "the values the design gives them, as a QGroundControl parameter file (Parameters, Tools, Load from file; "
+        "MAVProxy's param load reads it too).",
+    )
+    s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
+    s.add_argument(
+        "--scenario", default="hover", help="scenario whose rates and gain overrides to use (default: %(default)s)"
+    )
+    s.add_argument("--controller", choices=LAWS, help="attitude law (default: the scenario's)")
+    s.add_argument("--mode", choices=MODES, help="m1 or m2 (default: the scenario's)")
+    s.add_argument("--out", help="output file (default: standard output)")
+    s.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    s.set_defaults(func=_cmd_export_params)
 
     s = sub.add_parser(
         "export",
