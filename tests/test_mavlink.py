@@ -309,7 +309,25 @@ def test_a_lost_fix_and_a_lost_ground_station_are_reported(gcs):
     msgs += _fly(fc, gcs, fc.tick_hz, fix=False)
     assert "Position fix lost" in _texts(msgs)
     msgs = _fly(fc, gcs, 5 * fc.tick_hz)
-    assert "Ground station lost" in _texts(msgs)
+    assert "Ground station lost: landing if in the air" in _texts(msgs)
+    assert fc.flight_state == lib.OC_STATE_DISARMED  # on the ground: nothing to land
+
+
+def test_a_ground_station_lost_in_flight_lands_the_vehicle(gcs):
+    fc = _computer()
+    gcs_heartbeat = gcs.frame(mavlink2.MAVLink_heartbeat_message(mavlink2.MAV_TYPE_GCS, 8, 0, 0, 4, 3))
+    fc.receive(gcs_heartbeat)
+    _armed(fc, gcs)
+    fc.receive(_command(gcs, mavlink2.MAV_CMD_NAV_TAKEOFF, *[math.nan] * 6, 1.0))
+    fc.receive(gcs_heartbeat)
+    timeout_ticks = int(fc.link_params.gcs_timeout_s * fc.tick_hz)
+    msgs = _fly(fc, gcs, timeout_ticks - 10)
+    assert fc.ref.p_N[2] == pytest.approx(-1.0) and "Landing" not in _texts(msgs)
+    msgs = _fly(fc, gcs, 20 + fc.tick_hz)
+    assert "Ground station lost: landing if in the air" in _texts(msgs) and "Landing" in _texts(msgs)
+    assert fc.ref.p_N[2] > -1.0 + 0.5 * fc.params.sv.descent_rate_m_s  # the reference descends
+    hb = [m for m in msgs if m.get_type() == "HEARTBEAT"]
+    assert hb[-1].system_status == mavlink2.MAV_STATE_CRITICAL
 
 
 # ---- commands a client asks on connecting ----------------------------------------------------------------------

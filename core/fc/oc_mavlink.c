@@ -564,17 +564,26 @@ void oc_mav_tick(const oc_mav_params *p, oc_mav_state *s, const oc_mav_vehicle *
     }
     if (s->gcs_tick >= 0) {
         const int lost = (oc_real)(s->tick - s->gcs_tick) / (oc_real)p->tick_hz > p->gcs_timeout_s;
-        if (lost && !s->gcs_lost) event(s, OC_MAV_EV_GCS_LOST, 0);
+        if (lost && !s->gcs_lost) {
+            /* the link's failsafe: a vehicle in the air lands where it is (on the fix, which still comes: motion
+             * capture relayed by another computer, or the ground station's fixes without its heartbeat) */
+            event(s, OC_MAV_EV_GCS_LOST, 0);
+            if (state == OC_STATE_ARMED && !s->landing) {
+                land(s, v);
+                s->link_failsafe = 1;
+            }
+        }
         s->gcs_lost = lost;
     }
+    if (state != OC_STATE_ARMED) s->link_failsafe = 0;
 }
 
 /* ---- the next frame ------------------------------------------------------------------------------------------ */
-static uint8_t mav_state(const oc_flight_state *fs)
+static uint8_t mav_state(const oc_flight_state *fs, const oc_mav_state *s)
 {
     switch (fs->sv.state) {
     case OC_STATE_ARMED:
-        return MAV_STATE_ACTIVE;
+        return s->link_failsafe ? MAV_STATE_CRITICAL : MAV_STATE_ACTIVE;
     case OC_STATE_FAILSAFE:
         /* the IMU failed: the descent is open loop, the vehicle is in danger; other causes are the link's */
         return fs->sv.cause >= OC_CAUSE_IMU_READ && fs->sv.cause <= OC_CAUSE_IMU_STUCK ? MAV_STATE_EMERGENCY
@@ -709,7 +718,7 @@ static uint8_t event_text(uint8_t code, int32_t value, char text[50])
         break;
     case OC_MAV_EV_GCS_LOST:
         severity = MAV_SEVERITY_CRITICAL;
-        at = put_text(at, end, "Ground station lost");
+        at = put_text(at, end, "Ground station lost: landing if in the air");
         break;
     default:
         severity = MAV_SEVERITY_WARNING;
@@ -765,7 +774,8 @@ static void pack_heartbeat(const oc_mav_params *p, oc_mav_state *s, const oc_mav
     if (state != OC_STATE_DISARMED) mode |= MAV_MODE_FLAG_SAFETY_ARMED;
     /* custom_mode: 0 M1 (fans fixed), 1 M2 (fans tilting) */
     mavlink_msg_heartbeat_pack_status(p->system_id, p->component_id, &s->tx_status, m, VEHICLE_TYPE,
-                                      MAV_AUTOPILOT_GENERIC, mode, (uint32_t)v->params->fc.mode, mav_state(v->state));
+                                      MAV_AUTOPILOT_GENERIC, mode, (uint32_t)v->params->fc.mode,
+                                      mav_state(v->state, s));
 }
 
 static void pack_sys_status(const oc_mav_params *p, oc_mav_state *s, const oc_mav_vehicle *v, mavlink_message_t *m)

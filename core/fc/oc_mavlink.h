@@ -132,7 +132,8 @@ typedef struct {
     oc_real fix_p_N[3];
     oc_real home_N[3];
     int32_t home_valid;
-    int32_t landing; /* MAV_CMD_NAV_LAND under way: the reference descends */
+    int32_t landing;       /* MAV_CMD_NAV_LAND under way: the reference descends */
+    int32_t link_failsafe; /* landing because the ground station was lost (HEARTBEAT: CRITICAL) */
     int32_t last_state, last_cause;
     OC_MAV_LIBRARY_MEMBERS
 } oc_mav_state;
