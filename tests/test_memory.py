@@ -98,3 +98,25 @@ def test_a_montecarlo_under_ulimit_v_is_refused_in_one_line(tmp_path):
     assert res.returncode == 2, res.stderr
     assert len(res.stderr.strip().splitlines()) == 1 and "Traceback" not in res.stderr, res.stderr
     assert "GiB of memory" in res.stderr and not (tmp_path / "mc").exists()
+
+
+def test_a_reference_sampled_beyond_the_budget_is_refused_up_front(tmp_path):
+    """10^5 s at a 10^5 Hz position loop: 10^10 reference rows, refused before any is made."""
+    (tmp_path / "big.toml").write_text(
+        'name = "big"\nduration_s = 100000.0\n[reference]\nkind = "waypoints"\n'
+        "waypoints = [[0.0, 0.0, 0.0, -1.0, 0.0]]\n[rates]\nphysics_hz = 1000000.0\nattitude_hz = 100000.0\n"
+        "position_hz = 100000.0\nlog_hz = 1.0\n"
+    )
+    res, took = _cli("run", "big.toml", "--no-plots", "--out", "o", cwd=tmp_path)
+    assert res.returncode == 2 and "reference sampled at 10,000,000,001 position ticks" in res.stderr, res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
+
+
+def test_a_wind_series_beyond_the_budget_is_refused():
+    from omnicopter import wind
+
+    with pytest.raises(MemoryBudgetError, match="wind series"):
+        wind.series(oc.load_scenario("hover-wind"), 10**12, 5.0)
+    with pytest.raises(ValueError, match="n must be an integer"):
+        wind.series(oc.load_scenario("hover-wind"), -1, 5.0)
+    assert wind.series(oc.load_scenario("hover-wind"), 4, 5.0).shape == (4, 3)

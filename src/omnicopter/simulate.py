@@ -69,6 +69,11 @@ def _disturbance(scenario: Scenario, ffi=ffi):
     return c
 
 
+#: Bytes the reference's sampling takes a position tick, at its peak: the 16 doubles of a row (position, velocity,
+#: acceleration, jerk, yaw, its sines) and as many again in the sampling's temporaries (times, segment indices, powers).
+REFERENCE_BYTES_PER_ROW = 2 * 16 * 8
+
+
 def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturbance: bool | None = None, core=_core):
     """The C ``oc_run_config`` for a scenario, with the buffers it points to (keep them alive together).
 
@@ -85,6 +90,12 @@ def run_config(scenario: Scenario, seed: int, noise: bool | None = None, disturb
     s = _steps(scenario)
     dt = 1.0 / scenario["rates"]["physics_hz"]
     n_ref = s["n_steps"] // s["position_every"] + 1
+    # the reference at every position tick: its rows and the sampling's temporaries (times, the spline's terms)
+    check_memory(
+        f"the reference sampled at {n_ref:,} position ticks",
+        n_ref * REFERENCE_BYTES_PER_ROW,
+        "lower rates.position_hz or duration_s",
+    )
     ref_rows = scenario.reference().sample(np.arange(n_ref) * s["position_every"] * dt).rows()
     ffi, lib = core.ffi, core.lib
     cfg = ffi.new("oc_run_config *")
@@ -193,8 +204,8 @@ def simulate(
     args.flag("disturbance", disturbance, optional=True)
     progress = args.flag("progress", progress)
     record_ticks = args.integer("record_ticks", record_ticks, 0, None)
-    if precision not in CORES:
-        raise ValueError(f"precision must be one of {sorted(CORES)}, got {precision!r}")
+    if not isinstance(precision, str) or precision not in CORES:  # a list is not hashable: not even ``in`` a dict
+        raise ValueError(f"precision must be one of {sorted(CORES)}, got {precision!r:.60}")
     v = load_vehicle(vehicle)
     sc = load_scenario(scenario)
     if actuators is not None:

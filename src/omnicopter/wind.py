@@ -93,6 +93,11 @@ def series(scenario, n: int, airspeed_m_s: float, seed: int = 0, core=_core) -> 
     """The scenario's wind (mean + turbulence + gusts, NED, m/s) at ``n`` turbulence updates, for a vehicle at a
     constant frozen-field ``airspeed_m_s``: the C model alone, with a run's seed and stream. Shape (n, 3); row i
     is at t = i / update_hz."""
+    from . import _arguments as args
+    from .memory import check_memory
+
+    n = args.integer("n", n, 0, 2**62)
+    check_memory(f"a wind series of {n:,} samples", 24.0 * n, "ask for fewer samples (n)")
     params = c_wind_params(scenario, core)
     if params == core.ffi.NULL:
         return np.zeros((n, 3))
