@@ -42,13 +42,17 @@ fi
 echo "== source distribution"
 bash scripts/check_sdist.sh
 echo "== Python tests"
+# In a random order (pytest-randomly, the same order for the sanitized run below): a test that depends on which
+# tests ran before it fails; the seed is printed so that the order can be replayed with --randomly-seed.
+order="$(python3 -c 'import secrets; print(secrets.randbelow(2**32))')"
+echo "test order: --randomly-seed=$order"
 # Two pytest workers, a test file to each at a time (its module fixtures, the firmware and SITL builds, are then
 # built once): 9 minutes become 5 on two cores.
-python3 -m pytest -q -p no:cacheprovider -n 2 --dist loadfile
+python3 -m pytest -q -p no:cacheprovider -n 2 --dist loadfile --randomly-seed="$order"
 echo "== the tests that drive the C core, against the core built with ASan and UBSan (float-cast-overflow included)"
 # Two workers, a test to each at a time (these files' module fixtures are cheap; the two LP-oracle tests of the tilt
 # allocation, two minutes each under the sanitizers, then run side by side): 9 minutes become 5.5.
-bash scripts/test_sanitized.sh -n 2 --dist load tests/test_dynamics.py tests/test_wrench.py tests/test_lanes.py tests/test_block.py \
+bash scripts/test_sanitized.sh -n 2 --dist load --randomly-seed="$order" tests/test_dynamics.py tests/test_wrench.py tests/test_lanes.py tests/test_block.py \
   tests/test_batch.py tests/test_rng.py tests/test_sensors.py tests/test_failures.py tests/test_allocation.py \
   tests/test_tilt_allocation.py tests/test_stepping.py tests/test_gym.py tests/test_wind.py tests/test_properties.py \
   tests/test_nonlinear.py tests/test_supervisor.py \
