@@ -354,3 +354,9 @@ def test_unseeded_vector_envs_draw_fresh_entropy_and_a_seed_gives_the_same_bytes
     a, b = gym.OmnicopterVectorEnv(2), gym.OmnicopterVectorEnv(2)
     assert not np.array_equal(a.reset()[0], b.reset()[0])
     assert a.reset(seed=9)[0].tobytes() == b.reset(seed=9)[0].tobytes()
+
+
+@pytest.mark.parametrize("controller", [1.5, b"pd", ["pd"], object()])
+def test_a_controller_that_is_neither_a_law_nor_a_callable_is_refused(controller):
+    with pytest.raises(TypeError, match="controller must be a law's name, a callable"):
+        oc.simulate("stevens2012", "hover", controller=controller)

@@ -334,10 +334,13 @@ def _snapshot(root: Path) -> dict:
 
 
 def _marker_lists(folder: str) -> set | None:
-    """The names a folder's marker lists, read as docs/output-folders.md says (a JSON object from omnicopter
-    with a list of entries), or None."""
+    """The names a folder's marker lists, read as docs/output-folders.md says (a regular file, not a link, holding
+    a JSON object from omnicopter with a list of entries), or None."""
+    path = Path(folder, MARKER)
+    if path.is_symlink() or not path.is_file():
+        return None
     try:
-        doc = json.loads(Path(folder, MARKER).read_bytes().decode("utf-8"))
+        doc = json.loads(path.read_bytes().decode("utf-8"))
     except (OSError, ValueError):
         return None
     if not isinstance(doc, dict) or doc.get("tool") != "omnicopter" or not isinstance(doc.get("entries"), list):
@@ -476,13 +479,6 @@ def test_roots_the_current_folder_dots_blanks_devices_and_links_are_refused(targ
 
 
 # ---- defects found by the probes: their own tests -------------------------------------------------------------
-@pytest.mark.xfail(
-    strict=True,
-    reason="check_output_target accepts a target below a regular file (FILE/out: exists() is False, so it returns "
-    "the path), and output_directory then raises FileExistsError/NotADirectoryError from out.parent.mkdir: an "
-    "OSError, not an OutputFolderError, and on the command line only after the run has been flown "
-    "(src/omnicopter/output_folder.py, check_output_target)",
-)
 def test_a_target_below_a_regular_file_is_refused(tmp_path_factory):
     def body(example):
         file_name, rest = example
@@ -500,12 +496,6 @@ def test_a_target_below_a_regular_file_is_refused(tmp_path_factory):
     search(10, st.tuples(NAMES, st.lists(NAMES, min_size=1, max_size=2)), body)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="OutputFolderError lists the folder's entries as they are named (output_folder._listing joins the raw "
-    "names): a file named with a newline or another control character splits the message, and the command line's "
-    "'one line naming the folder and what is in it' becomes several (the --out part is repr'd, the entries not)",
-)
 def test_a_refusal_listing_a_name_with_a_control_character_stays_one_line(tmp_path_factory):
     def body(name):
         root = Path(os.path.realpath(tmp_path_factory.mktemp("control-names")))
@@ -522,13 +512,6 @@ def test_a_refusal_listing_a_name_with_a_control_character_stays_one_line(tmp_pa
     )
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="output_directory cannot replace an existing target named .omnicopter-partial (PARTIAL_MARKER): the "
-    "swap moves the old folder into a new .oc-old-* sibling, which _sibling has just given a file of that very name "
-    "(the partial marker), so os.replace raises NotADirectoryError after the work is done, and the .oc-old-* sibling "
-    "is left behind in the parent (src/omnicopter/output_folder.py, output_directory / _sibling)",
-)
 def test_a_target_named_like_the_partial_marker_is_replaced(tmp_path_factory):
     def body(example):
         marked, written = example
@@ -558,12 +541,6 @@ OS_REFUSED_NAMES = st.one_of(
 )
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check_output_target lets the OS's errors through for names it cannot hold: a NUL byte gives "
-    "ValueError('embedded null byte'), a name over 255 bytes OSError(ENAMETOOLONG) from Path.is_symlink, a lone "
-    "surrogate UnicodeEncodeError; none is an OutputFolderError naming --out (src/omnicopter/output_folder.py)",
-)
 def test_a_name_the_file_system_cannot_hold_is_an_output_folder_error(tmp_path_factory):
     def body(name):
         root = Path(os.path.realpath(tmp_path_factory.mktemp("os-names")))
@@ -574,12 +551,6 @@ def test_a_name_the_file_system_cannot_hold_is_an_output_folder_error(tmp_path_f
     search(12, OS_REFUSED_NAMES, body)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="a marker of deeply nested JSON (e.g. '[' * 100000) makes json.loads raise RecursionError, which "
-    "_marked_entries does not catch (only OSError, ValueError): check_output_target raises RecursionError, the "
-    "command line prints a traceback (src/omnicopter/output_folder.py, _marked_entries)",
-)
 def test_a_marker_nested_too_deeply_is_refused(tmp_path_factory):
     def body(example):
         depth, opener, user_file = example
@@ -597,12 +568,6 @@ def test_a_marker_nested_too_deeply_is_refused(tmp_path_factory):
     search(8, st.tuples(st.integers(2000, 200_000), st.sampled_from(["[", '{"a":']), st.booleans()), body)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="a FIFO named .omnicopter-output.json in the target makes check_output_target block for ever: "
-    "_marked_entries opens it with read_text (no check that it is a regular file, no O_NONBLOCK), as the readers "
-    "of run folders no longer do (src/omnicopter/output_folder.py, _marked_entries)",
-)
 def test_a_fifo_for_a_marker_is_refused_without_waiting(tmp_path):
     target = tmp_path / "out"
     target.mkdir()
@@ -630,12 +595,6 @@ def test_a_fifo_for_a_marker_is_refused_without_waiting(tmp_path):
     assert outcome == ["refused"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="a marker that is a link to /dev/zero is read whole by _marked_entries (read_text, no size limit, no "
-    "regular-file check): check_output_target reads until memory runs out and raises MemoryError "
-    "(src/omnicopter/output_folder.py, _marked_entries)",
-)
 @pytest.mark.skipif(not os.path.exists("/proc/self/status"), reason="caps the child's memory by /proc/self/status")
 def test_a_marker_linked_to_an_endless_device_is_refused(tmp_path):
     target = tmp_path / "out"
@@ -833,21 +792,7 @@ def _xfail(reason: str):
     return pytest.mark.xfail(strict=True, reason=reason)
 
 
-_MODE_DEFECT = _xfail(
-    "a mode that is not a string raises TypeError without naming mode: unhashable values (lists, arrays) fail in "
-    "'mode not in MODE_CODES' (controllers.py FlightController.create / allocate), and other non-strings in "
-    "UnknownNameError.__init__, whose difflib.get_close_matches iterates the name ('float' object is not "
-    "iterable, errors.py)"
-)
-_DURATION_DEFECT = _xfail(
-    "stepping._n_steps: duration_s = 1e308 raises OverflowError (round(inf)), and an int beyond 2**64 TypeError "
-    "from np.isfinite ('ufunc isfinite not supported'), neither naming duration_s"
-)
 _DURATIONS = st.one_of(st.floats(1e-4, 0.05), st.sampled_from([2**64 + 1, 10**30, 1e-300]))
-_COMMAND_DEFECT = _xfail(
-    "stepping._c_setup: an unhashable command (a list, an array, a dict) raises TypeError 'unhashable type' from "
-    "'command not in COMMANDS', not naming command"
-)
 #: (id, call taking the drawn value, the argument's name, extra plausible values, defect mark or None)
 API_CASES = [
     ("simulate-vehicle", lambda v: _simulate(vehicle=v), "vehicle", _NOT_BUILTIN, None),
@@ -871,12 +816,9 @@ API_CASES = [
         lambda v: _simulate(precision=v),
         "precision",
         _names("float32", "float32", "float64"),
-        _xfail(
-            "simulate: an unhashable precision (a list, an array) raises TypeError 'unhashable type' from "
-            "'precision not in CORES' (simulate.py), not naming precision"
-        ),
+        None,
     ),
-    ("simulate-mode", lambda v: _simulate(mode=v), "mode", _names("m1", "m1", "m2"), _MODE_DEFECT),
+    ("simulate-mode", lambda v: _simulate(mode=v), "mode", _names("m1", "m1", "m2"), None),
     ("simulate-pd_kp", lambda v: _simulate(pd_kp=v), "pd_kp", vectors(3, -10, 1e4), None),
     ("simulate-pos_kd", lambda v: _simulate(pos_kd=v), "pos_kd", vectors(3, -10, 1e4), None),
     (
@@ -884,34 +826,26 @@ API_CASES = [
         lambda v: _simulate(integral_max_m_s2=v),
         "integral_max_m_s2",
         st.floats(-1.0, 20.0),
-        _xfail(
-            "controllers.checked_gains: a gain override that is a 0-d numpy array (np.array(1.0), for pd_kp, "
-            "pos_kd, integral_max_m_s2...) raises TypeError 'iteration over a 0-d array' from list(raw), not an "
-            "InputFileError naming the keyword"
-        ),
+        None,
     ),
     ("Simulator-seed", lambda v: _simulator(seed=v), "seed", st.integers(0, 2**64 - 1), None),
-    ("Simulator-mode", lambda v: _simulator(mode=v), "mode", _names("m1", "m1", "m2"), _MODE_DEFECT),
-    ("Simulator-command", lambda v: _simulator(command=v), "command", _names("rotors", "rotors"), _COMMAND_DEFECT),
-    ("Simulator-duration_s", lambda v: _simulator(duration_s=v), "duration_s", _DURATIONS, _DURATION_DEFECT),
+    ("Simulator-mode", lambda v: _simulator(mode=v), "mode", _names("m1", "m1", "m2"), None),
+    ("Simulator-command", lambda v: _simulator(command=v), "command", _names("rotors", "rotors"), None),
+    ("Simulator-duration_s", lambda v: _simulator(duration_s=v), "duration_s", _DURATIONS, None),
     (
         "Simulator.step-command",
         lambda v: _sim_step(command=v),
         "command",
         vectors(5, 0.0, 1e3),
-        _xfail(
-            "Simulator.step / stepping.command_row: a command holding text, bytes, a dict or a complex number "
-            "raises numpy's ValueError/TypeError ('could not convert string to float', 'float() argument must "
-            "be...'), not naming the command"
-        ),
+        None,
     ),
     ("Simulator.step-ticks", lambda v: _sim_step(ticks=v), "ticks", st.integers(0, 10**6), None),
     ("Simulator.reset-seed", lambda v: _check_obs(_simulator().reset(seed=v)), "seed", st.integers(0, 2**64 - 1), None),
     ("BatchSimulator-n", lambda v: _batch(n=v), "n", st.integers(1, 17), None),
     ("BatchSimulator-seed", lambda v: _batch(seed=v), "seed", st.integers(0, 2**64 - 1), None),
-    ("BatchSimulator-mode", lambda v: _batch(mode=v), "mode", _names("m1", "m1", "m2"), _MODE_DEFECT),
-    ("BatchSimulator-command", lambda v: _batch(command=v), "command", _names("rotors", "rotors"), _COMMAND_DEFECT),
-    ("BatchSimulator-duration_s", lambda v: _batch(duration_s=v), "duration_s", _DURATIONS, _DURATION_DEFECT),
+    ("BatchSimulator-mode", lambda v: _batch(mode=v), "mode", _names("m1", "m1", "m2"), None),
+    ("BatchSimulator-command", lambda v: _batch(command=v), "command", _names("rotors", "rotors"), None),
+    ("BatchSimulator-duration_s", lambda v: _batch(duration_s=v), "duration_s", _DURATIONS, None),
     ("BatchSimulator-threads", lambda v: _batch(threads=v), "threads", st.integers(1, 4), None),
     (
         "BatchSimulator.step-commands",
@@ -958,63 +892,47 @@ API_CASES = [
     ),
     ("allocate-vehicle", lambda v: _allocate(vehicle=v), "vehicle", _NOT_BUILTIN, None),
     ("allocate-wrench_B", lambda v: _allocate(wrench=v), "wrench_B", vectors(6, -1e3, 1e3), None),
-    ("allocate-mode", lambda v: _allocate(mode=v), "mode", _names("m2", "m1", "m2"), _MODE_DEFECT),
+    ("allocate-mode", lambda v: _allocate(mode=v), "mode", _names("m2", "m1", "m2"), None),
     (
         "allocate-fan_angles_rad",
         lambda v: _allocate(fan_angles_rad=v),
         "fan_angles_rad",
         vectors(3, 0.0, 3.0),
-        _xfail(
-            "controllers._tilt_allocate: fan_angles_rad holding text, bytes, a dict or a complex number raises "
-            "numpy's errors ('could not convert string to float') not naming it, and finite but huge angles "
-            "(1e308) are accepted, overflow the allocation, and the error then blames wrench_B"
-        ),
+        None,
     ),
 ]
 if HAS_GYM:
-    _EPISODE_DEFECT = _xfail(
-        "gym._Episodes: max_episode_s = 1e308 (or control_hz so small, e.g. 5e-324, that attitude_hz / control_hz "
-        "is infinite) raises OverflowError from int(round(...)) / round(ticks), not a ValueError naming it"
-    )
-    _REWARD_DEFECT = _xfail(
-        "gym._Episodes.outcome: a finite action too large to square (e.g. 1e200; |a| > ~1.3e154) is accepted "
-        "(actions() refuses only NaN and infinity, and clips for the command) but its cost 0.01 |a|^2 is computed "
-        "from the unclipped action and overflows: the step returns reward -inf"
-    )
     _ACTIONS = st.one_of(vectors(5, -2.0, 2.0), st.sampled_from([[1e200, 0.0, 0.0, 0.0, 0.0], [-1e160] * 5]))
     API_CASES += [
         ("Env-task", lambda v: _env(task=v), "task", _names("hover", "hover", "waypoint"), None),
         ("Env-vehicle", lambda v: _env(vehicle=v), "vehicle", _NOT_BUILTIN, None),
         ("Env-scenario", lambda v: _env(scenario=v), "scenario", _NOT_BUILTIN, None),
         ("Env-action", lambda v: _env(action=v), "action", _names("rotors", "rotors", "controls"), None),
-        ("Env-mode", lambda v: _env(mode=v), "mode", _names("m1", "m1", "m2"), _MODE_DEFECT),
+        ("Env-mode", lambda v: _env(mode=v), "mode", _names("m1", "m1", "m2"), None),
         (
             "Env-control_hz",
             lambda v: _env(control_hz=v),
             "control_hz",
             st.sampled_from([5e-324, 1e-310, 50.0, 250.0, 7.0]),
-            _EPISODE_DEFECT,
+            None,
         ),
-        ("Env-max_episode_s", lambda v: _env(max_episode_s=v), "max_episode_s", st.floats(1e-3, 1.0), _EPISODE_DEFECT),
+        ("Env-max_episode_s", lambda v: _env(max_episode_s=v), "max_episode_s", st.floats(1e-3, 1.0), None),
         (
             "VectorEnv-max_episode_s",
             lambda v: _vec(max_episode_s=v),
             "max_episode_s",
             st.floats(1e-3, 1.0),
-            _EPISODE_DEFECT,
+            None,
         ),
         ("Env-observe", lambda v: _env(observe=v), "observe", _names("state", "state", "sensors"), None),
         ("Env.reset-seed", lambda v: _env_call("reset", v), "seed", st.integers(0, 2**64 - 1), None),
-        ("Env.step-action", lambda v: _env_call("step", v), "action", _ACTIONS, _REWARD_DEFECT),
+        ("Env.step-action", lambda v: _env_call("step", v), "action", _ACTIONS, None),
         (
             "VectorEnv-num_envs",
             lambda v: _vec(num_envs=v),
             "num_envs",
             st.integers(1, 17),
-            _xfail(
-                "OmnicopterVectorEnv: a num_envs too large for memory (2**31) is refused by BatchSimulator's "
-                "MemoryBudgetError, whose remedy names its own argument ('step fewer runs (n)'), not num_envs"
-            ),
+            None,
         ),
         ("VectorEnv-threads", lambda v: _vec(threads=v), "threads", st.integers(1, 4), None),
         (
@@ -1029,7 +947,7 @@ if HAS_GYM:
             lambda v: _vec(control_hz=v),
             "control_hz",
             st.sampled_from([5e-324, 1e-310, 50.0, 25]),
-            _EPISODE_DEFECT,
+            None,
         ),
         ("VectorEnv.reset-seed", lambda v: _vec_call("reset", v), "seed", st.integers(0, 2**64 - 1), None),
         (
@@ -1037,11 +955,11 @@ if HAS_GYM:
             lambda v: _vec_call("step", v),
             "actions",
             st.lists(_ACTIONS, min_size=2, max_size=2),
-            _REWARD_DEFECT,
+            None,
         ),
     ]
 _CASES = {c[0]: c for c in API_CASES}
-#: The values that showed a case's defect, tried every time (so that its xfail does not hang on a lucky draw).
+#: The values that showed a case's defect (now fixed), tried every time: a regression need not wait for a lucky draw.
 TRIGGERS = {
     "Env-control_hz": [5e-324],
     "VectorEnv-control_hz": [5e-324],
@@ -1069,13 +987,6 @@ def test_a_hostile_argument_works_or_is_refused_naming_it(case):
     search(15, st.one_of(HOSTILE, plausible), body, fixed=CLASSIC_HOSTILE + TRIGGERS.get(case, []))
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="Simulator / BatchSimulator with command='controls' accept U1..U4 within float32's range that the M1 "
-    "allocation overflows on (e.g. U4 = 3e38, or U = (3e38,) * 4): the NaN rotor speeds reach the plant, the state "
-    "becomes NaN and the run stops with failure 'non_finite', where omnicopter.controllers.allocate refuses the "
-    "same demand ('overflows the float32 allocation'); stepping.BatchSimulator._commands checks only the range",
-)
 def test_controls_the_allocation_overflows_on_are_refused_or_fly_finite():
     from omnicopter.stepping import Simulator
 
@@ -1213,13 +1124,6 @@ _C_NAMES = [
 ]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="flight_params_header accepts as guard any identifier (export._guard): one that is already a macro or "
-    "a name of the code (OC_FLIGHT_H, oc_flight_params, OC_GEN_ATTITUDE_HZ) or a keyword (static, float) gives a "
-    "header that does not compile or changes the code; and a guard that is not a string raises re's TypeError "
-    "('expected string or bytes-like object') not naming guard",
-)
 @needs_cc
 def test_any_guard_is_refused_naming_it_or_compiles_to_the_plain_code(tmp_path_factory):
     from omnicopter.export import flight_params_header
@@ -1349,7 +1253,7 @@ DEEP = "\x00deep\x00"
 JSON_SCALARS = st.one_of(
     st.none(),
     st.booleans(),
-    st.integers(-(10**300), 10**300),  # beyond float's range: test_huge_integers_in_json_...
+    st.integers(-(10**500), 10**500),  # beyond float's range too (refused, naming the file: test_huge_integers_...)
     st.floats(allow_nan=True, allow_infinity=True),
     st.sampled_from([1e308, -1e308, 5e-324, -0.0, 0, -1, 2**63, 2**64, "", "float64", "stevens2012", DEEP]),
     st.text(max_size=8),
@@ -1407,9 +1311,11 @@ def json_damage(draw, doc: dict):
     return data
 
 
-_HUGE = 1e100  # finite values beyond what a replay page can round: test_huge_finite_values_in_a_log_...
+_HUGE = 1.7e308  # finite values up to float's largest: beyond float32's, the replay refuses them naming the log
 CELLS = st.one_of(
-    st.sampled_from([NAN, INF, -INF, _HUGE, -_HUGE, 0.0, -0.0, -1.0, 1.5, 2**40, -(2**40), None, "1", "x"]),
+    st.sampled_from(
+        [NAN, INF, -INF, _HUGE, -_HUGE, 1e160, 1e305, 0.0, -0.0, -1.0, 1.5, 2**40, -(2**40), None, "1", "x"]
+    ),
     st.floats(-_HUGE, _HUGE),
 )
 
@@ -1460,7 +1366,7 @@ def parquet_damage(draw, data: bytes):
 
 # fmt: off
 CSV_TOKENS = st.one_of(
-    st.sampled_from(["nan", "NaN", "inf", "-inf", "1e999", "", " ", "abc", "0x1p3", "1e100", "-0", "+5", "1_0",
+    st.sampled_from(["nan", "NaN", "inf", "-inf", "1e999", "", " ", "abc", "0x1p3", "1e100", "1e305", "-0", "+5", "1_0",
                      "\u0661", "1,2", '"1"', "1.5", "70000", "-1"]),
     st.text(max_size=6),
     st.floats(-_HUGE, _HUGE).map(repr),
@@ -1573,12 +1479,6 @@ def test_the_command_line_replays_a_damaged_folder_or_refuses_it_in_one_line(
 
 
 # ---- defects found by the probes: their own tests --------------------------------------------------------------
-@pytest.mark.xfail(
-    strict=True,
-    reason="readers.read_number: an integer beyond float's range in run.json's metrics or summary.json's statistics "
-    "or stopped_runs (e.g. 10**400, valid JSON) raises OverflowError ('int too large to convert to float') from "
-    "float(value), not an InputFileError; the command line prints a traceback (src/omnicopter/readers.py)",
-)
 def test_huge_integers_in_json_are_read_or_refused_naming_the_file(tmp_path_factory, run_bases, mc_base):
     def body(example):
         where, big, pick = example
@@ -1604,13 +1504,6 @@ def test_huge_integers_in_json_are_read_or_refused_naming_the_file(tmp_path_fact
     search(8, st.tuples(where, st.integers(2**1024, 10**500), st.integers(0, 100)), body)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="replay.run_data: finite but huge values in the columns the page shows (x = 1e305; an omega over ~1e156, "
-    "whose thrust share (omega / max)**2 overflows; a roll over ~1e303 in degrees) become infinity in np.round / "
-    "np.degrees, and page()'s json.dumps(allow_nan=False) raises a plain ValueError ('Out of range float values are "
-    "not JSON compliant') that names neither the log nor the column (src/omnicopter/replay.py)",
-)
 def test_huge_finite_values_in_a_log_replay_or_are_refused_naming_it(tmp_path_factory, run_bases):
     def body(example):
         column, value, row = example

@@ -17,7 +17,7 @@ from . import _arguments as args
 from . import design
 from ._core import ffi, lib
 from ._cstructs import CoreStructs
-from .errors import InputFileError, UnknownNameError
+from .errors import InputFileError, check_name
 from .laws import LAWS, MODES, c_constant
 from .params import Vehicle, load_vehicle
 
@@ -47,7 +47,8 @@ class FlightController(CoreStructs):
     integral : bool
         Integral action in the position loop (``gains.pos_ki``, anti-windup on the allocation's saturation).
 
-    :meth:`create` checks its arguments: it raises TypeError for ``gains`` or ``estimator`` of another type,
+    :meth:`create` checks its arguments: it raises TypeError for ``gains`` or ``estimator`` of another type or a
+    ``law`` or ``mode`` that is not a string (:class:`~omnicopter.errors.UnknownNameError` for an unknown one),
     ValueError for a loop rate that is not a finite number > 0, a non-finite angle or lateral limit, or an
     ``integral`` that is not a bool, and :class:`~omnicopter.errors.InputFileError` for a bad gain override.
     """
@@ -81,10 +82,9 @@ class FlightController(CoreStructs):
         **overrides,
     ) -> FlightController:
         v = load_vehicle(vehicle)
-        if law not in LAW_CODES:
-            raise UnknownNameError("controller", law, LAW_CODES)
-        if mode not in MODE_CODES:
-            raise UnknownNameError("mode", mode, MODE_CODES)
+        # names are checked as strings first: a list or an array is not even hashable (``in`` a dict fails)
+        check_name("controller law", law, LAW_CODES, "controller")
+        check_name("mode", mode, MODE_CODES)
         _check_types(gains, estimator)
         attitude_hz = args.number("attitude_hz", attitude_hz, above=0.0)
         # the position loop runs every round(attitude_hz / position_hz) attitude ticks: one or more
@@ -358,7 +358,9 @@ def checked_gains(overrides: dict) -> dict:
     for key, value in overrides.items():
         if key in GAIN_FIELDS:
             raw = np.asarray(value, dtype=object).reshape(-1).tolist() if key == "lqr_K" else value
-            if isinstance(raw, (tuple, np.ndarray)):
+            if isinstance(raw, np.ndarray) and raw.ndim == 0:  # np.array(1.0): a number, which list() cannot iterate
+                raw = raw.item()
+            elif isinstance(raw, (tuple, np.ndarray)):
                 raw = list(raw)
             if isinstance(raw, list):
                 raw = [x.item() if isinstance(x, np.generic) else x for x in raw]
@@ -417,6 +419,21 @@ def _wrench(wrench_B) -> np.ndarray:
     return w
 
 
+def _fan_angles(fan_angles_rad) -> np.ndarray:
+    """The fans' present angles: 3 numbers in [0, pi] rad (a fan tilts from horizontal one way to the other; its
+    servo keeps it within the tilt range). Text, a complex number or an angle of many turns (1e308, which float32
+    cannot hold and whose sine is noise) is refused here, naming the argument, not later as the wrench's overflow."""
+    try:
+        a = np.asarray(fan_angles_rad, dtype=float).reshape(-1)
+    except (TypeError, ValueError, OverflowError):
+        a = np.array([np.nan])
+    if a.shape != (3,) or not np.all((a >= 0.0) & (a <= math.pi)):  # NaN is in no range
+        raise ValueError(
+            f"fan_angles_rad must be 3 finite angles in [0, pi] rad or None, got {args.short(fan_angles_rad)}"
+        )
+    return a
+
+
 def _tilt_allocate(fc: FlightController, wrench_B, fan_angles_rad) -> TiltAllocation:
     w = _wrench(wrench_B)
     cache = fc.c_cache
@@ -425,10 +442,7 @@ def _tilt_allocate(fc: FlightController, wrench_B, fan_angles_rad) -> TiltAlloca
     if fan_angles_rad is None:
         lib.oc_tilt_state_set(st, ffi.NULL)
     else:
-        a = np.asarray(fan_angles_rad, dtype=float).reshape(-1)
-        if a.shape != (3,) or not np.all(np.isfinite(a)):
-            raise ValueError(f"fan_angles_rad must be 3 finite angles (rad) or None, got {fan_angles_rad!r}")
-        lib.oc_tilt_state_set(st, a.tolist())
+        lib.oc_tilt_state_set(st, _fan_angles(fan_angles_rad).tolist())
     r = ffi.new("oc_tilt_result *")
     lib.oc_tilt_solve_wrench(
         tilt,
@@ -448,7 +462,13 @@ def _tilt_allocate(fc: FlightController, wrench_B, fan_angles_rad) -> TiltAlloca
         float(r.lateral_scale),
         int(r.saturation),
     )
-    _check_finite_result("wrench_B", wrench_B, out.rotor_speeds_rad_s, out.fan_angles_rad, out.wrench_achieved)
+    _check_finite_result(
+        "wrench_B" if fan_angles_rad is None else "wrench_B (with these fan_angles_rad)",
+        wrench_B,
+        out.rotor_speeds_rad_s,
+        out.fan_angles_rad,
+        out.wrench_achieved,
+    )
     return out
 
 
@@ -471,7 +491,8 @@ def allocate(vehicle: Vehicle | str, wrench_B, mode: str = "m2", fan_angles_rad=
         (core/fc/oc_tilt_allocation.h); ``"m1"``: the paper's allocation, fans fixed vertical (the lateral
         force cannot be made and is ignored; U1 = -fz, U2 = tau_x / l_roll, U3 = tau_y / l_pitch, U4 = tau_z).
     fan_angles_rad : array of 3, optional
-        M2: the fans' angles now, for the servos' rate limit over one attitude tick; None: no rate limit.
+        M2: the fans' angles now (in [0, pi] rad), for the servos' rate limit over one attitude tick; None: no rate
+        limit.
 
     Returns
     -------
@@ -483,12 +504,14 @@ def allocate(vehicle: Vehicle | str, wrench_B, mode: str = "m2", fan_angles_rad=
     ------
     ValueError
         ``wrench_B`` not 6 finite numbers within float32's range (the allocation's number type), or so large that
-        the allocation overflows (NaN rotor speeds are never returned); ``fan_angles_rad`` not 3 finite angles.
+        the allocation overflows (NaN rotor speeds are never returned); ``fan_angles_rad`` not 3 angles in
+        [0, pi] rad.
     UnknownNameError
         An unknown ``mode``.
+    TypeError
+        A ``mode`` that is not a string.
     """
-    if mode not in MODE_CODES:
-        raise UnknownNameError("mode", mode, MODE_CODES)
+    check_name("mode", mode, MODE_CODES)
     fc = _allocation_controller(load_vehicle(vehicle))
     if mode == "m2":
         return _tilt_allocate(fc, wrench_B, fan_angles_rad)

@@ -43,18 +43,45 @@ class InputFileError(OmnicopterError, ValueError):
 class UnknownNameError(OmnicopterError, ValueError):
     """A built-in name (vehicle, scenario, controller) that does not exist."""
 
-    def __init__(self, kind: str, name: str, choices):
+    def __init__(self, kind: str, name, choices):
         import difflib
 
         self.kind, self.name, self.choices = kind, name, tuple(choices)
-        close = difflib.get_close_matches(name, self.choices, n=1)
+        # a name that is not text (a number, a list) has no close match: difflib would iterate it
+        close = difflib.get_close_matches(name, self.choices, n=1) if isinstance(name, str) else []
         #: The closest built-in name, when one is close enough to be a misspelling (else None).
         self.suggestion = close[0] if close else None
         hint = f"; did you mean {self.suggestion!r}?" if self.suggestion else ""
+        shown = repr(name) if isinstance(name, str) else f"{type(name).__name__} {_short_repr(name)}"
         super().__init__(
-            f"unknown {kind} {name!r}: not one of the built-ins ({', '.join(self.choices)}); a file is named by a path "
+            f"unknown {kind} {shown}: not one of the built-ins ({', '.join(self.choices)}); a file is named by a path "
             f"with a '/' or a .toml suffix{hint}"
         )
+
+
+def _short_repr(value, limit: int = 60) -> str:
+    """``repr(value)`` on one line, cut to ``limit`` characters (a repr that fails is named by its type)."""
+    try:
+        text = repr(value)
+    except Exception:  # a hostile __repr__: the type says enough
+        text = f"<{type(value).__name__}>"
+    text = _one_line_text(text)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def check_name(argument: str, name, choices, kind: str | None = None) -> str:
+    """``name`` if it is one of ``choices`` (the names an argument takes: a mode, a law); a TypeError naming
+    ``argument`` when it is not a string at all (a list or an array would not even be hashable), an
+    :class:`UnknownNameError` of ``kind`` (``argument`` by default) when it is another string."""
+    choices = tuple(choices)
+    if not isinstance(name, str):
+        raise TypeError(
+            f"{argument} must be a string, one of {', '.join(map(repr, choices))}; got {type(name).__name__} "
+            f"{_short_repr(name)}"
+        )
+    if name not in choices:
+        raise UnknownNameError(kind or argument, name, choices)
+    return name
 
 
 class MemoryBudgetError(OmnicopterError, ValueError):

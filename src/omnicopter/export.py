@@ -19,7 +19,6 @@ from ._core import ffi, lib
 from .laws import LAWS, c_constant
 
 LAW_NAMES = {getattr(lib, c_constant(law)): c_constant(law) for law in LAWS}
-_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
 def c_comment_text(text: str) -> str:
@@ -47,9 +46,34 @@ def c_comment_text(text: str) -> str:
     return safe
 
 
-def _guard(guard: str) -> str:
-    if not _IDENTIFIER.fullmatch(guard):
-        raise ValueError(f"guard must be a C identifier, got {guard!r:.60}")
+#: The generated header's own guard (the default), the one name of the project's namespaces a guard may take.
+DEFAULT_GUARD = "OC_PARAMS_GENERATED_H"
+#: A guard: upper-case letters, digits and underscores, starting with a letter and ending in ``_H``, as the C code's
+#: own guards are. (A leading underscore and upper-case letter or a double underscore is the implementation's; a
+#: keyword, a type or a variable is lower case.)
+_GUARD = re.compile(r"[A-Z][A-Z0-9_]*_H")
+#: Prefixes a guard may not have: the C code's and MAVLink's namespaces (their headers' guards, OC_FLIGHT_H among
+#: them, and macros: a guard that is one of them would skip that header or redefine its macro), and the macro names
+#: the C standard reserves for its headers (E + a digit or letter: errno.h; LC_, SIG, SIG_, FE_, PRI, SCN, ATOMIC_,
+#: MEMORY_ORDER_, TIME_).
+_RESERVED_GUARD = re.compile(
+    r"OC_|MAVLINK_|E[0-9A-Z]|LC_[A-Z]|SIG[A-Z_]|FE_[A-Z]|PRI[A-Z]|SCN[A-Z]|ATOMIC_|MEMORY_ORDER_|TIME_"
+)
+
+
+def _guard(guard) -> str:
+    """``guard`` if the header may take it as its include guard: a string of the form of the C code's guards
+    (``[A-Z][A-Z0-9_]*_H``), outside the names the C code, MAVLink and the C standard use; ValueError (TypeError for
+    a guard that is not a string) naming it otherwise."""
+    if not isinstance(guard, str):
+        raise TypeError(f"guard must be a string (a C identifier ending in _H), got {type(guard).__name__}")
+    if guard != DEFAULT_GUARD and (not _GUARD.fullmatch(guard) or _RESERVED_GUARD.match(guard)):
+        raise ValueError(
+            f"guard must be a C identifier of upper-case letters, digits and underscores ending in _H (e.g. "
+            f"{DEFAULT_GUARD}), starting with a letter and not with OC_ or MAVLINK_ (the C code's names: its "
+            f"headers' guards and macros) or a prefix the C standard reserves (E + a letter or digit, LC_, SIG, "
+            f"FE_, PRI, SCN, ATOMIC_, MEMORY_ORDER_, TIME_), got {guard!r:.60}"
+        )
     return guard
 
 
@@ -88,10 +112,12 @@ def _array(value, ftype) -> str:
     return "{" + ", ".join(_literal(value[i], item) for i in range(ftype.length)) + "}"
 
 
-def flight_params_header(controller, command: str, guard: str = "OC_PARAMS_GENERATED_H") -> str:
+def flight_params_header(controller, command: str, guard: str = DEFAULT_GUARD) -> str:
     """C header text for ``controller`` (:class:`~omnicopter.controllers.FlightController`); ``command`` (the
     command line that made it), the vehicle's name and its file's path are written into the header's comment
-    through :func:`c_comment_text`."""
+    through :func:`c_comment_text`. ``guard``, the header's include guard, is refused (ValueError naming it) unless
+    it is of the form ``[A-Z][A-Z0-9_]*_H`` outside the names the C code and the C standard use (see
+    :func:`_guard`): any other name could skip a header, redefine a macro or be a keyword."""
     v, g = controller.vehicle, controller.gains
     guard = _guard(guard)
     head = [

@@ -28,7 +28,11 @@ z, w >= 0), body rates (rad/s): the true state (``observe="state"``, default) or
 
 The action is held for ``attitude_hz / control_hz`` attitude ticks (``control_hz``, default 50 Hz).
 
-**Reward** per step: ``2 - |e_p| - 0.2 |v| - 0.1 |omega| - 0.01 |a|^2`` (m, m/s, rad/s).
+An action beyond the action space's [-1, 1] is clipped to it (as Gymnasium's own environments clip, Pendulum's
+torque): what is applied and what the reward's cost counts is the clipped action, so a finite but huge action is
+the limit, never a reward of -inf; a NaN or infinite action is refused.
+
+**Reward** per step: ``2 - |e_p| - 0.2 |v| - 0.1 |omega| - 0.01 |a|^2`` (m, m/s, rad/s; ``a`` clipped).
 **Termination**: position error over 2 m, tilt over 60 deg, ground contact, or a failure check of the simulator
 (docs/model.md, "Failures"). **Truncation**: after ``max_episode_s`` (10 s) of simulated time.
 Seeding: ``reset(seed=s)`` draws the start, the target and the run's noise seed from ``s`` (an integer in
@@ -37,8 +41,9 @@ observations. Unseeded, the generators start from fresh entropy (``numpy.random.
 own environments do: two environments made alike differ.
 
 Arguments are checked as the input files are: a ``control_hz`` or ``max_episode_s`` that is not a finite number
-> 0, a ``num_envs`` that is not an integer >= 1, a seed out of [0, 2**64), a non-finite action raise ValueError
-naming the argument and what it allows.
+> 0 (nor one that makes an episode of no step, or of more than the simulator's 10**14 physics steps), a ``num_envs``
+that is not an integer >= 1 (or more environments than memory holds), a seed out of [0, 2**64), a non-finite action
+raise ValueError naming the argument and what it allows; a ``mode`` that is not a string, TypeError.
 """
 
 from __future__ import annotations
@@ -57,9 +62,11 @@ except ImportError as exc:  # pragma: no cover - exercised only without the extr
 
 from . import _arguments as args
 from . import model
+from .errors import check_name
+from .laws import MODES
 from .params import load_vehicle
 from .scenario import load_scenario
-from .stepping import OBS_INDEX, BatchSimulator
+from .stepping import OBS_INDEX, UNBOUNDED_STEPS, BatchSimulator, _check_runs_memory
 
 TASKS = ("hover", "waypoint")
 ACTIONS = ("rotors", "controls")
@@ -93,6 +100,8 @@ class _Episodes:
             raise ValueError(f"action must be one of {ACTIONS}, got {action!r}")
         if observe not in ("state", "sensors"):
             raise ValueError(f"observe must be 'state' or 'sensors', got {observe!r}")
+        if mode is not None:
+            check_name("mode", mode, MODES)  # before the comparisons below: an array has no truth value
         if action == "controls" and mode == "m2":
             raise ValueError('action = "controls" allocates with M1 (fixed fans); use action = "rotors" for M2')
         control_hz = args.number("control_hz", control_hz, above=0.0)
@@ -100,15 +109,23 @@ class _Episodes:
         self.v = load_vehicle(vehicle)
         self.sc = load_scenario(scenario)
         attitude_hz = self.sc["rates"]["attitude_hz"]
-        ticks = attitude_hz / control_hz
-        if abs(ticks - round(ticks)) > 1e-9 or round(ticks) < 1:
+        ticks = attitude_hz / control_hz  # infinite for a control_hz as small as 5e-324: round() cannot take it
+        if not math.isfinite(ticks) or abs(ticks - round(ticks)) > 1e-9 or round(ticks) < 1:
             raise ValueError(
                 f"control_hz must divide attitude_hz = {attitude_hz:g} Hz (a whole number of attitude ticks per "
                 f"action), got {control_hz:g}"
             )
         self.ticks = int(round(ticks))
-        # an episode of no step would be truncated before it began
-        self.max_steps = int(round(max_episode_s * control_hz))
+        # an episode of no step would be truncated before it began; one longer than the simulator's runs (3,000
+        # years) is no episode either, and 1e308 s would be infinitely many steps
+        longest_s = UNBOUNDED_STEPS / self.sc["rates"]["physics_hz"]
+        steps = max_episode_s * control_hz
+        if not (math.isfinite(steps) and max_episode_s <= longest_s):
+            raise ValueError(
+                f"max_episode_s must be a finite number <= {longest_s:g} s (the simulator's {UNBOUNDED_STEPS:.0e} "
+                f"physics steps), got {max_episode_s:g}"
+            )
+        self.max_steps = int(round(steps))
         if self.max_steps < 1:
             raise ValueError(
                 f"max_episode_s must be a finite number >= {0.5 / control_hz:g} s (one action at control_hz = "
@@ -177,23 +194,24 @@ class _Episodes:
 
     # ---- steps ----------------------------------------------------------------------------------------------
     def actions(self, actions, name: str) -> np.ndarray:
-        """The (n, act_dim) actions, refused unless of that size and finite: an infinite action would be clipped to
-        the limit while its cost made the reward -inf."""
+        """The (n, act_dim) actions as applied: refused unless of that size and finite (NaN has no place to be
+        clipped to), then clipped to the action space's [-1, 1], as Gymnasium's own environments clip (Pendulum's
+        torque): the command and the cost are those of the clipped action, so a finite 1e200 is the limit and its
+        cost 0.01 per element, never an overflow to a reward of -inf."""
         shape = (self.act_dim,) if name == "action" else (self.n, self.act_dim)
         try:
             a = np.asarray(actions, dtype=np.float64)
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             a = np.full(shape, np.nan)
         if a.size != self.n * self.act_dim or not np.all(np.isfinite(a)):
             raise ValueError(
                 f"{name} must be finite numbers of shape {shape} (in [-1, 1]; beyond, they are clipped), got "
                 f"{args.short(actions)}"
             )
-        return a.reshape(self.n, self.act_dim)
+        return np.clip(a.reshape(self.n, self.act_dim), -1.0, 1.0)
 
     def commands(self, a: np.ndarray) -> np.ndarray:
-        """The simulator's commands of the checked actions ``a`` (:meth:`actions`)."""
-        a = np.clip(a, -1.0, 1.0)
+        """The simulator's commands of the checked and clipped actions ``a`` (:meth:`actions`)."""
         if self.action == "controls":
             u = a * self.u_scale
             u[:, 0] += self.v.weight_n
@@ -225,7 +243,7 @@ class _Episodes:
         err = np.linalg.norm(x[:, 0:3] - self.target, axis=1)
         speed = np.linalg.norm(x[:, 3:6], axis=1)
         rate = np.linalg.norm(x[:, 10:13], axis=1)
-        a = np.asarray(actions, dtype=np.float64).reshape(self.n, self.act_dim)  # checked in actions()
+        a = np.asarray(actions, dtype=np.float64).reshape(self.n, self.act_dim)  # checked and clipped in actions()
         reward = 2.0 - err - 0.2 * speed - 0.1 * rate - 0.01 * np.sum(a * a, axis=1)
         qx, qy = x[:, 7], x[:, 8]
         cos_tilt = 1.0 - 2.0 * (qx * qx + qy * qy)
@@ -252,8 +270,11 @@ class OmnicopterEnv(gymnasium.Env):
     ------
     ValueError
         An unknown ``task``, ``action`` or ``observe``; ``control_hz`` not a finite number > 0 dividing the
-        scenario's attitude rate; ``max_episode_s`` not a finite number of one action or more. :meth:`reset` and
-        :meth:`step` refuse a seed out of [0, 2**64) and a non-finite action.
+        scenario's attitude rate; ``max_episode_s`` not a finite number of one action or more (and at most the
+        simulator's 10**14 physics steps). :meth:`reset` and :meth:`step` refuse a seed out of [0, 2**64) and a
+        non-finite action; :meth:`step` clips a finite action to [-1, 1] (the reward's cost is the clipped one's).
+    TypeError
+        A ``mode`` that is not a string.
     """
 
     metadata = {"render_modes": []}
@@ -301,9 +322,11 @@ class OmnicopterVectorEnv(VectorEnv):
     Raises
     ------
     ValueError
-        As :class:`OmnicopterEnv`, and for ``num_envs`` not an integer >= 1, ``threads`` not None or an integer
-        >= 1, an unknown ``autoreset_mode``. :meth:`reset` refuses a seed that is not one integer in [0, 2**64)
-        and :meth:`step` actions that are not ``(num_envs, action dimension)`` finite numbers.
+        As :class:`OmnicopterEnv`, and for ``num_envs`` not an integer >= 1 (a
+        :class:`~omnicopter.errors.MemoryBudgetError` naming it for more than memory holds), ``threads`` not None or
+        an integer >= 1, an unknown ``autoreset_mode``. :meth:`reset` refuses a seed that is not one integer in
+        [0, 2**64) and :meth:`step` actions that are not ``(num_envs, action dimension)`` finite numbers (finite
+        ones it clips to [-1, 1]).
     """
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
@@ -329,6 +352,8 @@ class OmnicopterVectorEnv(VectorEnv):
             raise ValueError(f"autoreset_mode must be one of {[m.value for m in self.AUTORESET_MODES]}")
         self.metadata = {**self.metadata, "autoreset_mode": autoreset_mode}
         self.num_envs = args.integer("num_envs", num_envs, 1, None)
+        # in this class's terms (BatchSimulator's own refusal would name its n)
+        _check_runs_memory(self.num_envs, "environments", "make fewer environments (num_envs)")
         self._e = _Episodes(
             self.num_envs, task, vehicle, scenario, action, mode, control_hz, max_episode_s, observe, threads
         )

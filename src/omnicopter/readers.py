@@ -105,7 +105,13 @@ def read_number(value, file: str, field_name: str) -> float:
         return math.nan
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise InputFileError(file, field_name, f"expected a number, found {describe_value(value)}")
-    return float(value)
+    try:
+        return float(value)
+    except OverflowError:  # JSON holds integers of any size; 10**400 is no float
+        magnitude = int(abs(int(value)).bit_length() * math.log10(2))  # str() refuses an int of 4,300 digits
+        raise InputFileError(
+            file, field_name, f"an integer of about 10**{magnitude}, beyond a float's range", "|x| <= 1.8e308"
+        ) from None
 
 
 def read_numbers(raw, file: str, field_name: str) -> dict[str, float]:

@@ -69,16 +69,49 @@ RUN_COLUMNS = (
 )
 
 
+#: The largest magnitude a shown column may hold: float32's, the number type of the page's 3D view (three.js
+#: geometry is Float32Array; 1e305 m would be infinity there) and within which the page's rounding, degrees and
+#: thrust shares stay finite. A run never logs more (it stops at |z| >= 1e6 m, the state non-finite).
+MAX_SHOWN = float(np.finfo(np.float32).max)
+
+
+def _require_drawable(result: SimResult, columns) -> None:
+    """Refuse (naming the log, the column and the row) finite values beyond :data:`MAX_SHOWN`: the page could not
+    draw them, and its arithmetic on them (x 1e6 to round, a square, degrees) would overflow to infinity, which its
+    JSON cannot hold."""
+    for c in columns:
+        values = np.asarray(result.data[c], dtype=float)
+        bad = np.abs(values) > MAX_SHOWN
+        if bad.any():
+            k = int(np.argmax(bad))
+            t = result.t
+            at = f" (t = {float(t[k]):g} s)" if np.isfinite(t[k]) else ""
+            raise InputFileError(
+                result.log_file or "the log",
+                c,
+                f"row {k + 1}{at} is {float(values[k]):g}, beyond what the replay draws",
+                f"|x| <= {MAX_SHOWN:.4g} (float32)",
+            )
+
+
 def run_data(result: SimResult, vehicle) -> dict:
-    """The page's data for one run (refused, naming the log, where a column it shows is not a number)."""
+    """The page's data for one run (refused, naming the log, where a column it shows is not a number, or a number
+    beyond float32's range, :data:`MAX_SHOWN`)."""
     result.require_finite(RUN_COLUMNS)
+    _require_drawable(result, RUN_COLUMNS)
     d = result.data
     n = len(result.t)
     idx = np.unique(np.linspace(0, n - 1, min(n, MAX_FRAMES)).round().astype(int))
     sub = {k: np.asarray(d[k])[idx] for k in RUN_COLUMNS}
     pos = np.column_stack([sub[k] for k in ("x", "y", "z")])
     omega = np.column_stack([sub[f"omega{i}"] for i in range(1, 6)])
-    share = (omega / np.asarray(vehicle.rotor_speed_max_rad_s)) ** 2
+    with np.errstate(over="ignore", divide="ignore"):
+        share = (omega / np.asarray(vehicle.rotor_speed_max_rad_s)) ** 2
+    if not np.all(np.isfinite(share)):  # a speed a vehicle's (validated, tiny) limit makes too large to square
+        j = int(np.argmax(~np.all(np.isfinite(share), axis=0)))
+        raise InputFileError(
+            result.log_file or "the log", f"omega{j + 1}", "its share of the rotor's top speed, squared, overflows"
+        )
     plots = [
         {
             "title": "position",

@@ -432,12 +432,12 @@ class Scenario:
         est = EstimatorGains(kp=s["estimator_kp"], ki=s["estimator_ki"], heading_gain=s["heading_gain"])
         return FlightController.create(
             vehicle,
-            law or self.controller_law,
+            self.controller_law if law is None else law,
             gains,
             estimator=est,
             attitude_hz=self.sections["rates"]["attitude_hz"],
             position_hz=self.sections["rates"]["position_hz"],
-            mode=mode or self.mode,
+            mode=self.mode if mode is None else mode,  # checked there (an array has no truth value to test)
             fan_angle_deg=c["fan_angle_deg"],
             lateral_accel_max_m_s2=c["lateral_accel_max_m_s2"],
             attitude_deg=c["attitude_deg"],

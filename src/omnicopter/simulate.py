@@ -159,12 +159,25 @@ def simulate(
     Parameters
     ----------
     vehicle, scenario : name, path or object
-    controller : {"pd", "lyapunov", "lqr"} or callable, optional
-        The attitude law; by default the scenario's ``controller.law``. Or your own controller
-        (:mod:`omnicopter.stepping`): ``controller(t_s, observation)`` is called at every attitude tick with what the
-        scenario's sensors give and returns five rotor speeds or (rotor speeds, fan angles); an object with
-        ``reset()`` is reset first. The actuator models, log and metrics are the same as the laws'; an exception it
-        raises stops the run and is raised again here.
+        A built-in name (``omnicopter vehicles``, ``omnicopter scenarios``), a TOML file, or a
+        :class:`~omnicopter.params.Vehicle` / :class:`~omnicopter.scenario.Scenario`.
+    controller : {"pd", "lyapunov", "lqr", "geometric", "quaternion"} or callable, optional
+        The attitude law (every name of :data:`omnicopter.laws.LAWS`; docs/controllers.md); by default the
+        scenario's ``controller.law``:
+
+        - ``"pd"``: the paper's PD law on Euler angles, eq. (7);
+        - ``"lyapunov"``: the paper's Lyapunov-based law, eq. (14);
+        - ``"lqr"``: the paper's LQR state feedback, eq. (15), gains K_c of section IV-C;
+        - ``"geometric"``: the geometric controller on SO(3) (Lee, Leok, McClamroch 2010);
+        - ``"quaternion"``: the quaternion-error law most flight stacks use.
+
+        Or your own controller, a
+        ``Callable[[float, omnicopter.stepping.Observation], ArrayLike | tuple[ArrayLike, ArrayLike]]``:
+        ``controller(t_s, observation)`` is called at every attitude tick with the time (s) and what the
+        scenario's sensors give (:class:`~omnicopter.stepping.Observation`) and returns five rotor speeds (rad/s)
+        or a pair (five rotor speeds, three fan angles in rad); an object with ``reset()`` is reset first. The
+        actuator models, log and metrics are the same as the laws'; an exception it raises stops the run and is
+        raised again here.
     seed : int
         Seed of the measurement-noise generator, in [0, 2**64); the same seed gives byte-identical logs.
     gains : Gains, optional
@@ -172,8 +185,12 @@ def simulate(
         (:func:`omnicopter.design.equivalent_gains`), then the scenario's overrides, then ``gain_overrides``.
     noise, disturbance : bool, optional
         Force measurement noise or the disturbances on or off (default: as the scenario says).
-    actuators : {"ideal", "lag"}, optional
-        Override the scenario's actuator model.
+    actuators : {"ideal", "lag", "esc"}, optional
+        Override the scenario's ``[actuators] model`` (docs/model.md):
+
+        - ``"ideal"``: rotors and fans follow their commands at once, as in the paper's simulations;
+        - ``"lag"``: first-order motor lags and the vehicle file's servo model;
+        - ``"esc"``: the flight code's pulse widths through the ESC and battery model, then the lags.
     progress : bool
         Show a progress bar on standard error when the run takes longer than a second.
     record_ticks : int
@@ -185,6 +202,16 @@ def simulate(
     precision : {"float32", "float64"}
         The flight code's number type: float32 as on the vehicle (default), or the same sources built in double
         (``omnicopter._core_fc64``) to measure what single precision costs. The plant is double either way.
+    **gain_overrides
+        Fields of :class:`~omnicopter.design.Gains` (e.g. ``pos_kp=[1, 1, 2]``), applied after the scenario's
+        overrides.
+
+    Returns
+    -------
+    SimResult
+        The log (:data:`omnicopter.results.COLUMNS`), the metadata (``failure``: the check that stopped the run or
+        None; ``events``: arming, the failsafe, touchdowns, the disarm, an empty battery, the failure check, in time
+        order: :func:`omnicopter.results.events`) and the metrics.
 
     Raises
     ------
@@ -210,6 +237,11 @@ def simulate(
     sc = load_scenario(scenario)
     if actuators is not None:
         sc = sc.replace(actuators={"model": actuators})
+    if controller is not None and not callable(controller) and not isinstance(controller, str):
+        raise TypeError(
+            f"controller must be a law's name, a callable fn(t_s, obs) or None (the scenario's law), got "
+            f"{type(controller).__name__} {controller!r:.60}"
+        )
     external = controller if callable(controller) else None
     law: str = controller if isinstance(controller, str) else sc.controller_law
     check_vehicle(v, sc)
@@ -291,8 +323,8 @@ def simulate(
         **flags,
         metrics=metrics_dict(metrics[0]),
         precision=precision,
+        failure=failure_dict(metrics[0]),
     )
-    result.metadata["failure"] = failure_dict(metrics[0])
     if external is not None:
         result.metadata["controller"] = "python: " + getattr(external, "__name__", type(external).__name__)
     if record_ticks:

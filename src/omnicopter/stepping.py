@@ -18,6 +18,7 @@ failure checks. A controller sees an :class:`Observation` and returns
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import Any
 
@@ -25,6 +26,8 @@ import numpy as np
 
 from . import _arguments as args
 from ._core import ffi, lib
+from .errors import check_name
+from .laws import MODES
 from .params import Vehicle, load_vehicle
 from .scenario import Scenario, load_scenario
 
@@ -96,26 +99,36 @@ class Observation:
         return f"Observation(t_s={self.t_s:.4f}, p_N={self.p_N}, q_wxyz={self.q_wxyz})"
 
 
+def _floats(value, kind: str) -> np.ndarray:
+    """``value`` as a flat float64 array, or ValueError naming the command (numpy's own errors for text, bytes, a
+    dict or a complex number name nothing)."""
+    try:
+        return np.asarray(value, dtype=float).reshape(-1)
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError(f"a {kind} command must be numbers, got {args.short(value)}") from None
+
+
 def command_row(out, fan_angles_rad, kind: str) -> np.ndarray:
-    """A controller's output as the 8 doubles of a C command (OC_COMMAND_*)."""
+    """A controller's output as the 8 doubles of a C command (OC_COMMAND_*); ValueError naming the command for
+    anything else."""
     cmd = np.empty(8)
     if kind == "pulses":
-        u = np.concatenate([np.asarray(a, dtype=float).reshape(-1) for a in out]) if isinstance(out, tuple) else out
-        u = np.asarray(u, dtype=float).reshape(-1)
+        u = np.concatenate([_floats(a, kind) for a in out]) if isinstance(out, tuple) else out
+        u = _floats(u, kind)
         if u.shape != (8,) or not np.all(np.isfinite(u)):
             raise ValueError(f"a pulses command is 5 ESC and 3 servo pulse widths (us, 8 numbers), got {u}")
         cmd[:] = u
         return cmd
     if kind == "controls":
-        u = np.asarray(out, dtype=float).reshape(-1)
+        u = _floats(out, kind)
         if u.shape != (4,):
             raise ValueError(f"a controls command is U1..U4 (4 numbers), got shape {u.shape}")
         cmd[:4], cmd[4:] = u, 0.0
         return cmd
     if isinstance(out, tuple) and len(out) == 2:
-        speeds, fans = (np.asarray(a, dtype=float).reshape(-1) for a in out)
+        speeds, fans = (_floats(a, kind) for a in out)
     else:
-        speeds, fans = np.asarray(out, dtype=float).reshape(-1), np.asarray(fan_angles_rad, dtype=float)
+        speeds, fans = _floats(out, kind), np.asarray(fan_angles_rad, dtype=float)
     if speeds.shape != (5,) or fans.shape != (3,):
         raise ValueError(
             f"a rotors command is 5 rotor speeds (rad/s) or (5 speeds, 3 fan angles), got {speeds.shape}, {fans.shape}"
@@ -153,7 +166,14 @@ def _n_steps(duration_s, physics_hz: float) -> int:
     step counter is meant to hold."""
     if duration_s is None:
         return UNBOUNDED_STEPS
-    steps = round(float(duration_s) * physics_hz) if args.is_real(duration_s) and np.isfinite(duration_s) else 0
+    steps = 0
+    if args.is_real(duration_s):
+        try:
+            physics = float(duration_s) * physics_hz  # an int beyond float's range: OverflowError
+        except OverflowError:
+            physics = math.inf
+        if math.isfinite(physics):  # 1e308 s is infinitely many steps, which round() cannot make an int
+            steps = round(physics)
     if not 1 <= steps <= UNBOUNDED_STEPS:
         lo, hi = 1.0 / physics_hz, UNBOUNDED_STEPS / physics_hz
         raise ValueError(
@@ -167,8 +187,10 @@ def _c_setup(vehicle, scenario, mode, command: str, duration_s):
     from .simulate import run_config
     from .wind import check_vehicle
 
-    if command not in COMMANDS:
-        raise ValueError(f"command must be one of {sorted(COMMANDS)}, got {command!r}")
+    if not isinstance(command, str) or command not in COMMANDS:  # a list is not hashable: not even ``in`` a dict
+        raise ValueError(f"command must be one of {sorted(COMMANDS)}, got {args.short(command)}")
+    if mode is not None:
+        check_name("mode", mode, MODES)
     v, sc = load_vehicle(vehicle), load_scenario(scenario)
     n_steps = _n_steps(duration_s, sc["rates"]["physics_hz"])
     check_vehicle(v, sc)
@@ -185,13 +207,15 @@ def _c_setup(vehicle, scenario, mode, command: str, duration_s):
     return v, sc, fc, cfg, keep
 
 
-def _check_runs_memory(n: int) -> None:
-    """Refuse up front a simulator whose blocks would not fit (a block of eight runs is some 80 kB)."""
+def _check_runs_memory(n: int, what: str = "stepped runs", remedy: str = "step fewer runs (n)") -> None:
+    """Refuse up front a simulator whose blocks would not fit (a block of eight runs is some 80 kB); ``what`` and
+    ``remedy`` say it in the caller's terms (a vector environment's ``num_envs``)."""
     from .memory import check_memory
 
     n_blocks = (n + lib.OC_LANES - 1) // lib.OC_LANES
-    per_run = 8 * (lib.OC_OBS_N + lib.OC_NX_PLANT + 1 + 8)  # observations, states, failures, seeds, commands
-    check_memory(f"{n:,} stepped runs", n_blocks * ffi.sizeof("oc_block") + n * per_run, "step fewer runs (n)")
+    # observations, states, failures, seeds, commands, and the allocation's check of U1..U4
+    per_run = 8 * (lib.OC_OBS_N + lib.OC_NX_PLANT + 1 + 8) + ffi.sizeof("oc_alloc_result") + 16
+    check_memory(f"{n:,} {what}", n_blocks * ffi.sizeof("oc_block") + n * per_run, remedy)
 
 
 class BatchSimulator:
@@ -219,8 +243,9 @@ class BatchSimulator:
     Raises
     ------
     ValueError
-        An argument out of its range or of the wrong kind (a bool or float for ``n``, NaN for ``duration_s``...);
-        the message names it and what it allows. :class:`~omnicopter.errors.MemoryBudgetError` (a ValueError) when
+        An argument out of its range or of the wrong kind (a bool or float for ``n``, NaN for ``duration_s``, a
+        list for ``command``...); the message names it and what it allows (a TypeError for a ``mode`` that is not a
+        string). :class:`~omnicopter.errors.MemoryBudgetError` (a ValueError) when
         ``n`` runs would not fit in memory.
     """
 
@@ -258,6 +283,8 @@ class BatchSimulator:
         self._obs = np.zeros((self.n, lib.OC_OBS_N))
         self._x = np.zeros((self.n, lib.OC_NX_PLANT))
         self._failure = np.zeros(self.n, dtype=np.int32)
+        self._alloc_out: Any = None  # command="controls": the allocation's check (_check_allocation), made at first use
+        self._alloc_U = np.empty((0, 4), dtype=np.float32)
         self.reset()
 
     def _initial_states(self, x0, m: int) -> np.ndarray:
@@ -362,10 +389,36 @@ class BatchSimulator:
         if c.shape[1] == 5:
             full[:, :5], full[:, 5:] = c, self.fan_angles_rad
         elif c.shape[1] == 4:
+            self._check_allocation(c)
             full[:, :4], full[:, 4:] = c, 0.0
         else:
             full[:] = c
         return full
+
+    def _check_allocation(self, U: np.ndarray) -> None:
+        """Refuse controls U1..U4 the float32 M1 allocation overflows on (a number within float32's range can
+        still overflow in its arithmetic: U4 = 3e38), as :func:`omnicopter.controllers.allocate` refuses them: the
+        same C allocation the runs make (one call for all n), before any run is given NaN rotor speeds."""
+        if self._alloc_out is None:
+            self._alloc_out = ffi.new("oc_alloc_result[]", self.n)
+            self._alloc_U = np.empty((self.n, 4), dtype=np.float32)
+        self._alloc_U[:] = U  # within float32's range (checked): the cast C makes
+        lib.oc_alloc_solve_many(
+            ffi.addressof(self.fc.c_params, "fc", "alloc"),
+            ffi.addressof(self.fc.c_cache, "fc", "alloc"),
+            self.n,
+            ffi.cast("oc_real (*)[4]", ffi.from_buffer(self._alloc_U)),
+            self._alloc_out,
+        )
+        speeds = np.frombuffer(ffi.buffer(self._alloc_out), dtype=np.float32).reshape(self.n, -1)[:, :5]
+        bad = ~np.all(np.isfinite(speeds), axis=1)
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise ValueError(
+                f"commands: run {i}'s U1..U4 = {U[i].tolist()} overflow the float32 M1 allocation (its rotor speeds "
+                "would be NaN); controls well within float32's range (e.g. |U| <= 1e30) are allocated, saturated "
+                "where beyond the actuators"
+            )
 
     def step(self, commands, ticks: int = 1, observe: bool = True) -> np.ndarray | None:
         """Apply ``commands`` for ``ticks`` attitude periods (the same command at each tick, as a slower controller
@@ -385,8 +438,9 @@ class BatchSimulator:
         Raises
         ------
         ValueError
-            Commands of another shape, not finite or beyond float32, ``ticks`` not an integer in its range, or
-            ``observe`` not a bool.
+            Commands of another shape, not finite or beyond float32 (or, with ``command="controls"``, U1..U4 so
+            large that the float32 M1 allocation overflows on them, as :func:`omnicopter.controllers.allocate`
+            refuses them), ``ticks`` not an integer in its range, or ``observe`` not a bool.
         """
         full = self._commands(commands)
         ticks = args.integer("ticks", ticks, 0, UNBOUNDED_STEPS // self.attitude_every)
@@ -476,7 +530,8 @@ class Simulator:
         Raises
         ------
         ValueError
-            A command of the wrong length, not finite or beyond float32; ``ticks`` not an integer >= 0.
+            A command of the wrong length, not numbers, not finite or beyond float32 (or controls the allocation
+            overflows on, as :meth:`BatchSimulator.step`); ``ticks`` not an integer >= 0.
         """
         out = command_row(command, self._batch.fan_angles_rad, self._batch.command)
         c = out[:4] if self._batch.command == "controls" else out
