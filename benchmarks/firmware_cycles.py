@@ -28,8 +28,8 @@
    The supervisor flight (400 ticks): on the ground disarmed, armed, a climb, the IMU stuck, the failsafe's
    descent, touchdown, disarm; its keys end in "_supervisor" ("_m2_supervisor" in M2), and "flight_supervisor"
    counts its ticks by state. The ground-start flight (300 ticks, the image in the loop's: point-to-point from the
-   ground, disarmed, armed at 0.1 s, the climb from stopped rotors): keys "_ground_start" (M1 only since session
-   12, for CI's time: M2's ground start, 54,172 cycles at worst in session 11, stays below its supervisor flight's).
+   ground, disarmed, armed at 0.1 s, the climb from stopped rotors): keys "_ground_start" (M1 only, for CI's
+   time: M2's ground start, 54,172 cycles at worst when replayed at aff7113, stays below its supervisor flight's).
 5. Times single operations on the ATmega2560 (firmware/bench/avr/ops.c): soft-float multiply, add, divide,
    square root, atan2 (avr-libc's and the flight code's polynomial), asin against the integer forms a fixed-point
    flight code would use ("atmega2560_ops").
@@ -191,6 +191,29 @@ def background_costs(build: Path) -> tuple[dict, list[str]]:
     return result, fails
 
 
+#: The uplink frames of the MAVLink bench (firmware/bench/avr/mavlink.c), in the order it feeds them.
+MAVLINK_FRAMES = ("att_pos_mocap", "vision_speed_estimate", "command_long", "set_position_target", "param_set")
+
+
+def mavlink_costs(build: Path) -> dict:
+    """Cycles of the MAVLink endpoint's pieces on the ATmega2560 (core/fc/oc_mavlink.c): per uplink byte (median,
+    and the byte that ends each frame, where it is acted on), a tick, and the packing of each frame sent."""
+    d = run_avr(build, "mavlink_avr.elf", pwm=False)
+    steps, lengths = d["steps"], list(bytes.fromhex(d["uart_hex"]))
+    if len(lengths) != len(MAVLINK_FRAMES):
+        raise RuntimeError(f"MAVLink bench: {len(lengths)} frame lengths, {len(MAVLINK_FRAMES)} expected")
+    out: dict = {"frames": {}}
+    i = 0
+    for name, n in zip(MAVLINK_FRAMES, lengths, strict=True):
+        x = steps[i : i + n]
+        i += n
+        out["frames"][name] = {"bytes": n, "byte_median": float(np.median(x)), "last_byte": int(x[-1]), "total": sum(x)}
+    out["tick"] = int(steps[i])
+    sent = steps[i + 1 : -1]  # the last call found nothing due
+    out["pack_median"], out["pack_max"], out["packed"] = float(np.median(sent)), int(max(sent)), len(sent)
+    return out
+
+
 #: The flight step's parts (core/fc/oc_fc_trace.h OC_PART_*), as the parts image times them.
 PARTS = (
     "supervisor",
@@ -204,14 +227,15 @@ PARTS = (
 )
 
 
-def run_avr(build: Path, image: str = "replay_avr.elf") -> dict:
+def run_avr(build: Path, image: str = "replay_avr.elf", pwm: bool = True) -> dict:
     out = subprocess.run(
         [str(build / "host" / "simavr_cycles"), str(build / "avr" / image)], capture_output=True, text=True
     )
     line = [l for l in out.stdout.splitlines() if l.startswith("{")][-1]
     d = json.loads(line)
     raw = bytes.fromhex(d["uart_hex"])
-    d["pwm"] = np.frombuffer(raw, dtype="<u2").reshape(-1, 8)  # five ESC pulses, three servo pulses
+    if pwm:  # what a replay image sends: five ESC pulses, three servo pulses a tick
+        d["pwm"] = np.frombuffer(raw, dtype="<u2").reshape(-1, 8)
     return d
 
 
@@ -380,6 +404,7 @@ def main() -> int:
     result["atmega2560_ops"] = op_costs(Path(args.build))
     result["atmega2560_background"], fails = background_costs(Path(args.build))
     failures += [f"background: {f}" for f in fails]
+    result["atmega2560_mavlink"] = mavlink_costs(Path(args.build))
     result["failures"] = failures
     if args.json:
         print(json.dumps(result))
@@ -433,6 +458,14 @@ def main() -> int:
             f" {bg['link_byte_max']} max cycles (bound {bg['bounds']['link_byte_max']}), a fix and a setpoint"
             f" {bg['link_frame_total']} in all; telemetry packing {bg['telemetry_pack']}"
             f" (bound {bg['bounds']['telemetry_pack']})"
+        )
+        mv = result["atmega2560_mavlink"]
+        print(
+            "ATmega2560 MAVLink endpoint (not in the APM2 image yet): "
+            + ", ".join(
+                f"{k} {v['bytes']} B {v['total']} cycles (last byte {v['last_byte']})" for k, v in mv["frames"].items()
+            )
+            + f"; a tick {mv['tick']}; packing a frame {mv['pack_median']:.0f} median / {mv['pack_max']} max"
         )
         for f in failures:
             print("FAIL:", f)

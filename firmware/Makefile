@@ -26,7 +26,7 @@ all images: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/m4f/omnicopter_m4f.elf
 # The replay images, the simavr harness and the host replay (need oc_recorded_flight.h in GEN too).
 bench: $(BUILD)/avr/replay_avr.elf $(BUILD)/avr/replay_avr_parts.elf $(BUILD)/m4f/replay_m4f.elf \
 	$(BUILD)/host/simavr_cycles $(BUILD)/host/replay_host $(BUILD)/avr/ops_avr.elf \
-	$(BUILD)/avr/background_avr.elf
+	$(BUILD)/avr/background_avr.elf $(BUILD)/avr/mavlink_avr.elf
 
 # The flight image in the loop: the APM2 image and the simavr bridge that omnicopter.sitl drives.
 sitl: $(BUILD)/avr/omnicopter_apm2.elf $(BUILD)/host/libomnicopter_sitl.so
@@ -52,6 +52,12 @@ $(BUILD)/avr/background_avr.elf: bench/avr/background.c bench/avr/target.h apm2/
 	@mkdir -p $(@D)
 	$(AVR_CC) $(AVR_FLAGS) -Ibench/avr -Iapm2 -I/usr/include/simavr/avr bench/avr/background.c apm2/uplink.c \
 		$(ROOT)/core/fc/oc_link.c $(ROOT)/core/fc/oc_supervisor.c -o $@ $(AVR_LD) \
+		-Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
+
+# The MAVLink endpoint's pieces: each uplink byte, its tick, each message's packing (core/fc/oc_mavlink.c).
+$(BUILD)/avr/mavlink_avr.elf: bench/avr/mavlink.c bench/avr/target.h $(FC_SRC) $(GEN)/oc_params_generated.h
+	@mkdir -p $(@D)
+	$(AVR_CC) $(AVR_FLAGS) -Ibench/avr -I/usr/include/simavr/avr bench/avr/mavlink.c $(FC_SRC) -o $@ $(AVR_LD) \
 		-Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
 
 # One arithmetic operation at a time: soft-float against fixed-point integer forms, avr-libc's inverse
