@@ -162,3 +162,17 @@ def test_per_part_cycles_add_up_to_the_step(firmware):
         # the position loop and the estimator's correction run one tick in five: not in the median tick
         total = sum(p["median"] for k, p in parts.items() if k not in ("position_loop", "estimator_correction"))
         assert total == pytest.approx(a["cycles_median"], rel=0.1), (suffix, total, a["cycles_median"])
+
+
+def test_the_mavlink_endpoint_runs_on_the_atmega2560(firmware):
+    """The endpoint's pieces under simavr (firmware/bench/avr/mavlink.c): every uplink frame parsed and acted on
+    (the byte ending each frame is the long one), the tick, and the packing of each message sent; the figures
+    docs/ground-station.md builds its budget on (328 cycles a byte, a fix with its velocity under 40,000)."""
+    mv = firmware[0]["atmega2560_mavlink"]
+    frames = mv["frames"]
+    assert set(frames) == {"att_pos_mocap", "vision_speed_estimate", "command_long", "set_position_target", "param_set"}
+    for f in frames.values():
+        assert f["byte_median"] <= 400 and f["last_byte"] > 5 * f["byte_median"]
+    assert frames["att_pos_mocap"]["total"] + frames["vision_speed_estimate"]["total"] < 40_000
+    assert frames["param_set"]["last_byte"] > 64_000  # the whole cache again: more than a period (docs say why)
+    assert mv["tick"] < 2_000 and mv["packed"] >= 10 and mv["pack_max"] < 10_000
