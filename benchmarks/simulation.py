@@ -54,8 +54,8 @@ STEPS_20S = 20_000
 
 
 def single(threads: int = 1, repeat: int = 30) -> float:
-    # Best of 30 (0.2-0.4 s in all): this shared machine runs for stretches of several runs at half speed (session
-    # 13 measured 5.5 ms and 10-11 ms for the same run, in blocks), which best of 5 often fell inside.
+    # Best of 30 (0.2-0.4 s in all): this shared machine runs for stretches of several runs at half speed (5.5 ms
+    # and 10-11 ms for the same run, in blocks, on 2026-12-19), which best of 5 often falls inside.
     best = min(
         simulate_batch("stevens2012", "point-to-point", seeds=[1], threads=threads).c_seconds for _ in range(repeat)
     )

@@ -73,7 +73,7 @@ OC_INLINE int fans_moving(const oc_lanes_work *w, const oc_lanes_inputs *in, con
     int l, i, moving = 0;
     for (i = 0; i < 3; ++i)
         for (l = 0; l < n; ++l) moving |= x[OC_X_FAN + i][l] != in->cmd[5 + i][l];
-    /* (the cached angles in lanes: read from each lane's oc_axes_cache they were 8 % of the plant's time) */
+    /* (the cached angles in lanes: read from each lane's oc_axes_cache they would take 8 % of the plant's time) */
     for (i = 0; i < 3; ++i)
         for (l = 0; l < n; ++l) moving |= x[OC_X_FAN + i][l] != w->fan_angle[i][l];
     return moving;
@@ -604,8 +604,8 @@ void oc_lanes_disturbance_step(oc_lanes_disturbance *restrict ld, long k, double
 /*
  * The ZYX Euler angles of the lanes' attitudes, for the paper's attitude sensor (true angles plus noise): the
  * arguments of oc_euler_from_quat, with atan2 and asin as polynomials (scripts/euler_poly.py fits them; each
- * within 1.2e-16 relative of the exact function on its interval) instead of libm's scalar calls, which were 9 % of
- * a batch's time. Written with plain operations (the compiler contracts none), so that every kernel version, the
+ * within 1.2e-16 relative of the exact function on its interval) instead of libm's scalar calls, which would take 9 %
+ * of a batch's time. Written with plain operations (the compiler contracts none), so that every kernel version, the
  * scalar entry and one lane or eight give the same bits. Measured against libm (tests/test_lanes.py): within
  * 4.5e-16 rad.
  */

@@ -577,7 +577,7 @@ static oc_due due_at(const oc_run_config *cfg, long k)
 }
 
 /* The phase of the next step: the block's loop counts phases up instead of taking three 64-bit modulos a step
- * (they were 1.9 % of a one-thread batch's profile). */
+ * (they would take 1.9 % of a one-thread batch's profile). */
 static long next_phase(long phase, long every)
 {
     return phase + 1 == every ? 0 : phase + 1;

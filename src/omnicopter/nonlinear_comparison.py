@@ -22,7 +22,7 @@ from .m2_comparison import fmt_num, fmt_range, peak_tilt, stats
 from .scenario import load_scenario
 from .simulate import simulate
 
-#: The issue's two upsets, from 30 m at hover rotor speeds: (roll, pitch, yaw) in degrees.
+#: The comparison's two upsets, flown from 30 m at hover rotor speeds: (roll, pitch, yaw) in degrees.
 UPSETS = {"rolled 150 deg": (150.0, 0.0, 0.0), "pitched 80 deg, yawed 120 deg": (0.0, 80.0, 120.0)}
 TRACK_METRICS = ("rms_tracking_error_m", "max_tracking_error_m", "peak_tilt_deg")
 
