@@ -14,16 +14,23 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
 from pathlib import Path
 
 import numpy as np
-from gymnasium.vector import AutoresetMode
-from stable_baselines3 import PPO
-from stable_baselines3.common.callbacks import BaseCallback
-from stable_baselines3.common.vec_env import VecEnv, VecMonitor
 
-from omnicopter.gym import OmnicopterVectorEnv
+try:
+    from gymnasium.vector import AutoresetMode
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.callbacks import BaseCallback
+    from stable_baselines3.common.vec_env import VecEnv, VecMonitor
+
+    from omnicopter.gym import OmnicopterVectorEnv
+except ImportError as exc:  # the [train] extra is missing: one line and exit 2, as the command line does
+    missing = exc.name or getattr(exc.__cause__, "name", None) or "gymnasium"
+    print(f"train_hover.py needs the {missing} package: pip install 'omnicopter[train]'", file=sys.stderr)
+    raise SystemExit(2) from None
 
 
 class SB3VecEnv(VecEnv):

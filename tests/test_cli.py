@@ -171,9 +171,11 @@ def test_bad_arguments_exit_2_with_one_line(tmp_path, args, fragment):
 
 def test_reproduce_writes_report_and_figures(tmp_path):
     out = tmp_path / "rep"
-    # the region-of-attraction study at 500 upsets per law (the default 10,000 takes most of a minute)
-    res = run_cli("reproduce", "--out", str(out), "--roa-runs", "500")
+    # the region-of-attraction study at 500 upsets per law (the default 10,000 takes most of a minute); --quiet:
+    # nothing but errors (tests/test_user_experience.py reads what it says without)
+    res = run_cli("reproduce", "--out", str(out), "--roa-runs", "500", "--quiet")
     assert res.returncode == 0, res.stderr
+    assert res.stdout == "" and res.stderr == ""
     for name in (
         "report.md",
         "metrics.json",

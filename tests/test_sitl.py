@@ -186,8 +186,9 @@ def test_sitl_command_prints_its_summary(flight, tmp_path, capsys):
     assert table.shape[1] == 7 and table[-1, 0] == pytest.approx(0.5, abs=0.011)
     assert (out / "sitl.png").stat().st_size > 10_000
     assert main(args) == 0  # the same flight as text: its loop timing, the steps' against the period
-    text = capsys.readouterr().out
-    assert f"{s['ticks']}, 0 late" in text and f"{s['longest_step_cycles']} at the longest, of the 64000-cycle" in text
+    text = " ".join(capsys.readouterr().out.split())  # the lines are wrapped
+    assert f"loop ticks {s['ticks']:,}, none late, no period missed" in text
+    assert f"longest {s['longest_step_cycles']:,} cycles of the 64,000-cycle period" in text
     assert main(["sitl", "--duration", "-1"]) == 2
     assert "duration_s must be in (0, 600]" in capsys.readouterr().err
     assert main(["sitl", "--duration", "1", "--firmware", str(tmp_path)]) == 2  # no firmware sources there

@@ -125,11 +125,13 @@ def region_of_attraction(
     mode: str = "m1",
     threads: int | None = None,
     heading: str = "uniform",
+    progress: bool = False,
 ) -> AttractionResult:
     """Fly every law in ``laws`` from the same ``n`` random upsets (uniform attitudes, rates uniform in
     ``±rate_max_deg_s`` per axis) at ``height_m`` for ``duration_s``; see the module's notes for what
     recovering means; ``heading = "zero"``: the same tilts without a heading error (:func:`random_upsets`).
-    Deterministic for a ``seed``."""
+    Deterministic for a ``seed``. ``progress``: a bar per law on a terminal (standard error) when its upsets take
+    more than a second."""
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
         raise ValueError(f"n must be a positive integer, got {n!r}")
     for name, value in (("height_m", height_m), ("duration_s", duration_s), ("tolerance_m", tolerance_m)):
@@ -146,7 +148,19 @@ def region_of_attraction(
     tilt = model.tilt_deg(q)
     out = {}
     for law in laws:
-        b = simulate_batch(v, sc, n=int(n), seed=seed, controller=law, mode=mode, threads=threads, initial_states=x0)
+        # named for the bar only ("upsets-quaternion x 10000"): the runs are the same whatever the name
+        named = sc.replace(name=f"upsets-{law}") if progress else sc
+        b = simulate_batch(
+            v,
+            named,
+            n=int(n),
+            seed=seed,
+            controller=law,
+            mode=mode,
+            threads=threads,
+            initial_states=x0,
+            progress=progress,
+        )
         m = b.metrics
         ok = (m["failure"] == "") & (m["final_error_m"] < tolerance_m) & (m["max_tracking_error_m"] < height_m)
         # recovered but not yet within the 1 cm band at the end: later than the run (inf)

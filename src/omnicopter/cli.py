@@ -59,9 +59,15 @@ def _cmd_scenarios(args) -> int:
         name = _show_name(args, "scenario", builtin_scenarios())
         sys.stdout.write(load_scenario(name).annotated_toml() if args.full else builtin_scenario_text(name))
         return 0
-    for name in builtin_scenarios():
-        print(f"{name:<16} {load_scenario(name).description}")
+    _print_table([(name, load_scenario(name).description) for name in builtin_scenarios()])
     return 0
+
+
+def _print_table(rows: list[tuple[str, str]]) -> None:
+    """Names and descriptions in two columns, the first as wide as the longest name."""
+    width = max((len(name) for name, _ in rows), default=0)
+    for name, text in rows:
+        print(f"{name:<{width}}  {text}")
 
 
 def _cmd_vehicles(args) -> int:
@@ -76,8 +82,7 @@ def _cmd_vehicles(args) -> int:
             raise UnknownNameError("vehicle", name, builtin_vehicles())
         sys.stdout.write(resources.files("omnicopter").joinpath("vehicles", name + ".toml").read_text())
         return 0
-    for name in builtin_vehicles():
-        print(f"{name:<16} {load_vehicle(name).description}")
+    _print_table([(name, load_vehicle(name).description) for name in builtin_vehicles()])
     return 0
 
 
@@ -87,14 +92,15 @@ def _out_or(out, default: Path):
 
 
 def _say(args, text: str) -> None:
-    """A line on standard output unless --quiet."""
+    """A line on standard output unless --quiet, flushed: a pipe or a log file gets it now, not at the end."""
     if not getattr(args, "quiet", False):
-        print(text)
+        print(text, flush=True)
 
 
 def _cmd_run(args) -> int:
     from .output_folder import check_output_target, output_directory
     from .params import load_vehicle
+    from .results import WARNING_EVENTS
     from .scenario import load_scenario
     from .simulate import simulate
 
@@ -133,9 +139,12 @@ def _cmd_run(args) -> int:
         f"{scenario.name} with {law} ({mode}): final error {m['final_error_m']:.3f} m, RMS tracking error "
         f"{m['rms_tracking_error_m']:.3f} m, saturated {m['saturation_time_s']:.2f} s",
     )
+    for e in result.metadata["events"]:  # what happened, in time order (run.json's metadata.events)
+        _say(args, f"  {e['t_s']:8.2f} s  {e['event']}: {e['detail']}")
     _say(args, f"wrote {', '.join(str(p) for p in paths)}")
     for e in result.metadata["events"]:
-        print(f"omnicopter run: warning: {e['event']} at t = {e['t_s']:.2f} s ({e['detail']})", file=sys.stderr)
+        if e["event"] in WARNING_EVENTS:
+            print(f"omnicopter run: warning: {e['event']} at t = {e['t_s']:.2f} s ({e['detail']})", file=sys.stderr)
     f = result.metadata["failure"]
     if f:
         print(
@@ -255,6 +264,8 @@ def _check_engine(args):
             if value is not None:
                 raise OmnicopterError(f"{flag} needs --engine dask (the local engine runs on this machine's threads)")
         return None
+    for module in ("dask", "distributed"):  # before any work: a missing extra is one line, not a traceback
+        _require(module, "dask", "--engine dask")
     if args.workers is not None and args.address is not None:
         raise OmnicopterError("--workers starts a local cluster; with --address the cluster is the one given")
     if args.workers is not None and not 1 <= args.workers <= MAX_THREADS:
@@ -289,10 +300,8 @@ def _check_engine(args):
 
 
 def _has_mcap() -> bool:
-    """Whether the [foxglove] extra (the mcap package) is installed: runs then also write log.mcap."""
-    import importlib.util
-
-    return importlib.util.find_spec("mcap") is not None
+    """Whether the [foxglove] extra (the mcap package) is installed and loads: runs then also write log.mcap."""
+    return _import_error("mcap") is None
 
 
 def _cmd_export(args) -> int:
@@ -300,8 +309,7 @@ def _cmd_export(args) -> int:
     from .results import SimResult
 
     folder = Path(args.folder)
-    if not _has_mcap():
-        raise OmnicopterError("MCAP output needs the mcap package: pip install 'omnicopter[foxglove]'")
+    _require("mcap", "foxglove", "MCAP output")
     path = mcap_log.write(SimResult.load(folder), folder / "log.mcap")
     _say(args, f"wrote {path}")
     return 0
@@ -313,6 +321,7 @@ def _cmd_replay(args) -> int:
     if args.video:
         if args.fps < 1 or args.speed <= 0:
             raise OmnicopterError(f"--fps must be >= 1 and --speed > 0, got {args.fps} and {args.speed}")
+        _require_program("ffmpeg", "--video")
         path = replay.video(args.folder, args.video, fps=args.fps, speed=args.speed)
     else:
         path = replay.write(args.folder)
@@ -332,7 +341,7 @@ def _cmd_sweep(args) -> int:
     s = sw.load_sweep(args.file)
     inputs = (args.file,)
     # refused before the points, not after them
-    out = check_output_target(_out_or(args.out, Path("results") / f"sweep-{Path(args.file).stem}"), inputs)
+    out = check_output_target(_out_or(args.out, sweep_folder(args.file)), inputs)
     table = sw.run_sweep(
         s, engine=args.engine, address=args.address, workers=args.workers, progress=not args.quiet, security=security
     )
@@ -346,14 +355,31 @@ def _cmd_sweep(args) -> int:
 
             written += plots.save_all({"sweep": sw.plot(s, table)}, d, args.plot_format)
     paths = [out / p.name for p in written]
-    best = int(np.nanargmin(table[f"{s.metric}_median"]))
-    _say(
-        args,
-        f"{len(table['point'])} points x {s.runs} runs of {s.scenario.name}: lowest median {s.metric} "
-        f"{table[f'{s.metric}_median'][best]:.4g} at point {best}",
-    )
+    medians = table[f"{s.metric}_median"]
+    head = f"{len(table['point'])} points x {s.runs} runs of {s.scenario.name}: "
+    if np.all(np.isnan(medians)):
+        _say(args, head + f"no point has a median {s.metric} (every run diverged or the metric does not apply)")
+    else:
+        best = int(np.nanargmin(medians))
+        values = ", ".join(f"{p.name} = {_cell_text(table[p.name][best])}" for p in s.parameters)
+        _say(args, head + f"lowest median {s.metric} {medians[best]:.4g} at {values} (point {best})")
     _say(args, f"wrote {', '.join(str(p) for p in paths)}")
     return 0
+
+
+def sweep_folder(file) -> Path:
+    """``omnicopter sweep``'s default output folder for a sweep file: ``results/<stem>`` when the file's stem says
+    sweep already (``examples/sweep.toml``: ``results/sweep``, ``mass-sweep.toml``: ``results/mass-sweep``), else
+    ``results/sweep-<stem>`` (``grid.toml``: ``results/sweep-grid``)."""
+    stem = Path(file).stem
+    return Path("results") / (stem if "sweep" in stem.lower() else f"sweep-{stem}")
+
+
+def _cell_text(x) -> str:
+    """A parameter's value of a sweep's table as its file wrote it (lists are JSON text in the table)."""
+    if isinstance(x, (float, np.floating)):
+        return f"{float(x):g}"
+    return str(x.item() if isinstance(x, np.generic) else x)
 
 
 def _write_csv(table: dict, path) -> None:
@@ -488,15 +514,56 @@ def _cmd_sitl(args) -> int:
     print(
         f"  peak tilt        {summary['peak_tilt_deg']} deg (the simulator's: {summary['simulator_peak_tilt_deg']} deg)"
     )
-    print(
-        f"  loop ticks       {summary['ticks']}, {summary['ticks_late']} late (longest {summary['longest_tick_cycles']}"
-        f" cycles), overrun counter {summary['loop_overruns']}"
-    )
-    print(
-        f"  steps            {summary['step_cycles_median']:.0f} cycles median, {summary['longest_step_cycles']} at the"
-        f" longest, of the {res.period_cycles:.0f}-cycle period (sensors, commands, tasks)"
-    )
+    for line in sitl_timing_lines(summary, res.period_cycles):
+        print(line)
     return 0
+
+
+def sitl_timing_lines(summary: dict, period_cycles: float) -> list[str]:
+    """``omnicopter sitl``'s loop timing in words that say what each number is against the period: the ticks
+    (start to start: a few cycles over the period is the start mark's latency, not a late tick) and the steps
+    (the longest as a share of the period; above it, what that did and did not do)."""
+    import textwrap
+
+    period = int(round(period_cycles))
+    late, overruns = summary["ticks_late"], summary["loop_overruns"]
+    longest_tick, longest_step = summary["longest_tick_cycles"], summary["longest_step_cycles"]
+    tick_over, step_over = longest_tick - period, longest_step - period
+    ticks = f"{summary['ticks']:,}, {'none' if late == 0 else f'{late:,}'} late, " + (
+        "no period missed" if overruns == 0 else f"{overruns:,} periods missed (the overrun counter)"
+    )
+    if late:
+        ticks += f"; start to start up to {longest_tick:,} cycles, {tick_over:,} over the {period:,}-cycle period"
+    elif tick_over > 0 and step_over > 0:
+        ticks += (
+            f"; start to start at most {longest_tick:,} cycles, {tick_over:,} over the {period:,}-cycle period "
+            "after a step that ran past it (below), within the 1 % a tick may start late and count as on time"
+        )
+    elif tick_over > 0:
+        ticks += (
+            f"; start to start at most {longest_tick:,} cycles: the {period:,}-cycle period and {tick_over:,} "
+            "cycles of the start mark's latency (the tick's IMU read begins a few cycles after the timer's "
+            "interrupt, by what the chip was doing then), not a late tick"
+        )
+    share = 100.0 * longest_step / period
+    percent = f"{share:.1f} %" if abs(share - 100.0) < 1.0 else f"{share:.0f} %"
+    steps = (
+        f"sensors, commands and tasks {summary['step_cycles_median']:,.0f} cycles median, longest "
+        f"{longest_step:,} cycles of the {period:,}-cycle period ({percent}"
+    )
+    if step_over <= 0:
+        steps += f", {-step_over:,} to spare)"
+    else:
+        steps += f"), {step_over:,} cycles over it: the tick after it started that much late" + (
+            ", within the 1 % counted as on time, and no period was missed (the overrun counter counts a timer "
+            "interrupt that comes twice during one step)"
+            if late == 0 and overruns == 0
+            else ""
+        )
+    return [
+        textwrap.fill(text, 116, initial_indent=f"  {label:<17}", subsequent_indent=" " * 19)
+        for label, text in (("loop ticks", ticks), ("steps", steps))
+    ]
 
 
 def _cmd_serve(args) -> int:
@@ -535,12 +602,39 @@ def _cmd_serve(args) -> int:
     return 0
 
 
-def _require(module: str, extra: str, what: str) -> None:
-    """A one-line error naming the extra to install when an optional dependency is missing."""
-    import importlib.util
+def _import_error(module: str) -> ImportError | None:
+    """Why ``module`` cannot be imported (None: it can). Imported, not only looked up: a package that is there but
+    cannot load (a dependency of its own missing) is as missing as one that is not there."""
+    import importlib
 
-    if importlib.util.find_spec(module) is None:
-        raise OmnicopterError(f"{what} needs the {module} package: pip install 'omnicopter[{extra}]'")
+    try:
+        importlib.import_module(module)
+    except ImportError as exc:
+        return exc
+    return None
+
+
+def _require(module: str, extra: str, what: str) -> None:
+    """A one-line error (exit 2) naming the extra to install when an optional dependency is missing: every
+    command that needs one checks it before any work (``omnicopter serve``, ``montecarlo``/``sweep --engine dask``,
+    ``export mcap``)."""
+    exc = _import_error(module)
+    if exc is None:
+        return
+    # a package that is there but whose own import failed: say what failed, in the same line
+    why = "" if exc.name in (None, module) else f" (importing it failed: {exc})"
+    raise OmnicopterError(f"{what} needs the {module} package{why}: pip install 'omnicopter[{extra}]'")
+
+
+def _require_program(program: str, what: str) -> None:
+    """A one-line error (exit 2) when a program an option runs is not on the PATH."""
+    import shutil
+
+    if shutil.which(program) is None:
+        raise OmnicopterError(
+            f"{what} needs the {program} program on the PATH: apt-get install {program} (Debian, Ubuntu), "
+            f"brew install {program} (macOS)"
+        )
 
 
 def _cmd_reproduce(args) -> int:
@@ -550,15 +644,32 @@ def _cmd_reproduce(args) -> int:
     if args.roa_runs < 1:
         raise ValueError(f"--roa-runs must be a positive integer, got {args.roa_runs}")
     out = check_output_target(args.out, (args.vehicle,))  # before the work, not after it
+    # each section's start and end as it happens (flushed: a pipe or a log file sees them then, not at the end);
+    # a bar only where the output is a terminal
     with output_directory(out, "reproduce", (args.vehicle,)) as d:  # written whole, or the folder left as it was
-        metrics = reproduce.run(d, vehicle=args.vehicle, seed=args.seed, log=lambda *_: None, roa_runs=args.roa_runs)
-    print(f"K_c matches the paper to 4 decimals: {metrics['kc']['match_4_decimals']}")
+        metrics = reproduce.run(
+            d,
+            vehicle=args.vehicle,
+            seed=args.seed,
+            log=lambda line: _say(args, line),
+            roa_runs=args.roa_runs,
+            progress=not args.quiet and _on_terminal(sys.stdout),
+        )
+    _say(args, f"K_c matches the paper to 4 decimals: {metrics['kc']['match_4_decimals']}")
     for law, m in metrics["point_to_point"].items():
-        print(f"point-to-point {law:>8}: final error {m['final_error_m']:.3f} m, settling {m['settling_time_s']:.2f} s")
+        _say(
+            args,
+            f"point-to-point {law:>8}: final error {m['final_error_m']:.3f} m, settling {m['settling_time_s']:.2f} s",
+        )
     for row in metrics["nonlinear"]["attraction"]["table"]:
-        print(f"recovered from random upsets {row['law']:>10}: {100 * row['recovered']:.1f} % of {row['n']}")
-    print(f"wrote {out / 'report.md'} and figures in {metrics['wall_time_s']:.1f} s")
+        _say(args, f"recovered from random upsets {row['law']:>10}: {100 * row['recovered']:.1f} % of {row['n']}")
+    _say(args, f"wrote {out / 'report.md'} and figures in {metrics['wall_time_s']:.1f} s")
     return 0
+
+
+def _on_terminal(stream) -> bool:
+    isatty = getattr(stream, "isatty", None)
+    return bool(isatty and isatty())
 
 
 def _flight_options(s) -> None:
@@ -586,7 +697,8 @@ def _engine_options(s) -> None:
         "--engine",
         choices=("local", "dask"),
         default="local",
-        help="local: this machine's threads; dask: chunks of runs on a Dask cluster, the same bytes (default: local)",
+        help="local: this machine's threads; dask: chunks of runs on a Dask cluster, the same bytes (the [dask] "
+        "extra; default: local)",
     )
     s.add_argument(
         "--address",
@@ -655,7 +767,9 @@ def build_parser() -> argparse.ArgumentParser:
         "run",
         help="fly a scenario and write logs and plots",
         description="Fly a scenario; write DIR/log.csv, DIR/log.parquet, DIR/run.json (units, "
-        "metadata, metrics) and PNG plots of position, attitude, controls and the 3D path.",
+        "metadata with the run's events, metrics) and PNG plots of position, attitude, controls and the 3D path (the "
+        "events marked). Prints a summary and the events with their times: arming, a failsafe and its cause, "
+        "touchdown, disarm, an empty battery, the failure check that stopped the run.",
     )
     s.add_argument("scenario", help="built-in scenario name or TOML file")
     s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
@@ -705,7 +819,11 @@ def build_parser() -> argparse.ArgumentParser:
         "95 % and mean of every metric) and a plot of the file's metric over two parameters.",
     )
     s.add_argument("file", help="sweep TOML file")
-    s.add_argument("--out", help="output folder (default: results/sweep-FILE)")
+    s.add_argument(
+        "--out",
+        help="output folder (default: results/STEM, the file's name without .toml, when it has 'sweep' in it, "
+        "else results/sweep-STEM)",
+    )
     _engine_options(s)
     _output_options(s)
     s.set_defaults(func=_cmd_sweep)
@@ -842,7 +960,8 @@ def build_parser() -> argparse.ArgumentParser:
         help="reproduce the paper's simulations and write report.md",
         description="Run the paper's simulations (K_c table, Fig. 3 with the three controllers, "
         "Figs. 4-6), then what lies beyond them (M2, wind, the nonlinear laws' region of attraction and "
-        "aggressive trajectories, integral action), and write the figures and report.md.",
+        "aggressive trajectories, integral action), and write the figures and report.md. Prints each section as it "
+        "starts and ends, with its time (a progress bar on a terminal over the long batches), then a summary.",
     )
     s.add_argument("--out", default="results/reproduce", help="output folder (default: %(default)s)")
     s.add_argument("--vehicle", default="stevens2012", help="built-in vehicle name or TOML file (default: %(default)s)")
@@ -852,6 +971,13 @@ def build_parser() -> argparse.ArgumentParser:
         type=int,
         default=10_000,
         help="random upsets per law in the region-of-attraction study (default: %(default)s)",
+    )
+    s.add_argument(
+        "-q",
+        "--quiet",
+        action="store_true",
+        help="print nothing but errors (by default each section's start and end with its time, a progress bar on a "
+        "terminal, and a summary)",
     )
     s.set_defaults(func=_cmd_reproduce)
     return p

@@ -41,20 +41,20 @@ def stats(x) -> dict:
     return {"median": float(p50), "p5": float(p5), "p95": float(p95), "finite": int(finite.size)}
 
 
-def fly_cases(vehicle, cases, seed: int, seeds: int, batch_metrics) -> tuple[dict, dict]:
+def fly_cases(vehicle, cases, seed: int, seeds: int, batch_metrics, progress: bool = False) -> tuple[dict, dict]:
     """Each case in both modes: one run without measurement noise (its metrics and peak tilt) and a batch of
     ``seeds`` noisy runs (median and 5-95 % of ``batch_metrics``, diverged runs). Returns (rows by case and mode,
-    the noiseless results by (case, mode))."""
+    the noiseless results by (case, mode)). ``progress``: a bar on a terminal for any run or batch over a second."""
     rows: dict = {}
     traces = {}
     for case in cases:
         row: dict = {}
         for mode in MODES:
-            r = simulate(vehicle, case, mode=mode, seed=seed, noise=False)
+            r = simulate(vehicle, case, mode=mode, seed=seed, noise=False, progress=progress)
             traces[(case, mode)] = r
             single = dict(r.metrics)
             single["peak_tilt_deg"] = float(peak_tilt(r.metrics))
-            b = simulate_batch(vehicle, case, n=seeds, seed=seed, mode=mode)
+            b = simulate_batch(vehicle, case, n=seeds, seed=seed, mode=mode, progress=progress)
             noisy: dict[str, Any] = {
                 name: stats(peak_tilt(b.metrics) if name == "peak_tilt_deg" else b.metrics[name])
                 for name in batch_metrics
@@ -65,8 +65,9 @@ def fly_cases(vehicle, cases, seed: int, seeds: int, batch_metrics) -> tuple[dic
     return rows, traces
 
 
-def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100) -> dict:
-    """Fly every case in both modes, write the figures into ``out``; returns the numbers for the report."""
+def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100, progress: bool = False) -> dict:
+    """Fly every case in both modes, write the figures into ``out``; returns the numbers for the report
+    (``progress``: as :func:`fly_cases`)."""
     out = Path(out)
     result: dict = {"seeds": seeds, "cases": {}}
     fc = controllers.FlightController.create(vehicle, mode="m2")
@@ -76,7 +77,7 @@ def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100) ->
         "max": float(capacity.max()),
         "used": fc.lateral_accel_max_m_s2,
     }
-    result["cases"], traces = fly_cases(vehicle, CASES, seed, seeds, BATCH_METRICS)
+    result["cases"], traces = fly_cases(vehicle, CASES, seed, seeds, BATCH_METRICS, progress)
     _figures(traces, out)
     return result
 

@@ -9,7 +9,11 @@ channel with its JSON schema), timestamped with simulation time:
 - ``/vehicle`` (``foxglove.SceneUpdate``): the body's central duct and the three fan ducts, locked to their
   frames, and the reference and flown paths in ``ned``;
 - plot-friendly channels (``omnicopter.*`` schemas, one flat object per sample): ``/reference``, ``/state``,
-  ``/controls``, ``/rotors``, ``/saturation``, and ``/wind`` when the run had wind.
+  ``/controls``, ``/rotors``, ``/saturation``, and ``/wind`` when the run had wind;
+- ``/events`` (``foxglove.Log``), when the run had any: its events (``run.json``'s ``metadata.events``: arming,
+  the failsafe and its cause, touchdown, disarm, an empty battery, the failure check that stopped the run) at their
+  times, a warning for a failsafe or an empty battery, an error for a stopped run, else information (Foxglove's Log
+  panel lists them).
 """
 
 from __future__ import annotations
@@ -91,6 +95,20 @@ SCENE_UPDATE = {
         },
     },
 }
+LOG = {
+    "title": "foxglove.Log",
+    "type": "object",
+    "properties": {
+        "timestamp": _TIME,
+        "level": {"type": "integer", "description": "1 debug, 2 info, 3 warning, 4 error, 5 fatal"},
+        "message": {"type": "string"},
+        "name": {"type": "string"},
+        "file": {"type": "string"},
+        "line": {"type": "integer"},
+    },
+}
+#: foxglove.Log levels.
+INFO, WARNING, ERROR = 2, 3, 4
 #: The plot-friendly channels: topic -> (schema name, log columns).
 SERIES = {
     "/reference": ("omnicopter.Reference", ("x_ref", "y_ref", "z_ref", "vx_ref", "vy_ref", "vz_ref", "yaw_ref")),
@@ -187,6 +205,59 @@ def _path(points: np.ndarray, rgba) -> dict:
     }
 
 
+def run_events(result: SimResult) -> list[dict]:
+    """The events the file carries: ``metadata.events`` as the run recorded them, each checked (a time MCAP can
+    stamp, text for its name, detail and cause); a run written before events were recorded gets those its log
+    shows (the supervisor's transitions, touchdowns: :func:`omnicopter.results.events`).
+
+    Raises
+    ------
+    InputFileError
+        An entry of ``metadata.events`` that is not an event (names ``run.json`` and the entry).
+    """
+    from .results import events
+
+    recorded = result.metadata.get("events")
+    if recorded is None:
+        return events({}, None, result.data)
+    where = result.json_file or "run.json"
+    if not isinstance(recorded, list):
+        raise InputFileError(where, "metadata.events", "expected a list of events")
+    for i, e in enumerate(recorded):
+        ts = e.get("t_s") if isinstance(e, dict) else None
+        ok = (
+            isinstance(e, dict)
+            and isinstance(ts, (int, float))
+            and not isinstance(ts, bool)
+            and bool(0.0 <= ts < MAX_TIME_S)
+            and all(isinstance(e.get(k, ""), str) for k in ("event", "detail", "cause"))
+            and isinstance(e.get("event"), str)
+        )
+        if not ok:
+            raise InputFileError(
+                where,
+                f"metadata.events[{i}]",
+                "is not an event",
+                f"t_s a time from 0 to {MAX_TIME_S:.3g} s, event, detail and cause text",
+            )
+    return recorded
+
+
+def _log_message(e: dict) -> dict:
+    from .results import WARNING_EVENTS
+
+    level = ERROR if e["event"] == "run stopped" else WARNING if e["event"] in WARNING_EVENTS else INFO
+    detail = e.get("detail", "")
+    return {
+        "timestamp": _stamp(float(e["t_s"])),
+        "level": level,
+        "message": f"{e['event']}: {detail}" if detail else e["event"],
+        "name": "omnicopter",
+        "file": "",
+        "line": 0,
+    }
+
+
 def write(result: SimResult, path) -> Path:
     """Write ``result`` as an MCAP file at ``path`` (atomically); returns the path.
 
@@ -221,6 +292,7 @@ def write(result: SimResult, path) -> Path:
     quat = np.column_stack([np.asarray(d[k], dtype=float) for k in ("qw", "qx", "qy", "qz")])
     ref = np.column_stack([np.asarray(d[k], dtype=float) for k in ("x_ref", "y_ref", "z_ref")])
     hubs = model.rotor_positions(vehicle)
+    logged_events = sorted(run_events(result), key=lambda e: float(e["t_s"]))
     windy = any(np.any(np.asarray(d[k])) for k in ("wind_n", "wind_e", "wind_d", "aero_fx", "aero_fy", "aero_fz"))
 
     def write_file(tmp: Path) -> None:
@@ -237,6 +309,8 @@ def write(result: SimResult, path) -> Path:
                 w.add_message(channel_id=cid, log_time=ns, publish_time=ns, data=json.dumps(msg).encode())
 
             tf = channel("/tf", "foxglove.FrameTransform", FRAME_TRANSFORM)
+            # like /wind, only where there is something to carry (a channel with no message has no count)
+            event_channel = channel("/events", "foxglove.Log", LOG) if logged_events else None
             scene = channel("/vehicle", "foxglove.SceneUpdate", SCENE_UPDATE)
             series = {}
             for topic, (name, cols) in SERIES.items():
@@ -273,8 +347,12 @@ def write(result: SimResult, path) -> Path:
             entities.append(paths)
             put(scene, t0, {"deletions": [], "entities": entities})
             values = {c: np.asarray(d[c], dtype=float) for topic in series for c in series[topic][1]}
+            pending = list(logged_events)
             for k, tk in enumerate(t):
                 tk = float(tk)
+                while pending and float(pending[0]["t_s"]) <= tk:  # each event in time order among the samples
+                    ev = pending.pop(0)
+                    put(event_channel, float(ev["t_s"]), _log_message(ev))
                 q = {"x": quat[k, 1], "y": quat[k, 2], "z": quat[k, 3], "w": quat[k, 0]}
                 put(tf, tk, _transform(tk, "ned", "base_link", pos[k], {a: float(b) for a, b in q.items()}))
                 axes = model.rotor_axes(vehicle, fans[k])
@@ -286,10 +364,12 @@ def write(result: SimResult, path) -> Path:
                     )
                 for cid, names in series.values():
                     put(cid, tk, {"t_s": tk, **{c: float(values[c][k]) for c in names}})
+            for ev in pending:  # after the last sample (a failure check's time may fall between samples)
+                put(event_channel, float(ev["t_s"]), _log_message(ev))
             w.finish()
 
     atomic_write(path, write_file)
     return path
 
 
-__all__ = ["write", "SERIES", "FRAME_TRANSFORM", "SCENE_UPDATE"]
+__all__ = ["write", "run_events", "SERIES", "FRAME_TRANSFORM", "SCENE_UPDATE", "LOG"]

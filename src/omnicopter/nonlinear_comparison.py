@@ -9,6 +9,8 @@ Noiseless runs give one number per law; noisy ones are statistics over ``seeds``
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from contextlib import AbstractContextManager, nullcontext
 from pathlib import Path
 
 import numpy as np
@@ -25,6 +27,8 @@ from .simulate import simulate
 #: The comparison's two upsets, flown from 30 m at hover rotor speeds: (roll, pitch, yaw) in degrees.
 UPSETS = {"rolled 150 deg": (150.0, 0.0, 0.0), "pitched 80 deg, yawed 120 deg": (0.0, 80.0, 120.0)}
 TRACK_METRICS = ("rms_tracking_error_m", "max_tracking_error_m", "peak_tilt_deg")
+#: The parts :func:`run` passes to its ``section``: the upsets, the region of attraction, the loop, integral action.
+PARTS = 4
 
 
 def _recovered_at(r, tolerance_m: float = 0.1) -> float:
@@ -47,18 +51,41 @@ def _last_seconds_bias(log: np.ndarray, t0: float) -> np.ndarray:
     return np.linalg.norm(err.mean(axis=1), axis=1)
 
 
-def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100, roa_runs: int = 10_000) -> dict:
-    """Fly everything, write the figures into ``out``; returns the numbers for the report."""
+def run(
+    out: Path,
+    vehicle="stevens2012",
+    seed: int = 2012,
+    seeds: int = 100,
+    roa_runs: int = 10_000,
+    progress: bool = False,
+    section: Callable[[str], AbstractContextManager] | None = None,
+) -> dict:
+    """Fly everything, write the figures into ``out``; returns the numbers for the report. ``progress``: a bar on
+    a terminal for the region of attraction's upsets and any run or batch over a second; ``section(title)``: a
+    context manager around each part (the upsets, the region of attraction, the minimum-snap loop, integral
+    action), which ``omnicopter reproduce`` uses to say what it is doing."""
     out = Path(out)
+    part = section or (lambda title: nullcontext())
     result: dict = {"seeds": seeds, "laws": list(LAWS)}
+    with part("nonlinear laws: two upsets from 30 m"):
+        _upsets(out, vehicle, seed, result, progress)
+    with part(f"nonlinear laws: region of attraction, {roa_runs:,} + {max(1, roa_runs // 5):,} upsets per law"):
+        _attraction(out, vehicle, seed, roa_runs, result, progress)
+    with part("nonlinear laws: minimum-snap loop"):
+        _min_snap(out, vehicle, seed, seeds, result, progress)
+    with part("integral action"):
+        _integral(vehicle, seed, seeds, result, progress)
+    return result
 
+
+def _upsets(out: Path, vehicle, seed: int, result: dict, progress: bool) -> None:
     upsets: dict = {}
     traces = {}
     for name, euler in UPSETS.items():
         sc = upset_scenario(30.0, 15.0).replace(initial={"euler_deg": list(euler)})
         row = {}
         for law in LAWS:
-            r = simulate(vehicle, sc, law, seed=seed)
+            r = simulate(vehicle, sc, law, seed=seed, progress=progress)
             fail = r.metadata.get("failure")
             row[law] = {
                 "final_error_m": r.metrics["final_error_m"],
@@ -73,7 +100,9 @@ def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100, ro
     plots.save(plots.position(traces, "Upset from 30 m, rolled 150 deg: position"), out / "nl_upset_position.png")
     plots.save(plots.attitude(traces, "Upset from 30 m, rolled 150 deg: attitude"), out / "nl_upset_attitude.png")
 
-    roa = region_of_attraction(vehicle, LAWS, n=roa_runs, seed=seed)
+
+def _attraction(out: Path, vehicle, seed: int, roa_runs: int, result: dict, progress: bool) -> None:
+    roa = region_of_attraction(vehicle, LAWS, n=roa_runs, seed=seed, progress=progress)
     result["attraction"] = {
         "n": roa_runs,
         "height_m": roa.height_m,
@@ -87,13 +116,15 @@ def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100, ro
         plots.attraction(roa, f"Recovery from {roa_runs:,} random upsets per law (uniform attitudes, 30 m up)"),
         out / "nl_region_of_attraction.png",
     )
-    level = region_of_attraction(vehicle, LAWS, n=max(1, roa_runs // 5), seed=seed, heading="zero")
+    level = region_of_attraction(vehicle, LAWS, n=max(1, roa_runs // 5), seed=seed, heading="zero", progress=progress)
     result["attraction_no_heading_error"] = {
         "n": level.laws[LAWS[0]].recovered.size,
         "c_seconds": float(sum(r.c_seconds for r in level.laws.values())),
         "table": level.table(),
     }
 
+
+def _min_snap(out: Path, vehicle, seed: int, seeds: int, result: dict, progress: bool) -> None:
     track: dict = {}
     sc = load_scenario("min-snap")
     ref = sc.reference()
@@ -106,11 +137,11 @@ def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100, ro
     }
     snap_traces = {}
     for law in LAWS:
-        r = simulate(vehicle, sc, law, seed=seed, noise=False)
+        r = simulate(vehicle, sc, law, seed=seed, noise=False, progress=progress)
         snap_traces[TITLES[law]] = r
         single = dict(r.metrics)
         single["peak_tilt_deg"] = float(peak_tilt(r.metrics))
-        b = simulate_batch(vehicle, sc, n=seeds, seed=seed, controller=law)
+        b = simulate_batch(vehicle, sc, n=seeds, seed=seed, controller=law, progress=progress)
         noisy: dict = {
             name: stats(peak_tilt(b.metrics) if name == "peak_tilt_deg" else b.metrics[name]) for name in TRACK_METRICS
         }
@@ -120,14 +151,16 @@ def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100, ro
     plots.save(plots.position(snap_traces, "Minimum-snap loop (7 s), no noise"), out / "nl_min_snap_position.png")
     plots.save(plots.path3d(snap_traces, "Minimum-snap loop: paths"), out / "nl_min_snap_path.png")
 
+
+def _integral(vehicle, seed: int, seeds: int, result: dict, progress: bool) -> None:
     hover = load_scenario("hover")
     integral: dict = {}
     for on in (False, True):
-        b = simulate_batch(vehicle, hover.replace(controller={"integral": on}), n=seeds, seed=seed, log_every=10)
+        sc = hover.replace(controller={"integral": on})
+        b = simulate_batch(vehicle, sc, n=seeds, seed=seed, log_every=10, progress=progress)
         assert b.log is not None  # asked for with log_every
         integral["on" if on else "off"] = stats(_last_seconds_bias(b.log, hover.duration_s - 5.0))
     result["integral"] = integral
-    return result
 
 
 def _time(x: float, duration_s: float) -> str:

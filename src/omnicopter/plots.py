@@ -52,14 +52,25 @@ def _labelled(results) -> list[tuple[str, SimResult]]:
     return [(r.metadata["controller"].upper(), r) for r in results]
 
 
+def _flown(result: SimResult) -> tuple[dict[str, np.ndarray], bool]:
+    """The reference as flown (:meth:`SimResult.flown_reference`: after a failsafe its descent, not the scenario's
+    point) and whether a failsafe took over."""
+    state = result.data.get("flight_state")
+    failsafe = state is not None and bool(np.any(np.asarray(state) == 2))  # OC_STATE_FAILSAFE
+    return result.flown_reference(), failsafe
+
+
 def _overlay(results, keys, ref_suffix: str, ref_label: str, unit: str, scale, title: str):
-    """Three stacked time plots of ``keys``, every result overlaid, with the first result's reference."""
+    """Three stacked time plots of ``keys``, every result overlaid, with the first result's reference as flown."""
     fig, axes = _subplots(3)
     items = _labelled(results)
+    ref, failsafe = _flown(items[0][1])
+    if failsafe:
+        ref_label += " (as flown: the failsafe's descent)" if ref_suffix == "_ref" else " (none in the failsafe)"
     for ax, key in zip(axes, keys, strict=True):
         for i, (label, r) in enumerate(items):
             ax.plot(r.t, scale(r.data[key]), _STYLES[i % 4], label=label, lw=1.3)
-        ax.plot(items[0][1].t, scale(items[0][1].data[key + ref_suffix]), "k", lw=0.7, alpha=0.6, label=ref_label)
+        ax.plot(items[0][1].t, scale(ref[key + ref_suffix]), "k", lw=0.7, alpha=0.6, label=ref_label)
         ax.set_ylabel(f"{key} [{unit}]")
         ax.grid(alpha=0.3)
     axes[-1].set_xlabel("t [s]")
@@ -178,8 +189,9 @@ def path3d(results, title: str = "3D path") -> Figure:
     items = _labelled(results)
     for i, (label, r) in enumerate(items):
         ax.plot(r.data["x"], r.data["y"], -r.data["z"], _STYLES[i % 4], lw=1.2, label=label)
-    ref = items[0][1]
-    ax.plot(ref.data["x_ref"], ref.data["y_ref"], -ref.data["z_ref"], "k", lw=0.8, alpha=0.6, label="reference")
+    ref, failsafe = _flown(items[0][1])
+    label = "reference (as flown: the failsafe's descent)" if failsafe else "reference"
+    ax.plot(ref["x_ref"], ref["y_ref"], -ref["z_ref"], "k", lw=0.8, alpha=0.6, label=label)
     ax.set_xlabel("x (north) [m]")
     ax.set_ylabel("y (east) [m]")
     ax.set_zlabel("height -z [m]")
@@ -285,9 +297,48 @@ def sitl(result, title: str = "The APM2 image under simavr and the simulator") -
     return fig
 
 
+def _events(result: SimResult) -> list[tuple[float, str]]:
+    """The run's events (``metadata.events``: :func:`omnicopter.results.events`) within its time span, as (time,
+    name); entries that are not an event (a damaged or hand-made run.json) are left out."""
+    t = np.asarray(result.t, dtype=float)
+    out = []
+    for e in result.metadata.get("events") or []:
+        if not isinstance(e, dict) or not isinstance(e.get("event"), str):
+            continue
+        ts = e.get("t_s")
+        if isinstance(ts, (int, float)) and not isinstance(ts, bool) and len(t) and t[0] <= ts <= t[-1]:
+            out.append((float(ts), e["event"]))
+    return out
+
+
+def mark_events(fig: Figure, events) -> Figure:
+    """A dashed vertical line at each ``(time, name)`` of ``events`` on every time axis of ``fig``, named at the top
+    of the first (the failsafe, touchdown, arming, disarm, an empty battery, a failure check: what the run's
+    ``metadata.events`` lists)."""
+    axes = [ax for ax in fig.axes if ax.name != "3d"]
+    for i, ax in enumerate(axes):
+        for t, name in events:
+            ax.axvline(t, color="0.3", ls="--", lw=0.8, alpha=0.8, zorder=0)
+            if i == 0:
+                ax.text(
+                    t,
+                    0.97,
+                    f"{name} ",
+                    transform=ax.get_xaxis_transform(),
+                    rotation=90,
+                    ha="right",
+                    va="top",
+                    fontsize=7,
+                    color="0.2",
+                    bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.7, "pad": 1.0},
+                )
+    return fig
+
+
 def standard_set(result: SimResult) -> dict[str, Figure]:
     """The figures of one run by file stem: position, attitude, controls, 3D path, and in M2 the actuators (fan
-    angles, rotor speeds, the lateral share)."""
+    angles, rotor speeds, the lateral share). The time plots mark the run's events (:func:`mark_events`); the
+    reference drawn is the one flown (after a failsafe its descent: :meth:`SimResult.flown_reference`)."""
     name = result.metadata["scenario"]
     figures = {
         "position": position(result, f"{name}: position"),
@@ -297,6 +348,10 @@ def standard_set(result: SimResult) -> dict[str, Figure]:
     }
     if result.metadata.get("mode") == "m2":
         figures["actuators"] = actuators(result, f"{name}: fans and rotors (M2)")
+    events = _events(result)
+    for stem, fig in figures.items():
+        if stem != "path3d":
+            mark_events(fig, events)
     return figures
 
 
@@ -316,6 +371,7 @@ __all__ = [
     "envelope",
     "histograms",
     "standard_set",
+    "mark_events",
     "save",
     "save_all",
     "FORMATS",

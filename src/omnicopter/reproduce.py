@@ -7,6 +7,8 @@ from __future__ import annotations
 import json
 import math
 import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -30,67 +32,105 @@ def _fmt(v, nd=3):
     return f"{v:.{nd}f}"
 
 
+class Sections:
+    """Says what a long piece of work is doing: ``with sections("Fig. 3"):`` logs ``[ 2/11] Fig. 3 ...`` as the
+    section starts and ``[ 2/11] Fig. 3: done in 1.9 s`` as it ends (nothing when it raises: the error says it)."""
+
+    def __init__(self, total: int, log: Callable[[str], object]):
+        self.total, self.log, self.done = total, log, 0
+
+    @contextmanager
+    def __call__(self, title: str) -> Iterator[None]:
+        self.done += 1
+        tag = f"[{self.done:>{len(str(self.total))}}/{self.total}]"
+        self.log(f"{tag} {title} ...")
+        t0 = time.perf_counter()
+        yield
+        self.log(f"{tag} {title}: done in {time.perf_counter() - t0:.1f} s")
+
+
+#: The sections :func:`run` reports: its own six and the nonlinear laws' parts.
+SECTIONS = 6 + nonlinear_comparison.PARTS
+
+
 def run(
-    out_dir, vehicle="stevens2012", seed: int = 2012, log=print, m2_seeds: int = 100, roa_runs: int = 10_000
+    out_dir,
+    vehicle="stevens2012",
+    seed: int = 2012,
+    log: Callable[[str], object] = print,
+    m2_seeds: int = 100,
+    roa_runs: int = 10_000,
+    progress: bool = False,
 ) -> dict:
     """Run everything, write figures, ``metrics.json`` and ``report.md`` into ``out_dir``; returns the metrics.
     ``m2_seeds``: noisy runs per mode in each M1-M2 comparison (:mod:`omnicopter.m2_comparison`), each wind case
     (:mod:`omnicopter.wind_comparison`) and per law in the nonlinear laws' comparisons
-    (:mod:`omnicopter.nonlinear_comparison`); ``roa_runs``: upsets per law in the region-of-attraction study."""
+    (:mod:`omnicopter.nonlinear_comparison`); ``roa_runs``: upsets per law in the region-of-attraction study.
+    ``log(line)`` is called as each of the :data:`SECTIONS` sections starts and as it ends (with its time);
+    ``progress``: a bar on standard error, when it is a terminal, over the region of attraction's upsets and any
+    run or batch that takes more than a second."""
     t0 = time.perf_counter()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    section = Sections(SECTIONS, log)
     v = load_vehicle(vehicle)
 
-    lqr = design.paper_lqr(v)
-    K = np.round(lqr.K, 4) + 0.0
-    kc_match = bool(np.array_equal(K, design.PAPER_KC))
+    with section("LQR gain table K_c (section IV-C)"):
+        lqr = design.paper_lqr(v)
+        K = np.round(lqr.K, 4) + 0.0
+        kc_match = bool(np.array_equal(K, design.PAPER_KC))
 
-    fig3 = {law: simulate(v, "point-to-point", law, seed=seed) for law in PAPER_LAWS}
-    dev = {
-        f"{a}-{b}": _max_deviation(fig3[a], fig3[b])
-        for a, b in (("pd", "lyapunov"), ("pd", "lqr"), ("lyapunov", "lqr"))
-    }
-    plots.save(
-        plots.position(
-            {LAW_NAMES[k]: r for k, r in fig3.items()},
-            "Fig. 3: point-to-point (0,0,0) -> (0.5,0.5,-0.8) m, noise and disturbances",
-        ),
-        out / "fig3_point_to_point.png",
-    )
-    plots.save(
-        plots.attitude({LAW_NAMES[k]: r for k, r in fig3.items()}, "Fig. 3 run: attitude of the three controllers"),
-        out / "fig3_attitude.png",
-    )
-    log("fig. 3 done")
+    with section("Fig. 3: point to point, PD, Lyapunov and LQR"):
+        fig3 = {law: simulate(v, "point-to-point", law, seed=seed, progress=progress) for law in PAPER_LAWS}
+        dev = {
+            f"{a}-{b}": _max_deviation(fig3[a], fig3[b])
+            for a, b in (("pd", "lyapunov"), ("pd", "lqr"), ("lyapunov", "lqr"))
+        }
+        plots.save(
+            plots.position(
+                {LAW_NAMES[k]: r for k, r in fig3.items()},
+                "Fig. 3: point-to-point (0,0,0) -> (0.5,0.5,-0.8) m, noise and disturbances",
+            ),
+            out / "fig3_point_to_point.png",
+        )
+        plots.save(
+            plots.attitude({LAW_NAMES[k]: r for k, r in fig3.items()}, "Fig. 3 run: attitude of the three controllers"),
+            out / "fig3_attitude.png",
+        )
 
-    traj = simulate(v, "trajectory", "pd", seed=seed)
-    plots.save(plots.position(traj, "Fig. 4: PD trajectory tracking, position"), out / "fig4_position.png")
-    plots.save(plots.attitude(traj, "Fig. 4: PD trajectory tracking, attitude"), out / "fig4_attitude.png")
-    plots.save(plots.controls(traj, "Fig. 5: PD trajectory tracking, control inputs"), out / "fig5_controls.png")
-    plots.save(plots.path3d(traj, "Fig. 6: PD 3D trajectory tracking with noise"), out / "fig6_path3d.png")
-    traj_laws = {law: (traj if law == "pd" else simulate(v, "trajectory", law, seed=seed)) for law in PAPER_LAWS}
-    log("figs. 4-6 done")
+    with section("Figs. 4-6: trajectory tracking"):
+        traj = simulate(v, "trajectory", "pd", seed=seed, progress=progress)
+        plots.save(plots.position(traj, "Fig. 4: PD trajectory tracking, position"), out / "fig4_position.png")
+        plots.save(plots.attitude(traj, "Fig. 4: PD trajectory tracking, attitude"), out / "fig4_attitude.png")
+        plots.save(plots.controls(traj, "Fig. 5: PD trajectory tracking, control inputs"), out / "fig5_controls.png")
+        plots.save(plots.path3d(traj, "Fig. 6: PD 3D trajectory tracking with noise"), out / "fig6_path3d.png")
+        traj_laws = {
+            law: (traj if law == "pd" else simulate(v, "trajectory", law, seed=seed, progress=progress))
+            for law in PAPER_LAWS
+        }
 
-    lagged = {law: simulate(v, "point-to-point", law, seed=seed, actuators="lag") for law in PAPER_LAWS}
-    plots.save(
-        plots.position(
-            {"ideal actuators (paper)": fig3["pd"], "motor lags (50 ms)": lagged["pd"]},
-            "Point-to-point, PD: the paper's ideal actuators vs motor lags",
-        ),
-        out / "extra_motor_lag.png",
+    with section("beyond the paper: motor lags, take-off and landing"):
+        lagged = {
+            law: simulate(v, "point-to-point", law, seed=seed, actuators="lag", progress=progress) for law in PAPER_LAWS
+        }
+        plots.save(
+            plots.position(
+                {"ideal actuators (paper)": fig3["pd"], "motor lags (50 ms)": lagged["pd"]},
+                "Point-to-point, PD: the paper's ideal actuators vs motor lags",
+            ),
+            out / "extra_motor_lag.png",
+        )
+        landing = simulate(v, "takeoff-land", "pd", seed=seed, progress=progress)
+        plots.save(
+            plots.position(landing, "Take-off, hold, landing (PD, motor lags, noise)"), out / "extra_takeoff_land.png"
+        )
+    with section(f"M2: the fans tilting, against M1 ({m2_seeds} noisy runs a case and mode)"):
+        m2 = m2_comparison.run(out, v, seed=seed, seeds=m2_seeds, progress=progress)
+    with section("wind: M1 and M2 in the same wind and turbulence"):
+        wind = wind_comparison.run(out, v, seed=seed, seeds=m2_seeds, progress=progress)
+    nonlinear = nonlinear_comparison.run(
+        out, v, seed=seed, seeds=m2_seeds, roa_runs=roa_runs, progress=progress, section=section
     )
-    landing = simulate(v, "takeoff-land", "pd", seed=seed)
-    plots.save(
-        plots.position(landing, "Take-off, hold, landing (PD, motor lags, noise)"), out / "extra_takeoff_land.png"
-    )
-    log("extras done")
-    m2 = m2_comparison.run(out, v, seed=seed, seeds=m2_seeds)
-    log("M2 done")
-    wind = wind_comparison.run(out, v, seed=seed, seeds=m2_seeds)
-    log("wind done")
-    nonlinear = nonlinear_comparison.run(out, v, seed=seed, seeds=m2_seeds, roa_runs=roa_runs)
-    log("nonlinear laws done")
 
     metrics = {
         "kc": {

@@ -101,9 +101,119 @@ def column_dtype(name: str, precision: str = "float32") -> np.dtype:
     return np.dtype(np.float64)
 
 
-def events(metrics: dict, vehicle) -> list[dict]:
-    """What happened during a run that the metrics alone would leave silent, in time order: the battery's terminal
-    voltage falling under its empty level."""
+#: Why the supervisor entered its failsafe (the log's ``failsafe_cause``, core/fc/oc_supervisor.h OC_CAUSE_*): the
+#: cause's name in ``run.json`` and what it means.
+FAILSAFE_CAUSES = {
+    _L.OC_CAUSE_IMU_READ: ("imu_read", "the IMU could not be read"),
+    _L.OC_CAUSE_IMU_RANGE: ("imu_range", "an IMU sample at or beyond the sensor's full scale, or not a number"),
+    _L.OC_CAUSE_IMU_STUCK: ("imu_stuck", "the IMU's samples stuck, unchanged"),
+}
+#: Height above the ground (m) a vehicle must have flown since its last ground contact for the next one to be a
+#: touchdown (the gear's bounces and a take-off's hops are not).
+TOUCHDOWN_AIRBORNE_M = 0.05
+#: The reference columns :meth:`SimResult.flown_reference` gives as flown.
+FLOWN_REFERENCE_COLUMNS = ("x_ref", "y_ref", "z_ref", "roll_des", "pitch_des", "yaw_des")
+#: Events ``omnicopter run`` also warns of on standard error (a stopped run has its own error line there).
+WARNING_EVENTS = ("battery empty", "failsafe")
+
+
+def _codes(column) -> np.ndarray:
+    """A log's state or cause column as integers (-1 where a read log holds no number: no state)."""
+    x = np.asarray(column, dtype=float)
+    return np.where(np.isfinite(x), x, -1.0).astype(int)
+
+
+def _event(t_s, event: str, detail: str, cause: str | None = None) -> dict:
+    e: dict[str, Any] = {"t_s": float(t_s), "event": event, "detail": detail}
+    if cause is not None:
+        e["cause"] = cause
+    return e
+
+
+def _state_events(data: dict, scenario) -> list[dict]:
+    """The supervisor's transitions in the log's ``flight_state`` (arming, failsafe, disarm) and the reference's
+    motor stop."""
+    from .controllers import Supervisor
+
+    out: list[dict] = []
+    t = np.asarray(data["t"], dtype=float)
+    state, cause = _codes(data["flight_state"]), _codes(data["failsafe_cause"])
+    disarm_at = scenario["reference"]["disarm_at_s"] if scenario is not None else -1.0
+    for k in np.flatnonzero(np.diff(state)) + 1:
+        before, after = int(state[k - 1]), int(state[k])
+        if after == _L.OC_STATE_ARMED and before == _L.OC_STATE_DISARMED:
+            out.append(_event(t[k], "armed", "on the arm command: level, still, throttle low", "arm command"))
+        elif after == _L.OC_STATE_FAILSAFE:
+            name, meaning = FAILSAFE_CAUSES.get(int(cause[k]), (f"cause {int(cause[k])}", "unknown cause"))
+            rate = Supervisor().descent_rate_m_s
+            out.append(
+                _event(
+                    t[k],
+                    "failsafe",
+                    f"{meaning}: no attitude control, a descent at {rate:g} m/s until touchdown",
+                    name,
+                )
+            )
+        elif after == _L.OC_STATE_DISARMED and before == _L.OC_STATE_FAILSAFE:
+            out.append(_event(t[k], "disarmed", "landed in the failsafe's descent: the motors stopped", "landed"))
+        elif after == _L.OC_STATE_DISARMED:
+            commanded = disarm_at >= 0 and abs(t[k] - disarm_at) <= 0.1
+            out.append(
+                _event(
+                    t[k],
+                    "disarmed",
+                    "on the disarm command" if commanded else "landed: the motors stopped",
+                    "disarm command" if commanded else "landed",
+                )
+            )
+    if 0 <= disarm_at <= t[-1] and not any(
+        e["event"] == "disarmed" and e.get("cause") == "disarm command" for e in out
+    ):
+        out.append(
+            _event(
+                disarm_at,
+                "motors stopped",
+                "the reference's disarm_at_s: the rotors are no longer driven",
+                "reference.disarm_at_s",
+            )
+        )
+    return out
+
+
+def _touchdowns(data: dict) -> list[dict]:
+    """Each ground contact (the gear compressed, ``z > 0``) after the vehicle was at least
+    :data:`TOUCHDOWN_AIRBORNE_M` up, with the vertical speed it met the ground at."""
+    out = []
+    z = np.asarray(data["z"], dtype=float)
+    contact = z > 0.0
+    onsets = np.flatnonzero(contact & ~np.concatenate([[False], contact[:-1]]))
+    airborne = np.cumsum(z < -TOUCHDOWN_AIRBORNE_M)  # airborne samples up to each one
+    seen = 0
+    for k in onsets:
+        if airborne[k] > seen:  # flown since the last touchdown
+            seen = int(airborne[k])
+            vz = float(data["vz"][max(k - 1, 0)])
+            out.append(_event(data["t"][k], "touchdown", f"the gear met the ground at {vz:.2f} m/s down"))
+    return out
+
+
+def failure_event(failure: dict) -> dict:
+    """The failure check that stopped a run (:func:`omnicopter.simulate.failure_dict`) as an event."""
+    return _event(
+        failure["t_s"],
+        "run stopped",
+        f"failure check {failure['check']}: {failure['variable']} = {failure['value']:.4g} ({failure['meaning']})",
+        failure["check"],
+    )
+
+
+def events(metrics: dict, vehicle, data: dict | None = None, failure: dict | None = None, scenario=None) -> list[dict]:
+    """What happened during a run, in time order, each ``{"t_s", "event", "detail"}`` and, where there is one, its
+    ``cause``: the battery's terminal voltage falling under its empty level (``battery empty``); from the log
+    (``data``), the supervisor's transitions in ``flight_state`` (``armed``, ``failsafe`` with the IMU's fault as
+    its cause, ``disarmed``: landed or on the command), the reference's motor stop (``motors stopped``: the
+    scenario's ``disarm_at_s``) and each ``touchdown`` after flight; and the ``failure`` check that stopped the
+    run (``run stopped``, the check's name as its cause)."""
     out = []
     t_empty = metrics.get("battery_empty_s", float("nan"))
     if t_empty == t_empty:  # not NaN
@@ -114,7 +224,12 @@ def events(metrics: dict, vehicle) -> list[dict]:
                 "detail": f"terminal voltage under {vehicle.battery_empty_v:g} V",
             }
         )
-    return out
+    if data is not None and len(data["t"]):
+        out += _state_events(data, scenario)
+        out += _touchdowns(data)
+    if failure:
+        out.append(failure_event(failure))
+    return sorted(out, key=lambda e: e["t_s"])
 
 
 def run_metadata(vehicle, scenario, controller, noise: bool, disturbance: bool, precision: str = "float32") -> dict:
@@ -267,13 +382,21 @@ class SimResult:
         disturbance,
         metrics: dict,
         precision: str = "float32",
+        failure: dict | None = None,
     ) -> SimResult:
+        """A result from the C log (rows of :data:`COLUMNS`) and the run's metrics; ``failure``: the check that
+        stopped it (:func:`omnicopter.simulate.failure_dict`), recorded in the metadata and its events."""
         data = {
             name: np.ascontiguousarray(log[:, idx]).astype(column_dtype(name, precision), copy=False)
             for name, (idx, _) in COLUMNS.items()
         }
         meta = run_metadata(vehicle, scenario, controller, noise, disturbance, precision)
-        meta.update(seed=int(seed), diverged=metrics["diverged"], events=events(metrics, vehicle))
+        meta.update(
+            seed=int(seed),
+            diverged=metrics["diverged"],
+            failure=failure,
+            events=events(metrics, vehicle, data, failure, scenario),
+        )
         return cls(data, meta, {k: v for k, v in metrics.items() if k != "diverged"})
 
     @classmethod
@@ -360,6 +483,31 @@ class SimResult:
 
     def reference(self) -> np.ndarray:
         return np.column_stack([self.data[k] for k in ("x_ref", "y_ref", "z_ref")])
+
+    def flown_reference(self) -> dict[str, np.ndarray]:
+        """The reference the flight code flew, column by column (:data:`FLOWN_REFERENCE_COLUMNS`): the log's
+        reference columns hold the scenario's reference throughout, but in the supervisor's failsafe
+        (``flight_state`` 2) the vehicle flies the failsafe's descent, from where it was at the rate of
+        :class:`omnicopter.controllers.Supervisor` down to the ground (``z_ref``), with no lateral position and no
+        attitude asked for (``x_ref``, ``y_ref`` and the desired angles NaN), and disarmed (``flight_state`` 0)
+        nothing is flown (every column NaN)."""
+        from .controllers import Supervisor
+
+        out = {k: np.asarray(self.data[k], dtype=float).copy() for k in FLOWN_REFERENCE_COLUMNS}
+        if "flight_state" not in self.data or not len(self.t):
+            return out
+        state = _codes(self.data["flight_state"])
+        t, z = np.asarray(self.t, dtype=float), np.asarray(self.data["z"], dtype=float)
+        failsafe = state == _L.OC_STATE_FAILSAFE
+        for k in np.flatnonzero(failsafe & ~np.concatenate([[False], failsafe[:-1]])):  # each failsafe's start
+            end = k + int(np.argmin(failsafe[k:])) if not failsafe[k:].all() else len(t)
+            descent = z[k] + Supervisor().descent_rate_m_s * (t[k:end] - t[k])
+            out["z_ref"][k:end] = np.minimum(descent, 0.0)
+        for name in out:
+            if name != "z_ref":
+                out[name][failsafe] = np.nan
+            out[name][state == _L.OC_STATE_DISARMED] = np.nan
+        return out
 
     # ---- output ---------------------------------------------------------------------------------
     def units(self) -> dict[str, str]:

@@ -20,11 +20,12 @@ CASES = {
 BATCH_METRICS = ("peak_tilt_deg", "rms_tracking_error_m", "max_tracking_error_m")
 
 
-def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100) -> dict:
-    """Fly both cases in both modes, write the figures into ``out``; returns the numbers for the report."""
+def run(out: Path, vehicle="stevens2012", seed: int = 2012, seeds: int = 100, progress: bool = False) -> dict:
+    """Fly both cases in both modes, write the figures into ``out``; returns the numbers for the report
+    (``progress``: a bar on a terminal for any run or batch over a second)."""
     out = Path(out)
     result: dict = {"seeds": seeds}
-    result["cases"], traces = fly_cases(vehicle, CASES, seed, seeds, BATCH_METRICS)
+    result["cases"], traces = fly_cases(vehicle, CASES, seed, seeds, BATCH_METRICS, progress)
     gust = {m.upper(): traces[("gust-translation", m)] for m in MODES}
     plots.save(plots.position(gust, "Side gust during a translation: M1 vs M2"), out / "wind_gust_position.png")
     plots.save(plots.attitude(gust, "Side gust during a translation: attitude"), out / "wind_gust_attitude.png")
