@@ -9,6 +9,11 @@ trap 'rm -rf "$work"' EXIT
 python3 -m build --sdist --outdir "$work/dist" . >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
 sdist=$(ls "$work"/dist/omnicopter-*.tar.gz)
 python3 -m venv --system-site-packages "$work/venv"
+# Run from inside a virtual environment, the new one's "system" packages are the base interpreter's, not this
+# environment's: it is given this environment's site-packages as well, as paths (their .pth files, an editable
+# install of omnicopter among them, are not run, so the copy installed below is the one imported).
+inner=$("$work/venv/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+python3 -c 'import site; print("\n".join(site.getsitepackages()))' >"$inner/outer-site-packages.pth"
 "$work/venv/bin/python" -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps "$sdist"
 cd "$work"
 where=$("$work/venv/bin/python" -c 'import omnicopter; print(omnicopter.__file__)')
