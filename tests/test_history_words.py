@@ -28,7 +28,6 @@ SKIP_PREFIXES = (
     "core/fc/mavlink/",
     "firmware/generated/",
     "core/sim/oc_ziggurat_table.h",
-    "core/bindings/_core.c",
     "src/omnicopter/web/three.min.js",
     "src/omnicopter/web/uPlot.iife.min.js",
     "src/omnicopter/web/uPlot.min.css",
@@ -153,7 +152,19 @@ def reader(path: Path, prose_root: bool):
     return None
 
 
+def _tracked() -> set[str] | None:
+    """The files git tracks (build outputs are not the project's text), or None outside a checkout."""
+    import subprocess
+
+    try:
+        out = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return set(out.splitlines())
+
+
 def scanned_files() -> Iterator[tuple[Path, object]]:
+    tracked = _tracked()
     for top in PROSE + CODE:
         base = ROOT / top
         paths = [base] if base.is_file() else []
@@ -163,6 +174,8 @@ def scanned_files() -> Iterator[tuple[Path, object]]:
             )
             paths += [Path(folder, name) for name in sorted(files)]
         for path in paths:
+            if tracked is not None and path.relative_to(ROOT).as_posix() not in tracked:
+                continue
             relative = path.relative_to(ROOT).as_posix()
             if relative.startswith(SKIP_PREFIXES) or relative == "CHANGELOG.md":
                 continue
