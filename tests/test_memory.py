@@ -1,6 +1,7 @@
 """Memory bounded for every accepted input: what would not fit is refused up front, before allocating, with the
 estimate and the option that reduces it (exit 2, one line), instead of a MemoryError traceback."""
 
+import os
 import time
 
 import pytest
@@ -78,6 +79,10 @@ def test_the_budget_is_the_least_of_the_machine_the_address_space_and_the_cgroup
     assert memory.memory_budget() == memory.MEMORY_SHARE * 1e9
 
 
+@pytest.mark.skipif(
+    "libasan" in os.environ.get("LD_PRELOAD", ""),
+    reason="AddressSanitizer maps terabytes of shadow memory: no process under it runs with RLIMIT_AS capped",
+)
 def test_a_montecarlo_under_ulimit_v_is_refused_in_one_line(tmp_path):
     """``ulimit -v`` caps the address space: the budget is what it leaves, not the machine's free memory."""
     import subprocess
