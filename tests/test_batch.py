@@ -293,3 +293,108 @@ def test_a_diverging_run_stops_alone():
     alone = simulate_batch(v, sc, seeds=[3])
     assert np.array_equal(end0, alone.final_state[0])
     del keep
+
+
+def test_normal_factors_are_cut_at_four_standard_deviations():
+    """docs/montecarlo.md: N(1, std^2) truncated at 4 std. Over 400,000 draws (about 25 beyond 4 std if nothing cut
+    them) none lies beyond 1 +- 4 std, and their spread is the truncated normal's (its std 0.99947 of the parent's,
+    the shares within 1, 2 and 3 std)."""
+    from scipy import stats
+
+    from omnicopter.batch import TRUNCATE_SIGMA
+
+    assert TRUNCATE_SIGMA == 4.0
+    std, n = 0.1, 400_000
+    d = Perturbation({"mass": ("normal", std), "inertia_zz": ("normal", 0.05)}).draw(n, np.random.default_rng(8))
+    for col, s in ((0, std), (3, 0.05)):
+        z = (d["table"][:, col] - 1.0) / s
+        assert np.abs(z).max() <= 4.0 + 1e-9, np.abs(z).max()
+        assert np.abs(z).max() > 3.9  # the tail is there up to the cut
+        truncated = stats.truncnorm(-4.0, 4.0)
+        assert z.std() == pytest.approx(truncated.std(), abs=4 / np.sqrt(2 * n))
+        assert abs(z.mean()) < 4 / np.sqrt(n)
+        for k in (1.0, 2.0, 3.0):
+            share = np.mean(np.abs(z) <= k)
+            expected = truncated.cdf(k) - truncated.cdf(-k)
+            assert share == pytest.approx(expected, abs=4 * np.sqrt(expected * (1 - expected) / n)), k
+
+
+# name -> how the vehicle file's parameters change for a factor f (docs/montecarlo.md: each multiplies its nominal)
+_PERTURBED = {
+    "mass": lambda v, f: {"mass_kg": v.mass_kg * f},
+    "inertia_xx": lambda v, f: {"inertia_kg_m2": (v.inertia_kg_m2[0] * f, *v.inertia_kg_m2[1:])},
+    "inertia_yy": lambda v, f: {"inertia_kg_m2": (v.inertia_kg_m2[0], v.inertia_kg_m2[1] * f, v.inertia_kg_m2[2])},
+    "inertia_zz": lambda v, f: {"inertia_kg_m2": (*v.inertia_kg_m2[:2], v.inertia_kg_m2[2] * f)},
+    "thrust_coefficient_central": lambda v, f: {
+        "central_thrust_coefficient_n_s2": v.central_thrust_coefficient_n_s2 * f
+    },
+    "thrust_coefficient_fan": lambda v, f: {"fan_thrust_coefficient_n_s2": v.fan_thrust_coefficient_n_s2 * f},
+    "moment_coefficient_central": lambda v, f: {
+        "central_moment_coefficient_nm_s2": v.central_moment_coefficient_nm_s2 * f
+    },
+    "motor_time_constant": lambda v, f: {
+        "central_time_constant_s": v.central_time_constant_s * f,
+        "fan_time_constant_s": v.fan_time_constant_s * f,
+    },
+}
+
+
+def _fly_alone(plant, nominal, sc, seed):
+    """One run with the vehicle ``plant`` flown by the flight controller of ``nominal`` (a Monte Carlo run's
+    controller knows only the nominal vehicle): the block simulate() uses, its final state."""
+    from omnicopter._core import ffi, lib
+
+    from omnicopter.simulate import initial_state, run_config
+
+    fc = sc.flight_controller(nominal)
+    cfg, keep = run_config(sc, seed)
+    x = initial_state(nominal, sc)
+    blk = ffi.new("oc_block *")
+    lib.oc_block_init(blk)
+    assert (
+        lib.oc_block_add(
+            blk, plant.c_params, plant.c_cache, fc.c_params, fc.c_cache, cfg, ffi.from_buffer("double[]", x)
+        )
+        == 0
+    )
+    while blk.st[0].k < cfg.n_steps and not blk.st[0].summary.diverged:
+        lib.oc_block_advance(blk, 1000, ffi.NULL, ffi.NULL)
+    out = np.empty(lib.OC_NX_PLANT)
+    lib.oc_block_state(blk, 0, ffi.from_buffer("double[]", out))
+    del keep
+    return out
+
+
+def test_the_perturbable_quantities_are_the_documented_ones():
+    from omnicopter.batch import PERTURBABLE
+
+    assert set(PERTURBABLE) == set(_PERTURBED)
+
+
+@pytest.mark.parametrize("name", list(_PERTURBED))
+def test_each_factor_scales_its_own_parameter_and_nothing_else(name, tmp_path):
+    """A Monte Carlo with only ``name`` perturbed: each run is, bit for bit, the run of the nominal vehicle with that
+    parameter (and no other) multiplied by the factor runs.parquet records for it, flown by the nominal controller."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from omnicopter import load_vehicle
+    from omnicopter.results import load_runs
+
+    v = load_vehicle("stevens2012")
+    sc = load_scenario("point-to-point").replace(duration_s=3.0, actuators={"model": "lag"})
+    res = simulate_batch(v, sc, n=3, seed=6, perturb={name: ("uniform", 0.15)})
+    pq.write_table(pa.table(res.table()), tmp_path / "runs.parquet")
+    runs = load_runs(tmp_path)
+    for other in _PERTURBED:
+        if other != name and f"factor_{other}" in runs:
+            assert np.all(runs[f"factor_{other}"] == 1.0), other
+    nominal_end = _fly_alone(v, v, sc, int(runs["seed"][0]))
+    for i in range(3):
+        f = float(runs[f"factor_{name}"][i])
+        assert abs(f - 1.0) > 0.01
+        plant = v.replace(**_PERTURBED[name](v, f))
+        end = _fly_alone(plant, v, sc, int(runs["seed"][i]))
+        assert np.array_equal(res.final_state[i], end), (name, i)
+    # and the factor changed the flight (the parameter matters in it)
+    assert not np.array_equal(res.final_state[0], nominal_end)

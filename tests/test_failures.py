@@ -156,3 +156,23 @@ def test_a_run_saturated_most_of_the_time_is_stopped():
     x0[6:10], x0[10:13] = q[i], rates[i]
     b = simulate_batch("stevens2012", sc, seeds=[2012], controller="pd", initial_states=x0[None, :])
     assert b.metrics["failure"][0] == "stuck_saturated" and 9.0 < b.metrics["failure_t_s"][0] < 15.0
+
+
+def test_a_ground_strike_is_timed_at_the_step_of_first_contact():
+    """With wind the falling-speed prediction is off (oc_block.h): the strike is the contact itself, checked every
+    physics step. Logged at the physics rate, the run ends with the last row in the air, and the strike is at the end
+    of the next step, where the vehicle's height (the last row's, carried one step by its velocity and acceleration)
+    is below the ground: contact faster than 2 m/s, the speed the run reports."""
+    sc = HOVER.replace(reference={"disarm_at_s": 1.0}, wind={"mean_m_s": [0.0, 0.0, 0.0]}, rates={"log_hz": 1000.0})
+    r = oc.simulate("stevens2012", sc, seed=1, noise=False)
+    f = r.metadata["failure"]
+    assert f["check"] == "ground_strike"
+    dt = 1.0 / sc["rates"]["physics_hz"]
+    z, vz, t = r.data["z"], r.data["vz"], r.t
+    assert np.all(z < 0.0)  # no logged row touches the ground (z > 0 is below it, NED)
+    assert f["t_s"] == pytest.approx(t[-1] + dt, abs=1e-12)
+    accel = (vz[-1] - vz[-2]) / dt
+    z_next = z[-1] + vz[-1] * dt + 0.5 * accel * dt * dt
+    assert z_next > 0.0 and z[-1] < 0.0
+    # the value: the downward speed at the end of that step, over 2 m/s, already slowed by the gear it compressed
+    assert 2.0 < f["value"] < vz[-1] + accel * dt

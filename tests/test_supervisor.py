@@ -189,6 +189,40 @@ def test_arming_refusals_say_which_check_failed_first():
     assert lib.oc_supervisor_arm_refusal(SV, 1.0, still, float("nan")) == lib.OC_ARM_REFUSED_THROTTLE
 
 
+def test_a_reset_starts_the_stuck_count_afresh():
+    """After a reset the first sample is compared with nothing: a sensor stuck at the same value as before the reset
+    is called stuck after stuck_ticks identical samples again, not one sooner."""
+    s = _state()
+    g, a = [0.01, -0.02, 0.03], [0.1, -0.2, -9.8]
+    n = SV.stuck_ticks
+    for _ in range(n - 1):
+        assert lib.oc_supervisor_check_imu(SV, s, 1, g, a) == lib.OC_CAUSE_NONE
+    lib.oc_supervisor_reset(s, 1)
+    causes = [lib.oc_supervisor_check_imu(SV, s, 1, g, a) for _ in range(n + 1)]
+    assert causes[:n] == [0] * n and causes[n] == lib.OC_CAUSE_IMU_STUCK
+
+
+def test_the_telemetry_packs_the_battery_voltage_in_millivolts_within_16_bits():
+    """uint16 mV, rounded: nothing below 0 (a negative or NaN reading packs as 0), 65,535 at and above 65.535 V."""
+    s = _state()
+    out = ffi.new("uint8_t[]", lib.OC_TELEMETRY_BYTES)
+    for volts, mv in [
+        (11.1, 11100),
+        (0.0004, 0),
+        (0.0006, 1),
+        (0.0, 0),
+        (-0.2, 0),
+        (-70.0, 0),
+        (float("nan"), 0),
+        (65.534, 65534),
+        (65.535, 65535),
+        (65.6, 65535),
+        (1e9, 65535),
+    ]:
+        lib.oc_telemetry_pack(s, 1, volts, 0, 0, out)
+        assert int.from_bytes(bytes(out)[12:14], "little") == mv, volts
+
+
 def test_the_telemetry_packs_overruns_beyond_16_bits_as_the_largest_count():
     s = _state()
     out = ffi.new("uint8_t[]", lib.OC_TELEMETRY_BYTES)

@@ -124,18 +124,30 @@ def _margin_lp(vertical, lateral, lo_a, hi_a, top, inner=True):
     return -res.fun if res.status == 0 else None
 
 
-def _nearest_thrust_lp(vertical, top):
-    """M1's priority with the window's fan bounds: the attitude torques exact, the vertical force as near the
-    demand as the limits allow; the least |fz - fz_demand|, or None if no thrust gives the whole torque."""
+def _nearest_thrust_lp(vertical, top, share=1.0):
+    """M1's priority with the window's fan bounds: the attitude torques exact (times ``share``), the vertical force
+    as near the demand as the limits allow; the least |fz - fz_demand|, or None if no thrust gives that torque."""
     # variables: w1, w2, x3..5, e
     A_eq = np.hstack([EV[1:], np.zeros((3, 1))])
     A_ub = np.array([[*EV[0], -1.0], [*(-EV[0]), -1.0]])
     b_ub = [vertical[0], -vertical[0]]
     bounds = [(0.0, 1.0)] * 2 + [(0.0, t) for t in top] + [(0.0, None)]
+    b_eq = share * np.asarray(vertical[1:], dtype=float)
     res = scipy.optimize.linprog(
-        [0, 0, 0, 0, 0, 1.0], A_ub=A_ub, b_ub=b_ub, A_eq=A_eq, b_eq=vertical[1:], bounds=bounds, method="highs"
+        [0, 0, 0, 0, 0, 1.0], A_ub=A_ub, b_ub=b_ub, A_eq=A_eq, b_eq=b_eq, bounds=bounds, method="highs"
     )
     return res.fun if res.status == 0 else None
+
+
+def _torque_share_lp(vertical, top):
+    """The largest lam in [0, 1] for which some thrust gives lam times the torque demand, every vertical actuator
+    within its bounds (the fans' at their window's top): docs/controllers.md, M1's rule when no U1 fits."""
+    tau = np.asarray(vertical[1:], dtype=float)
+    A_eq = np.hstack([EV[1:], -tau.reshape(3, 1)])
+    bounds = [(0.0, 1.0)] * 2 + [(0.0, t) for t in top] + [(0.0, 1.0)]
+    res = scipy.optimize.linprog([0, 0, 0, 0, 0, -1.0], A_eq=A_eq, b_eq=np.zeros(3), bounds=bounds, method="highs")
+    assert res.status == 0  # lam = 0 (no torque, rotors stopped) is always feasible
+    return -res.fun
 
 
 def _y_bounds(x, lo_a, hi_a):
@@ -187,7 +199,7 @@ ORACLE_SHARE = float(os.environ.get("OC_TEST_ORACLE_SHARE", "1"))
 def test_random_demands_against_the_lp_oracle(kind, count):
     count = max(200, int(count * ORACLE_SHARE))
     rng = np.random.default_rng({"feasible": 1, "lateral": 2, "vertical": 3}[kind])
-    exact, scaled, nearest, thrust_moved = 0, 0, 0, 0
+    exact, scaled, nearest, thrust_moved, torque_scaled = 0, 0, 0, 0, 0
     for _ in range(count):
         wrench, a0, (lo_a, hi_a, top) = _random_case(rng, kind)
         r = FC.allocate_wrench(wrench, a0)
@@ -214,6 +226,17 @@ def test_random_demands_against_the_lp_oracle(kind, count):
                 assert np.all(np.abs(got[3:] - wrench[3:]) <= 1e-4 + 1e-4 * np.abs(wrench[3:])), (wrench, got, a0)
                 assert abs(got[2] - wrench[2]) == pytest.approx(gap, abs=2e-3 + 1e-4 * abs(wrench[2]))
                 thrust_moved += 1
+            else:
+                # no thrust gives the whole torque: M1's rule with the window's fan bounds, the torque scaled down in
+                # its direction by the largest share lam some thrust lets through, the thrust nearest for that share
+                lam = _torque_share_lp(wrench[2:], top)
+                tau = wrench[3:]
+                lam_got = got[3:] @ tau / (tau @ tau)
+                assert lam_got == pytest.approx(lam, abs=2e-4), (wrench, a0, got, lam)
+                assert np.linalg.norm(got[3:] - lam_got * tau) <= 1e-4 * (1 + np.linalg.norm(tau)), (wrench, a0, got)
+                gap = _nearest_thrust_lp(wrench[2:], top, share=lam)
+                assert abs(got[2] - wrench[2]) == pytest.approx(gap, abs=2e-3 + 1e-4 * abs(wrench[2])), (wrench, a0)
+                torque_scaled += 1
             continue
         # vertical met: the whole lateral demand must fit nowhere, or only with almost no room
         margin = _margin_lp(wrench[2:], wrench[:2], lo_a, hi_a, top)
@@ -239,7 +262,7 @@ def test_random_demands_against_the_lp_oracle(kind, count):
     elif kind == "lateral":
         assert scaled > 0.3 * count and nearest > 0.1 * count, (exact, scaled, nearest)
     else:
-        assert thrust_moved > 0.1 * count, (exact, scaled, thrust_moved)
+        assert thrust_moved > 0.1 * count and torque_scaled > 0.3 * count, (exact, scaled, thrust_moved, torque_scaled)
 
 
 def test_feasible_small_demands_use_the_stated_rule():

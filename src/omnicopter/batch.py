@@ -60,7 +60,7 @@ PERTURB_SCHEMA["disturbance_phase"] = {
         "str", "", "phase offset of the disturbance sines, uniform in [0, 2 pi)", choices=("uniform",)
     ),
 }
-#: Normal draws are truncated at this many standard deviations (a range whose truncated draws could reach zero, or
+#: Normal draws are clipped at this many standard deviations (a range whose clipped draws could reach zero, or
 #: break the inertias' triangle inequality, is refused: :func:`omnicopter.params.check_perturbation`).
 TRUNCATE_SIGMA = 4.0
 
@@ -69,7 +69,7 @@ TRUNCATE_SIGMA = 4.0
 class Perturbation:
     """Per-run random factors ``{name: (distribution, width)}``; see :data:`PERTURBABLE` and :data:`EXTRA`.
 
-    ``("normal", s)``: factor ~ N(1, s^2) truncated at 4 s; ``("uniform", h)``: factor ~ U(1 - h, 1 + h);
+    ``("normal", s)``: factor ~ N(1, s^2) clipped to 1 +- 4 s; ``("uniform", h)``: factor ~ U(1 - h, 1 + h);
     ``disturbance_phase``: ``("uniform", None)``, a phase offset ~ U(0, 2 pi).
     """
 
