@@ -424,25 +424,18 @@ static int32_t param_set(oc_mav_params *p, oc_mav_state *s, const oc_mav_vehicle
         return OC_MAV_RX_REFUSED;
     }
     {
+        /* the field's old bytes, put back if the flight code's cache does not initialise with the new value */
         void *field = param_field(d, p, v->params);
-        if (d->is_int) {
-            const int old = *(int *)field;
-            *(int *)field = ps.param_value != 0.0f;
-            if (!d->link && oc_flight_init(v->params, v->cache) != 0) {
-                *(int *)field = old;
-                oc_flight_init(v->params, v->cache);
-                event(s, OC_MAV_EV_PARAM_REFUSED, i);
-                return OC_MAV_RX_REFUSED;
-            }
-        } else {
-            const oc_real old = *(oc_real *)field;
-            *(oc_real *)field = (oc_real)ps.param_value;
-            if (!d->link && oc_flight_init(v->params, v->cache) != 0) {
-                *(oc_real *)field = old;
-                oc_flight_init(v->params, v->cache);
-                event(s, OC_MAV_EV_PARAM_REFUSED, i);
-                return OC_MAV_RX_REFUSED;
-            }
+        const size_t size = d->is_int ? sizeof(int) : sizeof(oc_real);
+        unsigned char old[sizeof(oc_real) > sizeof(int) ? sizeof(oc_real) : sizeof(int)];
+        memcpy(old, field, size);
+        if (d->is_int) *(int *)field = ps.param_value != 0.0f;
+        else *(oc_real *)field = (oc_real)ps.param_value;
+        if (!d->link && oc_flight_init(v->params, v->cache) != 0) {
+            memcpy(field, old, size);
+            oc_flight_init(v->params, v->cache);
+            event(s, OC_MAV_EV_PARAM_REFUSED, i);
+            return OC_MAV_RX_REFUSED;
         }
     }
     return MAVLINK_MSG_ID_PARAM_SET;

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 
-def _one_line_text(text: str) -> str:
-    """``text`` with its control characters escaped (a newline as \\n)."""
+def printable(text: str) -> str:
+    """``text`` as an error message shows it, on one line: control characters and lone surrogates escaped (a newline
+    as \\n)."""
     return "".join(ch if ch.isprintable() else ch.encode("unicode_escape").decode("ascii") for ch in text)
 
 
@@ -33,7 +34,7 @@ class InputFileError(OmnicopterError, ValueError):
         self.problem = problem
         self.allowed = allowed
         # a path or a field may hold a newline or a control character: escaped, the message stays one line
-        where = _one_line_text(f"{file}: {field}" if field else str(file))
+        where = printable(f"{file}: {field}" if field else str(file))
         text = f"{where}: {problem}"
         if allowed:
             text += f" (allowed: {allowed})"
@@ -65,7 +66,7 @@ def _short_repr(value, limit: int = 60) -> str:
         text = repr(value)
     except Exception:  # a hostile __repr__: the type says enough
         text = f"<{type(value).__name__}>"
-    text = _one_line_text(text)
+    text = printable(text)
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 

@@ -32,7 +32,7 @@ import stat
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
-from .errors import OmnicopterError
+from .errors import OmnicopterError, printable
 
 #: The file that marks a folder as an omnicopter output: JSON with ``tool``, ``version``, ``command`` and
 #: ``entries`` (the names written, the marker excluded).
@@ -54,14 +54,7 @@ class OutputFolderError(OmnicopterError, ValueError):
 
     def __init__(self, out, problem: str):
         self.out, self.problem = str(out), problem
-        super().__init__(f"--out {_printable(repr(self.out))}: {problem}")
-
-
-def _printable(name: str) -> str:
-    """A name as an error message shows it: control characters and undecodable bytes escaped, on one line."""
-    return "".join(
-        c if c.isprintable() else c.encode("unicode_escape", "backslashreplace").decode("ascii") for c in name
-    )
+        super().__init__(f"--out {printable(repr(self.out))}: {problem}")
 
 
 def _key(out: Path) -> str:
@@ -70,7 +63,7 @@ def _key(out: Path) -> str:
 
 
 def _listing(names: list[str]) -> str:
-    shown = ", ".join(_printable(n) for n in sorted(names)[:_SHOWN])
+    shown = ", ".join(printable(n) for n in sorted(names)[:_SHOWN])
     return shown + (f" and {len(names) - _SHOWN} more" if len(names) > _SHOWN else "")
 
 
@@ -139,7 +132,7 @@ def _check_target(text: str, path: Path, inputs: Iterable) -> Path:
     for above in path.absolute().parents:
         if above.exists() or above.is_symlink():
             if not above.is_dir():
-                raise OutputFolderError(text, f"is below {_printable(str(above))}, which is not a folder")
+                raise OutputFolderError(text, f"is below {printable(str(above))}, which is not a folder")
             break
     for f in inputs:
         if f is None:
